@@ -1,0 +1,126 @@
+"""The plectrum, its contact zone and the contact law (DESIGN.md, "Contact law").
+
+This module is the only place that knows when contact may start and end:
+
+* delta = u - x with u = R sin(omega t + phi0) (the indentation);
+* contact starts only at an upward zero crossing of delta inside the zone (the plectrum catches
+  the beam from below), or at the zone entry if delta = 0 there and is rising;
+* while in contact f = kappa delta;
+* contact ends at a downward zero crossing of delta (``loss``) or when the plectrum leaves the
+  zone (``geometric``); re-contact in the same pass is allowed;
+* zones: ``rising`` = 0 <= u <= w_d on the rising side (eq. 24), ``symmetric`` = |u| <= w_d
+  (eq. 25). The entry and exit times are closed-form, so integrators land on them exactly.
+
+The numba predicates below are called by the event loop in :mod:`plectrum.engine`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+
+ZONES = ("rising", "symmetric")
+
+# Event kinds written by the event loop (one integer column of its event log).
+ZONE_ENTRY, ZONE_EXIT, CONTACT_START, CONTACT_LOSS, CONTACT_GEOMETRIC = range(5)
+EVENT_NAMES = ("zone_entry", "zone_exit", "contact_start", "loss", "geometric")
+
+
+def plectrum_displacement(t, params: Parameters):
+    """u(t) = R sin(omega t + phi0), eq. (9)."""
+    return params.R * np.sin(params.omega * np.asarray(t, dtype=float) + params.phi0)
+
+
+def zone_half_angle(params: Parameters) -> float:
+    """a = asin(w_d / R): the plectrum phase at which u = w_d on the rising side."""
+    return math.asin(params.w_d / params.R)
+
+
+def geometric_separation_time(params: Parameters) -> float:
+    """Time from u = 0 (rising) to u = w_d: asin(w_d/R)/omega (eq. 10 is its small-w_d limit)."""
+    return zone_half_angle(params) / params.omega
+
+
+def check_zone(zone: str) -> str:
+    if zone not in ZONES:
+        raise ParameterError("zone", zone, f"must be one of {', '.join(ZONES)}")
+    return zone
+
+
+def zone_passes(params: Parameters, zone: str, t_start: float, n_passes: int):
+    """Entry and exit times of the first ``n_passes`` passes through the zone after ``t_start``.
+
+    A pass is the phase interval [2 pi k, 2 pi k + a] (rising) or [2 pi k - a, 2 pi k + a]
+    (symmetric) of psi = omega t + phi0, with a = asin(w_d/R). A pass under way at ``t_start``
+    counts, with its entry clipped to ``t_start``. Returns two float arrays (entry, exit).
+    """
+    check_zone(zone)
+    if n_passes < 0:
+        raise ParameterError("revolutions", n_passes, "must be >= 0")
+    a = zone_half_angle(params)
+    lo = 0.0 if zone == "rising" else -a
+    two_pi = 2.0 * math.pi
+    psi_start = params.omega * t_start + params.phi0
+    # first k whose pass ends after t_start
+    k = math.floor((psi_start - a) / two_pi)
+    while (two_pi * k + a - params.phi0) / params.omega <= t_start:
+        k += 1
+    ks = k + np.arange(n_passes)
+    entry = (two_pi * ks + lo - params.phi0) / params.omega
+    exit_ = (two_pi * ks + a - params.phi0) / params.omega
+    entry = np.maximum(entry, t_start)
+    return entry.astype(np.float64), exit_.astype(np.float64)
+
+
+# --- numba predicates used inside the event loop ------------------------------------------
+
+
+@njit(cache=True)
+def plectrum_u(t, p):
+    return p[P_R] * math.sin(p[P_OMEGA] * t + p[P_PHI0])
+
+
+@njit(cache=True)
+def plectrum_du(t, p):
+    return p[P_R] * p[P_OMEGA] * math.cos(p[P_OMEGA] * t + p[P_PHI0])
+
+
+@njit(cache=True)
+def indentation(t, x, p):
+    """delta = u - x."""
+    return plectrum_u(t, p) - x
+
+
+@njit(cache=True)
+def contact_force(t, x, in_contact, p):
+    """f = kappa delta in contact, 0 otherwise (eq. 9 restricted to the contact law above)."""
+    if in_contact:
+        return p[P_KAPPA] * (plectrum_u(t, p) - x)
+    return 0.0
+
+
+@njit(cache=True)
+def starts_at_entry(t, x, v, p):
+    """Contact at the zone entry itself: delta = 0 there (to round-off) and rising.
+
+    This is the pluck from rest at u = x = 0; a pass entering with delta > 0 does not pluck.
+    """
+    d = indentation(t, x, p)
+    scale = 1e-12 * (1.0 + abs(x) + abs(plectrum_u(t, p)))
+    return abs(d) <= scale and plectrum_du(t, p) - v > 0.0
+
+
+@njit(cache=True)
+def is_switch(d_prev, d_next, in_contact):
+    """Does delta going from d_prev to d_next switch the contact state?
+
+    Out of contact: an upward crossing (d_prev < 0 <= d_next) starts contact.
+    In contact: a downward crossing (d_prev > 0 >= d_next) ends it (loss of contact).
+    """
+    if in_contact:
+        return d_prev > 0.0 and d_next <= 0.0
+    return d_prev < 0.0 and d_next >= 0.0

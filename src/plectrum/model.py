@@ -1,0 +1,51 @@
+"""The electromechanical model, eqs. (6)-(7), as a first-order system with its quadratures.
+
+State s = (x, v, y, I, W, D, Q):
+    x, v, y   tip displacement, velocity, voltage
+    I = int f dt               linear impulse delivered by the plectrum
+    W = int f v dt             work done by the plectrum
+    D = int eta v^2 dt         mechanical dissipation
+    Q = int (rho/theta_e) y^2  energy delivered to the load (the harvested energy)
+
+With E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e) the model gives
+dE/dt = f v - eta v^2 - (rho/theta_e) y^2, i.e. E(t) - E(0) = W - D - Q (DESIGN.md).
+The load power is P = (rho/theta_e) y^2 (dimensionless).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .contact import contact_force
+from .parameters import P_ETA, P_GAMMA, P_RHO, P_THETA
+
+N_STATE = 7
+N_DYN = 3  # x, v, y: the components under error control; the rest are passive quadratures
+IX, IV, IY, I_IMPULSE, I_WORK, I_DISS, I_LOAD = range(N_STATE)
+
+
+@njit(cache=True)
+def rhs(t, s, in_contact, p, out):
+    x = s[IX]
+    v = s[IV]
+    y = s[IY]
+    f = contact_force(t, x, in_contact, p)
+    out[IX] = v
+    out[IV] = -p[P_ETA] * v - x - p[P_GAMMA] * x * x * x + y + f
+    out[IY] = -p[P_RHO] * y - p[P_THETA] * v
+    out[I_IMPULSE] = f
+    out[I_WORK] = f * v
+    out[I_DISS] = p[P_ETA] * v * v
+    out[I_LOAD] = p[P_RHO] / p[P_THETA] * y * y
+
+
+def energy(x, v, y, gamma: float, theta_e: float):
+    """Stored energy E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e)."""
+    x, v, y = (np.asarray(a, dtype=float) for a in (x, v, y))
+    return 0.5 * v**2 + 0.5 * x**2 + 0.25 * gamma * x**4 + y**2 / (2.0 * theta_e)
+
+
+def load_power(y, rho: float, theta_e: float):
+    """Load power P = (rho/theta_e) y^2 (dimensionless), DESIGN.md."""
+    return rho / theta_e * np.asarray(y, dtype=float) ** 2

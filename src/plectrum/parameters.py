@@ -1,0 +1,132 @@
+"""Dimensionless parameters of the plucked harvester, eqs. (6)-(9) of the paper.
+
+x'' + eta x' + x + gamma x^3 - y = f,      y' + rho y + theta_e x' = 0,
+f = kappa (u - x) in contact,              u = R sin(omega t + phi0).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields, replace
+
+import numpy as np
+
+
+class ParameterError(ValueError):
+    """A parameter has a value outside its domain. ``name`` and ``value`` say which."""
+
+    def __init__(self, name: str, value, reason: str):
+        self.name = name
+        self.value = value
+        super().__init__(f"invalid {name}={value!r}: {reason}")
+
+
+@dataclass(frozen=True)
+class Parameters:
+    """Dimensionless model parameters (all floats).
+
+    eta      viscous damping, eta = 2 zeta                      (>= 0)
+    gamma    cubic (Duffing) stiffness                          (any finite value)
+    kappa    linear contact stiffness                           (> 0)
+    R        plectrum radius of the circular motion             (> 0)
+    omega    plectrum angular frequency                         (> 0)
+    phi0     plectrum phase at t = 0                            (finite)
+    w_d      overlap length (contact zone half-height)          (0 < w_d < R)
+    rho      circuit time constant ratio 1/(R_load C_p omega_n) (> 0)
+    theta_e  electromechanical coupling                         (> 0)
+    """
+
+    eta: float
+    gamma: float
+    kappa: float
+    R: float
+    omega: float
+    phi0: float
+    w_d: float
+    rho: float
+    theta_e: float
+
+    def __post_init__(self):
+        for f in fields(self):
+            value = getattr(self, f.name)
+            try:
+                as_float = float(value)
+            except (TypeError, ValueError):
+                raise ParameterError(f.name, value, "must be a real number") from None
+            if not math.isfinite(as_float):
+                raise ParameterError(f.name, value, "must be finite")
+            object.__setattr__(self, f.name, as_float)
+        for name in ("kappa", "R", "omega", "rho", "theta_e"):
+            if getattr(self, name) <= 0.0:
+                raise ParameterError(name, getattr(self, name), "must be > 0")
+        if self.eta < 0.0:
+            raise ParameterError("eta", self.eta, "must be >= 0")
+        if not 0.0 < self.w_d < self.R:
+            raise ParameterError("w_d", self.w_d, f"must satisfy 0 < w_d < R (R={self.R})")
+
+    # -- convenience -------------------------------------------------------------------------
+    @property
+    def plucking_speed(self) -> float:
+        """v_p = R omega, eq. (10)."""
+        return self.R * self.omega
+
+    @property
+    def period(self) -> float:
+        """Plucking period T = 2 pi / omega."""
+        return 2.0 * math.pi / self.omega
+
+    def replace(self, **changes) -> Parameters:
+        """A copy with some fields changed (validated again)."""
+        unknown = set(changes) - {f.name for f in fields(self)}
+        if unknown:
+            name = sorted(unknown)[0]
+            raise ParameterError(name, changes[name], "is not a model parameter")
+        return replace(self, **changes)
+
+    def with_speed(self, speed: float, vary: str = "omega") -> Parameters:
+        """Parameters with plucking speed v_p = R omega = ``speed``.
+
+        ``vary="omega"`` keeps R and sets omega = speed / R (the project default, DESIGN.md);
+        ``vary="radius"`` keeps omega and sets R = speed / omega.
+        """
+        speed = float(speed)
+        if not (math.isfinite(speed) and speed > 0.0):
+            raise ParameterError("speed", speed, "must be finite and > 0")
+        if vary == "omega":
+            return self.replace(omega=speed / self.R)
+        if vary == "radius":
+            return self.replace(R=speed / self.omega)
+        raise ParameterError("vary", vary, "must be 'omega' or 'radius'")
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+    def kernel_array(self) -> np.ndarray:
+        """Packed float64 array for the numba kernels (order fixed by ``KERNEL_FIELDS``)."""
+        return np.array([getattr(self, name) for name in KERNEL_FIELDS], dtype=np.float64)
+
+
+# Order of the packed array the numba kernels read (w_d is not needed inside: the contact
+# zone reaches the kernels as precomputed entry/exit times).
+KERNEL_FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "rho", "theta_e")
+P_ETA, P_GAMMA, P_KAPPA, P_R, P_OMEGA, P_PHI0, P_RHO, P_THETA = range(len(KERNEL_FIELDS))
+
+
+def baseline(**changes) -> Parameters:
+    """The paper's baseline values (section 3.3), optionally with some fields changed.
+
+    phi0 = 0: the paper's text uses 2 pi/3 for Fig. 2 but its caption says 0; the phase only
+    shifts the time origin of a pluck from rest (see the report's errata).
+    """
+    base = Parameters(
+        eta=0.0146,
+        gamma=0.0,
+        kappa=316.23,
+        R=300.0,
+        omega=0.1,
+        phi0=0.0,
+        w_d=3.0,
+        rho=4.78,
+        theta_e=0.035,
+    )
+    return base.replace(**changes) if changes else base
