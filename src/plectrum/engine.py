@@ -103,6 +103,32 @@ def illinois(poly, n_coef, t, h, p, a, fa, b, fb):
 
 
 @njit(cache=True)
+def golden_max(poly, n_coef, t, h, p, a, b):
+    """Maximum of delta(theta) on [a, b] (unimodal there) by golden-section search."""
+    g = 0.6180339887498949
+    c = b - g * (b - a)
+    d = a + g * (b - a)
+    fc = poly_delta(poly, n_coef, t, h, c, p)
+    fd = poly_delta(poly, n_coef, t, h, d, p)
+    for _ in range(60):
+        if fc > fd:
+            b = d
+            d = c
+            fd = fc
+            c = b - g * (b - a)
+            fc = poly_delta(poly, n_coef, t, h, c, p)
+        else:
+            a = c
+            c = d
+            fc = fd
+            d = a + g * (b - a)
+            fd = poly_delta(poly, n_coef, t, h, d, p)
+        if b - a < 1e-12:
+            break
+    return max(fc, fd)
+
+
+@njit(cache=True)
 def log_event(events, n_events, kind, t, pass_index, s, max_force):
     if n_events >= events.shape[0]:
         return n_events + 1
@@ -258,22 +284,31 @@ def run(method, p, s0, t0, t_end, entries, exits, t_samples, rtol, atol, n_check
         if in_zone:
             d_prev = indentation(t, s[IX], p)
             th_prev = 0.0
+            d_best = d_prev
+            i_best = 0
             for i in range(1, n_check + 1):
                 th = i / n_check
                 if i == n_check:
                     d = indentation(t_new, s_new[IX], p)
                 else:
                     d = poly_delta(poly, n_coef, t, h_used, th, p)
-                if in_contact:
-                    f_here = p[P_KAPPA] * d
-                    if f_here > max_force:
-                        max_force = f_here
+                if in_contact and d > d_best:
+                    d_best = d
+                    i_best = i
                 if is_switch(d_prev, d, in_contact):
                     theta = illinois(poly, n_coef, t, h_used, p, th_prev, d_prev, th, d)
                     switched = True
                     break
                 d_prev = d
                 th_prev = th
+            if in_contact:
+                if 0 < i_best < n_check and not (switched and i_best >= i):
+                    # interior maximum of delta: refine on the interpolant
+                    d_best = max(d_best, golden_max(poly, n_coef, t, h_used, p,
+                                                    (i_best - 1) / n_check,
+                                                    (i_best + 1) / n_check))
+                if p[P_KAPPA] * d_best > max_force:
+                    max_force = p[P_KAPPA] * d_best
             if switched:
                 # Newton on real steps: delta(t_ev) -> 0 to the integrator's accuracy
                 h_ev = theta * h_used

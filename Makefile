@@ -1,0 +1,30 @@
+# Two entry points for a fresh machine (README "Quick start"):
+#   make replicate   set up .venv and run the full Snakemake replication
+#   make test        set up .venv and run the test suite
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
+
+.PHONY: setup test replicate bench lint clean
+
+$(BIN)/activate: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e ".[test,workflow]"
+	touch $(BIN)/activate
+
+setup: $(BIN)/activate
+
+test: setup
+	$(BIN)/ruff check src tests workflow benchmarks
+	$(BIN)/python -m pytest -q
+
+replicate: setup
+	$(BIN)/snakemake --cores 2
+
+bench: setup
+	$(BIN)/python benchmarks/bench_single_pluck.py
+
+clean:
+	rm -rf results .snakemake .numba_cache
