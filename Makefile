@@ -17,7 +17,7 @@ $(BIN)/activate: pyproject.toml
 setup: $(BIN)/activate
 
 test: setup
-	$(BIN)/ruff check src tests workflow benchmarks
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 
 replicate: setup
