@@ -36,11 +36,12 @@ def _oracle_params(p):
                                        "theta_e")}
 
 
+@pytest.mark.parametrize("method", ["rk", "taylor"])
 @pytest.mark.parametrize(("speed", "w_d", "gamma"), SINGLE_CASES)
-def test_single_pluck_matches_scipy(speed, w_d, gamma):
+def test_single_pluck_matches_scipy(speed, w_d, gamma, method):
     base = plectrum.baseline(w_d=w_d, gamma=gamma)
     res = plectrum.single_pluck(base, speed=speed, t_end=T_END, n_samples=len(T_EVAL),
-                                rtol=RTOL, atol=ATOL)
+                                rtol=RTOL, atol=ATOL, method=method)
     p = res.params
     t_geo = geometric_separation_time(p)
     episodes, x_ref, _ = scipy_run(_oracle_params(p), [(0.0, t_geo)], T_END, T_EVAL)
@@ -91,12 +92,13 @@ def test_energy_balance(gamma):
 PERIODIC_CASES = [(0.01, 3), (0.05, 5), (0.17, 5)]
 
 
+@pytest.mark.parametrize("method", ["rk", "taylor"])
 @pytest.mark.parametrize("zone", ["rising", "symmetric"])
 @pytest.mark.parametrize(("omega", "revolutions"), PERIODIC_CASES)
-def test_periodic_matches_scipy(omega, revolutions, zone):
+def test_periodic_matches_scipy(omega, revolutions, zone, method):
     base = plectrum.baseline()
     res = plectrum.periodic_pluck(base, omega=omega, revolutions=revolutions, zone=zone,
-                                  rtol=RTOL, atol=ATOL)
+                                  rtol=RTOL, atol=ATOL, method=method)
     p = res.params
     zp = passes(p.R, p.omega, p.phi0, p.w_d, zone, revolutions)
     t_end = res.stats["t_end"]

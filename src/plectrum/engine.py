@@ -33,6 +33,7 @@ from .contact import (
     plectrum_du,
     starts_at_entry,
 )
+from .dtm import taylor_step
 from .model import I_IMPULSE, I_LOAD, IV, IX, IY, N_STATE, rhs
 from .parameters import P_KAPPA
 from .rk import N_STAGES, dp_dense_poly, dp_initial_step, dp_step, step_factor
@@ -162,8 +163,10 @@ def fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sam
 
 
 @njit(cache=True)
-def take_step(method, t, s, h, in_contact, p, K, s_new, tmp, poly, rtol, atol):
+def take_step(method, t, s, h, in_contact, p, K, s_new, tmp, poly, X, Y, rtol, atol):
     """Attempt one step; returns (scaled error, number of dense-output coefficients)."""
+    if method == METHOD_TAYLOR:
+        return taylor_step(t, s, h, in_contact, p, s_new, poly, X, Y, rtol, atol)
     err = dp_step(t, s, h, in_contact, p, K, s_new, tmp, rtol, atol)
     n_coef = dp_dense_poly(s, h, K, poly)
     return err, n_coef
@@ -182,6 +185,8 @@ def run(method, p, s0, t0, t_end, entries, exits, t_samples, rtol, atol, n_check
     f1 = np.empty(N_STATE)
     K = np.empty((N_STAGES, N_STATE))
     poly = np.zeros((N_STATE, MAX_POLY))
+    X = np.zeros(MAX_POLY + 2)
+    Y = np.zeros(MAX_POLY + 2)
     n_pass = entries.shape[0]
     h_max = t_end - t0
 
@@ -261,7 +266,7 @@ def run(method, p, s0, t0, t_end, entries, exits, t_samples, rtol, atol, n_check
                     status = STATUS_STEP_TOO_SMALL
                     break
             err, n_coef = take_step(method, t, s, h_try, in_contact, p, K, s_new, tmp, poly,
-                                    rtol, atol)
+                                    X, Y, rtol, atol)
             if err <= 1.0:
                 n_steps += 1
                 fac = step_factor(err)
@@ -273,7 +278,8 @@ def run(method, p, s0, t0, t_end, entries, exits, t_samples, rtol, atol, n_check
                 break
             n_rejected += 1
             rejected_last = True
-            h = h_try * max(0.1, 0.9 * math.pow(err, -0.2))
+            # DP: the usual 0.1 floor; Taylor: err encodes h_nat exactly, go straight there
+            h = h_try * max(0.1 if method == METHOD_RK else 0.0, 0.9 * math.pow(err, -0.2))
         if status != STATUS_OK:
             break
         t_new = t_b if landing else t + h_try
@@ -314,7 +320,7 @@ def run(method, p, s0, t0, t_end, entries, exits, t_samples, rtol, atol, n_check
                 h_ev = theta * h_used
                 for it in range(5):
                     err, n_coef = take_step(method, t, s, h_ev, in_contact, p, K, s_new, tmp,
-                                            poly, rtol, atol)
+                                            poly, X, Y, rtol, atol)
                     if it == 4:
                         break
                     d_ev = indentation(t + h_ev, s_new[IX], p)

@@ -1,0 +1,147 @@
+"""Differential transform method: the recurrences of eqs. (13)-(16), in numba.
+
+Time is scaled, t = t0 + h s, so the coefficients stay O(1): the arrays hold
+X~(k) = X(k) h^k, where X(k) = x^(k)(t0)/k! is the paper's transform (eq. 11). In the scaled
+variable eqs. (14)-(15) read
+
+    (k+1)(k+2) X~(k+2) = -eta h (k+1) X~(k+1) + h^2 [-X~(k) + Y~(k) - gamma C(k) + F~(k)],
+    (k+1) Y~(k+1)      = -rho h Y~(k) - theta_e (k+1) X~(k+1),
+
+with C = X~*X~*X~ computed as two Cauchy products (O(N^2), not the triple sum printed in
+Table 2), F~(k) = kappa (U~(k) - X~(k)) in contact and 0 in release (eq. 16), and the plectrum
+U~(k) = R (omega h)^k / k! sin(omega t0 + phi0 + k pi/2) (Table 2).
+
+The multistage variant (``taylor``) restarts this series every step; :func:`taylor_step` is the
+stepper the event loop of :mod:`plectrum.engine` calls.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
+from .parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA
+
+
+@njit(cache=True)
+def plectrum_coefficients(t0, h, n, p, out):
+    """U~(k), k = 0..n-1, of u = R sin(omega t + phi0) about t0 in the scaled time."""
+    wh = p[P_OMEGA] * h
+    base = p[P_OMEGA] * t0 + p[P_PHI0]
+    c = p[P_R]
+    for k in range(n):
+        out[k] = c * math.sin(base + 0.5 * k * math.pi)
+        c *= wh / (k + 1)
+
+
+@njit(cache=True)
+def dtm_series(t0, x0, v0, y0, h, n, in_contact, p, X, Y):
+    """X~(k), Y~(k) for k = 0..n (arrays of length >= n + 2; X is filled to n + 1 so that the
+    velocity series V~(k) = (k+1) X~(k+1) / h exists up to n). Eqs. (13)-(16)."""
+    m = n + 2
+    U = np.empty(m)
+    plectrum_coefficients(t0, h, m, p, U)
+    Q = np.zeros(m)  # X~ * X~
+    eta, gam, kap, rho, th = p[P_ETA], p[P_GAMMA], p[P_KAPPA], p[P_RHO], p[P_THETA]
+    X[0] = x0
+    X[1] = v0 * h
+    Y[0] = y0
+    kc = kap if in_contact else 0.0
+    for k in range(n):
+        # Cauchy products up to index k (X~ known to k + 1)
+        q = 0.0
+        for r in range(k + 1):
+            q += X[r] * X[k - r]
+        Q[k] = q
+        c3 = 0.0
+        for r in range(k + 1):
+            c3 += Q[r] * X[k - r]
+        f = kc * (U[k] - X[k])
+        X[k + 2] = (-eta * h * (k + 1) * X[k + 1]
+                    + h * h * (-X[k] + Y[k] - gam * c3 + f)) / ((k + 1) * (k + 2))
+        Y[k + 1] = (-rho * h * Y[k] - th * (k + 1) * X[k + 1]) / (k + 1)
+    # last voltage coefficient (needs X~(n+1), now known)
+    Y[n + 1] = (-rho * h * Y[n] - th * (n + 1) * X[n + 1]) / (n + 1)
+
+
+@njit(cache=True)
+def cauchy(a, b, k):
+    acc = 0.0
+    for r in range(k + 1):
+        acc += a[r] * b[k - r]
+    return acc
+
+
+@njit(cache=True)
+def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly):
+    """Taylor polynomials of all seven state components in theta = (t - t0)/h, degree n.
+
+    poly[j, k] is the coefficient of theta^k. The quadratures (impulse, work, dissipation,
+    load energy) follow from Cauchy products of the same series.
+    """
+    dtm_series(t0, s[IX], s[IV], s[IY], h, n, in_contact, p, X, Y)
+    m = n + 2
+    U = np.empty(m)
+    plectrum_coefficients(t0, h, m, p, U)
+    V = np.empty(n + 1)
+    F = np.empty(n + 1)
+    for k in range(n + 1):
+        V[k] = (k + 1) * X[k + 1] / h
+        F[k] = p[P_KAPPA] * (U[k] - X[k]) if in_contact else 0.0
+    for k in range(n + 1):
+        poly[IX, k] = X[k]
+        poly[IV, k] = V[k]
+        poly[IY, k] = Y[k]
+    poly[I_IMPULSE, 0] = s[I_IMPULSE]
+    poly[I_WORK, 0] = s[I_WORK]
+    poly[I_DISS, 0] = s[I_DISS]
+    poly[I_LOAD, 0] = s[I_LOAD]
+    ratio = p[P_RHO] / p[P_THETA]
+    for k in range(n):
+        poly[I_IMPULSE, k + 1] = h * F[k] / (k + 1)
+        poly[I_WORK, k + 1] = h * cauchy(F, V, k) / (k + 1)
+        poly[I_DISS, k + 1] = h * p[P_ETA] * cauchy(V, V, k) / (k + 1)
+        poly[I_LOAD, k + 1] = h * ratio * cauchy(Y, Y, k) / (k + 1)
+    return n + 1
+
+
+@njit(cache=True)
+def taylor_order(rtol):
+    """Jorba & Zou (2005): order ~ -ln(tol)/2 + 1, kept within 8..30."""
+    return min(30, max(8, int(math.ceil(-math.log(rtol) / 2.0 + 1.0))))
+
+
+@njit(cache=True)
+def taylor_step(t, s, h, in_contact, p, s_new, poly, X, Y, rtol, atol):
+    """One multistage-DTM (Taylor) step of size h from (t, s).
+
+    The natural step h_nat makes the last two terms of every series of x, v, y smaller than
+    atol + rtol |s_j| (Jorba & Zou's criterion). The return value plays the role of an
+    embedded error estimate for the event loop: (h / h_nat)^5, so the loop's usual step
+    controller (factor 0.9 err^-1/5) proposes 0.9 h_nat next time.
+    """
+    n = taylor_order(rtol)
+    # series in unscaled time (h = 1) to size the step; then rescale
+    n_coef = taylor_poly(t, s, 1.0, n, in_contact, p, X, Y, poly)
+    h_nat = math.inf
+    for j in range(N_DYN):
+        eps = atol + rtol * abs(s[j])
+        for k in (n - 1, n):
+            c = abs(poly[j, k])
+            if c > 0.0:
+                h_nat = min(h_nat, (eps / c) ** (1.0 / k))
+    err = (h / h_nat) ** 5 if h_nat < math.inf else 0.0
+    scale = 1.0
+    for k in range(n_coef):
+        for j in range(N_STATE):
+            poly[j, k] *= scale
+        scale *= h
+    for j in range(N_STATE):
+        acc = 0.0
+        for k in range(n_coef - 1, -1, -1):
+            acc = acc * 1.0 + poly[j, k]
+        s_new[j] = acc
+    return err, n_coef
