@@ -1,6 +1,6 @@
-"""Warm single pluck: plectrum's numba RK against scipy solve_ivp, in one run.
+"""Warm single pluck: plectrum's rk, taylor and mdtm against scipy solve_ivp, in one run.
 
-Problem (issue 2 / B1): v_p = 24, w_d = 3, gamma = 0, contact + 450 time units, 4501 samples.
+Problem (B1): v_p = 24, w_d = 3, contact + 450 time units, 4501 samples, gamma = 0 and 0.01.
 Reports JIT compile time separately, then medians of warm runs, and the max |x| difference of
 each contender from a plectrum rk run at rtol 1e-13 (the reference).
 
@@ -52,39 +52,53 @@ def scipy_pluck(p, t_end, t_eval, rtol, atol, method):
     return x
 
 
-def main():
-    base = plectrum.baseline(w_d=W_D).with_speed(SPEED)
+def run_problem(gamma):
+    base = plectrum.baseline(w_d=W_D, gamma=gamma).with_speed(SPEED)
     t_end = geometric_separation_time(base) + T_FREE
     t_eval = np.linspace(0.0, t_end, N_SAMPLES)
-
-    t0 = time.perf_counter()
-    plectrum.single_pluck(base, t_end=t_end, n_samples=N_SAMPLES)
-    first_call = time.perf_counter() - t0
-    print(f"first call (JIT compile or cache load + run): {first_call:.3f} s")
-
     ref = plectrum.single_pluck(base, t_end=t_end, n_samples=N_SAMPLES, rtol=1e-13,
                                 atol=1e-15).series["x"].to_numpy()
-    rows = []
-    for rtol in (1e-6, 1e-8, 1e-10):
-        def run_rk(rtol=rtol):
-            return plectrum.single_pluck(base, t_end=t_end, n_samples=N_SAMPLES, rtol=rtol,
-                                         atol=rtol * 1e-2)
-        err = np.max(np.abs(run_rk().series["x"].to_numpy() - ref))
-        rows.append(("plectrum rk", rtol, err, median_time(run_rk, 21)))
-        for method in ("RK45", "DOP853"):
-            def run_sp(rtol=rtol, method=method):
-                return scipy_pluck(base, t_end, t_eval, rtol, rtol * 1e-2, method)
-            err = np.max(np.abs(run_sp() - ref))
-            rows.append((f"scipy {method}", rtol, err, median_time(run_sp, 3)))
 
-    print(f"\nB1 single pluck, v_p={SPEED}, w_d={W_D}, gamma=0, {N_SAMPLES} samples")
-    print(f"{'method':<14}{'rtol':>8}{'max|dx|':>12}{'median ms':>12}{'vs scipy DOP853':>18}")
-    by_tol = {}
-    for name, rtol, _err, t in rows:
-        by_tol.setdefault(rtol, {})[name] = t
-    for name, rtol, err, t in rows:
-        ratio = by_tol[rtol]["scipy DOP853"] / t
-        print(f"{name:<14}{rtol:>8.0e}{err:>12.2e}{t * 1e3:>12.3f}{ratio:>17.1f}x")
+    def pluck(method, tol, **kw):
+        return lambda: plectrum.single_pluck(base, t_end=t_end, n_samples=N_SAMPLES,
+                                             method=method, rtol=tol, atol=tol * 1e-2, **kw)
+
+    contenders = []
+    for tol in (1e-6, 1e-8, 1e-10, 1e-12):
+        contenders.append(("plectrum rk", tol, pluck("rk", tol), 21, "series"))
+        contenders.append(("plectrum taylor", tol, pluck("taylor", tol), 21, "series"))
+        for method in ("RK45", "DOP853"):
+            if method == "RK45" and tol < 1e-10:
+                continue  # minutes per pluck; the trend is clear from the looser tolerances
+            contenders.append((f"scipy {method}", tol,
+                               lambda tol=tol, method=method: scipy_pluck(
+                                   base, t_end, t_eval, tol, tol * 1e-2, method), 3, "x"))
+    contenders.append(("plectrum mdtm", 0.0, pluck("mdtm", 1.0), 21, "series"))
+
+    rows = []
+    for name, tol, fn, repeat, kind in contenders:
+        out = fn()
+        x = out.series["x"].to_numpy() if kind == "series" else out
+        rows.append((name, tol, float(np.max(np.abs(x - ref))), median_time(fn, repeat)))
+    return rows
+
+
+def main():
+    t0 = time.perf_counter()
+    plectrum.single_pluck(plectrum.baseline(), t_end=10.0)
+    plectrum.single_pluck(plectrum.baseline(), t_end=10.0, method="taylor")
+    plectrum.single_pluck(plectrum.baseline(), t_end=10.0, method="mdtm")
+    print(f"first calls (JIT compile or cache load): {time.perf_counter() - t0:.3f} s")
+    for gamma in (0.0, 0.01):
+        rows = run_problem(gamma)
+        dop = {tol: t for name, tol, _, t in rows if name == "scipy DOP853"}
+        print(f"\nB1 single pluck, v_p={SPEED}, w_d={W_D}, gamma={gamma}, {N_SAMPLES} samples;"
+              " error = max|x - x_ref|, x_ref = plectrum rk at rtol 1e-13")
+        print(f"{'method':<17}{'rtol':>8}{'error':>11}{'median ms':>11}{'DOP853/this':>13}")
+        for name, tol, err, t in rows:
+            ratio = f"{dop[tol] / t:11.1f}x" if tol in dop else " " * 12
+            tol_s = f"{tol:8.0e}" if tol else "       -"
+            print(f"{name:<17}{tol_s}{err:>11.2e}{t * 1e3:>11.3f} {ratio}")
 
 
 if __name__ == "__main__":

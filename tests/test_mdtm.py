@@ -123,3 +123,16 @@ def test_mdtm_closed_form_never_overflows():
     base = plectrum.baseline(gamma=0.05)
     res = plectrum.single_pluck(base, speed=30.0, t_end=2000.0, method="mdtm", M=10)
     assert np.all(np.isfinite(res.series[["x", "v", "y", "energy"]].to_numpy()))
+
+
+def test_error_study_table_and_horizon():
+    from plectrum.accuracy import error_study, usable_horizon
+
+    study = error_study(plectrum.baseline(w_d=0.6), 30.0, t_end=50.0, n_samples=51,
+                        gammas=(0.0, 0.01), pade_orders=(5,))
+    assert list(study.columns) == ["gamma", "method", "M", "N", "t", "x_ref", "error"]
+    h = usable_horizon(study).set_index(["gamma", "method"])
+    assert h.loc[(0.0, "mdtm"), "max_error"] < 1e-9
+    assert h.loc[(0.01, "taylor"), "max_error"] < 1e-9
+    # single-stage Laplace-Pade loses the release phase for gamma = 0.01 within 50 time units
+    assert h.loc[(0.01, "mdtm"), "horizon"] < 50.0
