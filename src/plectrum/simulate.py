@@ -360,3 +360,32 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     return PeriodicPluck(p, zone, method, traj, table, episodes, rms, harvested,
                          {"n_steps": traj.n_steps, "n_rejected": traj.n_rejected,
                           "t_end": t_end})
+
+
+def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float = 500.0,
+                n_samples: int = 5001, vary: str = "omega", method: str = "rk",
+                rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
+                progress: bool = False) -> pd.DataFrame:
+    """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its speed).
+
+    One row per pluck: speed, w_d, separation_time, contact_end, impulse, max_contact_force,
+    release_x, release_v, rms_voltage, harvested_energy.
+    """
+    if (speeds is None) == (overlaps is None):
+        raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")
+    cases = ([(float(s), params.w_d) for s in speeds] if speeds is not None
+             else [(params.plucking_speed, float(w)) for w in overlaps])
+    if progress:
+        from tqdm import tqdm
+
+        cases = tqdm(cases, desc="plucks", unit="pluck")
+    rows = []
+    for speed, w_d in cases:
+        res = single_pluck(params.replace(w_d=w_d), speed, t_end=t_end, n_samples=n_samples,
+                           vary=vary, method=method, rtol=rtol, atol=atol)
+        rows.append({"speed": speed, "w_d": w_d, "separation_time": res.separation_time,
+                     "contact_end": res.contact_end, "impulse": res.impulse,
+                     "max_contact_force": res.max_contact_force,
+                     "release_x": res.release_state[0], "release_v": res.release_state[1],
+                     "rms_voltage": res.rms_voltage, "harvested_energy": res.harvested_energy})
+    return pd.DataFrame(rows)

@@ -1,0 +1,29 @@
+# plectrum: replication of Sensors 2023, 23(13), 5978. `snakemake` builds every figure;
+# `snakemake fig3` one of them. Parameters live in config/config.yaml.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/single_pluck.smk"
+include: "workflow/rules/periodic.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+
+
+for _fig in FIGURES:
+
+    rule:
+        name:
+            _fig
+        input:
+            expand("results/figures/{fig}.{ext}", fig=[_fig], ext=["png", "pdf"]),

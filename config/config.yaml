@@ -1,0 +1,50 @@
+# Every parameter and scenario of the paper (Sensors 2023, 23(13), 5978). Rules read these
+# through params:, so changing a value reruns exactly the jobs it affects.
+baseline:            # section 3.3
+  eta: 0.0146
+  gamma: 0.0
+  kappa: 316.23
+  R: 300.0
+  omega: 0.1
+  phi0: 0.0          # Fig. 2 caption (the text says 2 pi/3; only the time origin differs)
+  w_d: 3.0
+  rho: 4.78
+  theta_e: 0.035
+
+solver:
+  rtol: 1.0e-10
+  atol: 1.0e-12
+
+single:              # Figs. 3-6: single pluck from rest, tau = 0 at first contact
+  t_end: 500.0
+  n_samples: 5001
+  vary: omega        # plucking speed v_p = R omega varied through omega at fixed R
+
+fig2:                # single pluck, MDTM against RK
+  w_d: 0.6
+  gamma: 0.01
+  speed: 30.0
+  t_end: 200.0
+  contact_window: 0.05
+
+fig3:                # plucking speed
+  speeds: [15.0, 24.0, 32.0, 40.0]       # S1..S4
+  sweep: {min: 5.0, max: 60.0, n: 220}
+fig4:
+  points: [0, 2, 3]                       # S1, S3, S4 of fig3.speeds
+
+fig5:                # overlap length at the baseline speed
+  overlaps: [0.5, 1.3, 2.0, 2.8]          # S1..S4
+  sweep: {min: 0.1, max: 7.0, n: 220}
+fig6:
+  points: [0, 1, 2]                       # S1, S2, S3 of fig5.overlaps
+
+periodic:
+  zone: rising       # eq. (24); the zone that reproduces Figs. 7b and 8 (see README)
+  dt_sample: 0.05
+fig7:
+  a: {omega: 0.01, revolutions: 4}
+  b: {omega: 0.05, revolutions: 5}
+fig8:
+  omega: 0.17
+  revolutions: 5

@@ -1,0 +1,158 @@
+"""Figure functions: tables in, matplotlib figures out (the paper's symbols on the axes).
+
+Power is the dimensionless load power P = (rho/theta_e) y^2 (DESIGN.md); ND = non-dimensional.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+STYLE = {"figure.dpi": 110, "savefig.dpi": 150, "font.size": 9, "axes.grid": True,
+         "grid.alpha": 0.3, "legend.frameon": False, "svg.hashsalt": "plectrum"}
+COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
+
+
+def save(fig, stem) -> list[Path]:
+    """Write ``stem``.png and ``stem``.pdf with fixed metadata (byte-reproducible)."""
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    out = []
+    for ext, meta in (("png", {"Software": None}),
+                      ("pdf", {"CreationDate": None, "ModDate": None, "Producer": None,
+                               "Creator": None})):
+        path = stem.with_suffix(f".{ext}")
+        fig.savefig(path, metadata=meta, bbox_inches="tight")
+        out.append(path)
+    plt.close(fig)
+    return out
+
+
+def _contact_part(df, t_s):
+    return df[df["t"] <= t_s + 1e-12]
+
+
+def fig2(rk, mdtm, t_s, contact_window):
+    """(a) free vibration, MDTM line against RK markers; (b) the contact phase magnified."""
+    with plt.rc_context(STYLE):
+        fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.4), width_ratios=[2, 1])
+        a.plot(mdtm["t"], mdtm["x"], color="tab:blue", lw=1.0, label="MDTM")
+        step = max(1, len(rk) // 400)
+        a.plot(rk["t"][::step], rk["x"][::step], "o", ms=2, color="tab:red", label="RK")
+        a.set(xlabel=r"$\tau$ (ND)", ylabel=r"$x$ (ND)", title="(a) free vibration")
+        a.legend(loc="upper right")
+        w = contact_window
+        m1, m2 = mdtm[mdtm["t"] <= w], rk[rk["t"] <= w]
+        b.plot(m1["t"], m1["x"], color="tab:blue", lw=1.2, label=r"$x$ MDTM")
+        b.plot(m2["t"], m2["x"], "o", mfc="none", ms=4, color="tab:red", label=r"$x$ RK")
+        b.plot(m1["t"], m1["u"], "--", color="gray", lw=1.0, label=r"$u$ plectrum")
+        b.axvline(t_s, color="k", lw=0.6, ls=":")
+        b.set(xlabel=r"$\tau$ (ND)", ylabel=r"$x$, $u$ (ND)", title="(b) contact phase")
+        b.legend(loc="upper left")
+        fig.tight_layout()
+    return fig
+
+
+def sweep_figure(traces, labels, sweep, xcol, xlabel, critical=None, optimum=None,
+                 letter="S"):
+    """Figs. 3 and 5: (a) contact force vs tau, (b) separation time, (c) impulse."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(11, 3.4))
+        a, b, c = axes
+        for i, (df, lab) in enumerate(zip(traces, labels, strict=True)):
+            con = df[df["force"] > 0]
+            t_s = float(df.attrs.get("separation_time", con["t"].max()))
+            ending = df.attrs.get("contact_end", "geometric")
+            part = df[df["t"] <= t_s + 1e-9]
+            a.plot(part["t"], part["force"], color=COLORS[i], lw=1.2,
+                   ls="--" if ending == "loss" else "-", label=lab)
+            a.plot([t_s], [0.0], "s", mfc="none", mec=COLORS[i], ms=6)
+            a.annotate(f"{letter}{i + 1}", (t_s, 0.0), textcoords="offset points",
+                       xytext=(2, 6), fontsize=8, color=COLORS[i])
+        a.set(xlabel=r"$\tau$ (ND)", ylabel=r"contact force $f$ (ND)",
+              title="(a) contact force")
+        a.legend(loc="upper right", fontsize=7)
+        x = sweep[xcol]
+        loss = sweep["contact_end"] == "loss"
+        b.plot(x, sweep["separation_time"], color="k", lw=1.0)
+        b.plot(x[loss], sweep["separation_time"][loss], ".", ms=2, color="tab:red",
+               label="loss of contact")
+        b.set(xlabel=xlabel, ylabel=r"separation time $\tau_s$ (ND)",
+              title="(b) separation time")
+        c.plot(x, sweep["impulse"], color="k", lw=1.0)
+        c.set(xlabel=xlabel, ylabel=r"linear impulse $\int f\,d\tau$ (ND)",
+              title="(c) linear impulse")
+        if critical is not None:
+            b.plot([critical[0]], [critical[1]], "o", color="red", ms=6, label="critical")
+        if optimum is not None:
+            c.plot([optimum[0]], [optimum[1]], "o", color="red", ms=6, label="optimum")
+            c.legend(loc="best", fontsize=7)
+        b.legend(loc="best", fontsize=7)
+        fig.tight_layout()
+    return fig
+
+
+def response_grid(traces, titles, rms):
+    """Figs. 4 and 6: displacement, voltage, power (rows) at three points (columns)."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(3, len(traces), figsize=(3.4 * len(traces), 6.4),
+                                 sharex=True, squeeze=False)
+        rows = [("x", r"$x$ (ND)"), ("y", r"$y$ (ND)"),
+                ("power", r"$P=(\rho/\theta_e)\,y^2$ (ND)")]
+        letters = "abcdefghi"
+        for j, (df, title) in enumerate(zip(traces, titles, strict=True)):
+            for i, (col, lab) in enumerate(rows):
+                ax = axes[i, j]
+                ax.plot(df["t"], df[col], lw=0.6, color=COLORS[j])
+                ax.set_title(f"({letters[i * len(traces) + j]}) {title}", fontsize=8)
+                if j == 0:
+                    ax.set_ylabel(lab)
+                if i == 1:
+                    ax.text(0.97, 0.93, f"RMS $y$ = {rms[j]:.4f}", transform=ax.transAxes,
+                            ha="right", va="top", fontsize=8)
+            axes[-1, j].set_xlabel(r"$\tau$ (ND)")
+        fig.tight_layout()
+    return fig
+
+
+def periodic_figure(cases):
+    """Figs. 7 and 8: displacement, plectrum motion, power; period T and failed plucks.
+
+    ``cases`` = [(title, series, revolutions_table, omega, w_d)].
+    """
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(3, len(cases), figsize=(5.2 * len(cases), 6.4), sharex="col",
+                                 squeeze=False)
+        for j, (title, df, rev, omega, w_d) in enumerate(cases):
+            ax_x, ax_u, ax_p = axes[:, j]
+            ax_x.plot(df["t"], df["x"], lw=0.5, color="tab:blue")
+            ax_u.plot(df["t"], df["u"], lw=0.8, color="tab:gray")
+            ax_u.axhspan(0.0, w_d, color="tab:orange", alpha=0.25, lw=0, label="contact zone")
+            ax_p.plot(df["t"], df["power"], lw=0.5, color="tab:green")
+            for r in rev.itertuples():
+                mark = dict(color="tab:green" if r.plucked else "tab:red", lw=0.8,
+                            ls="-" if r.plucked else "--")
+                ax_x.axvline(r.zone_entry, **mark)
+                if not r.plucked:
+                    ax_x.annotate("fail", (r.zone_entry, 1.0), xycoords=("data", "axes fraction"),
+                                  xytext=(2, -10), textcoords="offset points", color="tab:red",
+                                  fontsize=7)
+            T = 2 * np.pi / omega
+            if len(rev) >= 2:
+                t0 = rev["zone_entry"].iloc[1]
+                ax_u.annotate("", (t0, 1.08 * ax_u.get_ylim()[1]),
+                              (t0 + T, 1.08 * ax_u.get_ylim()[1]),
+                              arrowprops=dict(arrowstyle="<->", lw=0.8), annotation_clip=False)
+                ax_u.text(t0 + T / 2, ax_u.get_ylim()[1], f"T = {T:.1f}", ha="center",
+                          va="bottom", fontsize=8)
+            ax_x.set(ylabel=r"$x$ (ND)", title=f"{title}: $\\omega$ = {omega:g}")
+            ax_u.set(ylabel=r"$u=R\sin(\omega t+\phi_0)$ (ND)")
+            ax_p.set(ylabel=r"$P=(\rho/\theta_e)\,y^2$ (ND)", xlabel=r"$t$ (ND)")
+            ax_u.legend(loc="lower right", fontsize=7)
+        fig.tight_layout()
+    return fig

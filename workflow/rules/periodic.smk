@@ -1,0 +1,21 @@
+def periodic_case(w):
+    return config["fig8"] if w.case == "fig8" else config["fig7"][w.case]
+
+
+rule periodic:
+    """Figs. 7a, 7b and 8: periodic plucking from rest."""
+    input:
+        WARMUP,
+    output:
+        series="results/tables/periodic/{case}.parquet",
+        revolutions="results/tables/periodic/{case}_revolutions.csv",
+    params:
+        base=baseline(),
+        case=periodic_case,
+        zone=config["periodic"]["zone"],
+        dt_sample=config["periodic"]["dt_sample"],
+        solver=solver(),
+    wildcard_constraints:
+        case="a|b|fig8",
+    script:
+        "../scripts/periodic.py"

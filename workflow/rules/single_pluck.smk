@@ -1,0 +1,63 @@
+rule fig2_pluck:
+    """Fig. 2: single pluck with w_d = 0.6, gamma = 0.01 by one method (rk or mdtm)."""
+    input:
+        WARMUP,
+    output:
+        "results/tables/fig2/{method}.parquet",
+    params:
+        base=lambda w: baseline(w_d=config["fig2"]["w_d"], gamma=config["fig2"]["gamma"]),
+        speed=config["fig2"]["speed"],
+        t_end=config["fig2"]["t_end"],
+        n_samples=config["single"]["n_samples"],
+        vary=config["single"]["vary"],
+        solver=solver(),
+    wildcard_constraints:
+        method="rk|mdtm",
+    script:
+        "../scripts/single_pluck.py"
+
+
+rule pluck_point:
+    """One pluck of a sweep's named points: S{i} of fig3 (speeds) or fig5 (overlaps)."""
+    input:
+        WARMUP,
+    output:
+        "results/tables/{fig}/S{i}.parquet",
+        contact="results/tables/{fig}/S{i}_contact.parquet",
+    params:
+        base=lambda w: baseline() if w.fig == "fig3" else baseline(
+            w_d=config["fig5"]["overlaps"][int(w.i) - 1]),
+        speed=lambda w: config["fig3"]["speeds"][int(w.i) - 1] if w.fig == "fig3" else
+        config["baseline"]["R"] * config["baseline"]["omega"],
+        t_end=config["single"]["t_end"],
+        n_samples=config["single"]["n_samples"],
+        vary=config["single"]["vary"],
+        solver=solver(),
+        method="rk",
+    wildcard_constraints:
+        fig="fig3|fig5",
+        i=r"\d+",
+    script:
+        "../scripts/single_pluck.py"
+
+
+rule sweep:
+    """Figs. 3b-c (plucking speed) and 5b-c (overlap length): one row per pluck."""
+    input:
+        WARMUP,
+    output:
+        "results/tables/{fig}/sweep.csv",
+    params:
+        base=baseline(),
+        axis=lambda w: "speed" if w.fig == "fig3" else "w_d",
+        grid=lambda w: config[w.fig]["sweep"],
+        t_end=config["single"]["t_end"],
+        n_samples=config["single"]["n_samples"],
+        vary=config["single"]["vary"],
+        solver=solver(),
+    wildcard_constraints:
+        fig="fig3|fig5",
+    group:
+        "sweeps"
+    script:
+        "../scripts/sweep.py"

@@ -1,0 +1,89 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: plectrum replication config
+type: object
+definitions:
+  positive: {type: number, exclusiveMinimum: 0}
+  sweep:
+    type: object
+    properties:
+      min: {$ref: "#/definitions/positive"}
+      max: {$ref: "#/definitions/positive"}
+      n: {type: integer, minimum: 2}
+    required: [min, max, n]
+  periodic_case:
+    type: object
+    properties:
+      omega: {$ref: "#/definitions/positive"}
+      revolutions: {type: integer, minimum: 1}
+    required: [omega, revolutions]
+properties:
+  baseline:
+    type: object
+    properties:
+      eta: {type: number, minimum: 0}
+      gamma: {type: number}
+      kappa: {$ref: "#/definitions/positive"}
+      R: {$ref: "#/definitions/positive"}
+      omega: {$ref: "#/definitions/positive"}
+      phi0: {type: number, default: 0.0}
+      w_d: {$ref: "#/definitions/positive"}
+      rho: {$ref: "#/definitions/positive"}
+      theta_e: {$ref: "#/definitions/positive"}
+    required: [eta, gamma, kappa, R, omega, w_d, rho, theta_e]
+    additionalProperties: false
+  solver:
+    type: object
+    properties:
+      rtol: {$ref: "#/definitions/positive", default: 1.0e-10}
+      atol: {$ref: "#/definitions/positive", default: 1.0e-12}
+  single:
+    type: object
+    properties:
+      t_end: {$ref: "#/definitions/positive"}
+      n_samples: {type: integer, minimum: 2}
+      vary: {enum: [omega, radius], default: omega}
+    required: [t_end, n_samples]
+  fig2:
+    type: object
+    properties:
+      w_d: {$ref: "#/definitions/positive"}
+      gamma: {type: number}
+      speed: {$ref: "#/definitions/positive"}
+      t_end: {$ref: "#/definitions/positive"}
+      contact_window: {$ref: "#/definitions/positive"}
+    required: [w_d, gamma, speed, t_end, contact_window]
+  fig3:
+    type: object
+    properties:
+      speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      sweep: {$ref: "#/definitions/sweep"}
+    required: [speeds, sweep]
+  fig4:
+    type: object
+    properties:
+      points: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
+    required: [points]
+  fig5:
+    type: object
+    properties:
+      overlaps: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      sweep: {$ref: "#/definitions/sweep"}
+    required: [overlaps, sweep]
+  fig6:
+    type: object
+    properties:
+      points: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
+    required: [points]
+  periodic:
+    type: object
+    properties:
+      zone: {enum: [rising, symmetric], default: rising}
+      dt_sample: {$ref: "#/definitions/positive", default: 0.05}
+  fig7:
+    type: object
+    properties:
+      a: {$ref: "#/definitions/periodic_case"}
+      b: {$ref: "#/definitions/periodic_case"}
+    required: [a, b]
+  fig8: {$ref: "#/definitions/periodic_case"}
+required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8]

@@ -1,0 +1,16 @@
+"""A sweep of single plucks over plucking speed or overlap -> CSV (one row per pluck)."""
+
+import numpy as np
+
+import plectrum
+from plectrum.tables import write_table
+
+sm = snakemake  # noqa: F821
+g = sm.params.grid
+grid = np.linspace(g["min"], g["max"], g["n"])
+base = plectrum.Parameters(**sm.params.base)
+kw = {"speeds": grid} if sm.params.axis == "speed" else {"overlaps": grid}
+table = plectrum.simulate.pluck_sweep(base, t_end=sm.params.t_end, n_samples=sm.params.n_samples,
+                                      vary=sm.params.vary, progress=True, **kw,
+                                      **sm.params.solver)
+write_table(table, sm.output[0], params=base, method="rk", extra={"axis": sm.params.axis})
