@@ -25,7 +25,6 @@ fig2:                # single pluck, MDTM against RK
   gamma: 0.01
   speed: 30.0
   t_end: 200.0
-  contact_window: 0.05
 
 fig3:                # plucking speed
   speeds: [15.0, 24.0, 32.0, 40.0]       # S1..S4

@@ -37,8 +37,9 @@ def _contact_part(df, t_s):
     return df[df["t"] <= t_s + 1e-12]
 
 
-def fig2(rk, mdtm, t_s, contact_window):
-    """(a) free vibration, MDTM line against RK markers; (b) the contact phase magnified."""
+def fig2(rk, mdtm, t_s, rk_contact, mdtm_contact):
+    """(a) free vibration, MDTM line against RK markers; (b) the contact phase magnified
+    (from the fine-grid contact tables)."""
     with plt.rc_context(STYLE):
         fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.4), width_ratios=[2, 1])
         a.plot(mdtm["t"], mdtm["x"], color="tab:blue", lw=1.0, label="MDTM")
@@ -46,8 +47,7 @@ def fig2(rk, mdtm, t_s, contact_window):
         a.plot(rk["t"][::step], rk["x"][::step], "o", ms=2, color="tab:red", label="RK")
         a.set(xlabel=r"$\tau$ (ND)", ylabel=r"$x$ (ND)", title="(a) free vibration")
         a.legend(loc="upper right")
-        w = contact_window
-        m1, m2 = mdtm[mdtm["t"] <= w], rk[rk["t"] <= w]
+        m1, m2 = mdtm_contact, rk_contact.iloc[::25]
         b.plot(m1["t"], m1["x"], color="tab:blue", lw=1.2, label=r"$x$ MDTM")
         b.plot(m2["t"], m2["x"], "o", mfc="none", ms=4, color="tab:red", label=r"$x$ RK")
         b.plot(m1["t"], m1["u"], "--", color="gray", lw=1.0, label=r"$u$ plectrum")

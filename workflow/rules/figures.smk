@@ -9,7 +9,9 @@ def grid_points(fig, src):
 
 FIGURE_INPUTS = {
     "fig2": {"rk": "results/tables/fig2/rk.parquet",
-             "mdtm": "results/tables/fig2/mdtm.parquet"},
+             "mdtm": "results/tables/fig2/mdtm.parquet",
+             "rk_contact": "results/tables/fig2/rk_contact.parquet",
+             "mdtm_contact": "results/tables/fig2/mdtm_contact.parquet"},
     "fig3": {"points": sweep_points("fig3"), "sweep": "results/tables/fig3/sweep.csv"},
     "fig4": {"points": grid_points("fig4", "fig3")},
     "fig5": {"points": sweep_points("fig5"), "sweep": "results/tables/fig5/sweep.csv"},

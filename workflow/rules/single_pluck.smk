@@ -4,6 +4,7 @@ rule fig2_pluck:
         WARMUP,
     output:
         "results/tables/fig2/{method}.parquet",
+        contact="results/tables/fig2/{method}_contact.parquet",
     params:
         base=lambda w: baseline(w_d=config["fig2"]["w_d"], gamma=config["fig2"]["gamma"]),
         speed=config["fig2"]["speed"],

@@ -50,8 +50,7 @@ properties:
       gamma: {type: number}
       speed: {$ref: "#/definitions/positive"}
       t_end: {$ref: "#/definitions/positive"}
-      contact_window: {$ref: "#/definitions/positive"}
-    required: [w_d, gamma, speed, t_end, contact_window]
+    required: [w_d, gamma, speed, t_end]
   fig3:
     type: object
     properties:

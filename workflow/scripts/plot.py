@@ -22,7 +22,8 @@ def points(paths):
 
 if fig_name == "fig2":
     rk, mdtm = load(sm.input.rk), load(sm.input.mdtm)
-    fig = plotting.fig2(rk, mdtm, rk.attrs["separation_time"], sm.params.labels["contact_window"])
+    fig = plotting.fig2(rk, mdtm, rk.attrs["separation_time"], load(sm.input.rk_contact),
+                        load(sm.input.mdtm_contact))
 elif fig_name in ("fig3", "fig5"):
     traces = points(sm.input.points)
     sweep, _ = read_table(sm.input.sweep)
