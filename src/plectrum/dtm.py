@@ -41,9 +41,16 @@ def plectrum_coefficients(t0, h, n, p, out):
 def dtm_series(t0, x0, v0, y0, h, n, in_contact, p, X, Y):
     """X~(k), Y~(k) for k = 0..n (arrays of length >= n + 2; X is filled to n + 1 so that the
     velocity series V~(k) = (k+1) X~(k+1) / h exists up to n). Eqs. (13)-(16)."""
+    U = np.empty(n + 2)
+    plectrum_coefficients(t0, h, n + 2, p, U)
+    _series_with_forcing(x0, v0, y0, h, n, in_contact, p, U, X, Y)
+
+
+@njit(cache=True)
+def _series_with_forcing(x0, v0, y0, h, n, in_contact, p, U, X, Y):
+    """The recurrences given the plectrum coefficients U~ (so callers that need U~ too
+    compute it once)."""
     m = n + 2
-    U = np.empty(m)
-    plectrum_coefficients(t0, h, m, p, U)
     Q = np.zeros(m)  # X~ * X~
     eta, gam, kap, rho, th = p[P_ETA], p[P_GAMMA], p[P_KAPPA], p[P_RHO], p[P_THETA]
     X[0] = x0
@@ -82,10 +89,9 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly):
     poly[j, k] is the coefficient of theta^k. The quadratures (impulse, work, dissipation,
     load energy) follow from Cauchy products of the same series.
     """
-    dtm_series(t0, s[IX], s[IV], s[IY], h, n, in_contact, p, X, Y)
-    m = n + 2
-    U = np.empty(m)
-    plectrum_coefficients(t0, h, m, p, U)
+    U = np.empty(n + 2)
+    plectrum_coefficients(t0, h, n + 2, p, U)
+    _series_with_forcing(s[IX], s[IV], s[IY], h, n, in_contact, p, U, X, Y)
     V = np.empty(n + 1)
     F = np.empty(n + 1)
     for k in range(n + 1):
@@ -139,9 +145,9 @@ def taylor_step(t, s, h, in_contact, p, s_new, poly, X, Y, rtol, atol):
         for j in range(N_STATE):
             poly[j, k] *= scale
         scale *= h
-    for j in range(N_STATE):
+    for j in range(N_STATE):  # the polynomial at theta = 1
         acc = 0.0
-        for k in range(n_coef - 1, -1, -1):
-            acc = acc * 1.0 + poly[j, k]
+        for k in range(n_coef):
+            acc += poly[j, k]
         s_new[j] = acc
     return err, n_coef

@@ -235,8 +235,7 @@ def closed_form_from_series(coeffs, h, t0=0.0, M=5, damped=True):
     powers = np.zeros(len(poles_s), dtype=np.int64)
     for i in range(1, len(poles_s)):
         for j in range(i):
-            if powers[j] >= 0 and abs(poles_s[i] - poles_s[j]) <= REPEATED_TOL * max(
-                    1.0, abs(poles_s[j])):
+            if abs(poles_s[i] - poles_s[j]) <= REPEATED_TOL * max(1.0, abs(poles_s[j])):
                 poles_s[i] = poles_s[j]
                 powers[i] = powers[: i][poles_s[:i] == poles_s[j]].max() + 1
                 break
@@ -370,10 +369,9 @@ def mdtm_single_pluck(params: Parameters, t_end, t_samples, M=5, order=None):
     if t_end >= t_geo:
         ev_rows.append([ZONE_EXIT, t_geo, 0, np.nan, np.nan, np.nan, impulse_s, work, np.nan,
                         np.nan, 0.0])
-    traj = Trajectory(p, "mdtm", t, samples, np.array(ev_rows, dtype=float), final,
-                      float(t_end), 0, 0)
-    traj.closed_forms = {"contact_x": cx, "contact_y": cy, "release_x": rx, "release_y": ry}
-    return traj
+    return Trajectory(p, "mdtm", t, samples, np.array(ev_rows, dtype=float), final,
+                      float(t_end), 0, 0,
+                      {"contact_x": cx, "contact_y": cy, "release_x": rx, "release_y": ry})
 
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)

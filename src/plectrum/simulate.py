@@ -53,6 +53,7 @@ class Trajectory:
     t_end: float
     n_steps: int
     n_rejected: int
+    closed_forms: dict | None = None  # mdtm only: the phases' pade.ClosedForm objects
 
     @cached_property
     def series(self) -> pd.DataFrame:
@@ -363,13 +364,14 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
 
 
 def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float = 500.0,
-                n_samples: int = 5001, vary: str = "omega", method: str = "rk",
+                vary: str = "omega", method: str = "rk",
                 rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
                 progress: bool = False) -> pd.DataFrame:
     """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its speed).
 
     One row per pluck: speed, w_d, separation_time, contact_end, impulse, max_contact_force,
-    release_x, release_v, rms_voltage, harvested_energy.
+    release_x, release_v, rms_voltage, harvested_energy. No series is sampled: the RMS voltage
+    over (0, t_end) comes from the exact load-energy quadrature at the two ends.
     """
     if (speeds is None) == (overlaps is None):
         raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")
@@ -381,7 +383,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
         cases = tqdm(cases, desc="plucks", unit="pluck")
     rows = []
     for speed, w_d in cases:
-        res = single_pluck(params.replace(w_d=w_d), speed, t_end=t_end, n_samples=n_samples,
+        res = single_pluck(params.replace(w_d=w_d), speed, t_end=t_end, n_samples=2,
                            vary=vary, method=method, rtol=rtol, atol=atol)
         rows.append({"speed": speed, "w_d": w_d, "separation_time": res.separation_time,
                      "contact_end": res.contact_end, "impulse": res.impulse,

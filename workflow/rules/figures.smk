@@ -36,7 +36,6 @@ for _fig in FIGURES:
             pdf=f"results/figures/{_fig}.pdf",
         params:
             figure=_fig,
-            labels=lambda w, f=_fig: config["fig2"] if f == "fig2" else None,
             points=lambda w, f=_fig: config[f].get("points") if f in ("fig4", "fig6") else None,
         script:
             "../scripts/plot.py"

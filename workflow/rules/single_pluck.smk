@@ -53,7 +53,6 @@ rule sweep:
         axis=lambda w: "speed" if w.fig == "fig3" else "w_d",
         grid=lambda w: config[w.fig]["sweep"],
         t_end=config["single"]["t_end"],
-        n_samples=config["single"]["n_samples"],
         vary=config["single"]["vary"],
         solver=solver(),
     wildcard_constraints:

@@ -10,7 +10,6 @@ g = sm.params.grid
 grid = np.linspace(g["min"], g["max"], g["n"])
 base = plectrum.Parameters(**sm.params.base)
 kw = {"speeds": grid} if sm.params.axis == "speed" else {"overlaps": grid}
-table = plectrum.simulate.pluck_sweep(base, t_end=sm.params.t_end, n_samples=sm.params.n_samples,
-                                      vary=sm.params.vary, progress=True, **kw,
-                                      **sm.params.solver)
+table = plectrum.simulate.pluck_sweep(base, t_end=sm.params.t_end, vary=sm.params.vary,
+                                      progress=True, **kw, **sm.params.solver)
 write_table(table, sm.output[0], params=base, method="rk", extra={"axis": sm.params.axis})
