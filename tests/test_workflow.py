@@ -34,3 +34,70 @@ def test_config_override_is_validated(tmp_path):
                      "--config", "periodic={zone: sideways}")
     assert out.returncode != 0
     assert "sideways" in out.stdout + out.stderr
+
+
+SERIES_COLUMNS = ["t", "x", "v", "y", "u", "force", "power", "impulse", "energy"]
+SWEEP_COLUMNS = ["speed", "w_d", "separation_time", "contact_end", "impulse",
+                 "max_contact_force", "release_x", "release_v", "rms_voltage",
+                 "harvested_energy"]
+REVOLUTION_COLUMNS = ["revolution", "zone_entry", "zone_exit", "plucked", "n_contacts",
+                      "contact_start", "contact_end", "ending", "impulse", "max_force",
+                      "harvested_energy"]
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    """The whole workflow on .test/config.yaml (coarse sweeps, short runs)."""
+    work = tmp_path_factory.mktemp("workflow")
+    common = ["--directory", str(work), "--snakefile", str(ROOT / "Snakefile"),
+              "--configfile", str(ROOT / ".test/config.yaml")]
+    out = _snakemake("--cores", "2", *common)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return work, common
+
+
+def test_small_run_produces_every_figure_and_table(small_run):
+    from plectrum.tables import read_table
+
+    work, _ = small_run
+    for fig in FIGURES:
+        for ext in ("png", "pdf"):
+            assert (work / f"results/figures/{fig}.{ext}").stat().st_size > 1000
+    for path in sorted((work / "results/tables").rglob("*.parquet")):
+        df, meta = read_table(path)
+        assert list(df.columns) == SERIES_COLUMNS, path
+        assert {"params", "method", "summary"} <= set(meta), path
+    for fig in ("fig3", "fig5"):
+        df, meta = read_table(work / f"results/tables/{fig}/sweep.csv")
+        assert list(df.columns) == SWEEP_COLUMNS and len(df) == 6
+        assert meta["params"]["kappa"] == 316.23
+    for case in ("a", "b", "fig8"):
+        df, _ = read_table(work / f"results/tables/periodic/{case}_revolutions.csv")
+        assert list(df.columns) == REVOLUTION_COLUMNS
+
+
+def test_rerun_does_nothing_and_report_builds(small_run):
+    work, common = small_run
+    out = _snakemake("-n", *common)
+    assert out.returncode == 0
+    assert "Nothing to be done" in out.stdout + out.stderr
+    out = _snakemake(*common, "--report", str(work / "report.html"))
+    assert out.returncode == 0, out.stderr[-2000:]
+    html = (work / "report.html").read_text()
+    assert "fig3.png" in html
+
+
+def test_figures_are_byte_reproducible(small_run):
+    work, common = small_run
+    before = {p.name: p.read_bytes() for p in (work / "results/figures").iterdir()}
+    out = _snakemake("--cores", "2", *common, "--forcerun", "plot_fig3", "plot_fig8")
+    assert out.returncode == 0, out.stderr[-2000:]
+    for name in ("fig3.png", "fig3.pdf", "fig8.png", "fig8.pdf"):
+        assert (work / "results/figures" / name).read_bytes() == before[name], name
+
+
+def test_lint_reports_only_conda_advice():
+    out = _snakemake("--lint")
+    text = out.stdout + out.stderr
+    lints = {line.strip() for line in text.splitlines() if line.strip().startswith("* ")}
+    assert lints <= {"* Specify a conda environment or container for each rule.:"}, lints

@@ -1,3 +1,4 @@
+# Config validation and the helpers every stage uses (no rules here).
 import os
 
 from snakemake.utils import validate
@@ -9,6 +10,7 @@ os.environ.setdefault("NUMBA_CACHE_DIR", os.path.abspath(".numba_cache"))
 
 FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8"]
 WARMUP = "results/.numba_warmup"
+LOGS = "results/logs"
 
 
 def baseline(**changes):
@@ -19,10 +21,34 @@ def solver():
     return config["solver"]
 
 
-rule numba_warmup:
-    output:
-        touch(WARMUP),
-    log:
-        "results/logs/numba_warmup.log",
-    script:
-        "../scripts/warmup.py"
+def periodic_case(w):
+    return config["fig8"] if w.case == "fig8" else config["fig7"][w.case]
+
+
+def sweep_points(fig):
+    """The named points S1..Sn of a sweep figure, on their fine contact-phase grid."""
+    n = len(config[fig]["speeds" if fig == "fig3" else "overlaps"])
+    return [f"results/tables/{fig}/S{i}_contact.parquet" for i in range(1, n + 1)]
+
+
+def grid_points(fig, src):
+    return [f"results/tables/{src}/S{i + 1}.parquet" for i in config[fig]["points"]]
+
+
+def figure_inputs(fig):
+    return {
+        "fig2": lambda: {m + s: f"results/tables/fig2/{m}{s}.parquet"
+                         for m in ("rk", "mdtm") for s in ("", "_contact")},
+        "fig3": lambda: {"points": sweep_points("fig3"),
+                         "sweep": "results/tables/fig3/sweep.csv"},
+        "fig4": lambda: {"points": grid_points("fig4", "fig3")},
+        "fig5": lambda: {"points": sweep_points("fig5"),
+                         "sweep": "results/tables/fig5/sweep.csv"},
+        "fig6": lambda: {"points": grid_points("fig6", "fig5")},
+        "fig7": lambda: {
+            "series": expand("results/tables/periodic/{c}.parquet", c=["a", "b"]),
+            "revolutions": expand("results/tables/periodic/{c}_revolutions.csv", c=["a", "b"]),
+        },
+        "fig8": lambda: {"series": ["results/tables/periodic/fig8.parquet"],
+                         "revolutions": ["results/tables/periodic/fig8_revolutions.csv"]},
+    }[fig]()

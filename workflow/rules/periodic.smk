@@ -1,7 +1,3 @@
-def periodic_case(w):
-    return config["fig8"] if w.case == "fig8" else config["fig7"][w.case]
-
-
 rule periodic:
     """Figs. 7a, 7b and 8: periodic plucking from rest."""
     input:
@@ -9,6 +5,8 @@ rule periodic:
     output:
         series="results/tables/periodic/{case}.parquet",
         revolutions="results/tables/periodic/{case}_revolutions.csv",
+    log:
+        f"{LOGS}/periodic_{{case}}.log",
     params:
         base=baseline(),
         case=periodic_case,

@@ -5,6 +5,8 @@ rule fig2_pluck:
     output:
         "results/tables/fig2/{method}.parquet",
         contact="results/tables/fig2/{method}_contact.parquet",
+    log:
+        f"{LOGS}/fig2_pluck_{{method}}.log",
     params:
         base=lambda w: baseline(w_d=config["fig2"]["w_d"], gamma=config["fig2"]["gamma"]),
         speed=config["fig2"]["speed"],
@@ -25,6 +27,8 @@ rule pluck_point:
     output:
         "results/tables/{fig}/S{i}.parquet",
         contact="results/tables/{fig}/S{i}_contact.parquet",
+    log:
+        f"{LOGS}/pluck_point_{{fig}}_S{{i}}.log",
     params:
         base=lambda w: baseline() if w.fig == "fig3" else baseline(
             w_d=config["fig5"]["overlaps"][int(w.i) - 1]),
@@ -48,6 +52,8 @@ rule sweep:
         WARMUP,
     output:
         "results/tables/{fig}/sweep.csv",
+    log:
+        f"{LOGS}/sweep_{{fig}}.log",
     params:
         base=baseline(),
         axis=lambda w: "speed" if w.fig == "fig3" else "w_d",

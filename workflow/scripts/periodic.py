@@ -1,9 +1,12 @@
 """Periodic plucking -> time series (Parquet) and the per-revolution table (CSV)."""
 
+import sys
+
 import plectrum
 from plectrum.tables import write_table
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w")  # warnings and progress bars go to the job log
 case = sm.params.case
 res = plectrum.periodic_pluck(plectrum.Parameters(**sm.params.base), omega=case["omega"],
                               revolutions=case["revolutions"], zone=sm.params.zone,

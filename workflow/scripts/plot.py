@@ -1,11 +1,13 @@
 """Figure rules: read only tables, write PNG + PDF through plectrum.plotting."""
 
+import sys
 from pathlib import Path
 
 from plectrum import plotting
 from plectrum.tables import read_table
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w")  # warnings and progress bars go to the job log
 fig_name = sm.params.figure
 
 

@@ -1,9 +1,12 @@
 """One single pluck -> its time series (Parquet) with the summary in the table metadata."""
 
+import sys
+
 import plectrum
 from plectrum.tables import write_table
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w")  # warnings and progress bars go to the job log
 method = sm.params.get("method", None) or sm.wildcards.get("method", "rk")
 res = plectrum.single_pluck(plectrum.Parameters(**sm.params.base), sm.params.speed,
                             t_end=sm.params.t_end, n_samples=sm.params.n_samples,

@@ -1,11 +1,14 @@
 """A sweep of single plucks over plucking speed or overlap -> CSV (one row per pluck)."""
 
+import sys
+
 import numpy as np
 
 import plectrum
 from plectrum.tables import write_table
 
 sm = snakemake  # noqa: F821
+sys.stderr = open(sm.log[0], "w")  # warnings and progress bars go to the job log
 g = sm.params.grid
 grid = np.linspace(g["min"], g["max"], g["n"])
 base = plectrum.Parameters(**sm.params.base)

@@ -1,0 +1,8 @@
+rule numba_warmup:
+    """Compile every numba kernel once, so parallel jobs load it from the cache."""
+    output:
+        touch(WARMUP),
+    log:
+        f"{LOGS}/numba_warmup.log",
+    script:
+        "../scripts/warmup.py"
