@@ -136,3 +136,33 @@ def test_error_study_table_and_horizon():
     assert h.loc[(0.01, "taylor"), "max_error"] < 1e-9
     # single-stage Laplace-Pade loses the release phase for gamma = 0.01 within 50 time units
     assert h.loc[(0.01, "mdtm"), "horizon"] < 50.0
+
+
+@pytest.mark.parametrize("speed", [1.0, 3.0])
+def test_mdtm_slow_plucking_keeps_the_forcing_poles(speed):
+    """omega = speed/R is tiny: the +-i omega poles come out of the Pade with |Re p| ~ 1e-9
+    and must be put on the axis, not dropped as growing (the voltage went wrong when they
+    were)."""
+    base = plectrum.baseline()
+    res = plectrum.single_pluck(base, speed=speed, t_end=50.0, n_samples=501, method="mdtm")
+    cy = res.trajectory.closed_forms["contact_y"]
+    assert len(cy.poles) == 5 and cy.dropped == 0
+    assert np.min(np.abs(cy.poles - 1j * res.params.omega)) < 1e-8
+    t_s, _, release, x = exact_linear_pluck(_oracle(res.params), base.w_d,
+                                            res.series["t"].to_numpy())
+    assert res.episodes["end"].iloc[0] == pytest.approx(t_s, abs=1e-10)
+    np.testing.assert_allclose(
+        [res.episodes["release_x"].iloc[0], res.episodes["release_v"].iloc[0],
+         res.episodes["release_y"].iloc[0]], release, atol=1e-9)
+
+
+def test_mdtm_periodic_matches_rk():
+    base = plectrum.baseline()
+    for omega, n in ((0.05, 5), (0.17, 5)):
+        rk = plectrum.periodic_pluck(base, omega=omega, revolutions=n, rtol=1e-12, atol=1e-14)
+        md = plectrum.periodic_pluck(base, omega=omega, revolutions=n, method="mdtm")
+        assert md.plucked_revolutions == rk.plucked_revolutions
+        np.testing.assert_allclose(md.summary()["impulses"], rk.summary()["impulses"],
+                                   rtol=1e-8)
+        np.testing.assert_allclose(md.series["x"], rk.series["x"], atol=1e-7)
+        assert md.harvested_energy == pytest.approx(rk.harvested_energy, rel=1e-8)

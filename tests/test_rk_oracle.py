@@ -36,9 +36,11 @@ def _oracle_params(p):
                                        "theta_e")}
 
 
-@pytest.mark.parametrize("method", ["rk", "taylor"])
+@pytest.mark.parametrize("method", ["rk", "taylor", "mdtm"])
 @pytest.mark.parametrize(("speed", "w_d", "gamma"), SINGLE_CASES)
 def test_single_pluck_matches_scipy(speed, w_d, gamma, method):
+    if method == "mdtm" and gamma != 0.0:
+        pytest.skip("single-stage Laplace-Pade is exact only for gamma = 0 (see test_mdtm)")
     base = plectrum.baseline(w_d=w_d, gamma=gamma)
     res = plectrum.single_pluck(base, speed=speed, t_end=T_END, n_samples=len(T_EVAL),
                                 rtol=RTOL, atol=ATOL, method=method)
@@ -47,12 +49,14 @@ def test_single_pluck_matches_scipy(speed, w_d, gamma, method):
     episodes, x_ref, _ = scipy_run(_oracle_params(p), [(0.0, t_geo)], T_END, T_EVAL)
     eps = res.episodes
     assert len(eps) == len(episodes)
+    # mdtm chains one closed form per phase; the six-episode case accumulates ~1e-9
+    tol_t, tol_i, tol_x = (5e-9, 1e-6, 5e-8) if method == "mdtm" else (1e-9, 1e-8, 1e-8)
     for row, (start, end, ending, impulse) in zip(eps.itertuples(), episodes, strict=True):
-        assert row.start == pytest.approx(start, abs=1e-9)
-        assert row.end == pytest.approx(end, abs=1e-9)
+        assert row.start == pytest.approx(start, abs=tol_t)
+        assert row.end == pytest.approx(end, abs=tol_t)
         assert row.ending == ending
-        assert row.impulse == pytest.approx(impulse, rel=1e-8)
-    np.testing.assert_allclose(res.series["x"], x_ref, rtol=0, atol=1e-8)
+        assert row.impulse == pytest.approx(impulse, rel=tol_i)
+    np.testing.assert_allclose(res.series["x"], x_ref, rtol=0, atol=tol_x)
 
 
 @pytest.mark.parametrize(("speed", "w_d"), [(15.0, 3.0), (24.0, 3.0), (40.0, 0.6), (5.0, 2.0)])
@@ -92,7 +96,7 @@ def test_energy_balance(gamma):
 PERIODIC_CASES = [(0.01, 3), (0.05, 5), (0.17, 5)]
 
 
-@pytest.mark.parametrize("method", ["rk", "taylor"])
+@pytest.mark.parametrize("method", ["rk", "taylor", "mdtm"])
 @pytest.mark.parametrize("zone", ["rising", "symmetric"])
 @pytest.mark.parametrize(("omega", "revolutions"), PERIODIC_CASES)
 def test_periodic_matches_scipy(omega, revolutions, zone, method):

@@ -48,7 +48,7 @@ def build_parser() -> argparse.ArgumentParser:
     periodic.add_argument("--revolutions", type=int, default=5)
     periodic.add_argument("--zone", default="rising", choices=("rising", "symmetric"))
     periodic.add_argument("--phase", type=_finite, default=0.0, help="plectrum phase phi0")
-    periodic.add_argument("--method", default="rk", choices=("rk", "taylor"))
+    periodic.add_argument("--method", default="rk", choices=("rk", "mdtm", "taylor"))
     _common(periodic)
     return parser
 

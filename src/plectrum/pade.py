@@ -17,7 +17,8 @@ Series -> Laplace transform -> Pade -> partial fractions -> closed form:
   that coincide to 1e-6 (repeated) are grouped and their terms t^m e^{p t} fitted to the Taylor
   coefficients by least squares, as are all residues when spurious poles were dropped.
   Spurious poles (Froissart doublets: relative residue < 1e-10; or Re p > 0 in a damped
-  problem) are removed.
+  problem) are removed; poles within 1e-6 (relative, scaled time) of the imaginary axis are
+  the undamped forcing poles +-i omega and are put on the axis instead.
 
 The closed form is x(t) = Re sum_i r_i (t - t0)^m_i e^{p_i (t - t0)}, evaluated in numba.
 """
@@ -29,7 +30,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
-from scipy.linalg import toeplitz
 
 from . import dtm
 from .contact import (
@@ -38,6 +38,7 @@ from .contact import (
     CONTACT_START,
     ZONE_ENTRY,
     ZONE_EXIT,
+    plectrum_u,
 )
 from .model import N_STATE
 from .parameters import Parameters
@@ -45,6 +46,9 @@ from .parameters import Parameters
 PADE_TOL = 1e-14
 REPEATED_TOL = 1e-6
 FROISSART_TOL = 1e-10
+# Poles this close to the imaginary axis (relative, in scaled time) are the undamped forcing
+# poles +-i omega computed with round-off: snapped onto the axis, not dropped as growing.
+AXIS_TOL = 1e-6
 
 
 @dataclass(frozen=True)
@@ -82,6 +86,16 @@ class ClosedForm:
         exp_sum_integrals(self.t0, self.poles, self.residues, t, out, square)
         return out
 
+    def samples(self, t, square=True):
+        """(x, x', int_{t0}^t x^2) at every t, sharing one exponential table; the third is
+        None unless ``square``."""
+        t = np.ascontiguousarray(np.atleast_1d(t), dtype=np.float64)
+        if np.any(self.powers > 0):
+            return self(t), self.derivative(t), self.square_integral(t) if square else None
+        val, der, sq = np.empty(t.shape), np.empty(t.shape), np.empty(t.shape)
+        simple_pole_samples(self.t0, self.poles, self.residues, t, val, der, sq, square)
+        return val, der, sq if square else None
+
     def derivative(self, t):
         t = np.atleast_1d(np.asarray(t, dtype=float))
         out = np.empty(t.shape)
@@ -90,28 +104,179 @@ class ClosedForm:
 
 
 @njit(cache=True)
-def eval_closed_form(t0, poles, residues, powers, t, out, deriv):
-    """out[k] = Re sum r (t-t0)^m e^{p (t-t0)} (deriv = 0) or its time derivative (deriv = 1).
+def cf_value(t0, poles, residues, powers, t, deriv):
+    """Re sum r (t-t0)^m e^{p (t-t0)} (deriv = 0) or its time derivative (deriv = 1).
 
     Exponents are clipped at 700 so the result never overflows (spurious growing poles are
     removed before this point; the clip is a last guard)."""
+    tau = t - t0
+    acc = 0.0
+    for i in range(poles.shape[0]):
+        z = poles[i] * tau
+        if z.real > 700.0:
+            z = complex(700.0, z.imag)
+        e = np.exp(z) * residues[i]
+        m = powers[i]
+        if deriv == 0:
+            term = e * tau**m if m > 0 else e
+        else:
+            term = e * poles[i] * tau**m if m > 0 else e * poles[i]
+            if m > 0:
+                term += e * m * tau ** (m - 1)
+        acc += term.real
+    return acc
+
+
+@njit(cache=True)
+def eval_closed_form(t0, poles, residues, powers, t, out, deriv):
     for k in range(t.shape[0]):
-        tau = t[k] - t0
-        acc = 0.0
-        for i in range(poles.shape[0]):
-            z = poles[i] * tau
-            if z.real > 700.0:
-                z = complex(700.0, z.imag)
-            e = np.exp(z) * residues[i]
-            m = powers[i]
-            if deriv == 0:
-                term = e * tau**m if m > 0 else e
+        out[k] = cf_value(t0, poles, residues, powers, t[k], deriv)
+
+
+@njit(cache=True)
+def exp_table(t0, poles, t):
+    """E[k, i] = exp(p_i (t_k - t0)); on a uniform grid by recurrence, re-anchored every
+    64 samples with an exact exponential (error ~ 64 eps)."""
+    nt, npl = t.shape[0], poles.shape[0]
+    E = np.empty((nt, npl), np.complex128)
+    uniform = nt > 2
+    dt = t[1] - t[0] if nt > 1 else 0.0
+    for k in range(1, nt):
+        if abs(t[k] - t[k - 1] - dt) > 1e-9 * abs(dt):
+            uniform = False
+            break
+    step = np.empty(npl, np.complex128)
+    for i in range(npl):
+        step[i] = np.exp(poles[i] * dt)
+    for k in range(nt):
+        if not uniform or k % 64 == 0:
+            for i in range(npl):
+                z = poles[i] * (t[k] - t0)
+                if z.real > 700.0:
+                    z = complex(700.0, z.imag)
+                E[k, i] = np.exp(z)
+        else:
+            for i in range(npl):
+                E[k, i] = E[k - 1, i] * step[i]
+    return E
+
+
+@njit(cache=True)
+def simple_pole_samples(t0, poles, residues, t, val, der, sq, want_sq):
+    """Value, time derivative and int_{t0}^t (.)^2 of Re sum r e^{p (t - t0)} at every t,
+    from one exponential table (simple poles only); ``sq`` is filled only if ``want_sq``.
+
+    x^2 = Re sum_ij [r_i r_j e^{(p_i+p_j) tau} + r_i conj(r_j) e^{(p_i+conj p_j) tau}] / 2, so
+    int x^2 = Re sum K_ij (E_i E_j - 1) + ... with K = r r / (2 q) precomputed per pair; pairs
+    with q = 0 (undamped forcing poles +-i omega) integrate to c tau."""
+    n = poles.shape[0]
+    K1 = np.zeros((n, n), np.complex128)  # pairs (p_i + p_j)
+    K2 = np.zeros((n, n), np.complex128)  # pairs (p_i + conj p_j)
+    lin = 0.0  # coefficient of tau from the q = 0 pairs
+    for i in range(n):
+        for j in range(n):
+            q1 = poles[i] + poles[j]
+            q2 = poles[i] + np.conj(poles[j])
+            c1 = 0.5 * residues[i] * residues[j]
+            c2 = 0.5 * residues[i] * np.conj(residues[j])
+            if abs(q1) > 1e-13:
+                K1[i, j] = c1 / q1
             else:
-                term = e * poles[i] * tau**m if m > 0 else e * poles[i]
-                if m > 0:
-                    term += e * m * tau ** (m - 1)
-            acc += term.real
-        out[k] = acc
+                lin += c1.real
+            if abs(q2) > 1e-13:
+                K2[i, j] = c2 / q2
+            else:
+                lin += c2.real
+    k_sum = 0.0
+    for i in range(n):
+        for j in range(n):
+            k_sum += (K1[i, j] + K2[i, j]).real
+    E = exp_table(t0, poles, t)
+    for k in range(t.shape[0]):
+        v = 0.0
+        d = 0.0
+        q = 0.0
+        for i in range(n):
+            w = residues[i] * E[k, i]
+            v += w.real
+            d += (w * poles[i]).real
+            if want_sq:
+                acc = 0.0 + 0.0j
+                for j in range(n):
+                    acc += K1[i, j] * E[k, j] + K2[i, j] * np.conj(E[k, j])
+                q += (E[k, i] * acc).real
+        val[k] = v
+        der[k] = d
+        if want_sq:
+            sq[k] = q - k_sum + lin * (t[k] - t0)
+
+
+@njit(cache=True)
+def first_crossing(t0, poles, residues, powers, p, a, b, n_grid, direction):
+    """First zero of delta = u - x on (a, b] crossing downward (direction -1) or upward
+    (+1), x the closed form; NaN if none. Sign scan on n_grid cells, then Illinois."""
+    h = (b - a) / n_grid
+    ta = a
+    da = plectrum_u(ta, p) - cf_value(t0, poles, residues, powers, ta, 0)
+    for i in range(1, n_grid + 1):
+        tb = a + i * h if i < n_grid else b
+        db = plectrum_u(tb, p) - cf_value(t0, poles, residues, powers, tb, 0)
+        if (direction < 0 and da > 0.0 >= db) or (direction > 0 and da < 0.0 <= db):
+            if db == 0.0:
+                return tb
+            lo, flo, hi, fhi = ta, da, tb, db
+            side = 0
+            for _ in range(200):
+                c = (lo * fhi - hi * flo) / (fhi - flo)
+                fc = plectrum_u(c, p) - cf_value(t0, poles, residues, powers, c, 0)
+                if fc == 0.0:
+                    return c
+                if (fc > 0.0) == (fhi > 0.0):
+                    hi, fhi = c, fc
+                    if side == -1:
+                        flo *= 0.5
+                    side = -1
+                else:
+                    lo, flo = c, fc
+                    if side == 1:
+                        fhi *= 0.5
+                    side = 1
+                if hi - lo <= 4e-16 * max(1.0, abs(hi)):
+                    break
+            return (lo * fhi - hi * flo) / (fhi - flo)
+        ta, da = tb, db
+    return np.nan
+
+
+@njit(cache=True)
+def max_indentation(t0, poles, residues, powers, p, a, b, n_grid):
+    """max of delta = u - x on [a, b]: grid scan, then golden section around the best cell."""
+    h = (b - a) / n_grid
+    best, i_best = -np.inf, 0
+    for i in range(n_grid + 1):
+        t = a + i * h
+        d = plectrum_u(t, p) - cf_value(t0, poles, residues, powers, t, 0)
+        if d > best:
+            best, i_best = d, i
+    lo = a + max(i_best - 1, 0) * h
+    hi = a + min(i_best + 1, n_grid) * h
+    g = 0.6180339887498949
+    c = hi - g * (hi - lo)
+    d = lo + g * (hi - lo)
+    fc = plectrum_u(c, p) - cf_value(t0, poles, residues, powers, c, 0)
+    fd = plectrum_u(d, p) - cf_value(t0, poles, residues, powers, d, 0)
+    for _ in range(80):
+        if fc > fd:
+            hi, d, fd = d, c, fc
+            c = hi - g * (hi - lo)
+            fc = plectrum_u(c, p) - cf_value(t0, poles, residues, powers, c, 0)
+        else:
+            lo, c, fc = c, d, fd
+            d = lo + g * (hi - lo)
+            fd = plectrum_u(d, p) - cf_value(t0, poles, residues, powers, d, 0)
+        if hi - lo < 1e-14 * max(1.0, hi):
+            break
+    return max(best, fc, fd)
 
 
 @njit(cache=True)
@@ -148,54 +313,118 @@ def exp_sum_integrals(t0, poles, residues, t, out, square):
         out[k] = acc
 
 
+@njit(cache=True)
 def robust_pade(c, L, M, tol=PADE_TOL):
-    """Pade [L/M] of sum c_k z^k by SVD (Gonnet, Guettel & Trefethen 2013, Alg. 2).
+    """Pade [L/M] of sum c_k z^k by SVD (Gonnet, Guettel & Trefethen 2013, Alg. 2), in numba.
 
-    Returns (a, b, condition) with b[0] = 1; degrees may come back lower than asked.
+    Returns (a, b, condition) with b[0] = 1; degrees may come back lower than asked. The
+    reweighted null vector of GGT's section 3 is taken from the SVD of C D (their QR of
+    (C D)^T gives the same vector up to sign).
     """
-    c = np.asarray(c, dtype=float)
-    c = np.concatenate([c, np.zeros(max(0, L + M + 1 - len(c)))])[: L + M + 1]
-    ts = tol * np.linalg.norm(c)
-    if np.all(np.abs(c[: L + 1]) <= ts):
+    n = L + M + 1
+    cc = np.zeros(n)
+    m = min(n, c.shape[0])
+    cc[:m] = c[:m]
+    ts = tol * np.sqrt(np.sum(cc * cc))
+    if np.all(np.abs(cc[: L + 1]) <= ts):
         return np.zeros(1), np.ones(1), 1.0
-    row = np.zeros(M + 1)
-    row[0] = c[0]
-    col = c
     cond = 1.0
     while True:
         if M == 0:
-            a, b = c[: L + 1].copy(), np.ones(1)
+            a = cc[: L + 1].copy()
+            b = np.ones(1)
             break
-        Z = toeplitz(col[: L + M + 1], row[: M + 1])
-        C = Z[L + 1: L + M + 1, :]
-        sv = np.linalg.svd(C, compute_uv=False)
-        rank = int(np.sum(sv > ts))
-        cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else math.inf
+        Z = np.zeros((L + M + 1, M + 1))
+        for i in range(L + M + 1):
+            for j in range(min(i, M) + 1):
+                Z[i, j] = cc[i - j]
+        C = Z[L + 1: L + M + 1, :].copy()
+        _, sv, _ = np.linalg.svd(C)
+        rank = 0
+        for x in sv:
+            if x > ts:
+                rank += 1
+        cond = sv[0] / sv[-1] if sv[-1] > 0.0 else np.inf
         if rank == M:
             _, _, vh = np.linalg.svd(C)
-            b = vh[-1, :].copy()
-            # reweighted QR for a null vector with small leading entries (GGT, sec. 3)
-            D = np.diag(np.abs(b) + math.sqrt(np.finfo(float).eps))
-            Q, _ = np.linalg.qr((C @ D).T, mode="complete")
-            b = D @ Q[:, M]
-            b /= np.linalg.norm(b)
-            a = Z[: L + 1, : M + 1] @ b
+            b = vh[M].copy()
+            D = np.abs(b) + np.sqrt(np.finfo(np.float64).eps)
+            _, _, vh2 = np.linalg.svd(C * D.reshape(1, -1))
+            b = D * vh2[M]
+            b /= np.sqrt(np.sum(b * b))
+            a = Z[: L + 1, :].copy() @ b
             break
         L -= M - rank
         M = rank
         if L < 0:
             return np.zeros(1), np.ones(1), cond
     # strip leading zeros of b (common factors z^lam), trailing zeros of a and b
-    lam = int(np.argmax(np.abs(b) > tol))
+    lam = 0
+    while lam < b.shape[0] - 1 and abs(b[lam]) <= tol:
+        lam += 1
     b = b[lam:]
-    a = a[lam:]
-    nz = np.flatnonzero(np.abs(a) > ts)
-    a = a[: nz[-1] + 1] if nz.size else np.zeros(1)
-    nz = np.flatnonzero(np.abs(b) > tol)
-    b = b[: nz[-1] + 1]
-    a = a / b[0]
-    b = b / b[0]
-    return a, b, cond
+    a = a[lam:] if lam < a.shape[0] else np.zeros(1)
+    na = a.shape[0]
+    while na > 1 and abs(a[na - 1]) <= ts:
+        na -= 1
+    nb = b.shape[0]
+    while nb > 1 and abs(b[nb - 1]) <= tol:
+        nb -= 1
+    b0 = b[0]
+    return a[:na] / b0, b[:nb] / b0, cond
+
+
+@njit(cache=True)
+def _horner(coef, z):
+    acc = 0.0 + 0.0j
+    for k in range(coef.shape[0]):
+        acc = acc * z + coef[k]
+    return acc
+
+
+@njit(cache=True)
+def pade_poles_residues(coeffs, M, tol):
+    """Poles and simple-pole residues of the Laplace-Pade [M-1/M] form of a scaled series.
+
+    L(p) = A(p)/B(p) with B(p) = sum b_k p^(M-k), A(p) = sum a_k p^(M-1-k); residues
+    A(p_i)/B'(p_i). Returns (poles, residues, condition, degree M actually used)."""
+    n = coeffs.shape[0]
+    c = np.empty(n)
+    f = 1.0
+    for k in range(n):
+        c[k] = coeffs[k] * f
+        f *= k + 1
+    a, b, cond = robust_pade(c, M - 1, M, tol)
+    m_deg = b.shape[0] - 1
+    if m_deg == 0:
+        return np.zeros(0, np.complex128), np.zeros(0, np.complex128), cond, 0
+    poles = np.roots(b.astype(np.complex128))
+    A = np.zeros(m_deg, np.complex128)
+    for k in range(min(a.shape[0], m_deg)):
+        A[k] = a[k]
+    dB = np.empty(m_deg, np.complex128)
+    for k in range(m_deg):
+        dB[k] = b[k] * (m_deg - k)
+    res = np.empty(m_deg, np.complex128)
+    for i in range(m_deg):
+        res[i] = _horner(A, poles[i]) / _horner(dB, poles[i])
+    return poles, res, cond, m_deg
+
+
+@njit(cache=True)
+def needs_cleanup(coeffs, poles, residues, damped):
+    """Any repeated pole, growing pole (if damped) or Froissart doublet among the poles?"""
+    n = poles.shape[0]
+    scale = max(np.max(np.abs(coeffs)), 1e-300)
+    for i in range(n):
+        if damped and poles[i].real > AXIS_TOL * max(1.0, abs(poles[i])):
+            return True
+        if abs(residues[i]) <= FROISSART_TOL * scale:
+            return True
+        for j in range(i):
+            if abs(poles[i] - poles[j]) <= REPEATED_TOL * max(1.0, abs(poles[j])):
+                return True
+    return False
 
 
 def _basis(poles, powers, n):
@@ -214,55 +443,47 @@ def closed_form_from_series(coeffs, h, t0=0.0, M=5, damped=True):
 
     ``coeffs[k]`` = X~(k) (coefficient of s^k, t = t0 + h s). Pade type [M-1/M] of the
     Laplace transform; degree reduction, Froissart-doublet and growing-pole removal as in the
-    module docstring. ``damped=True`` treats poles with Re p > 1e-9 |p| as spurious.
+    module docstring. ``damped=True`` treats poles with Re p > AXIS_TOL |p| as spurious.
     """
-    coeffs = np.asarray(coeffs, dtype=float)
-    n = len(coeffs)
-    L = M - 1
-    fact = np.array([math.factorial(k) for k in range(n)], dtype=float)
-    a, b, cond = robust_pade(coeffs * fact, L, M)
-    if len(b) == 1:  # no poles: the series is (numerically) zero
-        return ClosedForm(t0, np.zeros(0, complex), np.zeros(0, complex), np.zeros(0, np.int64),
-                          cond, (len(a) - 1, 0), 0)
-    m_deg = len(b) - 1
-    # B(p) = p^M b(1/p): coefficients b_0 p^M + b_1 p^(M-1) + ... (highest first for np.roots)
-    poles_s = np.roots(b)  # np.roots reads b[0] as the top power: sum b_k p^(M-k) = B(p)
-    A_p = np.zeros(m_deg)  # A(p) = p^(M-1) a(1/p) -> coefficients a_0 p^(M-1) + ...
-    A_p[: min(len(a), m_deg)] = a[: m_deg]
-    # group repeated poles
-    order = np.argsort(np.abs(poles_s))
-    poles_s = poles_s[order]
-    powers = np.zeros(len(poles_s), dtype=np.int64)
-    for i in range(1, len(poles_s)):
-        for j in range(i):
-            if abs(poles_s[i] - poles_s[j]) <= REPEATED_TOL * max(1.0, abs(poles_s[j])):
-                poles_s[i] = poles_s[j]
-                powers[i] = powers[: i][poles_s[:i] == poles_s[j]].max() + 1
-                break
-    repeated = bool(np.any(powers > 0))
-    if not repeated:
-        dB = np.polyder(np.asarray(b, dtype=complex))
-        res = np.polyval(A_p.astype(complex), poles_s) / np.polyval(dB, poles_s)
-    else:
-        res = None
-    keep = np.ones(len(poles_s), dtype=bool)
-    scale = max(np.max(np.abs(coeffs)), 1e-300)
+    coeffs = np.ascontiguousarray(coeffs, dtype=np.float64)
+    poles_s, res, cond, m_deg = pade_poles_residues(coeffs, int(M), PADE_TOL)
+    powers = np.zeros(m_deg, dtype=np.int64)
+    if m_deg == 0:  # no poles: the series is (numerically) zero
+        return ClosedForm(float(t0), poles_s, res, powers, cond, (0, 0), 0)
     if damped:
-        keep &= ~(poles_s.real > 1e-9 * np.maximum(1.0, np.abs(poles_s)))
-    if res is not None:
-        keep &= np.abs(res) > FROISSART_TOL * scale
-    dropped = int(np.sum(~keep))
+        near_axis = (poles_s.real > 0) & (poles_s.real <= AXIS_TOL * np.maximum(1.0,
+                                                                               np.abs(poles_s)))
+        poles_s = np.where(near_axis, 1j * poles_s.imag, poles_s)
+    if not needs_cleanup(coeffs, poles_s, res, damped):  # the common case, all in numba
+        return ClosedForm(float(t0), poles_s / h, res, powers, float(cond), (m_deg - 1, m_deg), 0)
+    # repeated poles: group them (multiplicity index m in s^m e^{p s})
+    gap = np.abs(poles_s[:, None] - poles_s[None, :])
+    close = gap <= REPEATED_TOL * np.maximum(1.0, np.abs(poles_s))[None, :]
+    repeated = bool(np.any(np.triu(close, 1)))
+    if repeated:
+        order = np.argsort(np.abs(poles_s))
+        poles_s = poles_s[order]
+        for i in range(1, m_deg):
+            for j in range(i):
+                if abs(poles_s[i] - poles_s[j]) <= REPEATED_TOL * max(1.0, abs(poles_s[j])):
+                    poles_s[i] = poles_s[j]
+                    powers[i] = powers[:i][poles_s[:i] == poles_s[j]].max() + 1
+                    break
+    keep = np.ones(m_deg, dtype=bool)
+    if damped:
+        keep &= ~(poles_s.real > AXIS_TOL * np.maximum(1.0, np.abs(poles_s)))
+    if not repeated:
+        keep &= np.abs(res) > FROISSART_TOL * max(np.max(np.abs(coeffs)), 1e-300)
+    dropped = int(m_deg - np.count_nonzero(keep))
     if repeated or dropped:
         poles_s, powers = poles_s[keep], powers[keep]
         if len(poles_s):
-            basis = _basis(poles_s, powers, n)
+            basis = _basis(poles_s, powers, len(coeffs))
             res, *_ = np.linalg.lstsq(basis, coeffs.astype(complex), rcond=None)
         else:
             res = np.zeros(0, complex)
     # back to physical time: s = (t - t0)/h, (t-t0)^m e^{p s} scaling
-    poles_t = poles_s / h
-    res_t = res / h ** powers
-    return ClosedForm(float(t0), poles_t.astype(complex), res_t.astype(complex), powers, cond,
+    return ClosedForm(float(t0), poles_s / h, res / h ** powers, powers, float(cond),
                       (m_deg - 1, m_deg), dropped)
 
 
@@ -275,6 +496,10 @@ def series_scale(params: Parameters, in_contact: bool, x0: float) -> float:
 
 def phase_closed_forms(params: Parameters, t0, state, in_contact, M=5, order=None):
     """Closed forms (x, y) of one phase (contact or release) starting at (t0, state)."""
+    if not in_contact and not np.any(state):  # at rest and free: x = y = 0, no Pade needed
+        zero = ClosedForm(float(t0), np.zeros(0, complex), np.zeros(0, complex),
+                          np.zeros(0, np.int64), 1.0, (0, 0), 0)
+        return zero, zero
     n = order if order is not None else 2 * M + 4
     h = series_scale(params, in_contact, state[0])
     X = np.zeros(n + 3)
@@ -286,92 +511,137 @@ def phase_closed_forms(params: Parameters, t0, state, in_contact, M=5, order=Non
     return cx, cy
 
 
-def _first_root(fun, a, b, direction, n_grid):
-    """First root of fun on (a, b] crossing in ``direction`` (+1 up, -1 down), or None."""
-    from scipy.optimize import brentq
-
-    grid = np.linspace(a, b, n_grid + 1)
-    vals = fun(grid)
-    for i in range(1, len(grid)):
-        lo, hi = vals[i - 1], vals[i]
-        if direction < 0 and lo > 0.0 >= hi or direction > 0 and lo < 0.0 <= hi:
-            if hi == 0.0:
-                return grid[i]
-            return brentq(lambda t: fun(np.array([t]))[0], grid[i - 1], grid[i],
-                          xtol=1e-15, rtol=4 * np.finfo(float).eps)
-    return None
+def _grid_cells(cf: ClosedForm, a: float, b: float) -> int:
+    """Sign-scan cells for a crossing search: 16 per shortest period of the closed form
+    (or of the unit natural period), at least 16."""
+    fastest = max(float(np.max(np.abs(cf.poles.imag), initial=0.0)), 1.0)
+    return max(16, int(math.ceil((b - a) * fastest / (2 * math.pi) * 16)))
 
 
-def mdtm_single_pluck(params: Parameters, t_end, t_samples, M=5, order=None):
-    """The paper's two-stage MDTM for a single pluck from rest (eqs. 23-24).
+def _crossing(cf: ClosedForm, p_arr, a, b, direction):
+    t = first_crossing(cf.t0, cf.poles, cf.residues, cf.powers, p_arr, a, b,
+                       _grid_cells(cf, a, b), direction)
+    return None if math.isnan(t) else float(t)
 
-    Contact phase: one closed form from tau = 0; separation at the first downward root of
-    R sin(omega tau) - x(tau) in the zone, else the geometric end asin(w_d/R)/omega (eq. 24).
-    Release phase: one closed form from the separation state to t_end. Returns a
-    :class:`plectrum.simulate.Trajectory` like the event loop's.
+
+def _state(cx: ClosedForm, cy: ClosedForm, t) -> np.ndarray:
+    return np.array([cx(t)[0], cx.derivative(t)[0], cy(t)[0]])
+
+
+def mdtm_run(params: Parameters, entries, exits, t_end, t_samples, M=5, order=None):
+    """The paper's MDTM as an event-driven run: one closed form per phase (eqs. 23-25).
+
+    A release phase is one closed form from its start (rest, or a separation) until the next
+    contact, however many passes that spans; a contact phase is one closed form from the
+    plucking time. Plucking times are the upward roots of R sin(omega t + phi0) - x(t) in a
+    zone pass (or the entry itself when delta = 0 there and rising); separation is the first
+    downward root in the pass, else the zone exit (geometric): the contact law of
+    :mod:`plectrum.contact`. Returns a :class:`plectrum.simulate.Trajectory`.
     """
-    from .contact import geometric_separation_time
     from .simulate import Trajectory
 
     p = params
-    t_geo = geometric_separation_time(p)
-    state0 = np.zeros(3)
-    cx, cy = phase_closed_forms(p, 0.0, state0, True, M, order)
-
-    def delta(t):
-        return p.R * np.sin(p.omega * t + p.phi0) - cx(t)
-
-    period = 2 * math.pi / max(abs(cx.poles.imag).max(initial=1.0), 1.0)
-    n_grid = max(16, int(math.ceil(t_geo / period * 16)))
-    t_loss = _first_root(delta, 0.0, t_geo, -1, n_grid)
-    t_s, kind = (t_loss, CONTACT_LOSS) if t_loss is not None else (t_geo, CONTACT_GEOMETRIC)
-    release = np.array([cx(t_s)[0], cx.derivative(t_s)[0], cy(t_s)[0]])
-    rx, ry = phase_closed_forms(p, t_s, release, False, M, order)
-
-    t = np.asarray(t_samples, dtype=float)
-    c = t <= t_s
-    tc, tr = t[c], t[~c]  # each closed form is evaluated on its own phase only
-    x = np.concatenate([cx(tc), rx(tr)])
-    v = np.concatenate([cx.derivative(tc), rx.derivative(tr)])
-    y = np.concatenate([cy(tc), ry(tr)])
-    force = np.concatenate([p.kappa * delta(tc), np.zeros(len(tr))])
-    # quadratures on the closed forms: impulse over contact, cumulative load energy
-    def impulse_to(tt):
-        return p.kappa * (p.R * (math.cos(p.phi0) - np.cos(p.omega * tt + p.phi0)) / p.omega
-                          - cx.integral(tt))
-
-    impulse_s = float(impulse_to(t_s)[0])
-    imp = np.concatenate([impulse_to(tc), np.full(len(tr), impulse_s)])
+    p_arr = p.kernel_array()
     ratio = p.rho / p.theta_e
-    q_s = float(cy.square_integral(t_s)[0])
-    energy = ratio * np.concatenate([cy.square_integral(tc), q_s + ry.square_integral(tr)])
-    samples = np.column_stack([x, v, y, force, imp, energy])
-    grid = np.linspace(0.0, t_s, 257)
-    i = int(np.argmax(delta(grid)))
-    lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
-    from scipy.optimize import minimize_scalar
+    t_samples = np.asarray(t_samples, dtype=float)
+    samples = np.full((len(t_samples), 6), np.nan)
+    events = []
+    phases = []
+    totals = {"impulse": 0.0, "work": 0.0, "energy": 0.0}
 
-    opt = minimize_scalar(lambda tt: -delta(np.array([tt]))[0], bounds=(lo, hi),
-                          method="bounded", options={"xatol": 1e-13})
-    max_force = float(p.kappa * max(-opt.fun, delta(grid).max()))
-    work = _integrate(lambda tt: p.kappa * delta(tt) * cx.derivative(tt), 0.0, t_s)
-    e_end = ratio * (q_s + float(ry.square_integral(t_end)[0]))
+    def release_from(t0, state):
+        return (*phase_closed_forms(p, t0, state, False, M, order), False)
+
+    def impulse_between(cx, t0, tt):
+        return p.kappa * (p.R * (np.cos(p.omega * t0 + p.phi0) - np.cos(p.omega * tt + p.phi0))
+                          / p.omega - cx.integral(tt))
+
+    def close_phase(phase, t_stop):
+        """Sample the phase (cx, cy, contact) on (its start, t_stop]; update the totals."""
+        cx, cy, contact = phase
+        t0 = cx.t0
+        m = (t_samples <= t_stop) if not phases else (t_samples > t0) & (t_samples <= t_stop)
+        tt = t_samples[m]
+        x, v, _ = cx.samples(tt, square=False)
+        y, _, q = cy.samples(tt)
+        samples[m, 0], samples[m, 1], samples[m, 2] = x, v, y
+        samples[m, 5] = totals["energy"] + ratio * q
+        if contact:
+            u = p.R * np.sin(p.omega * tt + p.phi0)
+            samples[m, 3] = p.kappa * (u - x)
+            samples[m, 4] = totals["impulse"] + impulse_between(cx, t0, tt)
+            totals["impulse"] += float(impulse_between(cx, t0, np.array([t_stop]))[0])
+            totals["work"] += _integrate(
+                lambda s_: p.kappa * (p.R * np.sin(p.omega * s_ + p.phi0) - cx(s_))
+                * cx.derivative(s_), t0, t_stop)
+        else:
+            samples[m, 3] = 0.0
+            samples[m, 4] = totals["impulse"]
+        totals["energy"] += ratio * float(cy.square_integral(t_stop)[0])
+        phases.append((t0, t_stop, contact, cx, cy))
+
+    def log(kind, t, k, state, max_force=0.0):
+        events.append([kind, t, k, *state, totals["impulse"], totals["work"], np.nan,
+                       totals["energy"], max_force])
+
+    phase = release_from(0.0, np.zeros(3))
+    for k, (t_in, t_out) in enumerate(zip(entries, exits, strict=True)):
+        if t_in >= t_end:
+            break
+        t_out = min(t_out, t_end)
+        cx, cy, _ = phase
+        state = _state(cx, cy, t_in)
+        log(ZONE_ENTRY, t_in, k, state)
+        d_in = p.R * math.sin(p.omega * t_in + p.phi0) - state[0]
+        rate = p.R * p.omega * math.cos(p.omega * t_in + p.phi0) - state[1]
+        if abs(d_in) <= 1e-12 * (1.0 + abs(state[0]) + p.w_d) and rate > 0.0:
+            start = t_in
+        else:
+            start = _crossing(cx, p_arr, t_in, t_out, +1)
+        while start is not None:
+            close_phase(phase, start)
+            cx, cy, _ = phase
+            state = _state(cx, cy, start)
+            log(CONTACT_START, start, k, state)
+            ccx, ccy = phase_closed_forms(p, start, state, True, M, order)
+            end = _crossing(ccx, p_arr, start, t_out, -1)
+            kind = CONTACT_LOSS if end is not None else CONTACT_GEOMETRIC
+            end = end if end is not None else t_out
+            max_force = p.kappa * max_indentation(ccx.t0, ccx.poles, ccx.residues, ccx.powers,
+                                                  p_arr, start, end, _grid_cells(ccx, start, end))
+            close_phase((ccx, ccy, True), end)
+            state = _state(ccx, ccy, end)
+            log(kind, end, k, state, max_force)
+            phase = release_from(end, state)
+            if kind == CONTACT_GEOMETRIC:
+                break
+            start = _crossing(phase[0], p_arr, end, t_out, +1)
+        cx, cy, _ = phase
+        log(ZONE_EXIT, t_out, k, _state(cx, cy, t_out))
+    close_phase(phase, t_end)
+    cx, cy, _ = phase
     final = np.zeros(N_STATE)
-    final[:3] = rx(t_end)[0], rx.derivative(t_end)[0], ry(t_end)[0]
-    final[3], final[4], final[6] = impulse_s, work, e_end
-    ev_rows = []
-    e_s = ratio * q_s
-    for kind_, tt, st, imp_, mf in ((ZONE_ENTRY, 0.0, state0, 0.0, 0.0),
-                                    (CONTACT_START, 0.0, state0, 0.0, 0.0),
-                                    (kind, t_s, release, impulse_s, max_force)):
-        ev_rows.append([kind_, tt, 0, *st, imp_, work if tt > 0 else 0.0, np.nan,
-                        e_s if tt > 0 else 0.0, mf])
-    if t_end >= t_geo:
-        ev_rows.append([ZONE_EXIT, t_geo, 0, np.nan, np.nan, np.nan, impulse_s, work, np.nan,
-                        np.nan, 0.0])
-    return Trajectory(p, "mdtm", t, samples, np.array(ev_rows, dtype=float), final,
-                      float(t_end), 0, 0,
-                      {"contact_x": cx, "contact_y": cy, "release_x": rx, "release_y": ry})
+    final[:3] = _state(cx, cy, t_end)
+    final[3], final[4], final[5], final[6] = (totals["impulse"], totals["work"], np.nan,
+                                              totals["energy"])
+    closed = {"phases": phases}
+    contact = [ph for ph in phases if ph[2]]
+    if contact:
+        closed.update(contact_x=contact[0][3], contact_y=contact[0][4])
+        after = [ph for ph in phases if not ph[2] and ph[0] >= contact[0][1]]
+        if after:
+            closed.update(release_x=after[0][3], release_y=after[0][4])
+    return Trajectory(p, "mdtm", t_samples, samples, np.array(events, dtype=float), final,
+                      float(t_end), 0, 0, closed)
+
+
+def mdtm_single_pluck(params: Parameters, t_end, t_samples, M=5, order=None):
+    """The paper's two-stage MDTM for a single pluck from rest (eqs. 23-24): one closed form
+    for the contact phase from tau = 0, one for the whole release phase."""
+    from .contact import geometric_separation_time
+
+    return mdtm_run(params, [0.0], [geometric_separation_time(params)], t_end, t_samples, M,
+                    order)
 
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)

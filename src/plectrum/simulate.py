@@ -313,8 +313,6 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     ``t_end`` is given.
     """
     _check_method(method)
-    if method == "mdtm":
-        raise ParameterError("method", method, "periodic runs use rk or taylor")
     zone = check_zone(zone)
     p = params.replace(omega=omega) if omega is not None else params
     if int(revolutions) != revolutions or revolutions < 1:
@@ -329,7 +327,13 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     t_samples = np.linspace(0.0, dt_sample * (n - 1), n)
     if t_samples[-1] < t_end:
         t_samples = np.append(t_samples, t_end)
-    traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol, atol=atol)
+    if method == "mdtm":
+        from .pade import mdtm_run
+
+        traj = mdtm_run(p, entries, exits, t_end, t_samples)
+    else:
+        traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol,
+                         atol=atol)
     episodes = pd.DataFrame(contact_episodes(traj.events), columns=list(EPISODE_COLUMNS))
     ev = traj.events
     entry_rows = ev[ev[:, 0] == ZONE_ENTRY]
