@@ -12,6 +12,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/warmup.smk"
 include: "workflow/rules/single_pluck.smk"
 include: "workflow/rules/periodic.smk"
+include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -11,3 +11,10 @@ fig6: {points: [0, 1, 2]}
 periodic: {zone: rising, dt_sample: 0.5}
 fig7: {a: {omega: 0.01, revolutions: 2}, b: {omega: 0.05, revolutions: 2}}
 fig8: {omega: 0.17, revolutions: 3}
+error_study:
+  cases: {fig2: {w_d: 0.6, speed: 30.0}}
+  gammas: [0.0, 0.01]
+  pade_orders: [5]
+  t_end: 30.0
+  n_samples: 31
+  horizon_fraction: 0.01

@@ -47,3 +47,13 @@ fig7:
 fig8:
   omega: 0.17
   revolutions: 5
+
+error_study:         # beyond the paper: how far does single-stage Laplace-Pade hold? (issue 3)
+  cases:
+    fig2: {w_d: 0.6, speed: 30.0}
+    baseline: {w_d: 3.0, speed: 30.0}
+  gammas: [0.0, 0.001, 0.005, 0.01, 0.02, 0.05]
+  pade_orders: [3, 5, 8]
+  t_end: 500.0
+  n_samples: 501
+  horizon_fraction: 0.01   # "usable" until the error exceeds 1 % of max |x|

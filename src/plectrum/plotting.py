@@ -156,3 +156,41 @@ def periodic_figure(cases):
             ax_u.legend(loc="lower right", fontsize=7)
         fig.tight_layout()
     return fig
+
+
+def error_study_figure(cases, pade_order=5):
+    """Beyond the paper: MDTM and taylor errors against time and the usable horizon vs gamma.
+
+    ``cases`` = [(name, errors, horizons)] with the tables of plectrum.accuracy."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(len(cases), 2, figsize=(10, 3.3 * len(cases)), squeeze=False)
+        for row, (name, err, hor) in enumerate(cases):
+            a, b = axes[row]
+            gammas = sorted(err["gamma"].unique(), reverse=True)  # gamma = 0 drawn on top
+            shades = plt.cm.viridis(np.linspace(0.0, 0.9, len(gammas)))
+            for g, color in zip(gammas, shades, strict=True):
+                m = err[(err["gamma"] == g) & (err["method"] == "mdtm")
+                        & (err["M"] == pade_order)]
+                if len(m) == 0:
+                    m = err[(err["gamma"] == g) & (err["method"] == "mdtm")]
+                a.semilogy(m["t"], np.maximum(m["error"], 1e-17), color=color, lw=0.8,
+                           label=f"mdtm, $\\gamma$ = {g:g}")
+                tay = err[(err["gamma"] == g) & (err["method"] == "taylor")]
+                a.semilogy(tay["t"], np.maximum(tay["error"], 1e-17), color=color,
+                           lw=0.6, ls=":")
+            a.set(xlabel=r"$\tau$ (ND)", ylabel=r"$|x - x_{\mathrm{RK}}|$ (ND)",
+                  title=f"{name}: mdtm M = {pade_order} (solid), taylor (dotted)",
+                  ylim=(1e-16, 1e2))
+            a.legend(fontsize=7, loc="lower right", ncol=2)
+            t_max = float(err["t"].max())
+            for M in sorted(hor.loc[hor["method"] == "mdtm", "M"].unique()):
+                h = hor[(hor["method"] == "mdtm") & (hor["M"] == M)].sort_values("gamma")
+                b.plot(h["gamma"], h["horizon"].fillna(t_max), "o-", ms=3, label=f"mdtm M = {M}")
+            b.axhline(t_max, color="gray", lw=0.6, ls="--")
+            dt = float(np.diff(np.unique(err["t"]))[0])
+            b.set(xlabel=r"$\gamma$", ylabel=r"usable horizon $\tau$ (ND)",
+                  title=f"{name}: first time the error exceeds 1 % of max $|x|$\n"
+                  f"(dashed: whole run; resolution {dt:g})", yscale="log")
+            b.legend(fontsize=7)
+        fig.tight_layout()
+    return fig

@@ -1,4 +1,6 @@
 # Config validation and the helpers every stage uses (no rules here).
+import hashlib
+import importlib.util
 import os
 
 from snakemake.utils import validate
@@ -8,9 +10,24 @@ validate(config, "../schemas/config.schema.yaml")
 # one numba cache per working directory; the warm-up job fills it before parallel jobs run
 os.environ.setdefault("NUMBA_CACHE_DIR", os.path.abspath(".numba_cache"))
 
-FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8"]
+FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "mdtm_error"]
 WARMUP = "results/.numba_warmup"
 LOGS = "results/logs"
+
+
+def code_hash(*modules):
+    """Hash of plectrum modules' source: a params entry, so editing the library reruns the
+    jobs that use it (Snakemake's code trigger sees only the rule's own script)."""
+    h = hashlib.sha256()
+    for name in modules:
+        with open(importlib.util.find_spec(f"plectrum.{name}").origin, "rb") as fh:
+            h.update(fh.read())
+    return h.hexdigest()[:16]
+
+
+NUMERICS = code_hash("parameters", "contact", "model", "rk", "dtm", "engine", "pade",
+                     "simulate", "accuracy", "tables")
+PLOTTING = code_hash("plotting", "tables")
 
 
 def baseline(**changes):
@@ -51,4 +68,10 @@ def figure_inputs(fig):
         },
         "fig8": lambda: {"series": ["results/tables/periodic/fig8.parquet"],
                          "revolutions": ["results/tables/periodic/fig8_revolutions.csv"]},
+        "mdtm_error": lambda: {
+            "errors": expand("results/tables/error_study/{c}.parquet",
+                             c=list(config["error_study"]["cases"])),
+            "horizons": expand("results/tables/error_study/{c}_horizon.csv",
+                               c=list(config["error_study"]["cases"])),
+        },
     }[fig]()

@@ -12,6 +12,7 @@ for _fig in FIGURES:
         log:
             f"{LOGS}/plot_{_fig}.log",
         params:
+            code=PLOTTING,
             figure=_fig,
             points=lambda w, f=_fig: config[f].get("points") if f in ("fig4", "fig6") else None,
         script:

@@ -8,6 +8,7 @@ rule periodic:
     log:
         f"{LOGS}/periodic_{{case}}.log",
     params:
+        code=NUMERICS,
         base=baseline(),
         case=periodic_case,
         zone=config["periodic"]["zone"],

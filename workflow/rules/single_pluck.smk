@@ -8,6 +8,7 @@ rule fig2_pluck:
     log:
         f"{LOGS}/fig2_pluck_{{method}}.log",
     params:
+        code=NUMERICS,
         base=lambda w: baseline(w_d=config["fig2"]["w_d"], gamma=config["fig2"]["gamma"]),
         speed=config["fig2"]["speed"],
         t_end=config["fig2"]["t_end"],
@@ -30,6 +31,7 @@ rule pluck_point:
     log:
         f"{LOGS}/pluck_point_{{fig}}_S{{i}}.log",
     params:
+        code=NUMERICS,
         base=lambda w: baseline() if w.fig == "fig3" else baseline(
             w_d=config["fig5"]["overlaps"][int(w.i) - 1]),
         speed=lambda w: config["fig3"]["speeds"][int(w.i) - 1] if w.fig == "fig3" else
@@ -55,6 +57,7 @@ rule sweep:
     log:
         f"{LOGS}/sweep_{{fig}}.log",
     params:
+        code=NUMERICS,
         base=baseline(),
         axis=lambda w: "speed" if w.fig == "fig3" else "w_d",
         grid=lambda w: config[w.fig]["sweep"],

@@ -4,5 +4,7 @@ rule numba_warmup:
         touch(WARMUP),
     log:
         f"{LOGS}/numba_warmup.log",
+    params:
+        code=NUMERICS,
     script:
         "../scripts/warmup.py"

@@ -85,4 +85,22 @@ properties:
       b: {$ref: "#/definitions/periodic_case"}
     required: [a, b]
   fig8: {$ref: "#/definitions/periodic_case"}
-required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8]
+  error_study:
+    type: object
+    properties:
+      cases:
+        type: object
+        additionalProperties:
+          type: object
+          properties:
+            w_d: {$ref: "#/definitions/positive"}
+            speed: {$ref: "#/definitions/positive"}
+          required: [w_d, speed]
+      gammas: {type: array, items: {type: number, minimum: 0}, minItems: 1}
+      pade_orders: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
+      t_end: {$ref: "#/definitions/positive"}
+      n_samples: {type: integer, minimum: 2}
+      horizon_fraction: {$ref: "#/definitions/positive"}
+    required: [cases, gammas, pade_orders, t_end, n_samples, horizon_fraction]
+required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
+           error_study]

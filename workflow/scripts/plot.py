@@ -56,6 +56,13 @@ elif fig_name in ("fig4", "fig6"):
         titles = [f"S{i}: $w_d$ = {t.attrs['meta']['params']['w_d']:g}"
                   for i, t in zip(idx, traces, strict=True)]
     fig = plotting.response_grid(traces, titles, [t.attrs["rms_voltage"] for t in traces])
+elif fig_name == "mdtm_error":
+    cases = []
+    for e_path, h_path in zip(sm.input.errors, sm.input.horizons, strict=True):
+        err, _ = read_table(e_path)
+        hor, _ = read_table(h_path)
+        cases.append((Path(e_path).stem, err, hor))
+    fig = plotting.error_study_figure(cases)
 else:
     cases = []
     names = ["(a)", "(b)"] if fig_name == "fig7" else [""]

@@ -1,0 +1,16 @@
+rule error_study:
+    """Errors of mdtm (each Pade order) and taylor against a tight RK run, per case."""
+    input:
+        WARMUP,
+    output:
+        errors="results/tables/error_study/{case}.parquet",
+        horizons="results/tables/error_study/{case}_horizon.csv",
+    log:
+        f"{LOGS}/error_study_{{case}}.log",
+    params:
+        code=NUMERICS,
+        base=lambda w: baseline(w_d=config["error_study"]["cases"][w.case]["w_d"]),
+        speed=lambda w: config["error_study"]["cases"][w.case]["speed"],
+        study={k: v for k, v in config["error_study"].items() if k != "cases"},
+    script:
+        "../scripts/error_study.py"
