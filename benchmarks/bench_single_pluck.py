@@ -83,6 +83,22 @@ def run_problem(gamma):
     return rows
 
 
+def summary_only(gamma):
+    """The pluck's summary (separation, impulse, release state, RMS over the run, energy)
+    without sampling a series: what a sweep needs. Returns [(method, rtol, us, |dE|/E)]."""
+    base = plectrum.baseline(w_d=W_D, gamma=gamma).with_speed(SPEED)
+    t_end = geometric_separation_time(base) + T_FREE
+    ref = plectrum.single_pluck(base, t_end=t_end, n_samples=2, rtol=1e-13, atol=1e-15)
+    rows = []
+    for method, tol in (("rk", 1e-10), ("taylor", 1e-10), ("taylor", 1e-12), ("mdtm", 1.0)):
+        def fn(method=method, tol=tol):
+            return plectrum.single_pluck(base, t_end=t_end, n_samples=2, method=method,
+                                         rtol=tol, atol=tol * 1e-2)
+        err = abs(fn().harvested_energy / ref.harvested_energy - 1.0)
+        rows.append((method, tol, median_time(fn, 41) * 1e6, err))
+    return rows
+
+
 def main():
     t0 = time.perf_counter()
     plectrum.single_pluck(plectrum.baseline(), t_end=10.0)
@@ -99,6 +115,11 @@ def main():
             ratio = f"{dop[tol] / t:11.1f}x" if tol in dop else " " * 12
             tol_s = f"{tol:8.0e}" if tol else "       -"
             print(f"{name:<17}{tol_s}{err:>11.2e}{t * 1e3:>11.3f} {ratio}")
+    print("\nB1 summary only (no series; gamma = 0): microseconds per pluck")
+    print(f"{'method':<17}{'rtol':>8}{'us':>11}{'|dE/E|':>11}")
+    for method, tol, us, err in summary_only(0.0):
+        tol_s = f"{tol:8.0e}" if method != "mdtm" else "       -"
+        print(f"plectrum {method:<8}{tol_s}{us:>11.1f}{err:>11.1e}")
 
 
 if __name__ == "__main__":
