@@ -13,6 +13,7 @@ include: "workflow/rules/warmup.smk"
 include: "workflow/rules/single_pluck.smk"
 include: "workflow/rules/periodic.smk"
 include: "workflow/rules/accuracy.smk"
+include: "workflow/rules/physical.smk"
 include: "workflow/rules/figures.smk"
 
 
@@ -20,6 +21,7 @@ rule all:
     default_target: True
     input:
         expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+        PARAMETER_TABLES,
 
 
 for _fig in FIGURES:

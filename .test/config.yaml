@@ -18,3 +18,6 @@ error_study:
   t_end: 30.0
   n_samples: 31
   horizon_fraction: 0.01
+parameters: {tables: ["1", "A1"], length_scale_m: 1.0e-4}
+appendix_b: {table: A1, pluck_frequency_hz: 19.5, revolutions: 2, free_periods: 1,
+             zone: rising, dt_ms: 0.2}

@@ -57,3 +57,18 @@ error_study:         # beyond the paper: how far does single-stage Laplace-Pade 
   t_end: 500.0
   n_samples: 501
   horizon_fraction: 0.01   # "usable" until the error exceeds 1 % of max |x|
+
+parameters:          # the dimensional chain (Tables 1 and A1 -> eqs. 4-5), issue 6
+  tables: ["1", "A1"]
+  length_scale_m: 1.0e-4   # W: our choice (not in the paper); R = 300 W = 30 mm, w_d = 3 W
+
+appendix_b:          # Fig. A1: the Table A1 harvester plucked periodically
+  table: A1
+  pluck_frequency_hz: 19.5   # the text also says a 50.3 ms period; 1/19.5 Hz = 51.3 ms
+  revolutions: 4
+  free_periods: 3            # free vibration shown after the fourth pass, in plucking periods
+  # Not given by the paper or Table A1 (Ref. [37]'s load, damping, contact stiffness and
+  # plectrum geometry are not stated): the section 3.3 dimensionless eta, kappa, R, w_d and
+  # rho are reused, with the length scale above.
+  zone: rising
+  dt_ms: 0.05

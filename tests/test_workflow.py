@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "mdtm_error"]
+FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "figA1", "mdtm_error"]
 
 pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None and
                                 not (Path(sys.executable).parent / "snakemake").exists(),
@@ -64,7 +64,7 @@ def test_small_run_produces_every_figure_and_table(small_run):
         for ext in ("png", "pdf"):
             assert (work / f"results/figures/{fig}.{ext}").stat().st_size > 1000
     for path in sorted((work / "results/tables").rglob("*.parquet")):
-        if "error_study" in path.parts:
+        if "error_study" in path.parts or "figA1" in path.parts:
             continue
         df, meta = read_table(path)
         assert list(df.columns) == SERIES_COLUMNS, path

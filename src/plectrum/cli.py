@@ -25,7 +25,20 @@ def _finite(text):
     return value
 
 
+def _positive(text):
+    value = _finite(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0: {text!r}")
+    return value
+
+
 def _common(sub):
+    sub.add_argument("--units", default="nd", choices=("nd", "si"),
+                     help="nd: dimensionless (default); si: run a tabulated harvester (--table)"
+                     " and report in s, mm, V, uJ")
+    sub.add_argument("--table", choices=("1", "A1"), help="harvester table for --units si")
+    sub.add_argument("--load", type=_positive, help="load resistance in ohm (--units si; "
+                     "default: the load giving the paper's rho = 4.78)")
     sub.add_argument("--radius", type=_finite, help="plectrum radius R (default 300)")
     sub.add_argument("--overlap", type=_finite, help="overlap length w_d (default 3.0)")
     sub.add_argument("--gamma", type=_finite, help="cubic stiffness gamma (default 0)")
@@ -50,6 +63,12 @@ def build_parser() -> argparse.ArgumentParser:
     periodic.add_argument("--phase", type=_finite, default=0.0, help="plectrum phase phi0")
     periodic.add_argument("--method", default="rk", choices=("rk", "mdtm", "taylor"))
     _common(periodic)
+    params = subs.add_parser("params", help="dimensional and dimensionless parameters of a "
+                             "tabulated harvester")
+    params.add_argument("--table", choices=("1", "A1"), required=True)
+    params.add_argument("--load", type=_positive, help="load resistance in ohm (default: the "
+                        "load giving the paper's rho = 4.78)")
+    params.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     return parser
 
 
@@ -77,11 +96,22 @@ def _print(summary: dict, as_json: bool):
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    from . import physical
     from .simulate import SimulationError, periodic_pluck, single_pluck
     from .tables import write_table
 
     try:
+        if args.command == "params":
+            _print(physical.parameter_report(args.table, baseline(), args.load), args.json)
+            return 0
         params = _params(args)
+        scales = None
+        if args.units == "si":
+            if args.table is None:
+                raise ParameterError("table", None, "is required with --units si (1 or A1)")
+            params, scales = physical.si_model(args.table, params, args.load)
+        elif args.table is not None or args.load is not None:
+            raise ParameterError("units", args.units, "--table/--load need --units si")
         if args.command == "single":
             result = single_pluck(params, speed=args.speed, t_end=args.t_end,
                                   method=args.method)
@@ -95,6 +125,10 @@ def main(argv=None) -> int:
         print(f"plectrum: simulation failed: {exc}", file=sys.stderr)
         return 1
     summary = result.summary()
+    if scales is not None:
+        convert = (physical.single_summary_si if args.command == "single"
+                   else physical.periodic_summary_si)
+        summary = convert(summary, result.params, scales)
     if args.out:
         write_table(result.series, args.out, params=result.params, method=result.method,
                     extra={"command": args.command})

@@ -194,3 +194,27 @@ def error_study_figure(cases, pade_order=5):
             b.legend(fontsize=7)
         fig.tight_layout()
     return fig
+
+
+def appendix_b_figure(series, revolutions, w_d_mm, frequency_hz):
+    """Fig. A1: tip displacement (mm) and plectrum motion (mm) against time (ms), SI units.
+
+    The paper compares with the experiment of its Ref. [37]; that curve is not public, so the
+    figure shows the model alone."""
+    with plt.rc_context(STYLE):
+        fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5), sharex=True,
+                                   height_ratios=[2, 1])
+        a.plot(series["t_ms"], series["x_mm"], lw=0.6, color="tab:blue", label="model")
+        for r in revolutions.itertuples():
+            a.axvline(r.zone_entry_ms, color="tab:green" if r.plucked else "tab:red", lw=0.8,
+                      ls="-" if r.plucked else "--")
+        a.set(ylabel=r"tip displacement $\tilde w$ (mm)",
+              title=f"Fig. A1 (model only; Ref. [37]'s measurement is not public): "
+              f"{frequency_hz:g} Hz plucking, T = {1e3 / frequency_hz:.1f} ms")
+        a.legend(loc="upper right")
+        b.plot(series["t_ms"], series["u_mm"], lw=0.8, color="tab:gray")
+        b.axhspan(0.0, w_d_mm, color="tab:orange", alpha=0.3, lw=0, label="contact zone")
+        b.set(xlabel=r"time $\tilde t$ (ms)", ylabel="plectrum $u$ (mm)")
+        b.legend(loc="lower right", fontsize=7)
+        fig.tight_layout()
+    return fig

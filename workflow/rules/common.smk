@@ -10,7 +10,7 @@ validate(config, "../schemas/config.schema.yaml")
 # one numba cache per working directory; the warm-up job fills it before parallel jobs run
 os.environ.setdefault("NUMBA_CACHE_DIR", os.path.abspath(".numba_cache"))
 
-FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "mdtm_error"]
+FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "figA1", "mdtm_error"]
 WARMUP = "results/.numba_warmup"
 LOGS = "results/logs"
 
@@ -27,6 +27,8 @@ def code_hash(*modules):
 
 NUMERICS = code_hash("parameters", "contact", "model", "rk", "dtm", "engine", "pade",
                      "simulate", "accuracy", "tables")
+PARAMETER_TABLES = expand("results/tables/parameters/table_{t}.csv",
+                          t=config["parameters"]["tables"])
 PLOTTING = code_hash("plotting", "tables")
 
 
@@ -68,6 +70,8 @@ def figure_inputs(fig):
         },
         "fig8": lambda: {"series": ["results/tables/periodic/fig8.parquet"],
                          "revolutions": ["results/tables/periodic/fig8_revolutions.csv"]},
+        "figA1": lambda: {"series": "results/tables/figA1/series.parquet",
+                          "revolutions": "results/tables/figA1/revolutions.csv"},
         "mdtm_error": lambda: {
             "errors": expand("results/tables/error_study/{c}.parquet",
                              c=list(config["error_study"]["cases"])),

@@ -102,5 +102,21 @@ properties:
       n_samples: {type: integer, minimum: 2}
       horizon_fraction: {$ref: "#/definitions/positive"}
     required: [cases, gammas, pade_orders, t_end, n_samples, horizon_fraction]
+  parameters:
+    type: object
+    properties:
+      tables: {type: array, items: {enum: ["1", "A1"]}, minItems: 1}
+      length_scale_m: {$ref: "#/definitions/positive"}
+    required: [tables, length_scale_m]
+  appendix_b:
+    type: object
+    properties:
+      table: {enum: ["1", "A1"]}
+      pluck_frequency_hz: {$ref: "#/definitions/positive"}
+      revolutions: {type: integer, minimum: 1}
+      free_periods: {type: number, minimum: 0}
+      zone: {enum: [rising, symmetric]}
+      dt_ms: {$ref: "#/definitions/positive"}
+    required: [table, pluck_frequency_hz, revolutions, free_periods, zone, dt_ms]
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
-           error_study]
+           error_study, parameters, appendix_b]

@@ -56,6 +56,12 @@ elif fig_name in ("fig4", "fig6"):
         titles = [f"S{i}: $w_d$ = {t.attrs['meta']['params']['w_d']:g}"
                   for i, t in zip(idx, traces, strict=True)]
     fig = plotting.response_grid(traces, titles, [t.attrs["rms_voltage"] for t in traces])
+elif fig_name == "figA1":
+    series = load(sm.input.series)
+    rev, _ = read_table(sm.input.revolutions)
+    meta = series.attrs["meta"]
+    w_d_mm = meta["params"]["w_d"] * meta["scales"]["W_m"] * 1e3
+    fig = plotting.appendix_b_figure(series, rev, w_d_mm, meta["pluck_frequency_hz"])
 elif fig_name == "mdtm_error":
     cases = []
     for e_path, h_path in zip(sm.input.errors, sm.input.horizons, strict=True):

@@ -1,0 +1,33 @@
+rule parameters:
+    """Tables 1 and A1 -> natural frequency, modal quantities, C_p, theta, eqs. (4)-(5)."""
+    output:
+        "results/tables/parameters/table_{table}.csv",
+    log:
+        f"{LOGS}/parameters_{{table}}.log",
+    params:
+        code=NUMERICS + code_hash("physical"),
+        base=baseline(),
+        length_scale=config["parameters"]["length_scale_m"],
+    wildcard_constraints:
+        table="1|A1",
+    script:
+        "../scripts/parameters.py"
+
+
+rule appendix_b:
+    """Fig. A1: the Table A1 harvester plucked periodically, in SI units (model only)."""
+    input:
+        WARMUP,
+    output:
+        series="results/tables/figA1/series.parquet",
+        revolutions="results/tables/figA1/revolutions.csv",
+    log:
+        f"{LOGS}/appendix_b.log",
+    params:
+        code=NUMERICS + code_hash("physical"),
+        base=baseline(),
+        length_scale=config["parameters"]["length_scale_m"],
+        case=config["appendix_b"],
+        solver=solver(),
+    script:
+        "../scripts/appendix_b.py"
