@@ -14,6 +14,7 @@ include: "workflow/rules/single_pluck.smk"
 include: "workflow/rules/periodic.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/physical.smk"
+include: "workflow/rules/report.smk"
 include: "workflow/rules/figures.smk"
 
 
@@ -22,6 +23,7 @@ rule all:
     input:
         expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
         PARAMETER_TABLES,
+        "results/report/index.html",
 
 
 for _fig in FIGURES:

@@ -64,7 +64,8 @@ parameters:          # the dimensional chain (Tables 1 and A1 -> eqs. 4-5), issu
 
 appendix_b:          # Fig. A1: the Table A1 harvester plucked periodically
   table: A1
-  pluck_frequency_hz: 19.5   # the text also says a 50.3 ms period; 1/19.5 Hz = 51.3 ms
+  pluck_frequency_hz: 19.5   # Appendix B
+  paper_period_ms: 50.3      # Appendix B's printed period (1/19.5 Hz = 51.3 ms; see E7)
   revolutions: 4
   free_periods: 3            # free vibration shown after the fourth pass, in plucking periods
   # Not given by the paper or Table A1 (Ref. [37]'s load, damping, contact stiffness and
@@ -72,3 +73,11 @@ appendix_b:          # Fig. A1: the Table A1 harvester plucked periodically
   # rho are reused, with the length scale above.
   zone: rising
   dt_ms: 0.05
+
+errata:              # evidence for the paper's ambiguities (report, issue 5)
+  rms_windows: {min: 10.0, max: 500.0, n: 50}
+  zone_cases: [[0.01, 4], [0.05, 5], [0.17, 5]]
+  speeds: [15.0, 24.0, 32.0, 40.0]
+  overlap_speeds: [10.0, 15.0, 16.0, 20.0, 24.0, 30.0, 40.0]
+  laplace_speed: 24.0
+claims: config/paper_claims.yaml

@@ -103,3 +103,60 @@ def test_lint_reports_only_conda_advice():
     text = out.stdout + out.stderr
     lints = {line.strip() for line in text.splitlines() if line.strip().startswith("* ")}
     assert lints <= {"* Specify a conda environment or container for each rule.:"}, lints
+
+
+def _chromium():
+    import os
+
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    if exe is None:
+        if os.environ.get("CI"):
+            pytest.fail("CI must install chromium (.ci/run does)")
+        pytest.skip("chromium not installed (apt-get install chromium)")
+    return exe
+
+
+def test_report_page_in_headless_chromium(small_run, tmp_path):
+    """The page loads, every image decodes, the scorecard has one row per claim."""
+    import re
+
+    import yaml
+
+    work, _ = small_run
+    page = work / "results/report/index.html"
+    assert page.exists()
+    out = subprocess.run(
+        [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+         "--virtual-time-budget=20000", "--dump-dom", page.as_uri()],
+        capture_output=True, text=True, timeout=180)
+    assert out.returncode == 0, out.stderr[-2000:]
+    body = re.search(r"<body([^>]*)>", out.stdout).group(1)
+    attrs = dict(re.findall(r'data-([\w-]+)="(\d+)"', body))
+    claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
+    assert int(attrs["images-total"]) == len(FIGURES)
+    assert attrs["images-loaded"] == attrs["images-total"]
+    assert int(attrs["scorecard-rows"]) == len(claims)
+
+
+def test_failed_claims_have_reasons_and_errata_resolve(small_run):
+    """Every errata reference of the claims file is a section of the page, and every
+    'not reproduced' row carries a reason (the small config fails more claims than the full
+    run: two revolutions cannot show Fig. 7b's pattern)."""
+    import yaml
+
+    from plectrum.tables import read_table
+
+    work, _ = small_run
+    sc, _ = read_table(work / "results/tables/scorecard.csv")
+    html = (work / "results/report/index.html").read_text()
+    for row in sc[sc["verdict"] == "not reproduced"].itertuples():
+        assert isinstance(row.reason, str) and len(row.reason) > 10, row.id
+    claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
+    for c in claims:
+        if "failure" in c:
+            assert c.get("errata"), c["id"]
+        for ref in str(c.get("errata", "")).split(","):
+            if ref.strip():
+                assert f"id='{ref.strip()}'" in html, (c["id"], ref)

@@ -7,6 +7,8 @@ rule error_study:
         horizons="results/tables/error_study/{case}_horizon.csv",
     log:
         f"{LOGS}/error_study_{{case}}.log",
+    benchmark:
+        "results/benchmarks/error_study/{case}.tsv"
     params:
         code=NUMERICS,
         base=lambda w: baseline(w_d=config["error_study"]["cases"][w.case]["w_d"]),

@@ -10,6 +10,11 @@ validate(config, "../schemas/config.schema.yaml")
 # one numba cache per working directory; the warm-up job fills it before parallel jobs run
 os.environ.setdefault("NUMBA_CACHE_DIR", os.path.abspath(".numba_cache"))
 
+# files of the workflow itself (not results): relative to the Snakefile, so --directory works
+SOURCE = os.path.dirname(os.path.abspath(workflow.main_snakefile))
+CLAIMS = os.path.join(SOURCE, config["claims"])
+CAPTIONS = os.path.join(SOURCE, "workflow", "report")
+
 FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "figA1", "mdtm_error"]
 WARMUP = "results/.numba_warmup"
 LOGS = "results/logs"

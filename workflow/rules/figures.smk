@@ -11,6 +11,8 @@ for _fig in FIGURES:
             pdf=f"results/figures/{_fig}.pdf",
         log:
             f"{LOGS}/plot_{_fig}.log",
+        benchmark:
+            f"results/benchmarks/plot/{_fig}.tsv"
         params:
             code=PLOTTING,
             figure=_fig,

@@ -7,6 +7,8 @@ rule periodic:
         revolutions="results/tables/periodic/{case}_revolutions.csv",
     log:
         f"{LOGS}/periodic_{{case}}.log",
+    benchmark:
+        "results/benchmarks/periodic/{case}.tsv"
     params:
         code=NUMERICS,
         base=baseline(),

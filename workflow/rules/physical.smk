@@ -4,6 +4,8 @@ rule parameters:
         "results/tables/parameters/table_{table}.csv",
     log:
         f"{LOGS}/parameters_{{table}}.log",
+    benchmark:
+        "results/benchmarks/parameters/{table}.tsv"
     params:
         code=NUMERICS + code_hash("physical"),
         base=baseline(),
@@ -23,6 +25,8 @@ rule appendix_b:
         revolutions="results/tables/figA1/revolutions.csv",
     log:
         f"{LOGS}/appendix_b.log",
+    benchmark:
+        "results/benchmarks/appendix_b/appendix_b.tsv"
     params:
         code=NUMERICS + code_hash("physical"),
         base=baseline(),

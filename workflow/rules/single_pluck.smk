@@ -7,6 +7,8 @@ rule fig2_pluck:
         contact="results/tables/fig2/{method}_contact.parquet",
     log:
         f"{LOGS}/fig2_pluck_{{method}}.log",
+    benchmark:
+        "results/benchmarks/fig2_pluck/{method}.tsv"
     params:
         code=NUMERICS,
         base=lambda w: baseline(w_d=config["fig2"]["w_d"], gamma=config["fig2"]["gamma"]),
@@ -30,6 +32,8 @@ rule pluck_point:
         contact="results/tables/{fig}/S{i}_contact.parquet",
     log:
         f"{LOGS}/pluck_point_{{fig}}_S{{i}}.log",
+    benchmark:
+        "results/benchmarks/pluck_point/{fig}_S{i}.tsv"
     params:
         code=NUMERICS,
         base=lambda w: baseline() if w.fig == "fig3" else baseline(
@@ -56,6 +60,8 @@ rule sweep:
         "results/tables/{fig}/sweep.csv",
     log:
         f"{LOGS}/sweep_{{fig}}.log",
+    benchmark:
+        "results/benchmarks/sweep/{fig}.tsv"
     params:
         code=NUMERICS,
         base=baseline(),

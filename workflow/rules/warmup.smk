@@ -4,6 +4,8 @@ rule numba_warmup:
         touch(WARMUP),
     log:
         f"{LOGS}/numba_warmup.log",
+    benchmark:
+        "results/benchmarks/numba_warmup/numba_warmup.tsv"
     params:
         code=NUMERICS,
     script:

@@ -113,10 +113,21 @@ properties:
     properties:
       table: {enum: ["1", "A1"]}
       pluck_frequency_hz: {$ref: "#/definitions/positive"}
+      paper_period_ms: {$ref: "#/definitions/positive"}
       revolutions: {type: integer, minimum: 1}
       free_periods: {type: number, minimum: 0}
       zone: {enum: [rising, symmetric]}
       dt_ms: {$ref: "#/definitions/positive"}
     required: [table, pluck_frequency_hz, revolutions, free_periods, zone, dt_ms]
+  errata:
+    type: object
+    properties:
+      rms_windows: {$ref: "#/definitions/sweep"}
+      zone_cases: {type: array, items: {type: array, minItems: 2, maxItems: 2}}
+      speeds: {type: array, items: {$ref: "#/definitions/positive"}}
+      overlap_speeds: {type: array, items: {$ref: "#/definitions/positive"}}
+      laplace_speed: {$ref: "#/definitions/positive"}
+    required: [rms_windows, zone_cases, speeds, overlap_speeds, laplace_speed]
+  claims: {type: string}
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
-           error_study, parameters, appendix_b]
+           error_study, parameters, appendix_b, errata, claims]
