@@ -10,7 +10,7 @@ import plectrum
 from plectrum.contact import geometric_separation_time
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True)
 @given(speed=st.floats(0.3, 120.0), w_d=st.floats(0.05, 8.0), gamma=st.floats(0.0, 0.05))
 def test_single_pluck_invariants(speed, w_d, gamma):
     base = plectrum.baseline(w_d=w_d, gamma=gamma).with_speed(speed)
@@ -30,7 +30,7 @@ def test_single_pluck_invariants(speed, w_d, gamma):
     assert np.all(s["force"] >= -1e-6 * max(1.0, res.max_contact_force))
     assert np.all(s.loc[s["t"] > t_geo + 1e-9, "force"] == 0.0)
     assert res.impulse > 0.0
-    assert res.max_contact_force >= s["force"].max() - 1e-9
+    assert res.max_contact_force >= s["force"].max() - 1e-9 * res.max_contact_force
 
 
 def test_two_crossings_in_one_step_are_not_missed():

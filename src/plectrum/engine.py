@@ -308,11 +308,12 @@ def run(method, p, s0, t0, t_end, entries, exits, t_samples, rtol, atol, n_check
                 d_prev = d
                 th_prev = th
             if in_contact:
-                if 0 < i_best < n_check and not (switched and i_best >= i):
-                    # interior maximum of delta: refine on the interpolant
+                if not (switched and i_best >= i):
+                    # refine the maximum of delta on the interpolant, in the cells around
+                    # the best check point (an end point too: the peak may sit just inside)
                     d_best = max(d_best, golden_max(poly, n_coef, t, h_used, p,
-                                                    (i_best - 1) / n_check,
-                                                    (i_best + 1) / n_check))
+                                                    max(i_best - 1, 0) / n_check,
+                                                    min(i_best + 1, n_check) / n_check))
                 if p[P_KAPPA] * d_best > max_force:
                     max_force = p[P_KAPPA] * d_best
             if switched:
