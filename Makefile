@@ -24,7 +24,8 @@ replicate: setup
 	$(BIN)/snakemake --cores 2
 
 bench: setup
-	$(BIN)/python benchmarks/bench_single_pluck.py
+	$(BIN)/pip install --quiet -e ".[bench]"
+	$(BIN)/python benchmarks/bench_all.py
 
 clean:
 	rm -rf results .snakemake .numba_cache

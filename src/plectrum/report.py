@@ -117,6 +117,31 @@ def stage_times(bench_dir: Path) -> pd.DataFrame:
     return pd.DataFrame(rows).groupby("stage", as_index=False).sum()
 
 
+def _benchmark_section(bench_dir: Path) -> list[str]:
+    """Tables of benchmarks/bench_all.py if it has been run (it is not part of the DAG: it
+    times the workflow itself)."""
+    bench_dir = Path(bench_dir)
+    if not (bench_dir / "b1.csv").exists():
+        return []
+    out = ["<h2 id='performance'>Performance</h2>",
+           "<p>From <code>make bench</code> (benchmarks/bench_all.py), one process, medians of "
+           "warm runs, single thread; error = max |x − x_ref| on 4501 samples, x_ref = "
+           "plectrum rk at rtol 1e-13. Ratios: the contender's time over this row's.</p>"]
+    png = bench_dir / "work_precision.png"
+    if png.exists():
+        out.append(f"<figure>{_img(png, 'work-precision')}<figcaption>Work-precision, B1 "
+                   "single pluck (v_p = 24, w_d = 3, contact + 450, 4501 samples)."
+                   "</figcaption></figure>")
+    for name, title in (("b1", "B1 single pluck"), ("b1_summary", "B1 without a series"),
+                        ("b2", "B2 periodic, omega = 0.05, 20 revolutions"),
+                        ("b3", "B3 sweeps"), ("b4", "B4 workflow")):
+        f = bench_dir / f"{name}.csv"
+        if f.exists():
+            out.append(f"<h3>{title}</h3>")
+            out.append(_table(pd.read_csv(f)))
+    return out
+
+
 def build(scorecard: pd.DataFrame, claims: list[dict], figures: dict[str, Path],
           captions: dict[str, str], errata: dict[str, tuple[str, pd.DataFrame]],
           parameters: dict[str, pd.DataFrame], config: dict, root: Path,
@@ -188,6 +213,7 @@ def build(scorecard: pd.DataFrame, claims: list[dict], figures: dict[str, Path],
                  "Newton on real steps; taylor: multistage DTM; mdtm: the paper's DTM + "
                  "Laplace–Padé closed form per phase.</li></ul>")
 
+    parts.extend(_benchmark_section(bench_dir))
     parts.append("<h2>Provenance</h2>")
     parts.append(_table(provenance(config, root)))
     times = stage_times(bench_dir)
