@@ -20,8 +20,7 @@ error_study:
   horizon_fraction: 0.01
 parameters: {tables: ["1", "A1"], length_scale_m: 1.0e-4}
 appendix_b: {table: A1, pluck_frequency_hz: 19.5, paper_period_ms: 50.3, revolutions: 2,
-             free_periods: 1,
-             zone: rising, dt_ms: 0.2}
+             free_periods: 1, zone: rising, dt_ms: 0.2}
 errata:
   rms_windows: {min: 5.0, max: 40.0, n: 8}
   zone_cases: [[0.05, 2], [0.17, 3]]

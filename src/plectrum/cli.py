@@ -130,8 +130,12 @@ def main(argv=None) -> int:
                    else physical.periodic_summary_si)
         summary = convert(summary, result.params, scales)
     if args.out:
+        extra = {"command": args.command}
+        if scales is not None:  # the series stays dimensionless; the scales convert it
+            extra["si_scales"] = {"T_s": scales.T, "W_m": scales.W, "V_v": scales.V,
+                                  "load_ohm": scales.load_ohm, "table": args.table}
         write_table(result.series, args.out, params=result.params, method=result.method,
-                    extra={"command": args.command})
+                    extra=extra)
     _print(summary, args.json)
     return 0
 

@@ -389,9 +389,7 @@ def si_model(table: str, base: Parameters, load_ohm: float | None = None,
     load = load_for_rho(h, base.rho) if load_ohm is None else float(load_ohm)
     params, scales = dimensionless(h, load, base.eta / 2.0, length_scale, base.kappa, base.R,
                                    base.omega, base.w_d, base.phi0, factor_two=factor_two)
-    if base.gamma:
-        params = params.replace(gamma=base.gamma)
-    return params, scales
+    return params.replace(gamma=base.gamma), scales
 
 
 def single_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
