@@ -59,28 +59,24 @@ def grid_points(fig, src):
     return [f"results/tables/{src}/S{i + 1}.parquet" for i in config[fig]["points"]]
 
 
-def figure_inputs(fig):
-    return {
-        "fig2": lambda: {m + s: f"results/tables/fig2/{m}{s}.parquet"
-                         for m in ("rk", "mdtm") for s in ("", "_contact")},
-        "fig3": lambda: {"points": sweep_points("fig3"),
-                         "sweep": "results/tables/fig3/sweep.csv"},
-        "fig4": lambda: {"points": grid_points("fig4", "fig3")},
-        "fig5": lambda: {"points": sweep_points("fig5"),
-                         "sweep": "results/tables/fig5/sweep.csv"},
-        "fig6": lambda: {"points": grid_points("fig6", "fig5")},
-        "fig7": lambda: {
-            "series": expand("results/tables/periodic/{c}.parquet", c=["a", "b"]),
-            "revolutions": expand("results/tables/periodic/{c}_revolutions.csv", c=["a", "b"]),
-        },
-        "fig8": lambda: {"series": ["results/tables/periodic/fig8.parquet"],
-                         "revolutions": ["results/tables/periodic/fig8_revolutions.csv"]},
-        "figA1": lambda: {"series": "results/tables/figA1/series.parquet",
-                          "revolutions": "results/tables/figA1/revolutions.csv"},
-        "mdtm_error": lambda: {
-            "errors": expand("results/tables/error_study/{c}.parquet",
-                             c=list(config["error_study"]["cases"])),
-            "horizons": expand("results/tables/error_study/{c}_horizon.csv",
-                               c=list(config["error_study"]["cases"])),
-        },
-    }[fig]()
+FIGURE_INPUTS = {
+    "fig2": {m + s: f"results/tables/fig2/{m}{s}.parquet"
+             for m in ("rk", "mdtm") for s in ("", "_contact")},
+    "fig3": {"points": sweep_points("fig3"), "sweep": "results/tables/fig3/sweep.csv"},
+    "fig4": {"points": grid_points("fig4", "fig3")},
+    "fig5": {"points": sweep_points("fig5"), "sweep": "results/tables/fig5/sweep.csv"},
+    "fig6": {"points": grid_points("fig6", "fig5")},
+    "fig7": {"series": expand("results/tables/periodic/{c}.parquet", c=["a", "b"]),
+             "revolutions": expand("results/tables/periodic/{c}_revolutions.csv",
+                                   c=["a", "b"])},
+    "fig8": {"series": ["results/tables/periodic/fig8.parquet"],
+             "revolutions": ["results/tables/periodic/fig8_revolutions.csv"]},
+    "figA1": {"series": "results/tables/figA1/series.parquet",
+              "revolutions": "results/tables/figA1/revolutions.csv"},
+    "mdtm_error": {
+        "errors": expand("results/tables/error_study/{c}.parquet",
+                         c=list(config["error_study"]["cases"])),
+        "horizons": expand("results/tables/error_study/{c}_horizon.csv",
+                           c=list(config["error_study"]["cases"])),
+    },
+}

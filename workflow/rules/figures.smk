@@ -4,7 +4,7 @@ for _fig in FIGURES:
         name:
             f"plot_{_fig}"
         input:
-            **figure_inputs(_fig),
+            **FIGURE_INPUTS[_fig],
         output:
             png=report(f"results/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
                        category="Figures"),

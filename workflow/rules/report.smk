@@ -1,5 +1,4 @@
-RMS_POINTS = [f"results/tables/fig3/S{i}.parquet" for i in (1, 3, 4)] + [
-    f"results/tables/fig5/S{i}.parquet" for i in (1, 2, 3)]
+RMS_POINTS = grid_points("fig4", "fig3") + grid_points("fig6", "fig5")  # Figs. 4 and 6
 ERRATA = {name: f"results/tables/errata/{name}.csv" for name in (
     "zone_comparison", "phase_comparison", "laplace_coefficients", "speed_parametrisation",
     "critical_overlap")}
@@ -45,7 +44,7 @@ rule scorecard:
     input:
         claims=CLAIMS,
         tables=lambda w: sorted(set(
-            [f for fig in FIGURES for v in figure_inputs(fig).values()
+            [f for fig in FIGURES for v in FIGURE_INPUTS[fig].values()
              for f in ([v] if isinstance(v, str) else v)]
             + ["results/tables/errata/rms_window.csv"])),
     output:
