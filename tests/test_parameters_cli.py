@@ -109,3 +109,13 @@ def test_cli_bad_input_one_line_exit_2(args, name):
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and name in lines[0]
     assert "Traceback" not in out.stderr
+
+
+def test_config_baseline_is_the_library_baseline():
+    """The workflow's config and plectrum.baseline() hold the same section 3.3 values."""
+    from pathlib import Path
+
+    import yaml
+
+    cfg = yaml.safe_load((Path(__file__).parents[1] / "config/config.yaml").read_text())
+    assert plectrum.Parameters(**cfg["baseline"]) == plectrum.baseline()
