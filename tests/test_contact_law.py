@@ -64,3 +64,10 @@ def test_periodic_zone_claims():
     f8s = plectrum.periodic_pluck(base, omega=0.17, revolutions=5, zone="symmetric")
     assert f8s.plucked_revolutions != [1]
     assert math.isfinite(f8.rms_voltage)
+
+
+def test_event_table_names_every_event():
+    res = plectrum.single_pluck(plectrum.baseline(), speed=24.0, t_end=10.0)
+    ev = res.trajectory.event_table
+    assert list(ev["event"]) == ["zone_entry", "contact_start", "geometric", "zone_exit"]
+    assert ev["t"].is_monotonic_increasing
