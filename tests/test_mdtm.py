@@ -122,7 +122,7 @@ def test_taylor_matches_rk_for_fig2_case():
 def test_mdtm_closed_form_never_overflows():
     base = plectrum.baseline(gamma=0.05)
     res = plectrum.single_pluck(base, speed=30.0, t_end=2000.0, method="mdtm", M=10)
-    assert np.all(np.isfinite(res.series[["x", "v", "y", "energy"]].to_numpy()))
+    assert np.all(np.isfinite(res.series[["x", "v", "y", "harvested_energy"]].to_numpy()))
 
 
 def test_error_study_table_and_horizon():

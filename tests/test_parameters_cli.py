@@ -90,7 +90,8 @@ def test_cli_periodic_json_and_parquet(tmp_path):
     from plectrum.tables import read_table
 
     df, meta = read_table(path)
-    assert list(df.columns) == ["t", "x", "v", "y", "u", "force", "power", "impulse", "energy"]
+    assert list(df.columns) == ["t", "x", "v", "y", "u", "force", "power", "impulse",
+                                "harvested_energy"]
     assert meta["params"]["omega"] == 0.17 and meta["method"] == "rk"
 
 

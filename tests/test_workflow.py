@@ -36,7 +36,7 @@ def test_config_override_is_validated(tmp_path):
     assert "sideways" in out.stdout + out.stderr
 
 
-SERIES_COLUMNS = ["t", "x", "v", "y", "u", "force", "power", "impulse", "energy"]
+SERIES_COLUMNS = ["t", "x", "v", "y", "u", "force", "power", "impulse", "harvested_energy"]
 SWEEP_COLUMNS = ["speed", "w_d", "separation_time", "contact_end", "impulse",
                  "max_contact_force", "release_x", "release_v", "rms_voltage",
                  "harvested_energy"]

@@ -53,10 +53,10 @@ STATUS_MESSAGES = (
 )
 
 # Output sample columns and event log columns.
-SAMPLE_COLUMNS = ("x", "v", "y", "force", "impulse", "energy")
+SAMPLE_COLUMNS = ("x", "v", "y", "force", "impulse", "harvested_energy")
 N_SAMPLE_COLS = len(SAMPLE_COLUMNS)
 EVENT_COLUMNS = ("kind", "t", "pass_index", "x", "v", "y", "impulse", "work", "dissipated",
-                 "energy", "max_force")
+                 "harvested_energy", "max_force")
 N_EVENT_COLS = len(EVENT_COLUMNS)
 
 MAX_POLY = 40  # largest number of dense-output coefficients of any stepper

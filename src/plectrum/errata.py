@@ -29,7 +29,7 @@ def rms_window(series: dict[str, pd.DataFrame], paper: dict[str, float], rho, th
     for w in windows:
         row = {"window": float(w)}
         for name, df in series.items():
-            q = np.interp(w, df["t"], df["energy"])
+            q = np.interp(w, df["t"], df["harvested_energy"])
             row[name] = math.sqrt(q * theta_e / rho / w)
         row["log_misfit"] = float(np.sqrt(np.mean(
             [math.log(row[n] / paper[n]) ** 2 for n in series if n in paper])))

@@ -32,8 +32,8 @@ METHODS = ("rk", "taylor", "mdtm")
 DEFAULT_RTOL = 1e-10
 DEFAULT_ATOL = 1e-12
 N_CHECK = 8
-ENERGY_COL = engine.SAMPLE_COLUMNS.index("energy")
-EV_ENERGY_COL = engine.EVENT_COLUMNS.index("energy")
+ENERGY_COL = engine.SAMPLE_COLUMNS.index("harvested_energy")
+EV_ENERGY_COL = engine.EVENT_COLUMNS.index("harvested_energy")
 
 
 class SimulationError(RuntimeError):
@@ -57,7 +57,8 @@ class Trajectory:
 
     @cached_property
     def series(self) -> pd.DataFrame:
-        """t, x, v, y, u, force, power, impulse, energy (cumulative impulse and load energy)."""
+        """t, x, v, y, u, force, power, impulse, harvested_energy (cumulative impulse and
+        load energy)."""
         return series_table(self.params, self.t, self.samples)
 
     @cached_property
@@ -80,7 +81,7 @@ def series_table(params: Parameters, t, samples) -> pd.DataFrame:
         "force": cols["force"],
         "power": load_power(cols["y"], params.rho, params.theta_e),
         "impulse": cols["impulse"],
-        "energy": cols["energy"],
+        "harvested_energy": cols["harvested_energy"],
     })
 
 
