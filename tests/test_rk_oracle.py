@@ -8,7 +8,7 @@ from oracle import exact_linear_pluck, passes, scipy_run
 
 import plectrum
 from plectrum.contact import geometric_separation_time
-from plectrum.model import energy
+from plectrum.model import stored_energy as energy
 
 RTOL, ATOL = 1e-12, 1e-14
 T_END = 100.0

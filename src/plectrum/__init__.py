@@ -7,10 +7,16 @@ Quick use::
     res.separation_time, res.impulse, res.rms_voltage
 """
 
-__version__ = "0.1.0"
+from importlib.metadata import PackageNotFoundError, version
 
 from .parameters import ParameterError, Parameters, baseline
-from .simulate import PeriodicPluck, SimulationError, SinglePluck, periodic_pluck, single_pluck
+from .results import PeriodicPluck, SinglePluck
+from .simulate import SimulationError, periodic_pluck, single_pluck
+
+try:
+    __version__ = version("plectrum")
+except PackageNotFoundError:  # a source tree that was never installed
+    __version__ = "0+unknown"
 
 __all__ = [
     "Parameters",
@@ -18,6 +24,7 @@ __all__ = [
     "PeriodicPluck",
     "SimulationError",
     "SinglePluck",
+    "__version__",
     "baseline",
     "periodic_pluck",
     "single_pluck",

@@ -11,7 +11,9 @@ This module is the only place that knows when contact may start and end:
 * zones: ``rising`` = 0 <= u <= w_d on the rising side (eq. 24), ``symmetric`` = |u| <= w_d
   (eq. 25). The entry and exit times are closed-form, so integrators land on them exactly.
 
-The numba predicates below are called by the event loop in :mod:`plectrum.engine`.
+The numba predicates below are called by every method: the RK/Taylor event loop
+(:mod:`plectrum.engine`), the exact gamma = 0 path (:mod:`plectrum.linear`) and the MDTM driver
+(:mod:`plectrum.mdtm`); none of them re-states the law.
 """
 
 from __future__ import annotations
@@ -22,6 +24,13 @@ import numpy as np
 from numba import njit
 
 from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+
+__all__ = [
+    "CONTACT_GEOMETRIC", "CONTACT_LOSS", "CONTACT_START", "ENTRY_TOL", "EVENT_NAMES", "ZONES",
+    "ZONE_ENTRY", "ZONE_EXIT", "check_zone", "contact_force", "geometric_separation_time",
+    "indentation", "is_switch", "plectrum_displacement", "plectrum_du", "plectrum_u",
+    "starts_at_entry", "zone_half_angle", "zone_passes",
+]
 
 ZONES = ("rising", "symmetric")
 
@@ -103,6 +112,11 @@ def contact_force(t, x, in_contact, p):
     return 0.0
 
 
+# Relative tolerance for "delta = 0 at the zone entry" (the pluck from rest, where u = x = 0
+# exactly up to round-off). One value for every method.
+ENTRY_TOL = 1e-12
+
+
 @njit(cache=True)
 def starts_at_entry(t, x, v, p):
     """Contact at the zone entry itself: delta = 0 there (to round-off) and rising.
@@ -110,7 +124,7 @@ def starts_at_entry(t, x, v, p):
     This is the pluck from rest at u = x = 0; a pass entering with delta > 0 does not pluck.
     """
     d = indentation(t, x, p)
-    scale = 1e-12 * (1.0 + abs(x) + abs(plectrum_u(t, p)))
+    scale = ENTRY_TOL * (1.0 + abs(x) + abs(plectrum_u(t, p)))
     return abs(d) <= scale and plectrum_du(t, p) - v > 0.0
 
 

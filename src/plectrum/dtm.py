@@ -11,8 +11,8 @@ with C = X~*X~*X~ computed as two Cauchy products (O(N^2), not the triple sum pr
 Table 2), F~(k) = kappa (U~(k) - X~(k)) in contact and 0 in release (eq. 16), and the plectrum
 U~(k) = R (omega h)^k / k! sin(omega t0 + phi0 + k pi/2) (Table 2).
 
-The multistage variant (``taylor``) restarts this series every step; :func:`taylor_step` is the
-stepper the event loop of :mod:`plectrum.engine` calls.
+The multistage variant (``taylor``) restarts this series every step: :func:`taylor_prepare` and
+:func:`taylor_stepper_step` are the stepper the event loop of :mod:`plectrum.engine` calls.
 """
 
 from __future__ import annotations
@@ -114,40 +114,62 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly):
     return n + 1
 
 
+# Jorba & Zou (2005), as heyoka: order from the tolerance, step from the last two coefficients.
+MIN_ORDER, MAX_ORDER = 8, 30
+STEP_SAFETY = math.exp(-2.0)  # h = rho e^-2 e^{-0.7/(p-1)}: truncation error ~ tolerance
+
+
 @njit(cache=True)
 def taylor_order(rtol):
-    """Jorba & Zou (2005): order ~ -ln(tol)/2 + 1, kept within 8..30."""
-    return min(30, max(8, int(math.ceil(-math.log(rtol) / 2.0 + 1.0))))
+    """Order p = ceil(-ln(tol)/2 + 1), kept within MIN_ORDER..MAX_ORDER."""
+    return min(MAX_ORDER, max(MIN_ORDER, int(math.ceil(-math.log(rtol) / 2.0 + 1.0))))
 
 
 @njit(cache=True)
-def taylor_step(t, s, h, in_contact, p, s_new, poly, X, Y, rtol, atol):
-    """One multistage-DTM (Taylor) step of size h from (t, s).
-
-    The natural step h_nat makes the last two terms of every series of x, v, y smaller than
-    atol + rtol |s_j| (Jorba & Zou's criterion). The return value plays the role of an
-    embedded error estimate for the event loop: (h / h_nat)^5, so the loop's usual step
-    controller (factor 0.9 err^-1/5) proposes 0.9 h_nat next time.
-    """
-    n = taylor_order(rtol)
-    # series in unscaled time (h = 1) to size the step; then rescale
-    n_coef = taylor_poly(t, s, 1.0, n, in_contact, p, X, Y, poly)
-    h_nat = math.inf
+def natural_step(s, poly, n, rtol, atol):
+    """Jorba-Zou step from the unscaled Taylor coefficients of x, v, y (poly with h = 1):
+    rho = min over k in {n-1, n} of (M / ||c_k||_inf)^(1/k), M = max(||s||_inf, atol/rtol)
+    (relative error control above atol/rtol, absolute below)."""
+    m = atol / rtol
     for j in range(N_DYN):
-        eps = atol + rtol * abs(s[j])
-        for k in (n - 1, n):
-            c = abs(poly[j, k])
-            if c > 0.0:
-                h_nat = min(h_nat, (eps / c) ** (1.0 / k))
-    err = (h / h_nat) ** 5 if h_nat < math.inf else 0.0
+        m = max(m, abs(s[j]))
+    rho = math.inf
+    for k in (n - 1, n):
+        c = 0.0
+        for j in range(N_DYN):
+            c = max(c, abs(poly[j, k]))
+        if c > 0.0:
+            rho = min(rho, (m / c) ** (1.0 / k))
+    return rho * STEP_SAFETY * math.exp(-0.7 / (n - 1))
+
+
+# --- the stepper interface of the event loop (plectrum.engine) ------------------------------
+
+
+@njit(cache=True)
+def taylor_prepare(t, s, h, in_contact, p, ws, rtol, atol, h_max):
+    """Nothing carries over between Taylor steps: each chooses its own size."""
+    return h_max
+
+
+@njit(cache=True)
+def taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
+    """One multistage-DTM (Taylor) step of at most h from (t, s). Returns (err, n_coef,
+    h_done, h_next) like every stepper: h_done = min(h, natural step), always accepted (err 0);
+    the dense output is the step's own Taylor polynomial in theta = (t' - t)/h_done."""
+    n = taylor_order(rtol)
+    poly = ws.poly
+    n_coef = taylor_poly(t, s, 1.0, n, in_contact, p, ws.X, ws.Y, poly)  # unscaled first
+    h_nat = natural_step(s, poly, n, rtol, atol)
+    h_done = min(h, h_nat)
     scale = 1.0
     for k in range(n_coef):
         for j in range(N_STATE):
             poly[j, k] *= scale
-        scale *= h
+        scale *= h_done
     for j in range(N_STATE):  # the polynomial at theta = 1
         acc = 0.0
-        for k in range(n_coef):
-            acc += poly[j, k]
-        s_new[j] = acc
-    return err, n_coef
+        for k in range(n_coef - 1, -1, -1):
+            acc = acc * 1.0 + poly[j, k]
+        ws.s_new[j] = acc
+    return 0.0, n_coef, h_done, h_nat

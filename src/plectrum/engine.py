@@ -1,26 +1,42 @@
 """The event-driven integration loop, entirely in numba.
 
-One loop serves every stepper: a stepper advances (t, s) by h and leaves the step's dense
-output as a polynomial in theta = (t' - t)/h. The loop
+A stepper is a pair of jitted functions (``prepare``, ``step``) passed in as arguments
+(:mod:`plectrum.rk`: Dormand-Prince; :mod:`plectrum.dtm`: Taylor); each owns its step-size
+control and leaves the step's dense output in the workspace as a polynomial in
+theta = (t' - t)/h. The loop never asks which stepper it runs. It
 
-* lands exactly on the closed-form zone entry and exit times (never detects them),
-* applies the contact law of :mod:`plectrum.contact` at those boundaries,
+* lands exactly on the closed-form zone entry and exit times (never detects them) and applies
+  the contact law of :mod:`plectrum.contact` there (:func:`_cross_boundaries`);
 * inside a zone, checks the sign of delta at ``n_check`` interior points of every step (so two
   crossings inside one step are not missed, cf. scipy issue 9228), brackets the first switching
-  crossing, finds it on the interpolant (Illinois), then polishes it by Newton on real steps so
-  the event time has the accuracy of the integrator, not of the interpolant,
-* fills the requested output samples from the dense output.
+  crossing and finds it on the interpolant (:func:`_scan_step`), then polishes it by Newton on
+  real steps so the event time has the integrator's accuracy (:func:`_polish_event`);
+* tracks the peak contact force of each episode (:func:`_peak_delta`);
+* fills the requested output samples from the dense output (:func:`_fill_samples`).
 
 Nothing here calls back into Python.
 """
 
 from __future__ import annotations
 
-import math
+from collections import namedtuple
 
 import numpy as np
 from numba import njit
 
+from .columns import (
+    EV_KIND,
+    EV_MAX_FORCE,
+    EV_PASS,
+    EV_T,
+    EV_X,
+    S_FORCE,
+    S_HARVESTED,
+    S_IMPULSE,
+    S_V,
+    S_X,
+    S_Y,
+)
 from .contact import (
     CONTACT_GEOMETRIC,
     CONTACT_LOSS,
@@ -33,37 +49,34 @@ from .contact import (
     plectrum_du,
     starts_at_entry,
 )
-from .dtm import taylor_step
-from .model import I_IMPULSE, I_LOAD, IV, IX, IY, N_STATE, rhs
+from .model import I_IMPULSE, I_LOAD, IV, IX, IY, N_STATE
 from .parameters import P_KAPPA
-from .rk import N_STAGES, dp_dense_poly, dp_initial_step, dp_step, step_factor
-
-METHOD_RK = 0
-METHOD_TAYLOR = 1
-
-STATUS_OK = 0
-STATUS_MAX_STEPS = 1
-STATUS_EVENT_CAPACITY = 2
-STATUS_STEP_TOO_SMALL = 3
-STATUS_MESSAGES = (
-    "ok",
-    "maximum number of steps reached",
-    "event log full",
-    "step size underflow",
+from .roots import (
+    MAX_ITER,
+    bracket_small,
+    golden_start,
+    golden_update,
+    illinois_update,
+    secant_point,
 )
+from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, new_workspace
 
-# Output sample columns and event log columns.
-SAMPLE_COLUMNS = ("x", "v", "y", "force", "impulse", "harvested_energy")
-N_SAMPLE_COLS = len(SAMPLE_COLUMNS)
-EVENT_COLUMNS = ("kind", "t", "pass_index", "x", "v", "y", "impulse", "work", "dissipated",
-                 "harvested_energy", "max_force")
-N_EVENT_COLS = len(EVENT_COLUMNS)
+__all__ = ["STATUS_EVENT_CAPACITY", "STATUS_MESSAGES", "STATUS_OK", "Options", "run"]
 
-MAX_POLY = 40  # largest number of dense-output coefficients of any stepper
+STATUS_OK, STATUS_MAX_STEPS, STATUS_EVENT_CAPACITY, STATUS_STEP_TOO_SMALL = range(4)
+STATUS_MESSAGES = ("ok", "maximum number of steps reached", "event log full",
+                   "step size underflow")
+
+LANDING_SLACK = 1.01  # a step ending within 1 % of a boundary is stretched onto it
+MIN_STEP = 1e-14  # relative to max(1, |t|)
+NEWTON_ITERS = 5
+
+# Solver settings passed to run() as one tuple.
+Options = namedtuple("Options", ["rtol", "atol", "n_check", "max_steps"])
 
 
 @njit(cache=True)
-def poly_eval(poly, n_coef, j, theta):
+def _poly_eval(poly, n_coef, j, theta):
     acc = poly[j, n_coef - 1]
     for k in range(n_coef - 2, -1, -1):
         acc = acc * theta + poly[j, k]
@@ -71,290 +84,243 @@ def poly_eval(poly, n_coef, j, theta):
 
 
 @njit(cache=True)
-def poly_delta(poly, n_coef, t, h, theta, p):
-    return indentation(t + theta * h, poly_eval(poly, n_coef, IX, theta), p)
+def _poly_delta(theta, poly, n_coef, t, h, p):
+    """delta = u - x at theta on the step's dense output."""
+    return indentation(t + theta * h, _poly_eval(poly, n_coef, IX, theta), p)
 
 
 @njit(cache=True)
-def illinois(poly, n_coef, t, h, p, a, fa, b, fb):
-    """Root of delta(theta) on [a, b] with fa, fb of opposite sign (or fb == 0)."""
-    if fb == 0.0:
-        return b
+def _root_on_poly(poly, n_coef, t, h, p, a, fa, b, fb):
+    """theta of the zero of delta in [a, b] (fa, fb of opposite sign), by Illinois."""
     side = 0
-    for _ in range(100):
-        c = (a * fb - b * fa) / (fb - fa)
-        fc = poly_delta(poly, n_coef, t, h, c, p)
-        if fc == 0.0 or abs(b - a) < 1e-16:
+    for _ in range(MAX_ITER):
+        c = secant_point(a, fa, b, fb)
+        fc = _poly_delta(c, poly, n_coef, t, h, p)
+        if fc == 0.0:
             return c
-        if (fc > 0.0) == (fb > 0.0):
-            b = c
-            fb = fc
-            if side == -1:
-                fa *= 0.5
-            side = -1
-        else:
-            a = c
-            fa = fc
-            if side == 1:
-                fb *= 0.5
-            side = 1
-        if abs(b - a) <= 4e-16 * max(1.0, abs(b)):
+        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
+        if bracket_small(a, b, 4e-16):
             break
-    return (a * fb - b * fa) / (fb - fa) if fb != fa else b
+    return secant_point(a, fa, b, fb)
 
 
 @njit(cache=True)
-def golden_max(poly, n_coef, t, h, p, a, b):
-    """Maximum of delta(theta) on [a, b] (unimodal there) by golden-section search."""
-    g = 0.6180339887498949
-    c = b - g * (b - a)
-    d = a + g * (b - a)
-    fc = poly_delta(poly, n_coef, t, h, c, p)
-    fd = poly_delta(poly, n_coef, t, h, d, p)
-    for _ in range(60):
-        if fc > fd:
-            b = d
-            d = c
-            fd = fc
-            c = b - g * (b - a)
-            fc = poly_delta(poly, n_coef, t, h, c, p)
-        else:
-            a = c
-            c = d
-            fc = fd
-            d = a + g * (b - a)
-            fd = poly_delta(poly, n_coef, t, h, d, p)
+def _max_on_poly(poly, n_coef, t, h, p, a, b):
+    """max of delta over theta in [a, b] (unimodal there), by golden section."""
+    c, d = golden_start(a, b)
+    fc = _poly_delta(c, poly, n_coef, t, h, p)
+    fd = _poly_delta(d, poly, n_coef, t, h, p)
+    for _ in range(MAX_ITER):
         if b - a < 1e-12:
             break
+        a, b, c, d, fc, fd, x, is_c = golden_update(a, b, c, d, fc, fd)
+        if is_c:
+            fc = _poly_delta(x, poly, n_coef, t, h, p)
+        else:
+            fd = _poly_delta(x, poly, n_coef, t, h, p)
     return max(fc, fd)
 
 
 @njit(cache=True)
-def log_event(events, n_events, kind, t, pass_index, s, max_force):
-    if n_events >= events.shape[0]:
-        return n_events + 1
-    events[n_events, 0] = kind
-    events[n_events, 1] = t
-    events[n_events, 2] = pass_index
-    events[n_events, 3] = s[IX]
-    events[n_events, 4] = s[IV]
-    events[n_events, 5] = s[IY]
-    for j in range(I_IMPULSE, N_STATE):
-        events[n_events, 3 + j] = s[j]
-    events[n_events, 10] = max_force
-    return n_events + 1
+def _log_event(events, n_events, kind, t, pass_index, s, max_force):
+    if n_events < events.shape[0]:
+        events[n_events, EV_KIND] = kind
+        events[n_events, EV_T] = t
+        events[n_events, EV_PASS] = pass_index
+        for j in range(N_STATE):
+            events[n_events, EV_X + j] = s[j]
+        events[n_events, EV_MAX_FORCE] = max_force
+    return n_events + 1  # counts past the capacity, so the caller can retry with more room
 
 
 @njit(cache=True)
-def fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, samples):
+def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, samples):
     n = t_samples.shape[0]
     while isamp < n and t_samples[isamp] <= t_new:
         ts = t_samples[isamp]
         theta = 0.0 if h == 0.0 else (ts - t) / h
-        x = poly_eval(poly, n_coef, IX, theta)
-        samples[isamp, 0] = x
-        samples[isamp, 1] = poly_eval(poly, n_coef, IV, theta)
-        samples[isamp, 2] = poly_eval(poly, n_coef, IY, theta)
-        samples[isamp, 3] = contact_force(ts, x, in_contact, p)
-        samples[isamp, 4] = poly_eval(poly, n_coef, I_IMPULSE, theta)
-        samples[isamp, 5] = poly_eval(poly, n_coef, I_LOAD, theta)
+        x = _poly_eval(poly, n_coef, IX, theta)
+        samples[isamp, S_X] = x
+        samples[isamp, S_V] = _poly_eval(poly, n_coef, IV, theta)
+        samples[isamp, S_Y] = _poly_eval(poly, n_coef, IY, theta)
+        samples[isamp, S_FORCE] = contact_force(ts, x, in_contact, p)
+        samples[isamp, S_IMPULSE] = _poly_eval(poly, n_coef, I_IMPULSE, theta)
+        samples[isamp, S_HARVESTED] = _poly_eval(poly, n_coef, I_LOAD, theta)
         isamp += 1
     return isamp
 
 
 @njit(cache=True)
-def take_step(method, t, s, h, in_contact, p, K, s_new, tmp, poly, X, Y, rtol, atol):
-    """Attempt one step; returns (scaled error, number of dense-output coefficients)."""
-    if method == METHOD_TAYLOR:
-        return taylor_step(t, s, h, in_contact, p, s_new, poly, X, Y, rtol, atol)
-    err = dp_step(t, s, h, in_contact, p, K, s_new, tmp, rtol, atol)
-    n_coef = dp_dense_poly(s, h, K, poly)
-    return err, n_coef
+def _cross_boundaries(t, s, p, t_end, entries, exits, zone, events, n_events, max_force):
+    """Apply the zone boundaries that sit at t. ``zone`` = [in_zone, in_contact, cur, nxt]
+    (updated in place). Returns (n_events, contact state changed)."""
+    changed = False
+    if zone[0] and t >= exits[zone[2]]:
+        if zone[1]:
+            n_events = _log_event(events, n_events, CONTACT_GEOMETRIC, t, zone[2], s, max_force)
+            zone[1] = 0
+            changed = True
+        n_events = _log_event(events, n_events, ZONE_EXIT, t, zone[2], s, 0.0)
+        zone[0] = 0
+    nxt = zone[3]
+    if not zone[0] and nxt < entries.shape[0] and t >= entries[nxt] and entries[nxt] < t_end:
+        zone[2] = nxt
+        zone[3] = nxt + 1
+        zone[0] = 1
+        n_events = _log_event(events, n_events, ZONE_ENTRY, t, nxt, s, 0.0)
+        if starts_at_entry(t, s[IX], s[IV], p):
+            zone[1] = 1
+            changed = True
+            n_events = _log_event(events, n_events, CONTACT_START, t, nxt, s, 0.0)
+    return n_events, changed
 
 
 @njit(cache=True)
-def run(method, p, s0, t0, t_end, entries, exits, t_samples, rtol, atol, n_check, max_steps,
-        samples, events, s_out):
-    """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]].
+def _next_boundary(zone, entries, exits, t_end):
+    if zone[0]:
+        return min(exits[zone[2]], t_end)
+    if zone[3] < entries.shape[0]:
+        return min(entries[zone[3]], t_end)
+    return t_end
 
-    Returns (status, n_events, n_steps, n_rejected). The final state is written to s_out.
-    """
-    s = s0.copy()
-    s_new = np.empty(N_STATE)
-    tmp = np.empty(N_STATE)
-    f1 = np.empty(N_STATE)
-    K = np.empty((N_STAGES, N_STATE))
-    poly = np.zeros((N_STATE, MAX_POLY))
-    X = np.zeros(MAX_POLY + 2)
-    Y = np.zeros(MAX_POLY + 2)
-    n_pass = entries.shape[0]
-    h_max = t_end - t0
 
-    t = t0
-    in_contact = False
-    in_zone = False
-    cur = -1  # index of the pass we are in (or last left)
-    nxt = 0  # index of the next pass to enter
-    n_events = 0
-    n_steps = 0
-    n_rejected = 0
-    max_force = 0.0
-    status = STATUS_OK
-
-    # samples at (or before) t0
-    isamp = 0
-    for j in range(N_STATE):
-        poly[j, 0] = s[j]
-    isamp = fill_samples(t_samples, isamp, t, 0.0, t, poly, 1, in_contact, p, samples)
-
-    fsal = False
-    rejected_last = False
-    h = 0.0
+@njit(cache=True)
+def _attempt(step, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
+    """Steps from (t, s) towards t_b until one is accepted. Returns (status, h_done, h_next,
+    landing, n_coef, n_accepted, n_rejected)."""
+    n_rej = 0
     while True:
-        # --- boundaries at the current time --------------------------------------------------
-        if in_zone and t >= exits[cur]:
-            if in_contact:
-                n_events = log_event(events, n_events, CONTACT_GEOMETRIC, t, cur, s, max_force)
-                in_contact = False
-                fsal = False
-            n_events = log_event(events, n_events, ZONE_EXIT, t, cur, s, 0.0)
-            in_zone = False
-        if (not in_zone) and nxt < n_pass and t >= entries[nxt] and entries[nxt] < t_end:
-            cur = nxt
-            nxt += 1
-            in_zone = True
-            n_events = log_event(events, n_events, ZONE_ENTRY, t, cur, s, 0.0)
-            if starts_at_entry(t, s[IX], s[IV], p):
-                in_contact = True
-                max_force = 0.0
-                fsal = False
-                n_events = log_event(events, n_events, CONTACT_START, t, cur, s, 0.0)
+        if n_tried + n_rej >= opts.max_steps:
+            return STATUS_MAX_STEPS, 0.0, h, False, 0, 0, n_rej
+        h_try = h
+        landing = t + LANDING_SLACK * h_try >= t_b
+        if landing:
+            h_try = t_b - t
+        elif h_try <= MIN_STEP * max(1.0, abs(t)):
+            return STATUS_STEP_TOO_SMALL, 0.0, h, False, 0, 0, n_rej
+        err, n_coef, h_done, h_next = step(t, s, h_try, in_contact, p, ws, opts.rtol, opts.atol)
+        if err <= 1.0:
+            landing = landing and h_done == h_try
+            return STATUS_OK, h_done, max(h_next, h) if landing else h_next, landing, n_coef, \
+                1, n_rej
+        n_rej += 1
+        h = h_next
+
+
+@njit(cache=True)
+def _scan_step(poly, n_coef, t, h, d_end, in_contact, p, n_check):
+    """Sign of delta at n_check points of the step: (switched, theta of the first switching
+    crossing, index of the largest delta among the points)."""
+    d_prev = indentation(t, poly[IX, 0], p)
+    th_prev = 0.0
+    d_best, i_best = d_prev, 0
+    for i in range(1, n_check + 1):
+        th = i / n_check
+        d = d_end if i == n_check else _poly_delta(th, poly, n_coef, t, h, p)
+        if in_contact and d > d_best:
+            d_best, i_best = d, i
+        if is_switch(d_prev, d, in_contact):
+            if d == 0.0:
+                return True, th, i_best
+            return True, _root_on_poly(poly, n_coef, t, h, p, th_prev, d_prev, th, d), i_best
+        d_prev, th_prev = d, th
+    return False, 1.0, i_best
+
+
+@njit(cache=True)
+def _peak_delta(poly, n_coef, t, h, p, n_check, i_best, theta_end):
+    """Largest delta on [0, theta_end] of the step: golden section in the cells around the
+    best check point (an end point too: the peak may sit just inside)."""
+    lo = max(i_best - 1, 0) / n_check
+    hi = min(min(i_best + 1, n_check) / n_check, theta_end)
+    best = _poly_delta(min(i_best / n_check, theta_end), poly, n_coef, t, h, p)
+    if hi > lo:
+        best = max(best, _max_on_poly(poly, n_coef, t, h, p, lo, hi))
+    return best
+
+
+@njit(cache=True)
+def _polish_event(step, t, s, h, theta, in_contact, p, ws, opts):
+    """Newton on real steps from (t, s): delta(t + h_ev) -> 0 to the integrator's accuracy.
+    Leaves the step to the event in the workspace; returns (h_ev, n_coef)."""
+    h_ev = theta * h
+    n_coef = 0
+    for it in range(NEWTON_ITERS):
+        _, n_coef, h_ev, _ = step(t, s, h_ev, in_contact, p, ws, opts.rtol, opts.atol)
+        if it == NEWTON_ITERS - 1:
+            break
+        d_ev = indentation(t + h_ev, ws.s_new[IX], p)
+        rate = plectrum_du(t + h_ev, p) - ws.s_new[IV]
+        if rate == 0.0:
+            break
+        dh = -d_ev / rate
+        if abs(dh) <= 1e-15 * max(1.0, abs(t + h_ev)) or h_ev + dh <= 0.0:
+            break
+        h_ev = min(h_ev + dh, h)
+    return h_ev, n_coef
+
+
+@njit(cache=True)
+def run(prepare, step, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events,
+        s_out):
+    """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]] with
+    the stepper (prepare, step). Returns (status, n_events, n_steps, n_rejected); the final
+    state is written to s_out, samples beyond the last reached time stay as they were."""
+    ws = new_workspace()
+    s = s0.copy()
+    t = t0
+    zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
+    n_events = n_steps = n_rejected = 0
+    max_force = h = 0.0
+    status = STATUS_OK
+    ws.poly[:, 0] = s
+    isamp = _fill_samples(t_samples, 0, t, 0.0, t, ws.poly, 1, False, p, samples)
+    ws.flags[CARRY] = CARRY_NONE
+    while True:
+        n_events, changed = _cross_boundaries(t, s, p, t_end, entries, exits, zone, events,
+                                              n_events, max_force)
+        if changed:
+            ws.flags[CARRY] = CARRY_NONE
+            max_force = 0.0
         if n_events > events.shape[0]:
             status = STATUS_EVENT_CAPACITY
             break
         if t >= t_end:
             break
-
-        # --- next boundary -------------------------------------------------------------------
-        if in_zone:
-            t_b = min(exits[cur], t_end)
-        elif nxt < n_pass:
-            t_b = min(entries[nxt], t_end)
-        else:
-            t_b = t_end
-
-        if not fsal:
-            rhs(t, s, in_contact, p, K[0])
-            h = dp_initial_step(t, s, in_contact, p, K[0], tmp, f1, rtol, atol, h_max)
-            fsal = True
-
-        # --- one accepted step towards t_b ---------------------------------------------------
-        while True:
-            if n_steps + n_rejected >= max_steps:
-                status = STATUS_MAX_STEPS
-                break
-            h_try = h
-            landing = False
-            if t + 1.01 * h_try >= t_b:
-                h_try = t_b - t
-                landing = True
-            if h_try <= 1e-14 * max(1.0, abs(t)):
-                if landing:
-                    # a boundary within round-off of t: step onto it exactly
-                    h_try = t_b - t
-                else:
-                    status = STATUS_STEP_TOO_SMALL
-                    break
-            err, n_coef = take_step(method, t, s, h_try, in_contact, p, K, s_new, tmp, poly,
-                                    X, Y, rtol, atol)
-            if err <= 1.0:
-                n_steps += 1
-                fac = step_factor(err)
-                if rejected_last:
-                    fac = min(fac, 1.0)  # no growth right after a rejection (Hairer II.4)
-                h_next = h_try * fac
-                h = max(h_next, h) if landing else h_next
-                rejected_last = False
-                break
-            n_rejected += 1
-            rejected_last = True
-            # DP: the usual 0.1 floor; Taylor: err encodes h_nat exactly, go straight there
-            h = h_try * max(0.1 if method == METHOD_RK else 0.0, 0.9 * math.pow(err, -0.2))
+        in_contact = zone[1] == 1
+        t_b = _next_boundary(zone, entries, exits, t_end)
+        h = prepare(t, s, h, in_contact, p, ws, opts.rtol, opts.atol, t_end - t0)
+        status, h_used, h, landing, n_coef, n_acc, n_rej = _attempt(
+            step, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
+        n_steps += n_acc
+        n_rejected += n_rej
         if status != STATUS_OK:
             break
-        t_new = t_b if landing else t + h_try
-        h_used = h_try
-
-        # --- contact switching inside the zone -----------------------------------------------
+        t_new = t_b if landing else t + h_used
         switched = False
-        if in_zone:
-            d_prev = indentation(t, s[IX], p)
-            th_prev = 0.0
-            d_best = d_prev
-            i_best = 0
-            for i in range(1, n_check + 1):
-                th = i / n_check
-                if i == n_check:
-                    d = indentation(t_new, s_new[IX], p)
-                else:
-                    d = poly_delta(poly, n_coef, t, h_used, th, p)
-                if in_contact and d > d_best:
-                    d_best = d
-                    i_best = i
-                if is_switch(d_prev, d, in_contact):
-                    theta = illinois(poly, n_coef, t, h_used, p, th_prev, d_prev, th, d)
-                    switched = True
-                    break
-                d_prev = d
-                th_prev = th
+        if zone[0]:
+            d_end = indentation(t_new, ws.s_new[IX], p)
+            switched, theta, i_best = _scan_step(ws.poly, n_coef, t, h_used, d_end, in_contact,
+                                                 p, opts.n_check)
             if in_contact:
-                if not (switched and i_best >= i):
-                    # refine the maximum of delta on the interpolant, in the cells around
-                    # the best check point (an end point too: the peak may sit just inside)
-                    d_best = max(d_best, golden_max(poly, n_coef, t, h_used, p,
-                                                    max(i_best - 1, 0) / n_check,
-                                                    min(i_best + 1, n_check) / n_check))
-                if p[P_KAPPA] * d_best > max_force:
-                    max_force = p[P_KAPPA] * d_best
+                peak = _peak_delta(ws.poly, n_coef, t, h_used, p, opts.n_check, i_best,
+                                   theta if switched else 1.0)
+                max_force = max(max_force, p[P_KAPPA] * peak)
             if switched:
-                # Newton on real steps: delta(t_ev) -> 0 to the integrator's accuracy
-                h_ev = theta * h_used
-                for it in range(5):
-                    err, n_coef = take_step(method, t, s, h_ev, in_contact, p, K, s_new, tmp,
-                                            poly, X, Y, rtol, atol)
-                    if it == 4:
-                        break
-                    d_ev = indentation(t + h_ev, s_new[IX], p)
-                    rate = plectrum_du(t + h_ev, p) - s_new[IV]
-                    if rate == 0.0:
-                        break
-                    dh = -d_ev / rate
-                    if abs(dh) <= 1e-15 * max(1.0, abs(t + h_ev)) or h_ev + dh <= 0.0:
-                        break
-                    h_ev = min(h_ev + dh, h_used)
-                t_new = t + h_ev
-                h_used = h_ev
-
-        isamp = fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact, p,
-                             samples)
+                h_used, n_coef = _polish_event(step, t, s, h_used, theta, in_contact, p, ws,
+                                               opts)
+                t_new = t + h_used
+        isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, ws.poly, n_coef, in_contact,
+                              p, samples)
         t = t_new
-        for j in range(N_STATE):
-            s[j] = s_new[j]
+        s[:] = ws.s_new
+        ws.flags[CARRY] = CARRY_PENDING
         if switched:
-            if in_contact:
-                n_events = log_event(events, n_events, CONTACT_LOSS, t, cur, s, max_force)
-                in_contact = False
-            else:
-                in_contact = True
-                max_force = 0.0
-                n_events = log_event(events, n_events, CONTACT_START, t, cur, s, 0.0)
-            fsal = False
-        else:
-            # FSAL: K[6] = rhs(t_new, s_new) of the accepted step
-            for j in range(N_STATE):
-                K[0, j] = K[6, j]
-
-    for j in range(N_STATE):
-        s_out[j] = s[j]
-    # samples beyond the last reached time (only on failure) stay NaN
+            ws.flags[CARRY] = CARRY_NONE
+            kind = CONTACT_LOSS if in_contact else CONTACT_START
+            n_events = _log_event(events, n_events, kind, t, zone[2], s,
+                                  max_force if in_contact else 0.0)
+            zone[1] = 0 if in_contact else 1
+            max_force = 0.0
+    s_out[:] = s
     return status, min(n_events, events.shape[0]), n_steps, n_rejected

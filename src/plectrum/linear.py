@@ -1,146 +1,335 @@
-"""Exact single plucks for gamma = 0: the fast path for sweeps and design maps.
+"""The exact method for gamma = 0 (``method="exact"``): every phase a sum of exponentials.
 
-With gamma = 0 both phases are linear with constant coefficients, so the exact solution is a
-sum of exponentials (the same closed form the paper's MDTM reaches through Laplace-Pade, here
-from the eigendecomposition directly):
+With gamma = 0 both phases are linear with constant coefficients, so the solution is exact
+(the same closed form the paper's MDTM reaches through Laplace-Pade, here from the
+eigendecompositions directly):
 
-    contact  z' = A_c z + b R sin(omega t),  z = (x, v, y), b = (0, kappa, 0):
-             z(t) = V_c e^{Lambda t} c + Im(w e^{i omega t}),  (i omega - A_c) w = b R,
-             c = -V_c^-1 Im(w)   (at rest at t = 0);
-    release  z(tau) = V_f e^{M tau} V_f^-1 z_s.
+    contact  z' = A_c z + b R sin(omega t + phi0),  z = (x, v, y), b = (0, kappa, 0):
+             z(t) = V_c e^{Lambda (t - t_c)} c + Im(w e^{i (omega t + phi0)}),
+             (i omega - A_c) w = b R,   c = V_c^-1 (z(t_c) - Im(w e^{i (omega t_c + phi0)}));
+    release  z(t) = V_f e^{M (t - t_s)} V_f^-1 z(t_s).
 
-A pluck is then a handful of complex exponentials: the loss of contact is the first downward
-root of delta = R sin(omega t) - x(t) before the zone exit (Illinois on the closed form), the
-impulse and the load energy are closed-form integrals. :func:`sweep` runs a whole
-(speed, overlap) grid in one numba loop. The eigendecompositions depend only on eta, kappa,
-rho and theta_e, so they are computed once per sweep.
+:func:`_run` chains the phases through the zone passes with the contact law of
+:mod:`plectrum.contact` (contact starts, losses, re-contacts, geometric ends), all in one numba
+call: crossings by :func:`plectrum.closedform.first_switch`, impulse, work, dissipation and
+load energy as closed-form integrals, samples by the per-sample recurrence of
+:func:`plectrum.closedform.sample_simple`. It writes the event log and samples of the event
+loop (:mod:`plectrum.columns`), so every driver and table builder reads it alike.
+:func:`sweep` and :func:`periodic_batch` run many parameter sets in one numba call (``prange``
+over cells; each cell is computed alone, so results do not depend on the thread count).
 """
 
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numpy as np
 import pandas as pd
-from numba import njit
+from numba import njit, prange
 
-from .pade import exp_sum_integrals, first_crossing, simple_pole_samples
-from .parameters import P_KAPPA, P_OMEGA, P_R, P_RHO, P_THETA, ParameterError, Parameters
+from .closedform import exp_integral, first_switch, max_indentation, sample_simple
+from .columns import (
+    EV_KIND,
+    EV_MAX_FORCE,
+    EV_PASS,
+    EV_T,
+    EV_X,
+    N_EVENT_COLS,
+    N_SAMPLE_COLS,
+    S_FORCE,
+    S_HARVESTED,
+    S_IMPULSE,
+    S_V,
+    S_X,
+    S_Y,
+)
+from .contact import (
+    CONTACT_GEOMETRIC,
+    CONTACT_LOSS,
+    CONTACT_START,
+    ZONE_ENTRY,
+    ZONE_EXIT,
+    plectrum_u,
+    starts_at_entry,
+)
+from .metrics import closed_form_impulse
+from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, N_STATE
+from .parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, ParameterError
+from .results import Trajectory
+
+__all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_run", "sweep",
+           "system"]
 
 SUMMARY_COLUMNS = ("separation_time", "loss", "impulse", "release_x", "release_v",
                    "release_y", "rms_voltage", "harvested_energy")
 
+# The eigensystems of both phases; they depend only on eta, kappa, rho and theta_e.
+System = namedtuple("System", ["A_c", "lam", "Vc", "Vc_inv", "mu", "Vf", "Vf_inv"])
 
-def system_matrices(p: Parameters):
+
+def system(p) -> System:
+    """Eigendecompositions of the contact and release matrices of ``p`` (gamma must be 0)."""
     if p.gamma != 0.0:
-        raise ParameterError("gamma", p.gamma, "the exact linear path needs gamma = 0")
+        raise ParameterError("gamma", p.gamma, "the exact method needs gamma = 0")
     contact = np.array([[0, 1, 0], [-1 - p.kappa, -p.eta, 1], [0, -p.theta_e, -p.rho]],
                        dtype=np.complex128)
     free = np.array([[0, 1, 0], [-1, -p.eta, 1], [0, -p.theta_e, -p.rho]],
                     dtype=np.complex128)
     lam, Vc = np.linalg.eig(contact)
     mu, Vf = np.linalg.eig(free)
-    return contact, lam, Vc, np.linalg.inv(Vc), mu, Vf, np.linalg.inv(Vf)
+    return System(contact, lam, Vc, np.linalg.inv(Vc), mu, Vf, np.linalg.inv(Vf))
+
+
+# --- one phase --------------------------------------------------------------------------------
 
 
 @njit(cache=True)
-def _contact(p, w_d, A_c, lam, Vc, Vc_inv):
-    """The contact phase in closed form: poles q (3 modes + i omega), residues of x, v, y
-    (rows of Rz), the separation time, whether contact was lost, and the state there."""
-    R, om, kap = p[P_R], p[P_OMEGA], p[P_KAPPA]
-    M = -A_c.copy()
+def _contact_phase(p, sys, t_c, z_c):
+    """Poles (3 modes + i omega) and residue rows of x, v, y of a contact from (t_c, z_c)."""
+    om = p[P_OMEGA]
+    M = -sys.A_c.copy()
     for k in range(3):
         M[k, k] += 1j * om
     rhs = np.zeros(3, np.complex128)
-    rhs[1] = kap * R
-    w = np.linalg.solve(M, rhs)  # particular solution Im(w e^{i omega t})
-    c = -(Vc_inv @ (w.imag + 0j))  # at rest at t = 0
+    rhs[1] = p[P_KAPPA] * p[P_R]
+    w = np.linalg.solve(M, rhs) * np.exp(1j * (om * t_c + p[P_PHI0]))
+    c = sys.Vc_inv @ ((z_c - w.imag) + 0j)  # the homogeneous part takes what forcing misses
     q = np.empty(4, np.complex128)
     Rz = np.empty((3, 4), np.complex128)
-    for j in range(3):
-        q[j] = lam[j]
+    q[:3] = sys.lam
     q[3] = 1j * om
     for row in range(3):
         for j in range(3):
-            Rz[row, j] = Vc[row, j] * c[j]
-        Rz[row, 3] = -1j * w[row]  # Im(a e^{i om t}) = Re(-i a e^{i om t})
-    t_geo = math.asin(w_d / R) / om
-    fastest = 1.0
-    for j in range(3):
-        fastest = max(fastest, abs(lam[j].imag))
-    n_grid = max(16, int(math.ceil(t_geo * fastest / (2 * math.pi) * 16)))
-    powers = np.zeros(4, np.int64)
-    t_s = first_crossing(0.0, q, Rz[0], powers, p, 0.0, t_geo, n_grid, -1)
-    loss = not math.isnan(t_s)
-    if not loss:
-        t_s = t_geo
-    zs = np.empty(3)
-    for row in range(3):
-        acc = 0.0
-        for k in range(4):
-            acc += (Rz[row, k] * np.exp(q[k] * t_s)).real
-        zs[row] = acc
-    return q, Rz, t_s, loss, zs
+            Rz[row, j] = sys.Vc[row, j] * c[j]
+        Rz[row, 3] = -1j * w[row]  # Im(a e^{i om tau}) = Re(-i a e^{i om tau})
+    return q, Rz
 
 
 @njit(cache=True)
-def _release(zs, mu, Vf, Vf_inv):
-    """Residues of x, v, y (rows) on the free modes mu from the separation state zs."""
-    cf = Vf_inv @ (zs + 0j)
+def _release_phase(sys, z_s):
+    """Poles and residue rows of x, v, y of a free vibration from the state z_s."""
+    cf = sys.Vf_inv @ (z_s + 0j)
     Rf = np.empty((3, 3), np.complex128)
     for row in range(3):
         for j in range(3):
-            Rf[row, j] = Vf[row, j] * cf[j]
-    return Rf
+            Rf[row, j] = sys.Vf[row, j] * cf[j]
+    return sys.mu.copy(), Rf
 
 
 @njit(cache=True)
-def pluck(p, w_d, t_end, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, out):
-    """One exact single pluck from rest (tau = 0 at first contact, phi0 = 0). Fills ``out``
-    with SUMMARY_COLUMNS; RMS voltage over (0, t_end)."""
-    R, om, kap = p[P_R], p[P_OMEGA], p[P_KAPPA]
-    q, Rz, t_s, loss, zs = _contact(p, w_d, A_c, lam, Vc, Vc_inv)
-    at = np.array([t_s])
-    ix = np.empty(1)
-    exp_sum_integrals(0.0, q, Rz[0], at, ix, False)
-    iy = np.empty(1)
-    exp_sum_integrals(0.0, q, Rz[2], at, iy, True)
-    Rf = _release(zs, mu, Vf, Vf_inv)
-    jy = np.empty(1)
-    exp_sum_integrals(0.0, mu, Rf[2], np.array([t_end - t_s]), jy, True)
-    q_total = iy[0] + jy[0]
-    out[0] = t_s
-    out[1] = 1.0 if loss else 0.0
-    out[2] = kap * (R * (1.0 - math.cos(om * t_s)) / om - ix[0])
-    out[3] = zs[0]
-    out[4] = zs[1]
-    out[5] = zs[2]
-    out[6] = math.sqrt(max(q_total, 0.0) / t_end)
-    out[7] = p[P_RHO] / p[P_THETA] * q_total
+def _state_at(t0, q, Rz, t, z):
+    for row in range(3):
+        acc = 0.0
+        for k in range(q.shape[0]):
+            acc += (Rz[row, k] * np.exp(q[k] * (t - t0))).real
+        z[row] = acc
 
 
 @njit(cache=True)
-def _sweep(p_base, speeds, overlaps, t_end, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, out):
-    p = p_base.copy()
-    k = 0
-    for i in range(speeds.shape[0]):
-        p[P_OMEGA] = speeds[i] / p[P_R]
-        for j in range(overlaps.shape[0]):
-            pluck(p, overlaps[j], t_end, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, out[k])
-            k += 1
+def _plectrum_work(p, t0, q, Rz, t1, x0, x1):
+    """int f v dt over a contact phase: kappa int u v dt - kappa (x1^2 - x0^2)/2, with
+    u = Re(U e^{i omega tau}) and v = Re sum r_v e^{q tau}: Re(a) Re(b) = Re(ab + a conj b)/2."""
+    om = p[P_OMEGA]
+    U = -1j * p[P_R] * np.exp(1j * (om * t0 + p[P_PHI0]))
+    tau = t1 - t0
+    acc = 0.0
+    for k in range(q.shape[0]):
+        for qq, rr in ((1j * om + q[k], U * Rz[1, k]), (1j * om + np.conj(q[k]),
+                                                         U * np.conj(Rz[1, k]))):
+            e = np.exp(qq * tau)
+            integ = tau * (1.0 + 0.5 * qq * tau) if abs(qq) * tau < 1e-8 else (e - 1.0) / qq
+            acc += 0.5 * (rr * integ).real
+    return p[P_KAPPA] * (acc - 0.5 * (x1 * x1 - x0 * x0))
 
 
-def sweep(base: Parameters, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
+@njit(cache=True)
+def _close_phase(p, t0, q, Rz, t1, s, contact):
+    """Add one phase's quadratures (impulse, work, dissipation, load energy) to s, whose
+    x, v, y are the state at t0; then set x, v, y to the state at t1."""
+    z1 = np.empty(3)
+    _state_at(t0, q, Rz, t1, z1)
+    if contact:
+        s[I_IMPULSE] += closed_form_impulse(p, t0, t1, exp_integral(t0, q, Rz[0], t1, False))
+        s[I_WORK] += _plectrum_work(p, t0, q, Rz, t1, s[0], z1[0])
+    s[I_DISS] += p[P_ETA] * exp_integral(t0, q, Rz[1], t1, True)
+    s[I_LOAD] += p[P_RHO] / p[P_THETA] * exp_integral(t0, q, Rz[2], t1, True)
+    s[:3] = z1
+
+
+# --- samples ------------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out):
+    """Fill the samples of one phase (rows lo..hi-1); s0 = the state and quadratures at t0."""
+    t = t_samples[lo:hi]
+    n = t.shape[0]
+    if n == 0:
+        return
+    scratch = np.empty(n)
+    sq = np.empty(n)
+    ix = np.empty(n)
+    x, v, y = np.empty(n), np.empty(n), np.empty(n)
+    sample_simple(t0, q, Rz[0], t, x, scratch, sq, False, False)
+    sample_simple(t0, q, Rz[1], t, v, scratch, sq, False, False)
+    sample_simple(t0, q, Rz[2], t, y, scratch, sq, False, True)
+    ratio = p[P_RHO] / p[P_THETA]
+    for k in range(n):
+        r = lo + k
+        out[r, S_X], out[r, S_V], out[r, S_Y] = x[k], v[k], y[k]
+        out[r, S_HARVESTED] = s0[I_LOAD] + ratio * sq[k]
+        if contact:
+            out[r, S_FORCE] = p[P_KAPPA] * (plectrum_u(t[k], p) - x[k])
+            ix[k] = exp_integral(t0, q, Rz[0], t[k], False)
+            out[r, S_IMPULSE] = s0[I_IMPULSE] + closed_form_impulse(p, t0, t[k], ix[k])
+        else:
+            out[r, S_FORCE] = 0.0
+            out[r, S_IMPULSE] = s0[I_IMPULSE]
+
+
+# --- the event-driven run -----------------------------------------------------------------
+
+
+@njit(cache=True)
+def _log(events, n, kind, t, k, s, max_force):
+    if n < events.shape[0]:
+        events[n, EV_KIND] = kind
+        events[n, EV_T] = t
+        events[n, EV_PASS] = k
+        for j in range(N_STATE):
+            events[n, EV_X + j] = s[j]
+        events[n, EV_MAX_FORCE] = max_force
+    return n + 1
+
+
+@njit(cache=True)
+def _advance(p, ph_t0, q, Rz, contact, s_start, t1, t_samples, isamp, samples):
+    """Sample the phase up to t1 and return (state at t1 with quadratures, next sample)."""
+    hi = isamp
+    while hi < t_samples.shape[0] and t_samples[hi] <= t1:
+        hi += 1
+    _sample_phase(p, ph_t0, q, Rz, contact, s_start, t_samples, isamp, hi, samples)
+    s = s_start.copy()
+    _close_phase(p, ph_t0, q, Rz, t1, s, contact)
+    return s, hi
+
+
+@njit(cache=True)
+def _run(p, sys, entries, exits, t_end, t_samples, samples, events):
+    """From rest at t = 0 through the passes to t_end. Returns (n_events, final state)."""
+    s = np.zeros(N_STATE)  # state and quadratures at the start of the current phase
+    t0 = 0.0
+    q, Rz = _release_phase(sys, s[:3].copy())
+    isamp = 0
+    n_ev = 0
+    for k in range(entries.shape[0]):
+        t_in = entries[k]
+        if t_in >= t_end:
+            break
+        t_out = min(exits[k], t_end)
+        s_in, isamp = _advance(p, t0, q, Rz, False, s, t_in, t_samples, isamp, samples)
+        n_ev = _log(events, n_ev, ZONE_ENTRY, t_in, k, s_in, 0.0)
+        if starts_at_entry(t_in, s_in[0], s_in[1], p):
+            start = t_in
+        else:
+            start = first_switch(t0, q, Rz[0], np.zeros(q.shape[0], np.int64), p, t_in, t_out,
+                                 False)
+        while not math.isnan(start):
+            s, isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples)
+            n_ev = _log(events, n_ev, CONTACT_START, start, k, s, 0.0)
+            t0 = start
+            q, Rz = _contact_phase(p, sys, t0, s[:3].copy())
+            powers = np.zeros(q.shape[0], np.int64)
+            end = first_switch(t0, q, Rz[0], powers, p, t0, t_out, True)
+            kind = CONTACT_GEOMETRIC if math.isnan(end) else CONTACT_LOSS
+            end = t_out if math.isnan(end) else end
+            peak = p[P_KAPPA] * max_indentation(t0, q, Rz[0], powers, p, t0, end)
+            s, isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples)
+            n_ev = _log(events, n_ev, kind, end, k, s, peak)
+            t0 = end
+            q, Rz = _release_phase(sys, s[:3].copy())
+            if kind == CONTACT_GEOMETRIC:
+                break
+            start = first_switch(t0, q, Rz[0], np.zeros(3, np.int64), p, t0, t_out, False)
+        s_out, isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples)
+        n_ev = _log(events, n_ev, ZONE_EXIT, t_out, k, s_out, 0.0)
+    s_fin, isamp = _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples)
+    return n_ev, s_fin
+
+
+def exact_run(params, entries, exits, t_end, t_samples):
+    """The exact method as a :class:`plectrum.results.Trajectory` (method "exact")."""
+    sys = system(params)
+    entries = np.ascontiguousarray(entries, dtype=np.float64)
+    exits = np.ascontiguousarray(exits, dtype=np.float64)
+    t_samples = np.ascontiguousarray(t_samples, dtype=np.float64)
+    samples = np.full((len(t_samples), N_SAMPLE_COLS), np.nan)
+    capacity = 8 * (len(entries) + 1)
+    while True:
+        events = np.zeros((capacity, N_EVENT_COLS))
+        n_ev, final = _run(params.kernel_array(), sys, entries, exits, float(t_end), t_samples,
+                           samples, events)
+        if n_ev <= capacity:
+            break
+        capacity = 2 * n_ev
+    return Trajectory(params, "exact", t_samples, samples, events[:n_ev], final, float(t_end),
+                      0, 0)
+
+# --- many runs in one call --------------------------------------------------------------------
+
+_NO_SAMPLES = np.zeros(0)
+SWEEP_EVENTS = 256  # event rows per single pluck (a pluck with > ~120 re-contacts is flagged)
+
+
+@njit(cache=True)
+def _pluck_summary(p, sys, w_d, t_end, out):
+    """One exact single pluck from rest (tau = 0 at first contact, phi0 = 0); fills ``out``
+    with SUMMARY_COLUMNS (RMS voltage over (0, t_end)). NaN row if the event log overflows."""
+    entries = np.zeros(1)
+    exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
+    events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
+    n_ev, final = _run(p, sys, entries, exits, t_end, _NO_SAMPLES,
+                       np.zeros((0, N_SAMPLE_COLS)), events)
+    out[:] = np.nan
+    if n_ev > SWEEP_EVENTS:
+        return
+    for r in range(n_ev - 1, -1, -1):
+        kind = int(events[r, EV_KIND])
+        if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
+            out[0] = events[r, EV_T]
+            out[1] = 1.0 if kind == CONTACT_LOSS else 0.0
+            out[3], out[4], out[5] = events[r, EV_X], events[r, EV_X + 1], events[r, EV_X + 2]
+            break
+    out[2] = final[I_IMPULSE]
+    out[6] = math.sqrt(max(final[I_LOAD], 0.0) * p[P_THETA] / p[P_RHO] / t_end)
+    out[7] = final[I_LOAD]
+
+
+@njit(cache=True, parallel=True)
+def _sweep(p_base, sys, speeds, overlaps, t_end, out):
+    n_o = overlaps.shape[0]
+    for c in prange(speeds.shape[0] * n_o):
+        p = p_base.copy()
+        p[P_OMEGA] = speeds[c // n_o] / p[P_R]
+        _pluck_summary(p, sys, overlaps[c % n_o], t_end, out[c])
+
+
+def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
     """Exact single plucks (gamma = 0) on the grid speeds x overlaps; speed through omega at
-    the base's R. One row per pluck: speed, w_d and SUMMARY_COLUMNS."""
+    the base's R. One row per pluck: speed, w_d and SUMMARY_COLUMNS (the whole pluck,
+    re-contacts included: separation_time is the end of the last contact)."""
     speeds = np.ascontiguousarray(speeds, dtype=np.float64)
     overlaps = np.ascontiguousarray(overlaps, dtype=np.float64)
-    if np.any(speeds <= 0) or np.any(overlaps <= 0) or np.any(overlaps >= base.R):
-        raise ParameterError("sweep", (speeds, overlaps), "need speeds > 0, 0 < w_d < R")
-    A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv = system_matrices(base)
+    if np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
+        raise ParameterError("speeds", speeds, "need finite speeds > 0")
+    if np.any(~np.isfinite(overlaps)) or np.any(overlaps <= 0) or np.any(overlaps >= base.R):
+        raise ParameterError("overlaps", overlaps, f"need 0 < w_d < R = {base.R}")
     out = np.empty((len(speeds) * len(overlaps), len(SUMMARY_COLUMNS)))
-    _sweep(base.replace(phi0=0.0).kernel_array(), speeds, overlaps, float(t_end), A_c, lam, Vc,
-           Vc_inv, mu, Vf, Vf_inv, out)
+    _sweep(base.replace(phi0=0.0).kernel_array(), system(base), speeds, overlaps,
+           float(t_end), out)
+    if np.isnan(out[:, 0]).any():
+        raise RuntimeError(f"a pluck has more than {SWEEP_EVENTS // 2} contact episodes")
     df = pd.DataFrame(out, columns=list(SUMMARY_COLUMNS))
     df.insert(0, "w_d", np.tile(overlaps, len(speeds)))
     df.insert(0, "speed", np.repeat(speeds, len(overlaps)))
@@ -149,34 +338,34 @@ def sweep(base: Parameters, speeds, overlaps, t_end: float = 500.0) -> pd.DataFr
 
 
 @njit(cache=True)
-def _series(p, w_d, t, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, x_out, y_out):
+def _series(p, sys, w_d, t, x_out, y_out):
     """x and y of an exact pluck on the sorted sample times t (from tau = 0)."""
-    q, Rz, t_s, _, zs = _contact(p, w_d, A_c, lam, Vc, Vc_inv)
-    Rf = _release(zs, mu, Vf, Vf_inv)
-    n_c = 0
-    while n_c < t.shape[0] and t[n_c] <= t_s:
-        n_c += 1
-    scratch = np.empty(t.shape[0])
-    for phase_t0, poles, res, lo, hi in ((0.0, q, Rz, 0, n_c), (t_s, mu, Rf, n_c, t.shape[0])):
-        simple_pole_samples(phase_t0, poles, res[0], t[lo:hi], x_out[lo:hi], scratch[lo:hi],
-                            scratch[lo:hi], False)
-        simple_pole_samples(phase_t0, poles, res[2], t[lo:hi], y_out[lo:hi], scratch[lo:hi],
-                            scratch[lo:hi], False)
-    return t_s
+    entries = np.zeros(1)
+    exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
+    samples = np.empty((t.shape[0], N_SAMPLE_COLS))
+    events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
+    n_ev, _ = _run(p, sys, entries, exits, t[-1], t, samples, events)
+    x_out[:] = samples[:, S_X]
+    y_out[:] = samples[:, S_Y]
+    for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):
+        kind = int(events[r, EV_KIND])
+        if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
+            return events[r, EV_T]
+    return np.nan
 
 
 class ExactPluck:
     """Exact gamma = 0 single plucks at fixed eta, kappa, rho, theta_e: the eigensystems are
     computed once, each :meth:`series` call is one numba kernel (for benchmarks and maps)."""
 
-    def __init__(self, base: Parameters):
+    def __init__(self, base):
         self.base = base.replace(phi0=0.0)
-        self._sys = system_matrices(base)
+        self._sys = system(base)
 
     def series(self, speed: float, w_d: float, t):
         """(x, y) on the sample times t (tau = 0 at first contact) and the separation time."""
         p = self.base.with_speed(speed).kernel_array()
         t = np.ascontiguousarray(t, dtype=np.float64)
         x, y = np.empty(len(t)), np.empty(len(t))
-        t_s = _series(p, float(w_d), t, *self._sys, x, y)
+        t_s = _series(p, self._sys, float(w_d), t, x, y)
         return x, y, t_s

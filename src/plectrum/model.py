@@ -9,7 +9,7 @@ State s = (x, v, y, I, W, D, Q):
 
 With E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e) the model gives
 dE/dt = f v - eta v^2 - (rho/theta_e) y^2, i.e. E(t) - E(0) = W - D - Q (DESIGN.md).
-The load power is P = (rho/theta_e) y^2 (dimensionless).
+The load power P and the harvested energy Q live in :mod:`plectrum.metrics`.
 """
 
 from __future__ import annotations
@@ -19,6 +19,9 @@ from numba import njit
 
 from .contact import contact_force
 from .parameters import P_ETA, P_GAMMA, P_RHO, P_THETA
+
+__all__ = ["IV", "IX", "IY", "I_DISS", "I_IMPULSE", "I_LOAD", "I_WORK", "N_DYN", "N_STATE",
+           "rhs", "stored_energy"]
 
 N_STATE = 7
 N_DYN = 3  # x, v, y: the components under error control; the rest are passive quadratures
@@ -40,12 +43,7 @@ def rhs(t, s, in_contact, p, out):
     out[I_LOAD] = p[P_RHO] / p[P_THETA] * y * y
 
 
-def energy(x, v, y, gamma: float, theta_e: float):
+def stored_energy(x, v, y, gamma: float, theta_e: float):
     """Stored energy E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e)."""
     x, v, y = (np.asarray(a, dtype=float) for a in (x, v, y))
     return 0.5 * v**2 + 0.5 * x**2 + 0.25 * gamma * x**4 + y**2 / (2.0 * theta_e)
-
-
-def load_power(y, rho: float, theta_e: float):
-    """Load power P = (rho/theta_e) y^2 (dimensionless), DESIGN.md."""
-    return rho / theta_e * np.asarray(y, dtype=float) ** 2

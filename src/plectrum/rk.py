@@ -13,6 +13,9 @@ import numpy as np
 from numba import njit
 
 from .model import N_DYN, N_STATE, rhs
+from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, CARRY_VALID, REJECTED
+
+__all__ = ["dp_prepare", "dp_step", "dp_stepper_step"]
 
 # Dormand & Prince (1980); dense output coefficients from Shampine (1986), as in scipy RK45.
 C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
@@ -44,6 +47,12 @@ P = np.array(
 N_STAGES = 7
 ORDER = 5
 DENSE_DEGREE = 4
+
+# Step-size controller (Hairer, Norsett & Wanner, sec. II.4; scipy's RK45 uses the same).
+SAFETY = 0.9
+MIN_FACTOR = 0.2  # after an accepted step
+MAX_FACTOR = 5.0
+REJECT_MIN_FACTOR = 0.1  # after a rejected one
 
 
 @njit(cache=True)
@@ -124,8 +133,38 @@ def dp_initial_step(t, s, in_contact, p, f0, tmp, f1, rtol, atol, h_max):
 
 
 @njit(cache=True)
-def step_factor(err):
-    """Step-size factor after a step with scaled error ``err`` (safety 0.9, limits 0.2..5)."""
+def _accept_factor(err):
     if err == 0.0:
-        return 5.0
-    return min(5.0, max(0.2, 0.9 * math.pow(err, -1.0 / ORDER)))
+        return MAX_FACTOR
+    return min(MAX_FACTOR, max(MIN_FACTOR, SAFETY * math.pow(err, -1.0 / ORDER)))
+
+
+# --- the stepper interface of the event loop (plectrum.engine) ------------------------------
+
+
+@njit(cache=True)
+def dp_prepare(t, s, h, in_contact, p, ws, rtol, atol, h_max):
+    """Before a step from (t, s): make stage 0 valid; on a restart pick the initial step."""
+    if ws.flags[CARRY] == CARRY_PENDING:  # FSAL: the last step's stage 6 is rhs(t, s)
+        ws.K[0, :] = ws.K[6, :]
+    elif ws.flags[CARRY] == CARRY_NONE:
+        rhs(t, s, in_contact, p, ws.K[0])
+        h = dp_initial_step(t, s, in_contact, p, ws.K[0], ws.tmp, ws.f1, rtol, atol, h_max)
+    ws.flags[CARRY] = CARRY_VALID
+    return h
+
+
+@njit(cache=True)
+def dp_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
+    """Try a step of size h. Returns (err, n_coef, h_done, h_next): accepted iff err <= 1;
+    h_next is the controller's proposal (smaller after a rejection)."""
+    err = dp_step(t, s, h, in_contact, p, ws.K, ws.s_new, ws.tmp, rtol, atol)
+    n_coef = dp_dense_poly(s, h, ws.K, ws.poly)
+    if err <= 1.0:
+        fac = _accept_factor(err)
+        if ws.flags[REJECTED]:
+            fac = min(fac, 1.0)  # no growth right after a rejection
+        ws.flags[REJECTED] = 0
+        return err, n_coef, h, h * fac
+    ws.flags[REJECTED] = 1
+    return err, n_coef, h, h * max(REJECT_MIN_FACTOR, SAFETY * math.pow(err, -1.0 / ORDER))

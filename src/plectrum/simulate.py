@@ -1,88 +1,41 @@
-"""Event-driven drivers: a single pluck from rest and periodic plucking.
+"""Drivers: a single pluck from rest, periodic plucking, and sweeps of single plucks.
 
-Both call the numba event loop of :mod:`plectrum.engine` once; everything per step happens
-inside it. Results are small dataclasses holding pandas tables.
+The rk and taylor methods call the numba event loop of :mod:`plectrum.engine` once with their
+stepper; mdtm chains the paper's closed forms (:mod:`plectrum.mdtm`). Results are the small
+dataclasses of :mod:`plectrum.results`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from functools import cached_property
 
 import numpy as np
 import pandas as pd
 
-from . import engine
-from .contact import (
-    CONTACT_GEOMETRIC,
-    CONTACT_LOSS,
-    CONTACT_START,
-    EVENT_NAMES,
-    ZONE_ENTRY,
-    check_zone,
-    geometric_separation_time,
-    plectrum_displacement,
-    zone_passes,
-)
-from .model import I_LOAD, N_STATE, load_power
+from . import dtm, engine, rk
+from .columns import EV_HARVESTED, EV_KIND, EV_PASS, N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
+from .contact import ZONE_ENTRY, check_zone, geometric_separation_time, zone_passes
+from .linear import exact_run
+from .mdtm import mdtm_run, mdtm_single_pluck
+from .metrics import rms_from_load_energy, rms_voltage
+from .model import I_LOAD, N_STATE
 from .parameters import ParameterError, Parameters
+from .results import EPISODE_COLUMNS, PeriodicPluck, SinglePluck, Trajectory, contact_episodes
 
-METHODS = ("rk", "taylor", "mdtm")
+__all__ = ["DEFAULT_ATOL", "DEFAULT_RTOL", "METHODS", "STEPPERS", "SimulationError",
+           "integrate", "periodic_pluck", "pluck_sweep", "single_pluck"]
+
+METHODS = ("rk", "taylor", "mdtm", "exact")  # exact: gamma = 0 only (plectrum.linear)
+# The event-loop methods and their steppers (prepare, step); mdtm has its own driver.
+STEPPERS = {"rk": (rk.dp_prepare, rk.dp_stepper_step),
+            "taylor": (dtm.taylor_prepare, dtm.taylor_stepper_step)}
 DEFAULT_RTOL = 1e-10
 DEFAULT_ATOL = 1e-12
-N_CHECK = 8
-ENERGY_COL = engine.SAMPLE_COLUMNS.index("harvested_energy")
-EV_ENERGY_COL = engine.EVENT_COLUMNS.index("harvested_energy")
+N_CHECK = 8  # sign checks of delta per step inside a zone
 
 
 class SimulationError(RuntimeError):
     """The integrator could not finish (step limit, step underflow)."""
-
-
-@dataclass
-class Trajectory:
-    """Raw output of one event-loop run: numpy arrays; pandas tables built on demand."""
-
-    params: Parameters
-    method: str
-    t: np.ndarray  # sample times
-    samples: np.ndarray  # columns engine.SAMPLE_COLUMNS
-    events: np.ndarray  # columns engine.EVENT_COLUMNS
-    final_state: np.ndarray
-    t_end: float
-    n_steps: int
-    n_rejected: int
-    closed_forms: dict | None = None  # mdtm only: the phases' pade.ClosedForm objects
-
-    @cached_property
-    def series(self) -> pd.DataFrame:
-        """t, x, v, y, u, force, power, impulse, harvested_energy (cumulative impulse and
-        load energy)."""
-        return series_table(self.params, self.t, self.samples)
-
-    @cached_property
-    def event_table(self) -> pd.DataFrame:
-        ev = pd.DataFrame(self.events, columns=list(engine.EVENT_COLUMNS))
-        ev["kind"] = ev["kind"].astype(int)
-        ev["pass_index"] = ev["pass_index"].astype(int)
-        ev.insert(1, "event", [EVENT_NAMES[k] for k in ev["kind"]])
-        return ev
-
-
-def series_table(params: Parameters, t, samples) -> pd.DataFrame:
-    cols = dict(zip(engine.SAMPLE_COLUMNS, samples.T, strict=True))
-    return pd.DataFrame({
-        "t": t,
-        "x": cols["x"],
-        "v": cols["v"],
-        "y": cols["y"],
-        "u": plectrum_displacement(t, params),
-        "force": cols["force"],
-        "power": load_power(cols["y"], params.rho, params.theta_e),
-        "impulse": cols["impulse"],
-        "harvested_energy": cols["harvested_energy"],
-    })
 
 
 def _check_method(method: str) -> str:
@@ -103,9 +56,10 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
               atol: float = DEFAULT_ATOL, max_steps: int = 50_000_000) -> Trajectory:
     """Integrate through the given zone passes and sample at ``t_samples`` (sorted)."""
     _check_method(method)
-    if method == "mdtm":
-        raise ParameterError("method", method, "has no event-loop stepper; use plectrum.pade")
-    code = {"rk": engine.METHOD_RK, "taylor": engine.METHOD_TAYLOR}[method]
+    if method not in STEPPERS:
+        raise ParameterError("method", method, "has no event-loop stepper; use plectrum.mdtm")
+    prepare, step = STEPPERS[method]
+    opts = engine.Options(float(rtol), float(atol), N_CHECK, int(max_steps))
     for name, tol in (("rtol", rtol), ("atol", atol)):
         _check_positive(name, tol)
     p = params.kernel_array()
@@ -115,14 +69,14 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     entries = np.ascontiguousarray(entries, dtype=np.float64)
     exits = np.ascontiguousarray(exits, dtype=np.float64)
     t_samples = np.ascontiguousarray(t_samples, dtype=np.float64)
-    samples = np.full((len(t_samples), engine.N_SAMPLE_COLS), np.nan)
+    samples = np.full((len(t_samples), N_SAMPLE_COLS), np.nan)
     capacity = 64 * (len(entries) + 1)
     while True:
-        events = np.zeros((capacity, engine.N_EVENT_COLS))
+        events = np.zeros((capacity, N_EVENT_COLS))
         s_out = np.empty(N_STATE)
         status, n_events, n_steps, n_rej = engine.run(
-            code, p, state, float(t0), float(t_end), entries, exits, t_samples, float(rtol),
-            float(atol), N_CHECK, int(max_steps), samples, events, s_out)
+            prepare, step, opts, p, state, float(t0), float(t_end), entries, exits, t_samples,
+            samples, events, s_out)
         if status != engine.STATUS_EVENT_CAPACITY:
             break
         capacity *= 4
@@ -131,94 +85,6 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
 
     return Trajectory(params, method, t_samples, samples, events[:n_events], s_out,
                       float(t_end), n_steps, n_rej)
-
-
-EPISODE_COLUMNS = ("revolution", "start", "end", "ending", "impulse", "work", "max_force",
-                   "release_x", "release_v", "release_y")
-
-
-def contact_episodes(events: np.ndarray) -> dict:
-    """Contact episodes from an event log, as a dict of numpy columns (EPISODE_COLUMNS)."""
-    kinds = events[:, 0].astype(int)
-    starts = np.flatnonzero(kinds == CONTACT_START)
-    ends = np.flatnonzero((kinds == CONTACT_LOSS) | (kinds == CONTACT_GEOMETRIC))
-    ends = ends[: len(starts)]  # the loop pairs every start with the next end
-    starts = starts[: len(ends)]
-    col = {name: i for i, name in enumerate(engine.EVENT_COLUMNS)}
-    e, b = events[ends], events[starts]
-    return {
-        "revolution": e[:, col["pass_index"]].astype(int) + 1,
-        "start": b[:, col["t"]],
-        "end": e[:, col["t"]],
-        "ending": np.array([EVENT_NAMES[k] for k in kinds[ends]], dtype=object),
-        "impulse": e[:, col["impulse"]] - b[:, col["impulse"]],
-        "work": e[:, col["work"]] - b[:, col["work"]],
-        "max_force": e[:, col["max_force"]],
-        "release_x": e[:, col["x"]],
-        "release_v": e[:, col["v"]],
-        "release_y": e[:, col["y"]],
-    }
-
-
-def rms_voltage(t, energy, params: Parameters, window) -> float:
-    """RMS of y over ``window`` = (a, b): sqrt(int_a^b y^2 dt / (b - a)).
-
-    Uses the cumulative load energy Q (an exact quadrature of the integrator), since
-    int y^2 dt = (theta_e/rho) dQ; Q is interpolated linearly between samples at the ends.
-    """
-    a, b = (float(w) for w in window)
-    if not b > a:
-        raise ParameterError("rms_window", window, "must be (a, b) with b > a")
-    if a < t[0] - 1e-12 or b > t[-1] + 1e-12:
-        raise ParameterError("rms_window", window, f"must lie inside [{t[0]}, {t[-1]}]")
-    dq = np.interp(b, t, energy) - np.interp(a, t, energy)
-    return math.sqrt(max(dq, 0.0) * params.theta_e / params.rho / (b - a))
-
-
-@dataclass
-class SinglePluck:
-    """A single pluck from rest; tau = 0 at first contact (u = 0, rising)."""
-
-    params: Parameters
-    speed: float
-    method: str
-    trajectory: Trajectory
-    episode_columns: dict
-    separation_time: float
-    contact_end: str  # "loss" or "geometric"
-    impulse: float
-    release_state: tuple
-    max_contact_force: float
-    rms_voltage: float
-    rms_window: tuple
-    harvested_energy: float
-    stats: dict = field(default_factory=dict)
-
-    @property
-    def series(self) -> pd.DataFrame:
-        return self.trajectory.series
-
-    @cached_property
-    def episodes(self) -> pd.DataFrame:
-        return pd.DataFrame(self.episode_columns, columns=list(EPISODE_COLUMNS))
-
-    @property
-    def contact_start(self) -> float:
-        return float(self.episode_columns["start"][0])
-
-    def summary(self) -> dict:
-        """The CLI's JSON keys (DESIGN.md)."""
-        return {
-            "separation_time": self.separation_time,
-            "contact_end": self.contact_end,
-            "impulse": self.impulse,
-            "release_displacement": self.release_state[0],
-            "release_velocity": self.release_state[1],
-            "max_contact_force": self.max_contact_force,
-            "rms_voltage": self.rms_voltage,
-            "rms_window": list(self.rms_window),
-            "harvested_energy": self.harvested_energy,
-        }
 
 
 def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float = 500.0,
@@ -241,9 +107,9 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         raise ParameterError("n_samples", n_samples, "must be >= 2")
     t_samples = np.linspace(0.0, t_end, int(n_samples))
     if method == "mdtm":
-        from .pade import mdtm_single_pluck
-
         traj = mdtm_single_pluck(p, t_end, t_samples, **method_options)
+    elif method == "exact":
+        traj = exact_run(p, [0.0], [t_geo], t_end, t_samples)
     else:
         traj = integrate(p, [0.0], [t_geo], t_end, t_samples, method=method, rtol=rtol,
                          atol=atol)
@@ -263,44 +129,11 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         release_state=(float(eps["release_x"][-1]), float(eps["release_v"][-1]),
                        float(eps["release_y"][-1])),
         max_contact_force=float(eps["max_force"].max()),
-        rms_voltage=rms_voltage(traj.t, traj.samples[:, ENERGY_COL], p, window),
+        rms_voltage=rms_voltage(traj.t, traj.samples[:, S_HARVESTED], p, window),
         rms_window=window,
         harvested_energy=float(traj.final_state[I_LOAD]),
         stats={"n_steps": traj.n_steps, "n_rejected": traj.n_rejected},
     )
-
-
-@dataclass
-class PeriodicPluck:
-    """Periodic plucking from rest: series, per-revolution table and contact episodes."""
-
-    params: Parameters
-    zone: str
-    method: str
-    trajectory: Trajectory
-    revolutions: pd.DataFrame
-    episodes: pd.DataFrame
-    rms_voltage: float
-    harvested_energy: float
-    stats: dict = field(default_factory=dict)
-
-    @property
-    def series(self) -> pd.DataFrame:
-        return self.trajectory.series
-
-    @property
-    def plucked_revolutions(self) -> list[int]:
-        return [int(r) for r in self.revolutions.loc[self.revolutions["plucked"], "revolution"]]
-
-    def summary(self) -> dict:
-        plucked = self.revolutions[self.revolutions["plucked"]]
-        return {
-            "plucked_revolutions": self.plucked_revolutions,
-            "impulses": [float(i) for i in plucked["impulse"]],
-            "rms_voltage": self.rms_voltage,
-            "harvested_energy": self.harvested_energy,
-            "revolutions": int(len(self.revolutions)),
-        }
 
 
 def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: int = 5, *,
@@ -329,16 +162,16 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     if t_samples[-1] < t_end:
         t_samples = np.append(t_samples, t_end)
     if method == "mdtm":
-        from .pade import mdtm_run
-
         traj = mdtm_run(p, entries, exits, t_end, t_samples)
+    elif method == "exact":
+        traj = exact_run(p, entries, exits, t_end, t_samples)
     else:
         traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol,
                          atol=atol)
     episodes = pd.DataFrame(contact_episodes(traj.events), columns=list(EPISODE_COLUMNS))
     ev = traj.events
-    entry_rows = ev[ev[:, 0] == ZONE_ENTRY]
-    entry_energy = dict(zip(entry_rows[:, 2].astype(int), entry_rows[:, EV_ENERGY_COL],
+    entry_rows = ev[ev[:, EV_KIND] == ZONE_ENTRY]
+    entry_energy = dict(zip(entry_rows[:, EV_PASS].astype(int), entry_rows[:, EV_HARVESTED],
                             strict=True))
     rows = []
     for i in range(revolutions):
@@ -362,7 +195,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
         })
     table = pd.DataFrame(rows)
     harvested = float(traj.final_state[I_LOAD])
-    rms = math.sqrt(harvested * p.theta_e / p.rho / t_end)
+    rms = rms_from_load_energy(harvested, p.rho, p.theta_e, t_end)
     return PeriodicPluck(p, zone, method, traj, table, episodes, rms, harvested,
                          {"n_steps": traj.n_steps, "n_rejected": traj.n_rejected,
                           "t_end": t_end})

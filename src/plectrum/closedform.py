@@ -1,0 +1,373 @@
+"""Sums of exponentials x(t) = Re sum_i r_i (t - t0)^m_i exp(p_i (t - t0)): values, samples,
+integrals, and the contact-law searches on them.
+
+Every closed form in plectrum has this shape: the exact gamma = 0 phases (:mod:`plectrum.linear`,
+from eigensystems) and the paper's Laplace-Pade phases (:mod:`plectrum.pade`, from DTM series).
+This module knows nothing about where the poles came from.
+
+* :func:`cf_value` -- one value (or time derivative);
+* :func:`sample_simple` -- value, derivative and int x^2 on a sorted grid. On a uniform grid each
+  sample costs one complex multiply per pole, z_{k+1} = z_k e^{p dt}, re-anchored with an exact
+  exponential every ``REANCHOR`` samples so rounding stays below ~1e-13;
+* :func:`exp_sum_integrals` -- int x dt and int x^2 dt in closed form;
+* :func:`first_switch` / :func:`max_indentation` -- the first crossing of delta = u - x that
+  switches the contact state (:func:`plectrum.contact.is_switch`) and the largest delta (peak
+  force) on an interval, by a sign scan and :mod:`plectrum.roots`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from .contact import is_switch, plectrum_u
+from .roots import (
+    MAX_ITER,
+    bracket_small,
+    golden_start,
+    golden_update,
+    illinois_update,
+    secant_point,
+)
+
+__all__ = [
+    "ClosedForm", "REANCHOR", "cf_value", "exp_sum_integrals", "first_switch",
+    "gauss_legendre", "grid_cells", "max_indentation", "sample_simple",
+]
+
+REANCHOR = 256  # samples between exact exponentials on a uniform grid
+EXP_CLIP = 700.0  # exponent clip: the result never overflows (a last guard)
+CELLS_PER_PERIOD = 16  # sign-scan cells per period of the fastest mode
+
+
+@njit(cache=True)
+def _exp(z):
+    if z.real > EXP_CLIP:
+        z = complex(EXP_CLIP, z.imag)
+    return np.exp(z)
+
+
+@njit(cache=True)
+def cf_value(t0, poles, residues, powers, t, deriv):
+    """Re sum r (t-t0)^m e^{p (t-t0)} (deriv = 0) or its time derivative (deriv = 1)."""
+    tau = t - t0
+    acc = 0.0
+    for i in range(poles.shape[0]):
+        e = _exp(poles[i] * tau) * residues[i]
+        m = powers[i]
+        if deriv == 0:
+            term = e * tau**m if m > 0 else e
+        else:
+            term = e * poles[i] * tau**m if m > 0 else e * poles[i]
+            if m > 0:
+                term += e * m * tau ** (m - 1)
+        acc += term.real
+    return acc
+
+
+@njit(cache=True)
+def eval_closed_form(t0, poles, residues, powers, t, out, deriv):
+    for k in range(t.shape[0]):
+        out[k] = cf_value(t0, poles, residues, powers, t[k], deriv)
+
+
+@njit(cache=True)
+def _square_kernel(poles, residues):
+    """x^2 = Re sum_ij [r_i r_j e^{(p_i+p_j) tau} + r_i conj(r_j) e^{(p_i+conj p_j) tau}] / 2:
+    the pair coefficients K = c / q, the constant sum K, and the coefficient of tau from the
+    pairs with q = 0 (undamped forcing poles +-i omega)."""
+    n = poles.shape[0]
+    K1 = np.zeros((n, n), np.complex128)
+    K2 = np.zeros((n, n), np.complex128)
+    lin = 0.0
+    k_sum = 0.0
+    for i in range(n):
+        for j in range(n):
+            q1 = poles[i] + poles[j]
+            q2 = poles[i] + np.conj(poles[j])
+            c1 = 0.5 * residues[i] * residues[j]
+            c2 = 0.5 * residues[i] * np.conj(residues[j])
+            if abs(q1) > 1e-13:
+                K1[i, j] = c1 / q1
+            else:
+                lin += c1.real
+            if abs(q2) > 1e-13:
+                K2[i, j] = c2 / q2
+            else:
+                lin += c2.real
+            k_sum += (K1[i, j] + K2[i, j]).real
+    return K1, K2, k_sum, lin
+
+
+@njit(cache=True)
+def _is_uniform(t):
+    if t.shape[0] < 3:
+        return False
+    dt = t[1] - t[0]
+    for k in range(2, t.shape[0]):
+        if abs(t[k] - t[k - 1] - dt) > 1e-9 * abs(dt):
+            return False
+    return True
+
+
+@njit(cache=True)
+def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
+    """x, x' and int_{t0}^t x^2 at every sorted t (simple poles only); ``der``/``sq`` are
+    written only when asked. Recurrence on a uniform grid, an exponential per sample else."""
+    n, nt = poles.shape[0], t.shape[0]
+    if nt == 0:
+        return
+    if want_sq:
+        K1, K2, k_sum, lin = _square_kernel(poles, residues)
+    else:
+        K1 = K2 = np.zeros((0, 0), np.complex128)
+        k_sum = lin = 0.0
+    uniform = _is_uniform(t)
+    step = np.empty(n, np.complex128)
+    if uniform:
+        for i in range(n):
+            step[i] = np.exp(poles[i] * (t[1] - t[0]))
+    z = np.empty(n, np.complex128)  # z_i = e^{p_i (t_k - t0)}
+    for k in range(nt):
+        if not uniform or k % REANCHOR == 0:
+            for i in range(n):
+                z[i] = _exp(poles[i] * (t[k] - t0))
+        else:
+            for i in range(n):
+                z[i] *= step[i]
+        v = 0.0
+        d = 0.0
+        q = 0.0
+        for i in range(n):
+            w = residues[i] * z[i]
+            v += w.real
+            if want_der:
+                d += (w * poles[i]).real
+            if want_sq:
+                acc = 0.0 + 0.0j
+                for j in range(n):
+                    acc += K1[i, j] * z[j] + K2[i, j] * np.conj(z[j])
+                q += (z[i] * acc).real
+        val[k] = v
+        if want_der:
+            der[k] = d
+        if want_sq:
+            sq[k] = q - k_sum + lin * (t[k] - t0)
+
+
+@njit(cache=True)
+def _e_int(q, tau, e):
+    """int_0^tau e^{q t} dt given e = e^{q tau}."""
+    if abs(q) * tau < 1e-8:
+        return tau * (1.0 + 0.5 * q * tau)
+    return (e - 1.0) / q
+
+
+@njit(cache=True)
+def exp_integral(t0, poles, residues, t, square):
+    """int_{t0}^{t} x (square = False) or x^2 (square = True), x = Re sum r e^{p (t - t0)}.
+
+    Re(a) Re(b) = Re(a b + a conj(b)) / 2 turns x^2 into pairs of exponentials."""
+    n = poles.shape[0]
+    tau = t - t0
+    e = np.empty(n, dtype=np.complex128)
+    for i in range(n):
+        e[i] = np.exp(poles[i] * tau)
+    acc = 0.0
+    if not square:
+        for i in range(n):
+            acc += (residues[i] * _e_int(poles[i], tau, e[i])).real
+        return acc
+    for i in range(n):
+        for j in range(n):
+            rr = residues[i] * residues[j]
+            rc = residues[i] * np.conj(residues[j])
+            acc += 0.5 * (rr * _e_int(poles[i] + poles[j], tau, e[i] * e[j])).real
+            acc += 0.5 * (rc * _e_int(poles[i] + np.conj(poles[j]), tau,
+                                      e[i] * np.conj(e[j]))).real
+    return acc
+
+
+@njit(cache=True)
+def exp_sum_integrals(t0, poles, residues, t, out, square):
+    """:func:`exp_integral` at every t."""
+    for k in range(t.shape[0]):
+        out[k] = exp_integral(t0, poles, residues, t[k], square)
+
+
+# --- the contact law on a closed form -------------------------------------------------------
+
+
+@njit(cache=True)
+def _delta(t, t0, poles, residues, powers, p):
+    """delta = u - x at t, x the closed form."""
+    return plectrum_u(t, p) - cf_value(t0, poles, residues, powers, t, 0)
+
+
+@njit(cache=True)
+def _root(t0, poles, residues, powers, p, a, fa, b, fb):
+    """The zero of delta in [a, b] (fa, fb of opposite sign), by Illinois."""
+    side = 0
+    for _ in range(MAX_ITER):
+        c = secant_point(a, fa, b, fb)
+        fc = _delta(c, t0, poles, residues, powers, p)
+        if fc == 0.0:
+            return c
+        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
+        if bracket_small(a, b, 4e-16):
+            break
+    return secant_point(a, fa, b, fb)
+
+
+@njit(cache=True)
+def _max(t0, poles, residues, powers, p, a, b):
+    """max of delta on [a, b] (unimodal there), by golden section."""
+    c, d = golden_start(a, b)
+    fc = _delta(c, t0, poles, residues, powers, p)
+    fd = _delta(d, t0, poles, residues, powers, p)
+    for _ in range(MAX_ITER):
+        if b - a < 1e-14 * max(1.0, b):
+            break
+        a, b, c, d, fc, fd, x, is_c = golden_update(a, b, c, d, fc, fd)
+        if is_c:
+            fc = _delta(x, t0, poles, residues, powers, p)
+        else:
+            fd = _delta(x, t0, poles, residues, powers, p)
+    return max(fc, fd)
+
+
+@njit(cache=True)
+def grid_cells(poles, a, b):
+    """Sign-scan cells on [a, b]: CELLS_PER_PERIOD per period of the fastest mode (or of the
+    unit natural period), at least CELLS_PER_PERIOD."""
+    fastest = 1.0
+    for i in range(poles.shape[0]):
+        fastest = max(fastest, abs(poles[i].imag))
+    return max(CELLS_PER_PERIOD,
+               int(math.ceil((b - a) * fastest / (2 * math.pi) * CELLS_PER_PERIOD)))
+
+
+@njit(cache=True)
+def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
+    """First crossing of delta on (a, b] that switches the contact state (downward if
+    ``in_contact``, upward otherwise); NaN if none. Sign scan, then Illinois."""
+    n_grid = grid_cells(poles, a, b)
+    h = (b - a) / n_grid
+    ta = a
+    da = _delta(ta, t0, poles, residues, powers, p)
+    for i in range(1, n_grid + 1):
+        tb = a + i * h if i < n_grid else b
+        db = _delta(tb, t0, poles, residues, powers, p)
+        if is_switch(da, db, in_contact):
+            if db == 0.0:
+                return tb
+            return _root(t0, poles, residues, powers, p, ta, da, tb, db)
+        ta, da = tb, db
+    return np.nan
+
+
+@njit(cache=True)
+def max_indentation(t0, poles, residues, powers, p, a, b):
+    """max of delta on [a, b]: grid scan, then golden section around the best cell."""
+    n_grid = grid_cells(poles, a, b)
+    h = (b - a) / n_grid
+    best, i_best = -np.inf, 0
+    for i in range(n_grid + 1):
+        d = _delta(a + i * h, t0, poles, residues, powers, p)
+        if d > best:
+            best, i_best = d, i
+    lo = a + max(i_best - 1, 0) * h
+    hi = a + min(i_best + 1, n_grid) * h
+    return max(best, _max(t0, poles, residues, powers, p, lo, hi))
+
+
+# --- the Python-side object -------------------------------------------------------------------
+
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
+
+
+def gauss_legendre(fun, a, b, panel: float = 0.5):
+    """Composite 20-point Gauss-Legendre quadrature of a smooth function on [a, b]."""
+    if b <= a:
+        return 0.0
+    n = max(1, int(math.ceil((b - a) / panel)))
+    edges = np.linspace(a, b, n + 1)
+    mid = 0.5 * (edges[1:] + edges[:-1])
+    half = 0.5 * (edges[1:] - edges[:-1])
+    pts = (mid[:, None] + half[:, None] * _GL_X[None, :]).ravel()
+    vals = fun(pts).reshape(n, -1)
+    return float(np.sum(vals @ _GL_W * half))
+
+
+@dataclass(frozen=True)
+class ClosedForm:
+    """x(t) = Re sum_i r_i (t - t0)^m_i exp(p_i (t - t0)) for t >= t0 (p in 1/time units).
+
+    ``condition``, ``degree`` and ``dropped`` describe the Pade fit that produced it (if any).
+    """
+
+    t0: float
+    poles: np.ndarray  # complex
+    residues: np.ndarray  # complex
+    powers: np.ndarray  # int, multiplicity index m_i (0 for simple poles)
+    condition: float = 1.0
+    degree: tuple = (0, 0)
+    dropped: int = 0
+
+    @classmethod
+    def zero(cls, t0: float) -> ClosedForm:
+        return cls(float(t0), np.zeros(0, complex), np.zeros(0, complex),
+                   np.zeros(0, np.int64))
+
+    @property
+    def simple(self) -> bool:
+        return not np.any(self.powers > 0)
+
+    def __call__(self, t):
+        return self._eval(t, 0)
+
+    def derivative(self, t):
+        return self._eval(t, 1)
+
+    def _eval(self, t, deriv):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        out = np.empty(t.shape)
+        eval_closed_form(self.t0, self.poles, self.residues, self.powers, t, out, deriv)
+        return out
+
+    def integral(self, t):
+        """int_{t0}^{t} x dt'."""
+        return self._integrals(t, False)
+
+    def square_integral(self, t):
+        """int_{t0}^{t} x^2 dt' (quadrature when a pole is repeated)."""
+        return self._integrals(t, True)
+
+    def _integrals(self, t, square):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        if not self.simple:  # t^m e^{pt} terms: Gauss-Legendre on the closed form
+            f = (lambda tt: self(tt) ** 2) if square else self
+            return np.array([gauss_legendre(f, self.t0, ti) for ti in t])
+        out = np.empty(t.shape)
+        exp_sum_integrals(self.t0, self.poles, self.residues, t, out, square)
+        return out
+
+    def samples(self, t, square=True):
+        """(x, x', int_{t0}^t x^2) at every t; the third is None unless ``square``."""
+        t = np.ascontiguousarray(np.atleast_1d(t), dtype=np.float64)
+        if not self.simple:
+            return self(t), self.derivative(t), self.square_integral(t) if square else None
+        val, der, sq = np.empty(t.shape), np.empty(t.shape), np.empty(t.shape)
+        sample_simple(self.t0, self.poles, self.residues, t, val, der, sq, True, square)
+        return val, der, sq if square else None
+
+    def first_switch(self, p, a, b, in_contact):
+        """First contact-switching crossing of delta = u - x on (a, b], or None."""
+        t = first_switch(self.t0, self.poles, self.residues, self.powers, p, a, b, in_contact)
+        return None if math.isnan(t) else float(t)
+
+    def max_indentation(self, p, a, b):
+        return float(max_indentation(self.t0, self.poles, self.residues, self.powers, p, a, b))

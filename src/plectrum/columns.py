@@ -1,0 +1,28 @@
+"""Column layout of the kernels' output arrays: one home for every index.
+
+The numba kernels write plain float arrays; these constants name their columns, and the table
+builders turn them into pandas columns of the same names. ``harvested_energy`` is always the
+load energy Q = int (rho/theta_e) y^2 dt (DESIGN.md "Power and energy"), never the stored E.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "EVENT_COLUMNS", "N_EVENT_COLS", "N_SAMPLE_COLS", "SAMPLE_COLUMNS",
+    "EV_KIND", "EV_T", "EV_PASS", "EV_X", "EV_V", "EV_Y", "EV_IMPULSE", "EV_WORK",
+    "EV_DISSIPATED", "EV_HARVESTED", "EV_MAX_FORCE",
+    "S_X", "S_V", "S_Y", "S_FORCE", "S_IMPULSE", "S_HARVESTED",
+]
+
+# Output samples: one row per requested sample time.
+SAMPLE_COLUMNS = ("x", "v", "y", "force", "impulse", "harvested_energy")
+S_X, S_V, S_Y, S_FORCE, S_IMPULSE, S_HARVESTED = range(len(SAMPLE_COLUMNS))
+N_SAMPLE_COLS = len(SAMPLE_COLUMNS)
+
+# Event log: one row per zone entry/exit and contact start/end, with the state and the
+# running quadratures at that instant (max_force: the peak force of the episode that ends).
+EVENT_COLUMNS = ("kind", "t", "pass_index", "x", "v", "y", "impulse", "work", "dissipated",
+                 "harvested_energy", "max_force")
+(EV_KIND, EV_T, EV_PASS, EV_X, EV_V, EV_Y, EV_IMPULSE, EV_WORK, EV_DISSIPATED, EV_HARVESTED,
+ EV_MAX_FORCE) = range(len(EVENT_COLUMNS))
+N_EVENT_COLS = len(EVENT_COLUMNS)

@@ -1,0 +1,52 @@
+"""The quantities a harvester is judged by, defined once (DESIGN.md "Power and energy").
+
+Load power P = (rho/theta_e) y^2 (dimensionless), harvested energy Q = int P dt, the RMS
+voltage over a window from Q (int y^2 dt = (theta_e/rho) dQ), and the plectrum's impulse on a
+closed-form contact phase. The scalar helpers are jitted so kernels and drivers share them.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError
+
+__all__ = ["closed_form_impulse", "load_power", "rms_from_load_energy", "rms_voltage"]
+
+
+def load_power(y, rho: float, theta_e: float):
+    """Load power P = (rho/theta_e) y^2 (dimensionless)."""
+    return rho / theta_e * np.asarray(y, dtype=float) ** 2
+
+
+@njit(cache=True)
+def rms_from_load_energy(dq, rho, theta_e, duration):
+    """RMS voltage over a window of length ``duration`` that delivered load energy ``dq``."""
+    return math.sqrt(max(dq, 0.0) * theta_e / rho / duration)
+
+
+@njit(cache=True)
+def closed_form_impulse(p, t0, t1, x_integral):
+    """int_{t0}^{t1} kappa (u - x) dt with u = R sin(omega t + phi0) integrated exactly and
+    ``x_integral`` = int_{t0}^{t1} x dt (t1 and x_integral: scalars, or arrays alike)."""
+    om, ph = p[P_OMEGA], p[P_PHI0]
+    u_integral = p[P_R] * (np.cos(om * t0 + ph) - np.cos(om * t1 + ph)) / om
+    return p[P_KAPPA] * (u_integral - x_integral)
+
+
+def rms_voltage(t, harvested, params, window) -> float:
+    """RMS of y over ``window`` = (a, b) from the cumulative load energy Q sampled at t.
+
+    Q is an exact quadrature of the integrator; it is interpolated linearly between samples
+    at the window's ends.
+    """
+    a, b = (float(w) for w in window)
+    if not b > a:
+        raise ParameterError("rms_window", window, "must be (a, b) with b > a")
+    if a < t[0] - 1e-12 or b > t[-1] + 1e-12:
+        raise ParameterError("rms_window", window, f"must lie inside [{t[0]}, {t[-1]}]")
+    dq = np.interp(b, t, harvested) - np.interp(a, t, harvested)
+    return rms_from_load_energy(float(dq), params.rho, params.theta_e, b - a)

@@ -1,0 +1,190 @@
+"""Result objects of the drivers: raw kernel output and the tables built from it.
+
+:class:`Trajectory` holds what one run returned (sample and event arrays, column layout in
+:mod:`plectrum.columns`); :class:`SinglePluck` and :class:`PeriodicPluck` add the summaries the
+CLI and the workflow report. pandas tables are built on demand.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+import pandas as pd
+
+from .columns import (
+    EV_IMPULSE,
+    EV_KIND,
+    EV_MAX_FORCE,
+    EV_PASS,
+    EV_T,
+    EV_V,
+    EV_WORK,
+    EV_X,
+    EV_Y,
+    EVENT_COLUMNS,
+    SAMPLE_COLUMNS,
+)
+from .contact import (
+    CONTACT_GEOMETRIC,
+    CONTACT_LOSS,
+    CONTACT_START,
+    EVENT_NAMES,
+    plectrum_displacement,
+)
+from .metrics import load_power
+from .parameters import Parameters
+
+__all__ = ["EPISODE_COLUMNS", "PeriodicPluck", "SinglePluck", "Trajectory", "contact_episodes",
+           "series_table"]
+
+
+@dataclass
+class Trajectory:
+    """Raw output of one event-loop run: numpy arrays; pandas tables built on demand."""
+
+    params: Parameters
+    method: str
+    t: np.ndarray  # sample times
+    samples: np.ndarray  # columns columns.SAMPLE_COLUMNS
+    events: np.ndarray  # columns columns.EVENT_COLUMNS
+    final_state: np.ndarray
+    t_end: float
+    n_steps: int
+    n_rejected: int
+    closed_forms: dict | None = None  # mdtm only: the phases' ClosedForm objects
+
+    @cached_property
+    def series(self) -> pd.DataFrame:
+        """t, x, v, y, u, force, power, impulse, harvested_energy (cumulative impulse and
+        load energy)."""
+        return series_table(self.params, self.t, self.samples)
+
+    @cached_property
+    def event_table(self) -> pd.DataFrame:
+        ev = pd.DataFrame(self.events, columns=list(EVENT_COLUMNS))
+        ev["kind"] = ev["kind"].astype(int)
+        ev["pass_index"] = ev["pass_index"].astype(int)
+        ev.insert(1, "event", [EVENT_NAMES[k] for k in ev["kind"]])
+        return ev
+
+
+def series_table(params: Parameters, t, samples) -> pd.DataFrame:
+    cols = dict(zip(SAMPLE_COLUMNS, samples.T, strict=True))
+    return pd.DataFrame({
+        "t": t,
+        "x": cols["x"],
+        "v": cols["v"],
+        "y": cols["y"],
+        "u": plectrum_displacement(t, params),
+        "force": cols["force"],
+        "power": load_power(cols["y"], params.rho, params.theta_e),
+        "impulse": cols["impulse"],
+        "harvested_energy": cols["harvested_energy"],
+    })
+
+
+EPISODE_COLUMNS = ("revolution", "start", "end", "ending", "impulse", "work", "max_force",
+                   "release_x", "release_v", "release_y")
+
+
+def contact_episodes(events: np.ndarray) -> dict:
+    """Contact episodes from an event log, as a dict of numpy columns (EPISODE_COLUMNS)."""
+    kinds = events[:, EV_KIND].astype(int)
+    starts = np.flatnonzero(kinds == CONTACT_START)
+    ends = np.flatnonzero((kinds == CONTACT_LOSS) | (kinds == CONTACT_GEOMETRIC))
+    ends = ends[: len(starts)]  # the loop pairs every start with the next end
+    starts = starts[: len(ends)]
+    e, b = events[ends], events[starts]
+    return {
+        "revolution": e[:, EV_PASS].astype(int) + 1,
+        "start": b[:, EV_T],
+        "end": e[:, EV_T],
+        "ending": np.array([EVENT_NAMES[k] for k in kinds[ends]], dtype=object),
+        "impulse": e[:, EV_IMPULSE] - b[:, EV_IMPULSE],
+        "work": e[:, EV_WORK] - b[:, EV_WORK],
+        "max_force": e[:, EV_MAX_FORCE],
+        "release_x": e[:, EV_X],
+        "release_v": e[:, EV_V],
+        "release_y": e[:, EV_Y],
+    }
+
+
+@dataclass
+class SinglePluck:
+    """A single pluck from rest; tau = 0 at first contact (u = 0, rising)."""
+
+    params: Parameters
+    speed: float
+    method: str
+    trajectory: Trajectory
+    episode_columns: dict
+    separation_time: float
+    contact_end: str  # "loss" or "geometric"
+    impulse: float
+    release_state: tuple
+    max_contact_force: float
+    rms_voltage: float
+    rms_window: tuple
+    harvested_energy: float
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def series(self) -> pd.DataFrame:
+        return self.trajectory.series
+
+    @cached_property
+    def episodes(self) -> pd.DataFrame:
+        return pd.DataFrame(self.episode_columns, columns=list(EPISODE_COLUMNS))
+
+    @property
+    def contact_start(self) -> float:
+        return float(self.episode_columns["start"][0])
+
+    def summary(self) -> dict:
+        """The CLI's JSON keys (DESIGN.md)."""
+        return {
+            "separation_time": self.separation_time,
+            "contact_end": self.contact_end,
+            "impulse": self.impulse,
+            "release_displacement": self.release_state[0],
+            "release_velocity": self.release_state[1],
+            "max_contact_force": self.max_contact_force,
+            "rms_voltage": self.rms_voltage,
+            "rms_window": list(self.rms_window),
+            "harvested_energy": self.harvested_energy,
+        }
+
+
+@dataclass
+class PeriodicPluck:
+    """Periodic plucking from rest: series, per-revolution table and contact episodes."""
+
+    params: Parameters
+    zone: str
+    method: str
+    trajectory: Trajectory
+    revolutions: pd.DataFrame
+    episodes: pd.DataFrame
+    rms_voltage: float
+    harvested_energy: float
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def series(self) -> pd.DataFrame:
+        return self.trajectory.series
+
+    @property
+    def plucked_revolutions(self) -> list[int]:
+        return [int(r) for r in self.revolutions.loc[self.revolutions["plucked"], "revolution"]]
+
+    def summary(self) -> dict:
+        plucked = self.revolutions[self.revolutions["plucked"]]
+        return {
+            "plucked_revolutions": self.plucked_revolutions,
+            "impulses": [float(i) for i in plucked["impulse"]],
+            "rms_voltage": self.rms_voltage,
+            "harvested_energy": self.harvested_energy,
+            "revolutions": int(len(self.revolutions)),
+        }

@@ -1,0 +1,37 @@
+"""Scratch arrays of one integration, allocated once per run and shared by its pieces.
+
+A stepper (:mod:`plectrum.rk`, :mod:`plectrum.dtm`) writes its new state to ``s_new`` and the
+step's dense output to ``poly`` (a polynomial in theta = (t' - t)/h per state component); the
+event loop (:mod:`plectrum.engine`) reads them. ``flags`` carries the little state a stepper
+keeps between steps (whether its first stage can be reused, whether the last try failed).
+"""
+
+from __future__ import annotations
+
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from .model import N_STATE
+
+__all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "MAX_POLY", "N_STAGES",
+           "REJECTED", "Workspace", "new_workspace"]
+
+MAX_POLY = 40  # largest number of dense-output coefficients of any stepper
+N_STAGES = 7  # Dormand-Prince stages (the largest stage count of any stepper)
+
+# flags[CARRY]: can the stepper reuse its first stage?
+CARRY, REJECTED = 0, 1
+CARRY_NONE = 0  # no: the right-hand side changed (start, contact switch) -> restart
+CARRY_VALID = 1  # yes: stage 0 holds rhs(t, s)
+CARRY_PENDING = 2  # the last accepted step's final stage is rhs at the new point (FSAL)
+
+Workspace = namedtuple("Workspace", ["s_new", "tmp", "f1", "K", "poly", "X", "Y", "flags"])
+
+
+@njit(cache=True)
+def new_workspace():
+    return Workspace(np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE),
+                     np.empty((N_STAGES, N_STATE)), np.zeros((N_STATE, MAX_POLY)),
+                     np.zeros(MAX_POLY + 2), np.zeros(MAX_POLY + 2), np.zeros(2, np.int64))
