@@ -34,8 +34,8 @@ from .roots import (
 )
 
 __all__ = [
-    "ClosedForm", "REANCHOR", "cf_value", "exp_sum_integrals", "first_switch",
-    "gauss_legendre", "grid_cells", "max_indentation", "sample_simple",
+    "ClosedForm", "REANCHOR", "cf_value", "exp_integral", "exp_sum_integrals", "first_switch",
+    "gauss_legendre", "grid_cells", "max_abs", "max_indentation", "sample_simple",
 ]
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
@@ -282,6 +282,37 @@ def max_indentation(t0, poles, residues, powers, p, a, b):
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
     return max(best, _max(t0, poles, residues, powers, p, lo, hi))
+
+
+@njit(cache=True)
+def _abs_value(t, t0, poles, residues, powers):
+    return abs(cf_value(t0, poles, residues, powers, t, 0))
+
+
+@njit(cache=True)
+def max_abs(t0, poles, residues, powers, a, b):
+    """max |x| on [a, b]: grid scan, then golden section around the best cell."""
+    n_grid = grid_cells(poles, a, b)
+    h = (b - a) / n_grid
+    best, i_best = -1.0, 0
+    for i in range(n_grid + 1):
+        d = _abs_value(a + i * h, t0, poles, residues, powers)
+        if d > best:
+            best, i_best = d, i
+    lo = a + max(i_best - 1, 0) * h
+    hi = a + min(i_best + 1, n_grid) * h
+    c, d = golden_start(lo, hi)
+    fc = _abs_value(c, t0, poles, residues, powers)
+    fd = _abs_value(d, t0, poles, residues, powers)
+    for _ in range(MAX_ITER):
+        if hi - lo < 1e-12 * max(1.0, hi):
+            break
+        lo, hi, c, d, fc, fd, x, is_c = golden_update(lo, hi, c, d, fc, fd)
+        if is_c:
+            fc = _abs_value(x, t0, poles, residues, powers)
+        else:
+            fd = _abs_value(x, t0, poles, residues, powers)
+    return max(best, fc, fd)
 
 
 # --- the Python-side object -------------------------------------------------------------------

@@ -28,7 +28,7 @@ from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameter
 __all__ = [
     "CONTACT_GEOMETRIC", "CONTACT_LOSS", "CONTACT_START", "ENTRY_TOL", "EVENT_NAMES", "ZONES",
     "ZONE_ENTRY", "ZONE_EXIT", "check_zone", "contact_force", "geometric_separation_time",
-    "indentation", "is_switch", "plectrum_displacement", "plectrum_du", "plectrum_u",
+    "indentation", "is_switch", "pass_times", "plectrum_displacement", "plectrum_du", "plectrum_u",
     "starts_at_entry", "zone_half_angle", "zone_passes",
 ]
 
@@ -70,19 +70,26 @@ def zone_passes(params: Parameters, zone: str, t_start: float, n_passes: int):
     check_zone(zone)
     if n_passes < 0:
         raise ParameterError("revolutions", n_passes, "must be >= 0")
-    a = zone_half_angle(params)
-    lo = 0.0 if zone == "rising" else -a
+    entries, exits = np.empty(int(n_passes)), np.empty(int(n_passes))
+    pass_times(params.omega, params.phi0, zone_half_angle(params), zone == "symmetric",
+               float(t_start), entries, exits)
+    return entries, exits
+
+
+@njit(cache=True)
+def pass_times(omega, phi0, a, symmetric, t_start, entries, exits):
+    """The kernel of :func:`zone_passes` (fills entries and exits). phi0 is reduced mod 2 pi
+    first, so any finite phase gives the same passes as its representative in [0, 2 pi)."""
     two_pi = 2.0 * math.pi
-    psi_start = params.omega * t_start + params.phi0
+    ph = phi0 % two_pi
+    lo = -a if symmetric else 0.0
     # first k whose pass ends after t_start
-    k = math.floor((psi_start - a) / two_pi)
-    while (two_pi * k + a - params.phi0) / params.omega <= t_start:
+    k = math.floor((omega * t_start + ph - a) / two_pi)
+    while (two_pi * k + a - ph) / omega <= t_start:
         k += 1
-    ks = k + np.arange(n_passes)
-    entry = (two_pi * ks + lo - params.phi0) / params.omega
-    exit_ = (two_pi * ks + a - params.phi0) / params.omega
-    entry = np.maximum(entry, t_start)
-    return entry.astype(np.float64), exit_.astype(np.float64)
+    for i in range(entries.shape[0]):
+        entries[i] = max((two_pi * (k + i) + lo - ph) / omega, t_start)
+        exits[i] = (two_pi * (k + i) + a - ph) / omega
 
 
 # --- numba predicates used inside the event loop ------------------------------------------

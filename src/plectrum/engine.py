@@ -61,7 +61,8 @@ from .roots import (
 )
 from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, new_workspace
 
-__all__ = ["STATUS_EVENT_CAPACITY", "STATUS_MESSAGES", "STATUS_OK", "Options", "run"]
+__all__ = ["MAX_STEPS", "N_CHECK", "STATUS_EVENT_CAPACITY", "STATUS_MESSAGES", "STATUS_OK",
+           "Options", "run"]
 
 STATUS_OK, STATUS_MAX_STEPS, STATUS_EVENT_CAPACITY, STATUS_STEP_TOO_SMALL = range(4)
 STATUS_MESSAGES = ("ok", "maximum number of steps reached", "event log full",
@@ -70,6 +71,8 @@ STATUS_MESSAGES = ("ok", "maximum number of steps reached", "event log full",
 LANDING_SLACK = 1.01  # a step ending within 1 % of a boundary is stretched onto it
 MIN_STEP = 1e-14  # relative to max(1, |t|)
 NEWTON_ITERS = 5
+N_CHECK = 8  # sign checks of delta per step inside a zone
+MAX_STEPS = 50_000_000
 
 # Solver settings passed to run() as one tuple.
 Options = namedtuple("Options", ["rtol", "atol", "n_check", "max_steps"])

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 from numba import njit, prange
 
-from .closedform import exp_integral, first_switch, max_indentation, sample_simple
+from .closedform import exp_integral, first_switch, max_abs, max_indentation, sample_simple
 from .columns import (
     EV_KIND,
     EV_MAX_FORCE,
@@ -215,14 +215,39 @@ def _advance(p, ph_t0, q, Rz, contact, s_start, t1, t_samples, isamp, samples):
     return s, hi
 
 
+FREE_WINDOW = 2.0 * math.pi  # release phases: max |x| searched one natural period at a time
+
+
 @njit(cache=True)
-def _run(p, sys, entries, exits, t_end, t_samples, samples, events):
-    """From rest at t = 0 through the passes to t_end. Returns (n_events, final state)."""
+def _phase_max_abs_x(p, t0, q, Rz, contact, t1):
+    """max |x| over the phase [t0, t1]. A release only loses energy, and |x| <= sqrt(2 E)
+    (gamma = 0), so its search stops once that bound falls below the maximum found."""
+    powers = np.zeros(q.shape[0], np.int64)
+    if contact:
+        return max_abs(t0, q, Rz[0], powers, t0, t1)
+    best = 0.0
+    a = t0
+    z = np.empty(3)
+    while a < t1:
+        b = min(a + FREE_WINDOW, t1)
+        best = max(best, max_abs(t0, q, Rz[0], powers, a, b))
+        _state_at(t0, q, Rz, b, z)
+        if 2.0 * (0.5 * z[0] ** 2 + 0.5 * z[1] ** 2 + 0.5 * z[2] ** 2 / p[P_THETA]) <= best**2:
+            break
+        a = b
+    return best
+
+
+@njit(cache=True)
+def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x=False):
+    """From rest at t = 0 through the passes to t_end. Returns (n_events, final state,
+    max |x| over the run if ``track_x`` else NaN)."""
     s = np.zeros(N_STATE)  # state and quadratures at the start of the current phase
     t0 = 0.0
     q, Rz = _release_phase(sys, s[:3].copy())
     isamp = 0
     n_ev = 0
+    x_max = 0.0 if track_x else np.nan
     for k in range(entries.shape[0]):
         t_in = entries[k]
         if t_in >= t_end:
@@ -236,6 +261,8 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events):
             start = first_switch(t0, q, Rz[0], np.zeros(q.shape[0], np.int64), p, t_in, t_out,
                                  False)
         while not math.isnan(start):
+            if track_x:
+                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, start))
             s, isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples)
             n_ev = _log(events, n_ev, CONTACT_START, start, k, s, 0.0)
             t0 = start
@@ -245,6 +272,8 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events):
             kind = CONTACT_GEOMETRIC if math.isnan(end) else CONTACT_LOSS
             end = t_out if math.isnan(end) else end
             peak = p[P_KAPPA] * max_indentation(t0, q, Rz[0], powers, p, t0, end)
+            if track_x:
+                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, True, end))
             s, isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples)
             n_ev = _log(events, n_ev, kind, end, k, s, peak)
             t0 = end
@@ -254,8 +283,10 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events):
             start = first_switch(t0, q, Rz[0], np.zeros(3, np.int64), p, t0, t_out, False)
         s_out, isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples)
         n_ev = _log(events, n_ev, ZONE_EXIT, t_out, k, s_out, 0.0)
+    if track_x:
+        x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, t_end))
     s_fin, isamp = _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples)
-    return n_ev, s_fin
+    return n_ev, s_fin, x_max
 
 
 def exact_run(params, entries, exits, t_end, t_samples):
@@ -268,8 +299,8 @@ def exact_run(params, entries, exits, t_end, t_samples):
     capacity = 8 * (len(entries) + 1)
     while True:
         events = np.zeros((capacity, N_EVENT_COLS))
-        n_ev, final = _run(params.kernel_array(), sys, entries, exits, float(t_end), t_samples,
-                           samples, events)
+        n_ev, final, _ = _run(params.kernel_array(), sys, entries, exits, float(t_end),
+                              t_samples, samples, events)
         if n_ev <= capacity:
             break
         capacity = 2 * n_ev
@@ -289,8 +320,8 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     entries = np.zeros(1)
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
     events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
-    n_ev, final = _run(p, sys, entries, exits, t_end, _NO_SAMPLES,
-                       np.zeros((0, N_SAMPLE_COLS)), events)
+    n_ev, final, _ = _run(p, sys, entries, exits, t_end, _NO_SAMPLES,
+                          np.zeros((0, N_SAMPLE_COLS)), events)
     out[:] = np.nan
     if n_ev > SWEEP_EVENTS:
         return
@@ -344,7 +375,7 @@ def _series(p, sys, w_d, t, x_out, y_out):
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
     samples = np.empty((t.shape[0], N_SAMPLE_COLS))
     events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
-    n_ev, _ = _run(p, sys, entries, exits, t[-1], t, samples, events)
+    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, samples, events)
     x_out[:] = samples[:, S_X]
     y_out[:] = samples[:, S_Y]
     for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):

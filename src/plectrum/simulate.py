@@ -31,7 +31,6 @@ STEPPERS = {"rk": (rk.dp_prepare, rk.dp_stepper_step),
             "taylor": (dtm.taylor_prepare, dtm.taylor_stepper_step)}
 DEFAULT_RTOL = 1e-10
 DEFAULT_ATOL = 1e-12
-N_CHECK = 8  # sign checks of delta per step inside a zone
 
 
 class SimulationError(RuntimeError):
@@ -53,13 +52,13 @@ def _check_positive(name, value):
 
 def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0=None,
               t0: float = 0.0, method: str = "rk", rtol: float = DEFAULT_RTOL,
-              atol: float = DEFAULT_ATOL, max_steps: int = 50_000_000) -> Trajectory:
+              atol: float = DEFAULT_ATOL, max_steps: int = engine.MAX_STEPS) -> Trajectory:
     """Integrate through the given zone passes and sample at ``t_samples`` (sorted)."""
     _check_method(method)
     if method not in STEPPERS:
         raise ParameterError("method", method, "has no event-loop stepper; use plectrum.mdtm")
     prepare, step = STEPPERS[method]
-    opts = engine.Options(float(rtol), float(atol), N_CHECK, int(max_steps))
+    opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, int(max_steps))
     for name, tol in (("rtol", rtol), ("atol", atol)):
         _check_positive(name, tol)
     p = params.kernel_array()

@@ -1,0 +1,162 @@
+"""Periodic plucking of many parameter sets in one numba call: what design maps need.
+
+:func:`periodic_batch` runs cells (omega_c, w_d_c) from rest for ``revolutions`` passes,
+exactly as :func:`plectrum.periodic_pluck` does for one (same pass times, same end time, the
+same kernels), and returns per-pass and per-cell summaries, no series. gamma = 0 uses the exact
+method (:mod:`plectrum.linear`), any other gamma the Taylor stepper. Cells run under ``prange``;
+each is computed alone, so results do not depend on the number of threads.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from . import dtm, engine
+from .columns import (
+    EV_HARVESTED,
+    EV_IMPULSE,
+    EV_KIND,
+    EV_MAX_FORCE,
+    EV_PASS,
+    N_EVENT_COLS,
+    N_SAMPLE_COLS,
+)
+from .contact import (
+    CONTACT_GEOMETRIC,
+    CONTACT_LOSS,
+    CONTACT_START,
+    ZONE_ENTRY,
+    check_zone,
+    pass_times,
+)
+from .linear import _run as exact_kernel
+from .linear import system
+from .model import I_LOAD, I_WORK, N_STATE
+from .parameters import P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+
+__all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch"]
+
+BATCH_METHODS = ("auto", "exact", "taylor")
+PER_PASS = ("plucked", "n_contacts", "impulse", "max_force", "pass_harvested_energy")
+PER_CELL = ("work", "harvested_energy", "max_displacement", "t_end", "ok")
+EVENTS_PER_PASS = 16  # event rows per pass (2 zone + 2 per contact episode); more -> ok = 0
+
+
+@njit(cache=True)
+def _pass_table(events, n_ev, final, per_pass):
+    """Per-pass summaries from an event log (the rows of periodic_pluck's revolutions table):
+    plucked, contacts, impulse, peak force, load energy between successive zone entries."""
+    n_pass = per_pass.shape[0]
+    entry_q = np.full(n_pass + 1, np.nan)
+    entry_q[n_pass] = final[I_LOAD]
+    per_pass[:, :] = 0.0
+    i_start = 0.0
+    for r in range(n_ev):
+        kind, k = int(events[r, EV_KIND]), int(events[r, EV_PASS])
+        if kind == ZONE_ENTRY:
+            entry_q[k] = events[r, EV_HARVESTED]
+        elif kind == CONTACT_START:
+            per_pass[k, 0] = 1.0
+            per_pass[k, 1] += 1.0
+            i_start = events[r, EV_IMPULSE]
+        elif kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
+            per_pass[k, 2] += events[r, EV_IMPULSE] - i_start
+            per_pass[k, 3] = max(per_pass[k, 3], events[r, EV_MAX_FORCE])
+    for k in range(n_pass):
+        per_pass[k, 4] = entry_q[k + 1] - entry_q[k]
+
+
+@njit(cache=True)
+def _cell_passes(p, w_d, symmetric, revolutions):
+    entries, exits = np.empty(revolutions), np.empty(revolutions)
+    pass_times(p[P_OMEGA], p[P_PHI0], math.asin(w_d / p[P_R]), symmetric, 0.0,
+               entries, exits)
+    t_end = exits[-1] + 0.5 * (2.0 * math.pi / p[P_OMEGA])
+    return entries, exits, t_end
+
+
+@njit(cache=True, parallel=True)
+def _exact_batch(p_base, sys, omega, w_d, symmetric, revolutions, per_pass, per_cell):
+    no_t = np.zeros(0)
+    no_samples = np.zeros((0, N_SAMPLE_COLS))
+    for c in prange(omega.shape[0]):
+        p = p_base.copy()
+        p[P_OMEGA] = omega[c]
+        entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
+        events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
+        n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, no_t, no_samples,
+                                          events, True)
+        _finish_cell(events, n_ev, final, x_max, t_end, per_pass[c], per_cell[c])
+
+
+@njit(cache=True, parallel=True)
+def _taylor_batch(p_base, omega, w_d, symmetric, revolutions, opts, per_pass, per_cell):
+    no_t = np.zeros(0)
+    no_samples = np.zeros((0, N_SAMPLE_COLS))
+    for c in prange(omega.shape[0]):
+        p = p_base.copy()
+        p[P_OMEGA] = omega[c]
+        entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
+        events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
+        final = np.empty(N_STATE)
+        status, n_ev, _, _ = engine.run(dtm.taylor_prepare, dtm.taylor_stepper_step, opts, p,
+                                        np.zeros(N_STATE), 0.0, t_end, entries, exits, no_t,
+                                        no_samples, events, final)
+        if status != engine.STATUS_OK:
+            n_ev = events.shape[0] + 1  # flags the cell
+        _finish_cell(events, n_ev, final, np.nan, t_end, per_pass[c], per_cell[c])
+
+
+@njit(cache=True)
+def _finish_cell(events, n_ev, final, x_max, t_end, per_pass, per_cell):
+    per_cell[0] = final[I_WORK]
+    per_cell[1] = final[I_LOAD]
+    per_cell[2] = x_max
+    per_cell[3] = t_end
+    per_cell[4] = 1.0 if n_ev <= events.shape[0] else 0.0
+    if per_cell[4] == 1.0:
+        _pass_table(events, n_ev, final, per_pass)
+    else:
+        per_pass[:, :] = np.nan
+
+
+def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising",
+                   method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12) -> dict:
+    """Periodic plucking from rest for every cell (omega[c], w_d[c]) at the base's other
+    parameters. Returns a dict of arrays: PER_PASS names -> (n_cells, revolutions), PER_CELL
+    names -> (n_cells,). ``max_displacement`` (max |x| over the run) is computed by the exact
+    method only (NaN for taylor); ``ok`` is 0 for a cell whose run failed or whose passes had
+    more than EVENTS_PER_PASS/2 - 1 contacts each (its per-pass rows are NaN).
+    """
+    zone = check_zone(zone)
+    if method not in BATCH_METHODS:
+        raise ParameterError("method", method, f"must be one of {', '.join(BATCH_METHODS)}")
+    if method == "auto":
+        method = "exact" if base.gamma == 0.0 else "taylor"
+    omega = np.ascontiguousarray(omega, dtype=np.float64).ravel()
+    w_d = np.ascontiguousarray(np.broadcast_to(w_d, omega.shape), dtype=np.float64)
+    if omega.size and not (np.all(np.isfinite(omega)) and np.all(omega > 0)):
+        raise ParameterError("omega", omega, "needs finite values > 0")
+    if w_d.size and not (np.all(np.isfinite(w_d)) and np.all(w_d > 0)
+                         and np.all(w_d < base.R)):
+        raise ParameterError("w_d", w_d, f"needs 0 < w_d < R = {base.R}")
+    revolutions = int(revolutions)
+    if revolutions < 1:
+        raise ParameterError("revolutions", revolutions, "must be >= 1")
+    per_pass = np.zeros((omega.size, revolutions, len(PER_PASS)))
+    per_cell = np.zeros((omega.size, len(PER_CELL)))
+    p = base.kernel_array()
+    symmetric = zone == "symmetric"
+    if method == "exact":
+        _exact_batch(p, system(base), omega, w_d, symmetric, revolutions, per_pass, per_cell)
+    else:
+        opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, engine.MAX_STEPS)
+        _taylor_batch(p, omega, w_d, symmetric, revolutions, opts, per_pass, per_cell)
+    out = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
+    out["plucked"] = out["plucked"] == 1.0
+    out.update({name: per_cell[:, i] for i, name in enumerate(PER_CELL)})
+    out["ok"] = out["ok"] == 1.0
+    return out

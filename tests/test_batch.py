@@ -1,0 +1,72 @@
+"""The batch periodic API against single periodic runs, and the exact method's re-contacts."""
+
+import numpy as np
+import pytest
+
+import plectrum
+from plectrum.batch import periodic_batch
+
+
+@pytest.mark.parametrize("zone", ["rising", "symmetric"])
+def test_exact_batch_equals_periodic_pluck(zone):
+    """Same kernels, same pass times: per-pass rows are bit-identical to periodic_pluck's."""
+    base = plectrum.baseline()
+    omegas = [0.01, 0.05, 0.17]
+    batch = periodic_batch(base, omegas, 3.0, 5, zone=zone)
+    assert batch["ok"].all()
+    for i, om in enumerate(omegas):
+        run = plectrum.periodic_pluck(base, om, 5, zone=zone, method="exact")
+        rev = run.revolutions
+        np.testing.assert_array_equal(batch["plucked"][i], rev["plucked"].to_numpy())
+        np.testing.assert_array_equal(batch["impulse"][i], rev["impulse"].to_numpy())
+        np.testing.assert_array_equal(batch["max_force"][i], rev["max_force"].to_numpy())
+        np.testing.assert_array_equal(batch["pass_harvested_energy"][i],
+                                      rev["harvested_energy"].to_numpy())
+        assert batch["harvested_energy"][i] == run.harvested_energy
+        assert batch["t_end"][i] == run.stats["t_end"]
+        # max |x| by closed-form search >= every sample, and within the sampling error of a
+        # unit-frequency oscillation sampled every dt: 1 - cos(dt/2) <= dt^2/8
+        x = np.abs(run.series["x"].to_numpy())
+        dt = run.series["t"].iloc[1] - run.series["t"].iloc[0]
+        assert x.max() <= batch["max_displacement"][i] <= x.max() * (1 + 1.5 * dt**2 / 8)
+
+
+def test_batch_is_independent_of_cell_order_and_count():
+    base = plectrum.baseline()
+    om = np.array([0.02, 0.05, 0.11, 0.17])
+    wd = np.array([1.0, 3.0, 5.0, 2.0])
+    all_cells = periodic_batch(base, om, wd, 6)
+    for i in range(4):
+        one = periodic_batch(base, om[i:i + 1], wd[i:i + 1], 6)
+        for key, arr in one.items():
+            np.testing.assert_array_equal(arr[0], all_cells[key][i])
+
+
+def test_taylor_batch_matches_periodic_pluck():
+    base = plectrum.baseline(gamma=0.01)
+    batch = periodic_batch(base, [0.05, 0.17], 3.0, 5)
+    for i, om in enumerate([0.05, 0.17]):
+        run = plectrum.periodic_pluck(base, om, 5, method="taylor")
+        np.testing.assert_array_equal(batch["plucked"][i], run.revolutions["plucked"])
+        np.testing.assert_allclose(batch["impulse"][i], run.revolutions["impulse"],
+                                   rtol=1e-12, atol=1e-12)
+        assert np.isnan(batch["max_displacement"][i])
+
+
+def test_six_episode_recontact_through_all_four_methods():
+    """v_p = 0.5: the plectrum catches the beam six times in one pass; every method agrees."""
+    base = plectrum.baseline()
+    runs = {m: plectrum.single_pluck(base, 0.5, t_end=10.0, method=m, rtol=1e-12, atol=1e-14)
+            for m in ("rk", "taylor", "mdtm", "exact")}
+    ref = runs["rk"].episodes
+    assert len(ref) == 6
+    for m, r in runs.items():
+        assert len(r.episodes) == 6, m
+        np.testing.assert_allclose(r.episodes["start"], ref["start"], atol=5e-9, err_msg=m)
+        np.testing.assert_allclose(r.episodes["end"], ref["end"], atol=5e-9, err_msg=m)
+        np.testing.assert_allclose(r.episodes["impulse"], ref["impulse"], rtol=1e-7, err_msg=m)
+
+
+def test_exact_method_refuses_nonlinear_stiffness():
+    with pytest.raises(plectrum.ParameterError, match="gamma"):
+        plectrum.single_pluck(plectrum.baseline(gamma=0.01), 24.0, method="exact")
