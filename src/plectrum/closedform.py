@@ -10,9 +10,10 @@ This module knows nothing about where the poles came from.
   sample costs one complex multiply per pole, z_{k+1} = z_k e^{p dt}, re-anchored with an exact
   exponential every ``REANCHOR`` samples so rounding stays below ~1e-13;
 * :func:`exp_sum_integrals` -- int x dt and int x^2 dt in closed form;
-* :func:`first_switch` / :func:`max_indentation` -- the first crossing of delta = u - x that
-  switches the contact state (:func:`plectrum.contact.is_switch`) and the largest delta (peak
-  force) on an interval, by a sign scan and :mod:`plectrum.roots`.
+* :func:`first_switch` / :func:`max_indentation` / :func:`max_abs` -- the first crossing of
+  delta = u - x that switches the contact state (:func:`plectrum.contact.is_switch`), the
+  largest delta (peak force) and the largest |x| on an interval: a sign scan, then Illinois
+  (:mod:`plectrum.roots`) on the function or on its derivative, both in closed form.
 """
 
 from __future__ import annotations
@@ -23,15 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .contact import is_switch, plectrum_u
-from .roots import (
-    MAX_ITER,
-    bracket_small,
-    golden_start,
-    golden_update,
-    illinois_update,
-    secant_point,
-)
+from .contact import is_switch, plectrum_du, plectrum_u
+from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 
 __all__ = [
     "ClosedForm", "REANCHOR", "cf_value", "exp_integral", "exp_sum_integrals", "first_switch",
@@ -223,20 +217,43 @@ def _root(t0, poles, residues, powers, p, a, fa, b, fb):
 
 
 @njit(cache=True)
-def _max(t0, poles, residues, powers, p, a, b):
-    """max of delta on [a, b] (unimodal there), by golden section."""
-    c, d = golden_start(a, b)
-    fc = _delta(c, t0, poles, residues, powers, p)
-    fd = _delta(d, t0, poles, residues, powers, p)
+def _ddelta(t, t0, poles, residues, powers, p):
+    """d delta / dt = u' - x'."""
+    return plectrum_du(t, p) - cf_value(t0, poles, residues, powers, t, 1)
+
+
+@njit(cache=True)
+def _peak(t0, poles, residues, powers, p, lo, hi, row_abs):
+    """The largest delta (or |x| if ``row_abs``) on [lo, hi], a bracket around the best grid
+    point: where the derivative changes sign inside it, its root (Illinois), else an end."""
+    if row_abs:
+        s_lo = cf_value(t0, poles, residues, powers, lo, 1)
+        s_hi = cf_value(t0, poles, residues, powers, hi, 1)
+        sign = 1.0 if cf_value(t0, poles, residues, powers, 0.5 * (lo + hi), 0) >= 0 else -1.0
+        f_lo, f_hi = sign * s_lo, sign * s_hi
+    else:
+        f_lo = _ddelta(lo, t0, poles, residues, powers, p)
+        f_hi = _ddelta(hi, t0, poles, residues, powers, p)
+        sign = 1.0
+    if not (f_lo > 0.0 > f_hi):
+        return -np.inf  # monotone in the bracket: the grid already holds its maximum
+    side = 0
+    a, fa, b, fb = lo, f_lo, hi, f_hi
     for _ in range(MAX_ITER):
-        if b - a < 1e-14 * max(1.0, b):
-            break
-        a, b, c, d, fc, fd, x, is_c = golden_update(a, b, c, d, fc, fd)
-        if is_c:
-            fc = _delta(x, t0, poles, residues, powers, p)
+        c = secant_point(a, fa, b, fb)
+        if row_abs:
+            fc = sign * cf_value(t0, poles, residues, powers, c, 1)
         else:
-            fd = _delta(x, t0, poles, residues, powers, p)
-    return max(fc, fd)
+            fc = _ddelta(c, t0, poles, residues, powers, p)
+        if fc == 0.0:
+            break
+        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
+        if bracket_small(a, b, 4e-16):
+            break
+    c = secant_point(a, fa, b, fb)
+    if row_abs:
+        return abs(cf_value(t0, poles, residues, powers, c, 0))
+    return _delta(c, t0, poles, residues, powers, p)
 
 
 @njit(cache=True)
@@ -281,7 +298,7 @@ def max_indentation(t0, poles, residues, powers, p, a, b):
             best, i_best = d, i
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
-    return max(best, _max(t0, poles, residues, powers, p, lo, hi))
+    return max(best, _peak(t0, poles, residues, powers, p, lo, hi, False))
 
 
 @njit(cache=True)
@@ -301,18 +318,7 @@ def max_abs(t0, poles, residues, powers, a, b):
             best, i_best = d, i
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
-    c, d = golden_start(lo, hi)
-    fc = _abs_value(c, t0, poles, residues, powers)
-    fd = _abs_value(d, t0, poles, residues, powers)
-    for _ in range(MAX_ITER):
-        if hi - lo < 1e-12 * max(1.0, hi):
-            break
-        lo, hi, c, d, fc, fd, x, is_c = golden_update(lo, hi, c, d, fc, fd)
-        if is_c:
-            fc = _abs_value(x, t0, poles, residues, powers)
-        else:
-            fd = _abs_value(x, t0, poles, residues, powers)
-    return max(best, fc, fd)
+    return max(best, _peak(t0, poles, residues, powers, np.zeros(0), lo, hi, True))
 
 
 # --- the Python-side object -------------------------------------------------------------------

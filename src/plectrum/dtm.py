@@ -25,16 +25,22 @@ from numba import njit
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
 from .parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA
 
+# 1/k for k = 1.. (a division costs ~20 multiplies; the recurrences need many per step)
+INV = 1.0 / np.arange(1, 64, dtype=np.float64)
+
 
 @njit(cache=True)
 def plectrum_coefficients(t0, h, n, p, out):
     """U~(k), k = 0..n-1, of u = R sin(omega t + phi0) about t0 in the scaled time."""
     wh = p[P_OMEGA] * h
     base = p[P_OMEGA] * t0 + p[P_PHI0]
+    sb, cb = math.sin(base), math.cos(base)
     c = p[P_R]
     for k in range(n):
-        out[k] = c * math.sin(base + 0.5 * k * math.pi)
-        c *= wh / (k + 1)
+        # sin(base + k pi/2) cycles through sin, cos, -sin, -cos
+        r = k % 4
+        out[k] = c * (sb if r == 0 else cb if r == 1 else -sb if r == 2 else -cb)
+        c *= wh * INV[k]
 
 
 @njit(cache=True)
@@ -56,29 +62,37 @@ def _series_with_forcing(x0, v0, y0, h, n, in_contact, p, U, X, Y):
     X[0] = x0
     X[1] = v0 * h
     Y[0] = y0
-    kc = kap if in_contact else 0.0
     for k in range(n):
-        # Cauchy products up to index k (X~ known to k + 1)
-        q = 0.0
-        for r in range(k + 1):
-            q += X[r] * X[k - r]
-        Q[k] = q
         c3 = 0.0
-        for r in range(k + 1):
-            c3 += Q[r] * X[k - r]
-        f = kc * (U[k] - X[k])
+        if gam != 0.0:  # Cauchy products up to index k (X~ known to k + 1)
+            Q[k] = cauchy_square(X, k)
+            c3 = cauchy(Q, X, k)
+        f = kap * (U[k] - X[k]) if in_contact else 0.0
         X[k + 2] = (-eta * h * (k + 1) * X[k + 1]
-                    + h * h * (-X[k] + Y[k] - gam * c3 + f)) / ((k + 1) * (k + 2))
-        Y[k + 1] = (-rho * h * Y[k] - th * (k + 1) * X[k + 1]) / (k + 1)
+                    + h * h * (-X[k] + Y[k] - gam * c3 + f)) * INV[k] * INV[k + 1]
+        Y[k + 1] = (-rho * h * Y[k] - th * (k + 1) * X[k + 1]) * INV[k]
     # last voltage coefficient (needs X~(n+1), now known)
-    Y[n + 1] = (-rho * h * Y[n] - th * (n + 1) * X[n + 1]) / (n + 1)
+    Y[n + 1] = (-rho * h * Y[n] - th * (n + 1) * X[n + 1]) * INV[n]
 
 
 @njit(cache=True)
 def cauchy(a, b, k):
+    """Coefficient k of the product of two series."""
     acc = 0.0
     for r in range(k + 1):
         acc += a[r] * b[k - r]
+    return acc
+
+
+@njit(cache=True)
+def cauchy_square(a, k):
+    """Coefficient k of the square of a series (each cross term once, doubled)."""
+    acc = 0.0
+    for r in range((k + 1) // 2):
+        acc += a[r] * a[k - r]
+    acc *= 2.0
+    if k % 2 == 0:
+        acc += a[k // 2] * a[k // 2]
     return acc
 
 
@@ -89,14 +103,17 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly):
     poly[j, k] is the coefficient of theta^k. The quadratures (impulse, work, dissipation,
     load energy) follow from Cauchy products of the same series.
     """
-    U = np.empty(n + 2)
-    plectrum_coefficients(t0, h, n + 2, p, U)
+    U = np.zeros(n + 2)
+    if in_contact:  # the plectrum acts only in contact
+        plectrum_coefficients(t0, h, n + 2, p, U)
     _series_with_forcing(s[IX], s[IV], s[IY], h, n, in_contact, p, U, X, Y)
     V = np.empty(n + 1)
-    F = np.empty(n + 1)
+    F = np.zeros(n + 1)
+    inv_h = 1.0 / h
     for k in range(n + 1):
-        V[k] = (k + 1) * X[k + 1] / h
-        F[k] = p[P_KAPPA] * (U[k] - X[k]) if in_contact else 0.0
+        V[k] = (k + 1) * X[k + 1] * inv_h
+        if in_contact:
+            F[k] = p[P_KAPPA] * (U[k] - X[k])
     for k in range(n + 1):
         poly[IX, k] = X[k]
         poly[IV, k] = V[k]
@@ -107,10 +124,11 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly):
     poly[I_LOAD, 0] = s[I_LOAD]
     ratio = p[P_RHO] / p[P_THETA]
     for k in range(n):
-        poly[I_IMPULSE, k + 1] = h * F[k] / (k + 1)
-        poly[I_WORK, k + 1] = h * cauchy(F, V, k) / (k + 1)
-        poly[I_DISS, k + 1] = h * p[P_ETA] * cauchy(V, V, k) / (k + 1)
-        poly[I_LOAD, k + 1] = h * ratio * cauchy(Y, Y, k) / (k + 1)
+        hk = h * INV[k]
+        poly[I_IMPULSE, k + 1] = hk * F[k]
+        poly[I_WORK, k + 1] = hk * cauchy(F, V, k) if in_contact else 0.0
+        poly[I_DISS, k + 1] = hk * p[P_ETA] * cauchy_square(V, k)
+        poly[I_LOAD, k + 1] = hk * ratio * cauchy_square(Y, k)
     return n + 1
 
 
@@ -167,9 +185,9 @@ def taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
         for j in range(N_STATE):
             poly[j, k] *= scale
         scale *= h_done
-    for j in range(N_STATE):  # the polynomial at theta = 1
+    for j in range(N_STATE):  # the polynomial at theta = 1, smallest terms first
         acc = 0.0
         for k in range(n_coef - 1, -1, -1):
-            acc = acc * 1.0 + poly[j, k]
+            acc += poly[j, k]
         ws.s_new[j] = acc
     return 0.0, n_coef, h_done, h_nat
