@@ -13,6 +13,8 @@ import pandas as pd
 from .parameters import Parameters
 from .simulate import single_pluck
 
+__all__ = ["REF_ATOL", "REF_RTOL", "error_study", "usable_horizon"]
+
 REF_RTOL, REF_ATOL = 1e-13, 1e-15
 
 

@@ -25,6 +25,10 @@ from numba import njit
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
 from .parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA
 
+__all__ = ["INV", "MAX_ORDER", "MIN_ORDER", "cauchy", "cauchy_square", "dtm_series",
+           "natural_step", "plectrum_coefficients", "taylor_order", "taylor_poly",
+           "taylor_prepare", "taylor_stepper_step"]
+
 # 1/k for k = 1.. (a division costs ~20 multiplies; the recurrences need many per step)
 INV = 1.0 / np.arange(1, 64, dtype=np.float64)
 

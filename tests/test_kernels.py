@@ -1,0 +1,105 @@
+"""Unit tests of the small numerical pieces: the DP5 and Taylor steppers on a linear ODE with
+a known solution, and the root-finding updates of plectrum.roots."""
+
+import math
+
+import numpy as np
+import pytest
+from numba import njit
+from scipy.linalg import expm
+
+import plectrum
+from plectrum import dtm, rk, roots
+from plectrum.workspace import CARRY, CARRY_NONE, CARRY_PENDING, new_workspace
+
+BASE = plectrum.baseline()
+FREE = np.array([[0, 1, 0], [-1, -BASE.eta, 1], [0, -BASE.theta_e, -BASE.rho]])
+S0 = np.array([1.0, -0.3, 0.05, 0, 0, 0, 0])
+
+
+def _fixed_steps(stepper, n, t_end=2.0):
+    """n equal steps of the free (release, gamma = 0) system from S0; returns x, v, y."""
+    p = BASE.kernel_array()
+    ws = new_workspace()
+    prepare, step = stepper
+    s = S0.copy()
+    h = t_end / n
+    ws.flags[CARRY] = CARRY_NONE
+    for i in range(n):
+        prepare(i * h, s, h, False, p, ws, 1e-3, 1e-3, t_end)
+        _, _, h_done, _ = step(i * h, s, h, False, p, ws, 1e-3, 1e-3)
+        assert h_done == h
+        s = ws.s_new.copy()
+        ws.flags[CARRY] = CARRY_PENDING  # as the event loop does after an accepted step
+    return s[:3]
+
+
+def test_dp5_converges_at_fifth_order():
+    exact = expm(FREE * 2.0) @ S0[:3]
+    errs = [np.max(np.abs(_fixed_steps((rk.dp_prepare, rk.dp_stepper_step), n) - exact))
+            for n in (20, 40, 80)]
+    orders = [math.log2(errs[i] / errs[i + 1]) for i in range(2)]
+    assert all(4.7 < o < 5.5 for o in orders), orders
+
+
+def test_dp5_dense_output_is_fourth_order_inside_a_step():
+    p = BASE.kernel_array()
+    ws = new_workspace()
+    errs = []
+    for h in (0.2, 0.1):
+        ws.flags[CARRY] = CARRY_NONE
+        rk.dp_prepare(0.0, S0, h, False, p, ws, 1e-3, 1e-3, 1.0)
+        _, n_coef, _, _ = rk.dp_stepper_step(0.0, S0, h, False, p, ws, 1e-3, 1e-3)
+        theta = 0.37
+        x = sum(ws.poly[0, k] * theta**k for k in range(n_coef))
+        errs.append(abs(x - (expm(FREE * theta * h) @ S0[:3])[0]))
+    assert 4.5 < math.log2(errs[0] / errs[1]) < 6.0  # local error h^5 of a 4th-order interpolant
+
+
+def test_taylor_step_is_exact_to_its_tolerance():
+    """One Taylor step of its own (Jorba-Zou) size: error <= 1e-12 against expm."""
+    p = BASE.kernel_array()
+    ws = new_workspace()
+    _, _, h, _ = dtm.taylor_stepper_step(0.0, S0, 10.0, False, p, ws, 1e-12, 1e-12)
+    assert 0.2 < h < 2.0  # order ~15 on a unit-frequency oscillator
+    np.testing.assert_allclose(ws.s_new[:3], expm(FREE * h) @ S0[:3], atol=1e-12)
+
+
+@njit(cache=True)
+def _cos_root(a, b):
+    fa, fb = math.cos(a), math.cos(b)
+    side = 0
+    n = 0
+    for _ in range(roots.MAX_ITER):
+        c = roots.secant_point(a, fa, b, fb)
+        fc = math.cos(c)
+        n += 1
+        if fc == 0.0:
+            return c, n
+        a, fa, b, fb, side = roots.illinois_update(a, fa, b, fb, side, c, fc)
+        if roots.bracket_small(a, b, 4e-16):
+            break
+    return roots.secant_point(a, fa, b, fb), n
+
+
+@njit(cache=True)
+def _golden_peak(a, b, x0):
+    c, d = roots.golden_start(a, b)
+    fc, fd = -(c - x0) ** 2, -(d - x0) ** 2
+    while b - a > 1e-10:
+        a, b, c, d, fc, fd, x, is_c = roots.golden_update(a, b, c, d, fc, fd)
+        if is_c:
+            fc = -(x - x0) ** 2
+        else:
+            fd = -(x - x0) ** 2
+    return 0.5 * (a + b)
+
+
+def test_illinois_finds_the_root_superlinearly():
+    root, n = _cos_root(0.0, 3.0)
+    assert root == pytest.approx(math.pi / 2, abs=1e-15)
+    assert n < 15  # bisection would need ~50 halvings
+
+
+def test_golden_section_finds_the_peak():
+    assert _golden_peak(-1.0, 4.0, 0.7321) == pytest.approx(0.7321, abs=1e-9)
