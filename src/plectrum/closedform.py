@@ -29,7 +29,7 @@ from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 
 __all__ = [
     "ClosedForm", "REANCHOR", "cf_value", "exp_integral", "exp_sum_integrals", "first_switch",
-    "gauss_legendre", "grid_cells", "max_abs", "max_indentation", "sample_simple",
+    "gauss_legendre", "grid_cells", "max_abs", "max_indentation", "sample_rows", "sample_simple",
 ]
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
@@ -150,6 +150,33 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
             der[k] = d
         if want_sq:
             sq[k] = q - k_sum + lin * (t[k] - t0)
+
+
+@njit(cache=True)
+def sample_rows(t0, poles, rows, t, out):
+    """out[k, r] = Re sum_i rows[r, i] e^{p_i (t_k - t0)} for several residue rows that share
+    the poles (x, v, y of one phase): one recurrence of the exponentials serves every row."""
+    n, nt = poles.shape[0], t.shape[0]
+    if nt == 0:
+        return
+    uniform = _is_uniform(t)
+    step = np.empty(n, np.complex128)
+    if uniform:
+        for i in range(n):
+            step[i] = np.exp(poles[i] * (t[1] - t[0]))
+    z = np.empty(n, np.complex128)
+    for k in range(nt):
+        if not uniform or k % REANCHOR == 0:
+            for i in range(n):
+                z[i] = _exp(poles[i] * (t[k] - t0))
+        else:
+            for i in range(n):
+                z[i] *= step[i]
+        for r in range(rows.shape[0]):
+            acc = 0.0
+            for i in range(n):
+                acc += rows[r, i].real * z[i].real - rows[r, i].imag * z[i].imag
+            out[k, r] = acc
 
 
 @njit(cache=True)

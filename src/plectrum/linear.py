@@ -28,7 +28,14 @@ import numpy as np
 import pandas as pd
 from numba import njit, prange
 
-from .closedform import exp_integral, first_switch, max_abs, max_indentation, sample_simple
+from .closedform import (
+    exp_integral,
+    first_switch,
+    max_abs,
+    max_indentation,
+    sample_rows,
+    sample_simple,
+)
 from .columns import (
     EV_KIND,
     EV_MAX_FORCE,
@@ -161,28 +168,34 @@ def _close_phase(p, t0, q, Rz, t1, s, contact):
 
 
 @njit(cache=True)
-def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out):
-    """Fill the samples of one phase (rows lo..hi-1); s0 = the state and quadratures at t0."""
+def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean):
+    """Fill the samples of one phase (rows lo..hi-1); s0 = the state and quadratures at t0.
+    ``lean``: x and y only (the rest of the row is left as it is)."""
     t = t_samples[lo:hi]
     n = t.shape[0]
     if n == 0:
         return
+    if lean:
+        xy = np.empty((n, 2))
+        sample_rows(t0, q, Rz[::2], t, xy)
+        for k in range(n):
+            out[lo + k, S_X] = xy[k, 0]
+            out[lo + k, S_Y] = xy[k, 1]
+        return
+    xvy = np.empty((n, 3))
+    sample_rows(t0, q, Rz, t, xvy)
     scratch = np.empty(n)
     sq = np.empty(n)
-    ix = np.empty(n)
-    x, v, y = np.empty(n), np.empty(n), np.empty(n)
-    sample_simple(t0, q, Rz[0], t, x, scratch, sq, False, False)
-    sample_simple(t0, q, Rz[1], t, v, scratch, sq, False, False)
-    sample_simple(t0, q, Rz[2], t, y, scratch, sq, False, True)
+    sample_simple(t0, q, Rz[2], t, scratch, scratch, sq, False, True)
     ratio = p[P_RHO] / p[P_THETA]
     for k in range(n):
         r = lo + k
-        out[r, S_X], out[r, S_V], out[r, S_Y] = x[k], v[k], y[k]
+        out[r, S_X], out[r, S_V], out[r, S_Y] = xvy[k, 0], xvy[k, 1], xvy[k, 2]
         out[r, S_HARVESTED] = s0[I_LOAD] + ratio * sq[k]
         if contact:
-            out[r, S_FORCE] = p[P_KAPPA] * (plectrum_u(t[k], p) - x[k])
-            ix[k] = exp_integral(t0, q, Rz[0], t[k], False)
-            out[r, S_IMPULSE] = s0[I_IMPULSE] + closed_form_impulse(p, t0, t[k], ix[k])
+            out[r, S_FORCE] = p[P_KAPPA] * (plectrum_u(t[k], p) - xvy[k, 0])
+            ix = exp_integral(t0, q, Rz[0], t[k], False)
+            out[r, S_IMPULSE] = s0[I_IMPULSE] + closed_form_impulse(p, t0, t[k], ix)
         else:
             out[r, S_FORCE] = 0.0
             out[r, S_IMPULSE] = s0[I_IMPULSE]
@@ -204,12 +217,12 @@ def _log(events, n, kind, t, k, s, max_force):
 
 
 @njit(cache=True)
-def _advance(p, ph_t0, q, Rz, contact, s_start, t1, t_samples, isamp, samples):
+def _advance(p, ph_t0, q, Rz, contact, s_start, t1, t_samples, isamp, samples, lean):
     """Sample the phase up to t1 and return (state at t1 with quadratures, next sample)."""
     hi = isamp
     while hi < t_samples.shape[0] and t_samples[hi] <= t1:
         hi += 1
-    _sample_phase(p, ph_t0, q, Rz, contact, s_start, t_samples, isamp, hi, samples)
+    _sample_phase(p, ph_t0, q, Rz, contact, s_start, t_samples, isamp, hi, samples, lean)
     s = s_start.copy()
     _close_phase(p, ph_t0, q, Rz, t1, s, contact)
     return s, hi
@@ -239,9 +252,10 @@ def _phase_max_abs_x(p, t0, q, Rz, contact, t1):
 
 
 @njit(cache=True)
-def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x=False):
+def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x=False,
+         lean=False):
     """From rest at t = 0 through the passes to t_end. Returns (n_events, final state,
-    max |x| over the run if ``track_x`` else NaN)."""
+    max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only."""
     s = np.zeros(N_STATE)  # state and quadratures at the start of the current phase
     t0 = 0.0
     q, Rz = _release_phase(sys, s[:3].copy())
@@ -253,7 +267,7 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x=Fals
         if t_in >= t_end:
             break
         t_out = min(exits[k], t_end)
-        s_in, isamp = _advance(p, t0, q, Rz, False, s, t_in, t_samples, isamp, samples)
+        s_in, isamp = _advance(p, t0, q, Rz, False, s, t_in, t_samples, isamp, samples, lean)
         n_ev = _log(events, n_ev, ZONE_ENTRY, t_in, k, s_in, 0.0)
         if starts_at_entry(t_in, s_in[0], s_in[1], p):
             start = t_in
@@ -263,7 +277,7 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x=Fals
         while not math.isnan(start):
             if track_x:
                 x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, start))
-            s, isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples)
+            s, isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples, lean)
             n_ev = _log(events, n_ev, CONTACT_START, start, k, s, 0.0)
             t0 = start
             q, Rz = _contact_phase(p, sys, t0, s[:3].copy())
@@ -274,18 +288,18 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x=Fals
             peak = p[P_KAPPA] * max_indentation(t0, q, Rz[0], powers, p, t0, end)
             if track_x:
                 x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, True, end))
-            s, isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples)
+            s, isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples, lean)
             n_ev = _log(events, n_ev, kind, end, k, s, peak)
             t0 = end
             q, Rz = _release_phase(sys, s[:3].copy())
             if kind == CONTACT_GEOMETRIC:
                 break
             start = first_switch(t0, q, Rz[0], np.zeros(3, np.int64), p, t0, t_out, False)
-        s_out, isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples)
+        s_out, isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples, lean)
         n_ev = _log(events, n_ev, ZONE_EXIT, t_out, k, s_out, 0.0)
     if track_x:
         x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, t_end))
-    s_fin, isamp = _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples)
+    s_fin, isamp = _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples, lean)
     return n_ev, s_fin, x_max
 
 
@@ -375,7 +389,7 @@ def _series(p, sys, w_d, t, x_out, y_out):
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
     samples = np.empty((t.shape[0], N_SAMPLE_COLS))
     events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
-    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, samples, events)
+    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, samples, events, False, True)
     x_out[:] = samples[:, S_X]
     y_out[:] = samples[:, S_Y]
     for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):
