@@ -88,7 +88,7 @@ def _exact_batch(p_base, sys, omega, w_d, symmetric, revolutions, per_pass, per_
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, no_t, no_samples,
-                                          events, True)
+                                          events, True, False)
         _finish_cell(events, n_ev, final, x_max, t_end, per_pass[c], per_cell[c])
 
 

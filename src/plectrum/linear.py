@@ -252,10 +252,10 @@ def _phase_max_abs_x(p, t0, q, Rz, contact, t1):
 
 
 @njit(cache=True)
-def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x=False,
-         lean=False):
+def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean):
     """From rest at t = 0 through the passes to t_end. Returns (n_events, final state,
-    max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only."""
+    max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only. Callers pass
+    both flags as plain booleans, so every caller runs the same compiled code (bit for bit)."""
     s = np.zeros(N_STATE)  # state and quadratures at the start of the current phase
     t0 = 0.0
     q, Rz = _release_phase(sys, s[:3].copy())
@@ -314,7 +314,7 @@ def exact_run(params, entries, exits, t_end, t_samples):
     while True:
         events = np.zeros((capacity, N_EVENT_COLS))
         n_ev, final, _ = _run(params.kernel_array(), sys, entries, exits, float(t_end),
-                              t_samples, samples, events)
+                              t_samples, samples, events, False, False)
         if n_ev <= capacity:
             break
         capacity = 2 * n_ev
@@ -335,7 +335,7 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
     events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
     n_ev, final, _ = _run(p, sys, entries, exits, t_end, _NO_SAMPLES,
-                          np.zeros((0, N_SAMPLE_COLS)), events)
+                          np.zeros((0, N_SAMPLE_COLS)), events, False, False)
     out[:] = np.nan
     if n_ev > SWEEP_EVENTS:
         return
