@@ -9,7 +9,8 @@ from plectrum.batch import periodic_batch
 
 @pytest.mark.parametrize("zone", ["rising", "symmetric"])
 def test_exact_batch_equals_periodic_pluck(zone):
-    """Same kernels, same pass times: per-pass rows are bit-identical to periodic_pluck's."""
+    """Same kernels, same pass times: per-pass rows equal periodic_pluck's to round-off (the
+    batch kernel is compiled without sampling, so LLVM may contract a product differently)."""
     base = plectrum.baseline()
     omegas = [0.01, 0.05, 0.17]
     batch = periodic_batch(base, omegas, 3.0, 5, zone=zone)
@@ -18,11 +19,11 @@ def test_exact_batch_equals_periodic_pluck(zone):
         run = plectrum.periodic_pluck(base, om, 5, zone=zone, method="exact")
         rev = run.revolutions
         np.testing.assert_array_equal(batch["plucked"][i], rev["plucked"].to_numpy())
-        np.testing.assert_array_equal(batch["impulse"][i], rev["impulse"].to_numpy())
-        np.testing.assert_array_equal(batch["max_force"][i], rev["max_force"].to_numpy())
-        np.testing.assert_array_equal(batch["pass_harvested_energy"][i],
-                                      rev["harvested_energy"].to_numpy())
-        assert batch["harvested_energy"][i] == run.harvested_energy
+        np.testing.assert_allclose(batch["impulse"][i], rev["impulse"].to_numpy(), rtol=1e-14)
+        np.testing.assert_allclose(batch["max_force"][i], rev["max_force"].to_numpy(), rtol=1e-14)
+        np.testing.assert_allclose(batch["pass_harvested_energy"][i],
+                                   rev["harvested_energy"].to_numpy(), rtol=1e-13, atol=1e-13)
+        assert batch["harvested_energy"][i] == pytest.approx(run.harvested_energy, rel=1e-14)
         assert batch["t_end"][i] == run.stats["t_end"]
         # max |x| by closed-form search >= every sample, and within the sampling error of a
         # unit-frequency oscillation sampled every dt: 1 - cos(dt/2) <= dt^2/8

@@ -30,6 +30,7 @@ from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 __all__ = [
     "ClosedForm", "REANCHOR", "cf_value", "exp_integral", "exp_sum_integrals", "first_switch",
     "gauss_legendre", "grid_cells", "max_abs", "max_indentation", "sample_rows", "sample_simple",
+    "square_integral", "square_kernel",
 ]
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
@@ -69,7 +70,7 @@ def eval_closed_form(t0, poles, residues, powers, t, out, deriv):
 
 
 @njit(cache=True)
-def _square_kernel(poles, residues):
+def square_kernel(poles, residues):
     """x^2 = Re sum_ij [r_i r_j e^{(p_i+p_j) tau} + r_i conj(r_j) e^{(p_i+conj p_j) tau}] / 2:
     the pair coefficients K = c / q, the constant sum K, and the coefficient of tau from the
     pairs with q = 0 (undamped forcing poles +-i omega)."""
@@ -97,6 +98,18 @@ def _square_kernel(poles, residues):
 
 
 @njit(cache=True)
+def square_integral(K1, K2, k_sum, lin, z, tau):
+    """int_0^tau x^2 given the pair kernel of :func:`square_kernel` and z_i = e^{p_i tau}."""
+    q = 0.0
+    for i in range(z.shape[0]):
+        acc = 0.0 + 0.0j
+        for j in range(z.shape[0]):
+            acc += K1[i, j] * z[j] + K2[i, j] * np.conj(z[j])
+        q += (z[i] * acc).real
+    return q - k_sum + lin * tau
+
+
+@njit(cache=True)
 def _is_uniform(t):
     if t.shape[0] < 3:
         return False
@@ -115,7 +128,7 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     if nt == 0:
         return
     if want_sq:
-        K1, K2, k_sum, lin = _square_kernel(poles, residues)
+        K1, K2, k_sum, lin = square_kernel(poles, residues)
     else:
         K1 = K2 = np.zeros((0, 0), np.complex128)
         k_sum = lin = 0.0
@@ -134,22 +147,16 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
                 z[i] *= step[i]
         v = 0.0
         d = 0.0
-        q = 0.0
         for i in range(n):
             w = residues[i] * z[i]
             v += w.real
             if want_der:
                 d += (w * poles[i]).real
-            if want_sq:
-                acc = 0.0 + 0.0j
-                for j in range(n):
-                    acc += K1[i, j] * z[j] + K2[i, j] * np.conj(z[j])
-                q += (z[i] * acc).real
         val[k] = v
         if want_der:
             der[k] = d
         if want_sq:
-            sq[k] = q - k_sum + lin * (t[k] - t0)
+            sq[k] = square_integral(K1, K2, k_sum, lin, z, t[k] - t0)
 
 
 @njit(cache=True)

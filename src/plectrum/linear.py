@@ -35,6 +35,8 @@ from .closedform import (
     max_indentation,
     sample_rows,
     sample_simple,
+    square_integral,
+    square_kernel,
 )
 from .columns import (
     EV_KIND,
@@ -154,13 +156,21 @@ def _plectrum_work(p, t0, q, Rz, t1, x0, x1):
 def _close_phase(p, t0, q, Rz, t1, s, contact):
     """Add one phase's quadratures (impulse, work, dissipation, load energy) to s, whose
     x, v, y are the state at t0; then set x, v, y to the state at t1."""
-    z1 = np.empty(3)
-    _state_at(t0, q, Rz, t1, z1)
+    tau = t1 - t0
+    z = np.empty(q.shape[0], np.complex128)
+    for i in range(q.shape[0]):
+        z[i] = np.exp(q[i] * tau)
+    z1 = np.zeros(3)
+    for row in range(3):
+        for i in range(q.shape[0]):
+            z1[row] += (Rz[row, i] * z[i]).real
     if contact:
         s[I_IMPULSE] += closed_form_impulse(p, t0, t1, exp_integral(t0, q, Rz[0], t1, False))
         s[I_WORK] += _plectrum_work(p, t0, q, Rz, t1, s[0], z1[0])
-    s[I_DISS] += p[P_ETA] * exp_integral(t0, q, Rz[1], t1, True)
-    s[I_LOAD] += p[P_RHO] / p[P_THETA] * exp_integral(t0, q, Rz[2], t1, True)
+    K1, K2, k_sum, lin = square_kernel(q, Rz[1])
+    s[I_DISS] += p[P_ETA] * square_integral(K1, K2, k_sum, lin, z, tau)
+    K1, K2, k_sum, lin = square_kernel(q, Rz[2])
+    s[I_LOAD] += p[P_RHO] / p[P_THETA] * square_integral(K1, K2, k_sum, lin, z, tau)
     s[:3] = z1
 
 
