@@ -61,17 +61,25 @@ def zone_passes(params: Parameters, zone: str, t_start: float, n_passes: int):
     check_zone(zone)
     if n_passes < 0:
         raise ParameterError("revolutions", n_passes, "must be >= 0")
+    if not math.isfinite(t_start):
+        raise ParameterError("t_start", t_start, "must be finite")
     a = zone_half_angle(params)
     lo = 0.0 if zone == "rising" else -a
     two_pi = 2.0 * math.pi
-    psi_start = params.omega * t_start + params.phi0
-    # first k whose pass ends after t_start
+    # any finite phase: reduced first, so 2 pi k below stays exact (phi0 = 1e300 once looped)
+    phi0 = math.fmod(params.phi0, two_pi)
+    psi_start = params.omega * t_start + phi0
+    # first k whose pass ends after t_start: floor() is right to within one pass
     k = math.floor((psi_start - a) / two_pi)
-    while (two_pi * k + a - params.phi0) / params.omega <= t_start:
+    for _ in range(4):
+        if (two_pi * k + a - phi0) / params.omega > t_start:
+            break
         k += 1
+    else:
+        raise ParameterError("t_start", t_start, "is beyond the plectrum phase's resolution")
     ks = k + np.arange(n_passes)
-    entry = (two_pi * ks + lo - params.phi0) / params.omega
-    exit_ = (two_pi * ks + a - params.phi0) / params.omega
+    entry = (two_pi * ks + lo - phi0) / params.omega
+    exit_ = (two_pi * ks + a - phi0) / params.omega
     entry = np.maximum(entry, t_start)
     return entry.astype(np.float64), exit_.astype(np.float64)
 

@@ -30,7 +30,8 @@ class Parameters:
     kappa    linear contact stiffness                           (> 0)
     R        plectrum radius of the circular motion             (> 0)
     omega    plectrum angular frequency                         (> 0)
-    phi0     plectrum phase at t = 0                            (finite)
+    phi0     plectrum phase at t = 0                            (finite; reduced mod 2 pi
+                                                                 when |phi0| >= 2 pi)
     w_d      overlap length (contact zone half-height)          (0 < w_d < R)
     rho      circuit time constant ratio 1/(R_load C_p omega_n) (> 0)
     theta_e  electromechanical coupling                         (> 0)
@@ -56,6 +57,10 @@ class Parameters:
             if not math.isfinite(as_float):
                 raise ParameterError(f.name, value, "must be finite")
             object.__setattr__(self, f.name, as_float)
+        if abs(self.phi0) >= 2.0 * math.pi:
+            # u(t) is the same for phi0 and phi0 mod 2 pi; reducing once keeps every phase
+            # omega t + phi0 resolvable (phi0 = 1e300 would leave omega t below its ulp)
+            object.__setattr__(self, "phi0", math.fmod(self.phi0, 2.0 * math.pi))
         for name in ("kappa", "R", "omega", "rho", "theta_e"):
             if getattr(self, name) <= 0.0:
                 raise ParameterError(name, getattr(self, name), "must be > 0")

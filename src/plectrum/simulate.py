@@ -13,7 +13,7 @@ from functools import cached_property
 import numpy as np
 import pandas as pd
 
-from . import engine
+from . import engine, validation
 from .contact import (
     CONTACT_GEOMETRIC,
     CONTACT_LOSS,
@@ -127,7 +127,8 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
             break
         capacity *= 4
     if status != engine.STATUS_OK:
-        raise SimulationError(f"integration stopped: {engine.STATUS_MESSAGES[status]}")
+        raise SimulationError(validation.integration_failure(
+            params, engine.STATUS_MESSAGES[status], t_end, rtol, max_steps))
 
     return Trajectory(params, method, t_samples, samples, events[:n_events], s_out,
                       float(t_end), n_steps, n_rej)
@@ -233,6 +234,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     _check_method(method)
     p = params.with_speed(speed, vary) if speed is not None else params
     p = p.replace(phi0=0.0)  # u(0) = 0 rising: first contact at tau = 0
+    validation.check_single(p, method, t_end, n_samples, rtol, atol)
     t_end = _check_positive("t_end", t_end)
     t_geo = geometric_separation_time(p)
     if t_end <= t_geo:
@@ -251,7 +253,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     if len(eps["end"]) == 0:  # cannot happen from rest (delta rises from 0), kept as a guard
         raise SimulationError("no contact in a single pluck")
     window = (0.0, t_end) if rms_window is None else tuple(float(w) for w in rms_window)
-    return SinglePluck(
+    return validation.finish(SinglePluck(
         params=p,
         speed=p.plucking_speed,
         method=method,
@@ -267,7 +269,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         rms_window=window,
         harvested_energy=float(traj.final_state[I_LOAD]),
         stats={"n_steps": traj.n_steps, "n_rejected": traj.n_rejected},
-    )
+    ))
 
 
 @dataclass
@@ -316,6 +318,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     _check_method(method)
     zone = check_zone(zone)
     p = params.replace(omega=omega) if omega is not None else params
+    validation.check_periodic(p, method, revolutions, zone, t_end, dt_sample, rtol, atol)
     if int(revolutions) != revolutions or revolutions < 1:
         raise ParameterError("revolutions", revolutions, "must be a whole number >= 1")
     revolutions = int(revolutions)
@@ -363,9 +366,10 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     table = pd.DataFrame(rows)
     harvested = float(traj.final_state[I_LOAD])
     rms = math.sqrt(harvested * p.theta_e / p.rho / t_end)
-    return PeriodicPluck(p, zone, method, traj, table, episodes, rms, harvested,
-                         {"n_steps": traj.n_steps, "n_rejected": traj.n_rejected,
-                          "t_end": t_end})
+    return validation.finish(PeriodicPluck(p, zone, method, traj, table, episodes, rms,
+                                           harvested, {"n_steps": traj.n_steps,
+                                                       "n_rejected": traj.n_rejected,
+                                                       "t_end": t_end}))
 
 
 def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float = 500.0,
@@ -380,6 +384,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
     """
     if (speeds is None) == (overlaps is None):
         raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")
+    validation.check_sweep(len(speeds if speeds is not None else overlaps))
     cases = ([(float(s), params.w_d) for s in speeds] if speeds is not None
              else [(params.plucking_speed, float(w)) for w in overlaps])
     if progress:

@@ -3,9 +3,11 @@ import hashlib
 import importlib.util
 import os
 
-from snakemake.utils import validate
+from plectrum.validation import validate_config
 
-validate(config, "../schemas/config.schema.yaml")
+# schema + finite numbers + cross-field and size checks: one error naming the field, no job run
+validate_config(config, os.path.join(os.path.dirname(os.path.abspath(workflow.main_snakefile)),
+                                     "workflow", "schemas", "config.schema.yaml"))
 
 # one numba cache per working directory; the warm-up job fills it before parallel jobs run
 os.environ.setdefault("NUMBA_CACHE_DIR", os.path.abspath(".numba_cache"))

@@ -1,24 +1,38 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: plectrum replication config
+description: >-
+  plectrum replication config. Applied by plectrum.validation.validate_config (called from
+  workflow/rules/common.smk), which also refuses NaN and inf anywhere, reads "integer" as a
+  YAML integer (1e300 is not one), and checks what a schema cannot: indices into scenario
+  lists, RMS windows inside the simulated span, w_d < R, run sizes. Every object forbids
+  unknown keys; a new block (e.g. design:) adds its own entry here.
 type: object
+additionalProperties: false
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
+  count: {type: integer, minimum: 1, maximum: 10000}
   sweep:
     type: object
+    additionalProperties: false
     properties:
       min: {$ref: "#/definitions/positive"}
       max: {$ref: "#/definitions/positive"}
-      n: {type: integer, minimum: 2}
+      n: {type: integer, minimum: 2, maximum: 100000}
     required: [min, max, n]
   periodic_case:
     type: object
+    additionalProperties: false
     properties:
       omega: {$ref: "#/definitions/positive"}
-      revolutions: {type: integer, minimum: 1}
+      revolutions: {$ref: "#/definitions/count"}
     required: [omega, revolutions]
+  points:
+    type: array
+    items: {type: integer, minimum: 0, maximum: 10000}
+    minItems: 1
 properties:
   baseline:
     type: object
+    additionalProperties: false
     properties:
       eta: {type: number, minimum: 0}
       gamma: {type: number}
@@ -30,56 +44,64 @@ properties:
       rho: {$ref: "#/definitions/positive"}
       theta_e: {$ref: "#/definitions/positive"}
     required: [eta, gamma, kappa, R, omega, w_d, rho, theta_e]
-    additionalProperties: false
   solver:
     type: object
+    additionalProperties: false
     properties:
-      rtol: {$ref: "#/definitions/positive", default: 1.0e-10}
-      atol: {$ref: "#/definitions/positive", default: 1.0e-12}
+      rtol: {type: number, minimum: 1.0e-14, maximum: 1.0e-3, default: 1.0e-10}
+      atol: {type: number, minimum: 1.0e-18, maximum: 1.0e-3, default: 1.0e-12}
   single:
     type: object
+    additionalProperties: false
     properties:
-      t_end: {$ref: "#/definitions/positive"}
-      n_samples: {type: integer, minimum: 2}
+      t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      n_samples: {type: integer, minimum: 2, maximum: 5000000}
       vary: {enum: [omega, radius], default: omega}
     required: [t_end, n_samples]
   fig2:
     type: object
+    additionalProperties: false
     properties:
       w_d: {$ref: "#/definitions/positive"}
-      gamma: {type: number}
+      gamma: {type: number, minimum: 0}
       speed: {$ref: "#/definitions/positive"}
-      t_end: {$ref: "#/definitions/positive"}
+      t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
     required: [w_d, gamma, speed, t_end]
   fig3:
     type: object
+    additionalProperties: false
     properties:
       speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       sweep: {$ref: "#/definitions/sweep"}
     required: [speeds, sweep]
   fig4:
     type: object
+    additionalProperties: false
     properties:
-      points: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
+      points: {$ref: "#/definitions/points"}
     required: [points]
   fig5:
     type: object
+    additionalProperties: false
     properties:
       overlaps: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       sweep: {$ref: "#/definitions/sweep"}
     required: [overlaps, sweep]
   fig6:
     type: object
+    additionalProperties: false
     properties:
-      points: {type: array, items: {type: integer, minimum: 0}, minItems: 1}
+      points: {$ref: "#/definitions/points"}
     required: [points]
   periodic:
     type: object
+    additionalProperties: false
     properties:
       zone: {enum: [rising, symmetric], default: rising}
       dt_sample: {$ref: "#/definitions/positive", default: 0.05}
   fig7:
     type: object
+    additionalProperties: false
     properties:
       a: {$ref: "#/definitions/periodic_case"}
       b: {$ref: "#/definitions/periodic_case"}
@@ -87,47 +109,64 @@ properties:
   fig8: {$ref: "#/definitions/periodic_case"}
   error_study:
     type: object
+    additionalProperties: false
     properties:
       cases:
         type: object
+        minProperties: 1
         additionalProperties:
           type: object
+          additionalProperties: false
           properties:
             w_d: {$ref: "#/definitions/positive"}
             speed: {$ref: "#/definitions/positive"}
           required: [w_d, speed]
-      gammas: {type: array, items: {type: number, minimum: 0}, minItems: 1}
-      pade_orders: {type: array, items: {type: integer, minimum: 1}, minItems: 1}
-      t_end: {$ref: "#/definitions/positive"}
-      n_samples: {type: integer, minimum: 2}
+      gammas: {type: array, items: {type: number, minimum: 0}, minItems: 1, maxItems: 100}
+      pade_orders:
+        type: array
+        items: {type: integer, minimum: 1, maximum: 20}
+        minItems: 1
+        maxItems: 20
+      t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      n_samples: {type: integer, minimum: 2, maximum: 5000000}
       horizon_fraction: {$ref: "#/definitions/positive"}
     required: [cases, gammas, pade_orders, t_end, n_samples, horizon_fraction]
   parameters:
     type: object
+    additionalProperties: false
     properties:
       tables: {type: array, items: {enum: ["1", "A1"]}, minItems: 1}
       length_scale_m: {$ref: "#/definitions/positive"}
     required: [tables, length_scale_m]
   appendix_b:
     type: object
+    additionalProperties: false
     properties:
       table: {enum: ["1", "A1"]}
       pluck_frequency_hz: {$ref: "#/definitions/positive"}
       paper_period_ms: {$ref: "#/definitions/positive"}
-      revolutions: {type: integer, minimum: 1}
-      free_periods: {type: number, minimum: 0}
+      revolutions: {$ref: "#/definitions/count"}
+      free_periods: {type: number, minimum: 0, maximum: 10000}
       zone: {enum: [rising, symmetric]}
       dt_ms: {$ref: "#/definitions/positive"}
     required: [table, pluck_frequency_hz, revolutions, free_periods, zone, dt_ms]
   errata:
     type: object
+    additionalProperties: false
     properties:
       rms_windows: {$ref: "#/definitions/sweep"}
-      zone_cases: {type: array, items: {type: array, minItems: 2, maxItems: 2}}
-      speeds: {type: array, items: {$ref: "#/definitions/positive"}}
-      overlap_speeds: {type: array, items: {$ref: "#/definitions/positive"}}
+      zone_cases:
+        type: array
+        minItems: 1
+        items:
+          type: array
+          minItems: 2
+          maxItems: 2
+          prefixItems: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/count"}]
+      speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      overlap_speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       laplace_speed: {$ref: "#/definitions/positive"}
     required: [rms_windows, zone_cases, speeds, overlap_speeds, laplace_speed]
-  claims: {type: string}
+  claims: {type: string, minLength: 1}
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
            error_study, parameters, appendix_b, errata, claims]
