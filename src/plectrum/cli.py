@@ -1,18 +1,75 @@
-"""The ``plectrum`` command (DESIGN.md, "CLI"). Stable: scripts depend on its flags and keys."""
+"""The plectrum command: single plucks, periodic plucking, sweeps and the tabulated harvesters.
+
+Stable contract (scripts depend on it): the flags and the JSON keys of single and periodic
+stay; --json prints one JSON object on stdout; bad input prints one line on stderr naming the
+parameter and exits with status 2, before anything is computed.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import os
 import sys
+import warnings
+from pathlib import Path
 
+from .contact import ZONES
 from .parameters import ParameterError, baseline
+from .simulate import DEFAULT_ATOL, DEFAULT_RTOL, METHODS
+
+TABLE_SUFFIXES = (".parquet", ".csv")
+PLOT_SUFFIXES = (".png", ".pdf")
+SWEEP_METHODS = (*METHODS, "linear")
+TABLES = ("1", "A1")
+
+# library field -> the option that sets it, so a library message names what the user typed
+OPTION_OF = {"eta": "--eta", "gamma": "--gamma", "kappa": "--kappa", "R": "--radius",
+             "omega": "--omega", "phi0": "--phase", "w_d": "--overlap", "rho": "--rho",
+             "theta_e": "--theta-e", "speed": "--speed", "t_end": "--t-end",
+             "n_samples": "--samples", "revolutions": "--revolutions", "zone": "--zone",
+             "method": "--method", "rtol": "--rtol", "atol": "--atol",
+             "dt_sample": "--dt-sample", "load_ohm": "--load", "table": "--table",
+             "units": "--units", "sweep": "--speeds/--overlaps/--omegas",
+             "rms_window": "--t-end", "plucks": "--speeds/--overlaps", "runs": "--omegas"}
+
+DESCRIPTION = """\
+Simulate the plucked piezoelectric harvester of Sensors 2023, 23(13), 5978: a Duffing beam
+(x'' + eta x' + x + gamma x^3 - y = f) coupled to a load circuit (y' + rho y + theta_e x' = 0),
+plucked by a plectrum u = R sin(omega t + phi0) with the contact force f = kappa (u - x).
+Quantities are dimensionless unless --units si. Run 'plectrum COMMAND --help' for the options
+of each command.
+"""
+
+EPILOG = """\
+examples:
+  plectrum single --speed 24 --json
+  plectrum single --speed 15 --overlap 3 --gamma 0.01 --t-end 500 --out pluck.parquet
+  plectrum periodic --omega 0.17 --revolutions 5 --zone rising --plot run.png
+  plectrum sweep --speeds 5:60:56 --out speeds.csv
+"""
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, exit status 2, no usage dump
         self.exit(2, f"plectrum: error: {message}\n")
+
+
+class _Formatter(argparse.RawDescriptionHelpFormatter):
+    def __init__(self, prog):
+        super().__init__(prog, max_help_position=30, width=100)
+
+
+class CliError(Exception):
+    """A bad command line found after parsing: ``option`` names it."""
+
+    def __init__(self, option: str, message: str):
+        self.option = option
+        super().__init__(f"{option}: {message}")
+
+
+# --- argument types -----------------------------------------------------------------------
 
 
 def _finite(text):
@@ -32,57 +89,265 @@ def _positive(text):
     return value
 
 
-def _common(sub):
-    sub.add_argument("--units", default="nd", choices=("nd", "si"),
-                     help="nd: dimensionless (default); si: run a tabulated harvester (--table)"
-                     " and report in s, mm, V, uJ")
-    sub.add_argument("--table", choices=("1", "A1"), help="harvester table for --units si")
-    sub.add_argument("--load", type=_positive, help="load resistance in ohm (--units si; "
-                     "default: the load giving the paper's rho = 4.78)")
-    sub.add_argument("--radius", type=_finite, help="plectrum radius R (default 300)")
-    sub.add_argument("--overlap", type=_finite, help="overlap length w_d (default 3.0)")
-    sub.add_argument("--gamma", type=_finite, help="cubic stiffness gamma (default 0)")
-    sub.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-    sub.add_argument("--out", metavar="FILE.parquet", help="write the time series to Parquet")
+def _count(text):
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    return value
+
+
+def _grid(text):
+    """MIN:MAX:N (N evenly spaced values) or a comma-separated list."""
+    import numpy as np
+
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise argparse.ArgumentTypeError(f"not MIN:MAX:N: {text!r}")
+        lo, hi = _finite(parts[0]), _finite(parts[1])
+        n = _count(parts[2])
+        if n < 1:
+            raise argparse.ArgumentTypeError(f"N must be >= 1: {text!r}")
+        if n > 10_000_000:
+            raise argparse.ArgumentTypeError(f"N must be <= 10000000: {text!r}")
+        return np.linspace(lo, hi, n)
+    values = [_finite(v) for v in text.split(",") if v.strip()]
+    if not values:
+        raise argparse.ArgumentTypeError(f"empty grid: {text!r}")
+    return np.array(values)
+
+
+def _wrap(text):
+    import textwrap
+
+    return textwrap.fill(text, 96)
+
+
+def _d(text, default):
+    return f"{text} (default: {default})"
+
+
+# --- the parser ---------------------------------------------------------------------------
+
+
+def _model_options(sub, base, phase: bool):
+    g = sub.add_argument_group("model parameters (dimensionless, eqs. 6-9)")
+    g.add_argument("--eta", type=_finite, metavar="ETA",
+                   help=_d("viscous damping eta = 2 zeta, >= 0", base.eta))
+    g.add_argument("--gamma", type=_finite, metavar="G",
+                   help=_d("cubic (Duffing) stiffness gamma", base.gamma))
+    g.add_argument("--kappa", type=_finite, metavar="K",
+                   help=_d("contact stiffness kappa, > 0", base.kappa))
+    g.add_argument("--radius", type=_finite, metavar="R",
+                   help=_d("plectrum radius R, > 0", base.R))
+    g.add_argument("--overlap", type=_finite, metavar="W",
+                   help=_d("overlap length w_d, 0 < w_d < R", base.w_d))
+    g.add_argument("--rho", type=_finite, metavar="RHO",
+                   help=_d("circuit constant rho = 1/(R_load C_p omega_n), > 0", base.rho))
+    g.add_argument("--theta-e", type=_finite, metavar="TH",
+                   help=_d("electromechanical coupling theta_e, > 0", base.theta_e))
+    if phase:
+        g.add_argument("--phase", type=_finite, default=0.0, metavar="PHI0",
+                       help=_d("plectrum phase phi0 at t = 0, radians", 0.0))
+
+
+def _solver_options(sub, methods=METHODS, default="rk"):
+    g = sub.add_argument_group("solver")
+    g.add_argument("--method", default=default, choices=methods,
+                   help=_d("rk: Dormand-Prince 5(4); taylor: multistage DTM; mdtm: the "
+                           "paper's Laplace-Pade closed form (gamma >= 0; refused outside its "
+                           "measured domain, warns when its error estimate exceeds 1e-3)"
+                           + ("; linear: exact gamma = 0 closed form with one contact "
+                              "episode (no re-contact)" if "linear" in methods else ""),
+                           default))
+    g.add_argument("--rtol", type=_finite, default=DEFAULT_RTOL,
+                   help=_d("relative tolerance (rk: 1e-14 ... 1e-3, taylor: 1e-16 ... 1e-3)",
+                           DEFAULT_RTOL))
+    g.add_argument("--atol", type=_finite, default=DEFAULT_ATOL,
+                   help=_d("absolute tolerance (1e-18 ... 1e-3)", DEFAULT_ATOL))
+
+
+def _output_options(sub, series: bool):
+    g = sub.add_argument_group("output")
+    g.add_argument("--json", action="store_true", help="print one JSON object on stdout "
+                   "instead of the aligned key-value lines")
+    what = "the time series" if series else "the sweep table"
+    g.add_argument("--out", metavar="FILE", help=f"write {what} to FILE.parquet or FILE.csv "
+                   "(parameters and method in the Parquet metadata or a FILE.csv.meta.json "
+                   "sidecar); the directory must exist")
+    if series:
+        g.add_argument("--plot", metavar="FILE", help="draw displacement, plectrum, voltage "
+                       "and power against time into FILE.png or FILE.pdf")
+
+
+def _si_options(sub):
+    g = sub.add_argument_group("tabulated harvester (SI units)")
+    g.add_argument("--units", default="nd", choices=("nd", "si"),
+                   help=_d("nd: dimensionless; si: run the harvester of --table (its rho and "
+                           "theta_e from the stepped-beam model) and report in s, mm, N, V, uJ; "
+                           "--out then writes the series in SI with unit-suffixed columns",
+                           "nd"))
+    g.add_argument("--table", choices=TABLES, help="harvester table of the paper for --units "
+                   "si: 1 (Table 1) or A1 (Table A1, Appendix A); required with --units si")
+    g.add_argument("--load", type=_positive, metavar="OHMS",
+                   help="load resistance in ohm for --units si (default: the load that gives "
+                        "rho = 4.78, the paper's value)")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="plectrum", description=__doc__)
-    subs = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    from importlib.metadata import PackageNotFoundError, version
 
-    single = subs.add_parser("single", help="one pluck of the beam at rest")
-    single.add_argument("--speed", type=_finite, required=True, help="plucking speed v_p = R omega")
-    single.add_argument("--method", default="rk", choices=("rk", "mdtm", "taylor"))
-    single.add_argument("--t-end", type=_finite, default=500.0, help="end time (default 500)")
-    _common(single)
+    try:
+        ver = version("plectrum")
+    except PackageNotFoundError:  # pragma: no cover - running from a bare source tree
+        from . import __version__ as ver
+    base = baseline()
+    parser = _Parser(prog="plectrum", description=DESCRIPTION, epilog=EPILOG,
+                     formatter_class=_Formatter)
+    parser.add_argument("--version", action="version", version=f"plectrum {ver}")
+    subs = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                 metavar="COMMAND")
 
-    periodic = subs.add_parser("periodic", help="periodic plucking from rest")
-    periodic.add_argument("--omega", type=_finite, required=True, help="plectrum frequency")
-    periodic.add_argument("--revolutions", type=int, default=5)
-    periodic.add_argument("--zone", default="rising", choices=("rising", "symmetric"))
-    periodic.add_argument("--phase", type=_finite, default=0.0, help="plectrum phase phi0")
-    periodic.add_argument("--method", default="rk", choices=("rk", "mdtm", "taylor"))
-    _common(periodic)
+    single = subs.add_parser("single", help="one pluck of the beam at rest",
+                             description=_wrap("One pluck of the beam at rest; time tau = 0 at "
+                             "first contact (u = 0, rising). Prints separation_time, contact_end, "
+                             "impulse, release_displacement, release_velocity, "
+                             "max_contact_force, rms_voltage, rms_window, harvested_energy."),
+                             formatter_class=_Formatter)
+    single.add_argument("--speed", type=_finite, required=True, metavar="V",
+                        help="plucking speed v_p = R omega, > 0 (omega = V/R at fixed R)")
+    single.add_argument("--t-end", type=_finite, default=500.0, metavar="T",
+                        help=_d("end time; the RMS voltage is taken over (0, T)", 500.0))
+    single.add_argument("--samples", type=_count, default=5001, metavar="N",
+                        help=_d("samples of the time series on [0, T]", 5001))
+    _model_options(single, base, phase=False)
+    _solver_options(single)
+    _si_options(single)
+    _output_options(single, series=True)
+
+    periodic = subs.add_parser("periodic", help="periodic plucking from rest",
+                               description=_wrap("Beam at rest at t = 0, plectrum at phase phi0; "
+                               "the passes through the contact zone are numbered 1, 2, ... "
+                               "Prints plucked_revolutions, impulses, rms_voltage, "
+                               "harvested_energy, revolutions."), formatter_class=_Formatter)
+    periodic.add_argument("--omega", type=_finite, required=True, metavar="W",
+                          help="plectrum angular frequency omega, > 0")
+    periodic.add_argument("--revolutions", type=_count, default=5, metavar="N",
+                          help=_d("zone passes to simulate", 5))
+    periodic.add_argument("--zone", default="rising", choices=ZONES,
+                          help=_d("contact zone: rising = 0 <= u <= w_d on the rising side "
+                                  "(eq. 24), symmetric = |u| <= w_d (eq. 25)", "rising"))
+    periodic.add_argument("--t-end", type=_finite, metavar="T",
+                          help="end time (default: half a period after the last pass)")
+    periodic.add_argument("--dt-sample", type=_finite, default=0.1, metavar="DT",
+                          help=_d("sample spacing of the time series", 0.1))
+    _model_options(periodic, base, phase=True)
+    _solver_options(periodic)
+    _si_options(periodic)
+    _output_options(periodic, series=True)
+
+    sweep = subs.add_parser("sweep", help="many single plucks (speed, overlap grids) or "
+                            "periodic runs (omega grid), one row each",
+                            description=_wrap("A grid of runs, one table row each. --speeds and/or "
+                            "--overlaps: single plucks (both: the Cartesian grid); --omegas: "
+                            "periodic runs from rest. A grid is MIN:MAX:N (N evenly spaced "
+                            "values) or a comma-separated list. Without --out the table is "
+                            "printed as CSV (or as one JSON object with --json). A progress "
+                            "bar goes to stderr."), formatter_class=_Formatter)
+    grids = sweep.add_argument_group("grids (at least one)")
+    grids.add_argument("--speeds", type=_grid, metavar="GRID",
+                       help="plucking speeds v_p = R omega of single plucks")
+    grids.add_argument("--overlaps", type=_grid, metavar="GRID",
+                       help="overlap lengths w_d of single plucks (at the --speed)")
+    grids.add_argument("--omegas", type=_grid, metavar="GRID",
+                       help="plectrum frequencies of periodic runs")
+    sweep.add_argument("--speed", type=_finite, metavar="V",
+                       help=_d("plucking speed of an --overlaps sweep", base.plucking_speed))
+    sweep.add_argument("--t-end", type=_finite, default=500.0, metavar="T",
+                       help=_d("end time of each single pluck", 500.0))
+    sweep.add_argument("--revolutions", type=_count, default=5, metavar="N",
+                       help=_d("zone passes of each periodic run (--omegas)", 5))
+    sweep.add_argument("--zone", default="rising", choices=ZONES,
+                       help=_d("contact zone of the periodic runs", "rising"))
+    sweep.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _model_options(sweep, base, phase=True)
+    _solver_options(sweep, SWEEP_METHODS)
+    _output_options(sweep, series=False)
+
     params = subs.add_parser("params", help="dimensional and dimensionless parameters of a "
-                             "tabulated harvester")
-    params.add_argument("--table", choices=("1", "A1"), required=True)
-    params.add_argument("--load", type=_positive, help="load resistance in ohm (default: the "
-                        "load giving the paper's rho = 4.78)")
+                             "tabulated harvester", description=_wrap("The dimensional chain of a "
+                             "harvester of the paper: natural frequency (determinant and "
+                             "finite elements), modal mass and stiffness, C_p, theta, and eta, "
+                             "rho, theta_e, the scales T, W, V."), formatter_class=_Formatter)
+    params.add_argument("--table", choices=TABLES, required=True,
+                        help="harvester table of the paper: 1 (Table 1) or A1 (Table A1, "
+                        "Appendix A)")
+    params.add_argument("--load", type=_positive, metavar="OHMS",
+                        help="load resistance in ohm (default: the load that gives rho = 4.78, "
+                        "the paper's value)")
     params.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     return parser
 
 
+# --- checks before any compute ------------------------------------------------------------
+
+
+def check_output(option: str, path, suffixes) -> Path | None:
+    """An output file that can be written: known suffix, existing writable directory, not a
+    directory itself. Checked before the simulation runs."""
+    if path is None:
+        return None
+    if not str(path).strip():
+        raise CliError(option, "empty file name")
+    p = Path(path)
+    if p.suffix.lower() not in suffixes:
+        raise CliError(option, f"{str(path)!r} must end in {' or '.join(suffixes)}")
+    if p.is_dir():
+        raise CliError(option, f"{str(path)!r} is a directory, not a file")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.exists():
+        raise CliError(option, f"directory {str(parent)!r} does not exist (create it first)")
+    if not parent.is_dir():
+        raise CliError(option, f"{str(parent)!r} is not a directory")
+    if p.exists() and not os.access(p, os.W_OK):
+        raise CliError(option, f"{str(path)!r} exists and is not writable")
+    try:  # a real probe: permissions, read-only mounts and pseudo file systems alike
+        import tempfile
+
+        with tempfile.NamedTemporaryFile(dir=parent, prefix=".plectrum-probe-"):
+            pass
+    except OSError as exc:
+        raise CliError(option, f"directory {str(parent)!r} is not writable "
+                       f"({exc.strerror or exc})") from None
+    return p
+
+
 def _params(args):
     changes = {}
-    if args.radius is not None:
-        changes["R"] = args.radius
-    if args.overlap is not None:
-        changes["w_d"] = args.overlap
-    if args.gamma is not None:
-        changes["gamma"] = args.gamma
-    if getattr(args, "phase", None) is not None:
-        changes["phi0"] = args.phase
+    for opt, name in (("eta", "eta"), ("gamma", "gamma"), ("kappa", "kappa"), ("radius", "R"),
+                      ("overlap", "w_d"), ("rho", "rho"), ("theta_e", "theta_e"),
+                      ("phase", "phi0")):
+        value = getattr(args, opt, None)
+        if value is not None:
+            changes[name] = value
     return baseline(**changes)
+
+
+def _si(args, params):
+    from . import physical
+
+    if args.units != "si":
+        if args.table is not None or args.load is not None:
+            raise CliError("--units", "--table and --load need --units si")
+        return params, None
+    if args.table is None:
+        raise CliError("--table", "is required with --units si (1 or A1)")
+    for opt in ("rho", "theta_e"):
+        if getattr(args, opt) is not None:
+            raise CliError(f"--{opt.replace('_', '-')}", "is set by --table and --load with "
+                           "--units si")
+    return physical.si_model(args.table, params, args.load)
 
 
 def _print(summary: dict, as_json: bool):
@@ -94,50 +359,233 @@ def _print(summary: dict, as_json: bool):
         print(f"{key:<{width}}  {value}")
 
 
-def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
-    from . import physical
-    from .simulate import SimulationError, periodic_pluck, single_pluck
+def si_series(series, params, scales):
+    """The dimensionless series in SI units, columns named with their unit."""
+    import pandas as pd
+
+    K = scales.modal.modal_stiffness_n_per_m
+    return pd.DataFrame({
+        "t_s": series["t"] * scales.T,
+        "x_mm": series["x"] * scales.W * 1e3,
+        "v_m_per_s": series["v"] * scales.W / scales.T,
+        "voltage_v": series["y"] * scales.V,
+        "u_mm": series["u"] * scales.W * 1e3,
+        "force_n": series["force"] * K * scales.W,
+        "power_mw": scales.power(series["y"]) * 1e3,
+        "impulse_n_s": series["impulse"] * K * scales.W * scales.T,
+        "harvested_energy_uj": scales.energy(series["harvested_energy"], params.rho,
+                                             params.theta_e) * 1e6,
+    })
+
+
+SI_PLOT_COLUMNS = {"t": ("t_s", "time (s)"), "x": ("x_mm", "tip displacement (mm)"),
+                   "u": ("u_mm", "plectrum u (mm)"), "y": ("voltage_v", "voltage (V)"),
+                   "power": ("power_mw", "load power (mW)")}
+
+
+# --- commands -----------------------------------------------------------------------------
+
+
+def _run(args):
+    """single and periodic: validate everything, run once, print, write, plot."""
+    from . import physical, plotting
+    from .simulate import periodic_pluck, single_pluck
     from .tables import write_table
 
-    try:
-        if args.command == "params":
-            _print(physical.parameter_report(args.table, baseline(), args.load), args.json)
-            return 0
-        params = _params(args)
-        scales = None
-        if args.units == "si":
-            if args.table is None:
-                raise ParameterError("table", None, "is required with --units si (1 or A1)")
-            params, scales = physical.si_model(args.table, params, args.load)
-        elif args.table is not None or args.load is not None:
-            raise ParameterError("units", args.units, "--table/--load need --units si")
-        if args.command == "single":
-            result = single_pluck(params, speed=args.speed, t_end=args.t_end,
-                                  method=args.method)
-        else:
-            result = periodic_pluck(params, omega=args.omega, revolutions=args.revolutions,
-                                    zone=args.zone, method=args.method)
-    except ParameterError as exc:
-        print(f"plectrum: error: {exc}", file=sys.stderr)
-        return 2
-    except SimulationError as exc:
-        print(f"plectrum: simulation failed: {exc}", file=sys.stderr)
-        return 1
+    out = check_output("--out", args.out, TABLE_SUFFIXES)
+    plot = check_output("--plot", args.plot, PLOT_SUFFIXES)
+    params, scales = _si(args, _params(args))
+    solver = {"rtol": args.rtol, "atol": args.atol}
+    if args.command == "single":
+        result = single_pluck(params, speed=args.speed, t_end=args.t_end,
+                              n_samples=args.samples, method=args.method, **solver)
+    else:
+        result = periodic_pluck(params, omega=args.omega, revolutions=args.revolutions,
+                                zone=args.zone, t_end=args.t_end, dt_sample=args.dt_sample,
+                                method=args.method, **solver)
     summary = result.summary()
     if scales is not None:
         convert = (physical.single_summary_si if args.command == "single"
                    else physical.periodic_summary_si)
         summary = convert(summary, result.params, scales)
-    if args.out:
-        extra = {"command": args.command}
-        if scales is not None:  # the series stays dimensionless; the scales convert it
+    estimate = result.stats.get("mdtm_error_estimate")
+    series = result.series if scales is None else si_series(result.series, result.params,
+                                                           scales)
+    if out is not None:
+        extra = {"command": args.command, "units": args.units}
+        if scales is not None:
             extra["si_scales"] = {"T_s": scales.T, "W_m": scales.W, "V_v": scales.V,
                                   "load_ohm": scales.load_ohm, "table": args.table}
-        write_table(result.series, args.out, params=result.params, method=result.method,
-                    extra=extra)
+        if estimate is not None:
+            extra["mdtm_error_estimate"] = estimate
+        write_table(series, out, params=result.params, method=result.method, extra=extra)
+    if plot is not None:
+        p = result.params
+        if args.command == "single":
+            title = f"single pluck, v_p = {result.speed:g}, w_d = {p.w_d:g}, {result.method}"
+        else:
+            title = (f"periodic, omega = {p.omega:g}, {args.zone} zone, plucked passes "
+                     f"{result.plucked_revolutions}, {result.method}")
+        zone_nd = (0.0 if getattr(args, "zone", "rising") == "rising" else -p.w_d, p.w_d)
+        if scales is None:
+            fig = plotting.run_figure(series, title, zone=zone_nd)
+        else:
+            mm = scales.W * 1e3
+            fig = plotting.run_figure(series, title, SI_PLOT_COLUMNS,
+                                      zone=(zone_nd[0] * mm, zone_nd[1] * mm))
+        plotting.save_one(fig, plot)
     _print(summary, args.json)
     return 0
+
+
+def _sweep(args):
+    import numpy as np
+    import pandas as pd
+
+    from . import linear, validation
+    from .simulate import periodic_pluck, pluck_sweep
+    from .tables import write_table
+
+    out = check_output("--out", args.out, TABLE_SUFFIXES)
+    if args.speeds is None and args.overlaps is None and args.omegas is None:
+        raise CliError("--speeds/--overlaps/--omegas", "give at least one grid")
+    if args.omegas is not None and (args.speeds is not None or args.overlaps is not None):
+        raise CliError("--omegas", "cannot be combined with --speeds/--overlaps")
+    base = _params(args)
+    if args.speed is not None:
+        base = base.with_speed(args.speed)
+    for opt, grid in (("--speeds", args.speeds), ("--overlaps", args.overlaps),
+                      ("--omegas", args.omegas)):
+        if grid is not None and not np.all(grid > 0):
+            raise CliError(opt, f"values must be > 0 (got {float(np.min(grid)):g})")
+    solver = {"rtol": args.rtol, "atol": args.atol}
+    progress = not args.no_progress
+    if args.omegas is not None:
+        if args.method == "linear":
+            raise CliError("--method", "linear runs single plucks only (not --omegas)")
+        validation.check_sweep(len(args.omegas), "runs")
+        for w in args.omegas:  # everything checked before the first run
+            validation.check_periodic(base.replace(omega=float(w)), args.method,
+                                      args.revolutions, args.zone, None, 1e300, args.rtol,
+                                      args.atol)
+        from tqdm import tqdm
+
+        rows = []
+        for w in tqdm(args.omegas, desc="periodic runs", unit="run", disable=not progress,
+                      file=sys.stderr):
+            res = periodic_pluck(base, omega=float(w), revolutions=args.revolutions,
+                                 zone=args.zone, dt_sample=1e300, method=args.method,
+                                 **solver)
+            s = res.summary()
+            rows.append({"omega": float(w), "zone": args.zone, "revolutions": s["revolutions"],
+                         "plucked_passes": ",".join(map(str, s["plucked_revolutions"])),
+                         "n_plucked": len(s["plucked_revolutions"]),
+                         "impulse": float(sum(s["impulses"])),
+                         "rms_voltage": s["rms_voltage"],
+                         "harvested_energy": s["harvested_energy"]})
+        table, axis = pd.DataFrame(rows), "omega"
+    elif args.method == "linear":
+        if base.gamma != 0.0:
+            raise CliError("--gamma", "--method linear is the exact gamma = 0 path")
+        speeds = args.speeds if args.speeds is not None else np.array([base.plucking_speed])
+        overlaps = args.overlaps if args.overlaps is not None else np.array([base.w_d])
+        validation.check_grid(len(speeds) * len(overlaps), "plucks")
+        validation.check_single(base, "linear", args.t_end, 2, args.rtol, args.atol)
+        table, axis = linear.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
+    else:
+        overlaps = args.overlaps if args.overlaps is not None else [base.w_d]
+        n = (len(args.speeds) if args.speeds is not None else 1) * len(overlaps)
+        validation.check_sweep(n, "plucks")
+        speeds = args.speeds if args.speeds is not None else [base.plucking_speed]
+        for w in overlaps:  # every pluck checked before the first runs
+            for s in speeds:
+                validation.check_single(base.replace(w_d=float(w)).with_speed(float(s)),
+                                        args.method, args.t_end, 2, args.rtol, args.atol)
+        from tqdm import tqdm
+
+        parts = []
+        one_d = args.speeds is None or args.overlaps is None
+        if args.speeds is None:  # one sweep over the overlaps at the --speed
+            grids = [(base, {"overlaps": args.overlaps})]
+        else:  # one speed sweep per overlap
+            grids = [(base.replace(w_d=float(w)), {"speeds": args.speeds}) for w in overlaps]
+        for p, kw in tqdm(grids, desc="overlaps", unit="overlap", file=sys.stderr,
+                          disable=one_d or not progress):
+            parts.append(pluck_sweep(p, t_end=args.t_end, method=args.method,
+                                     progress=progress and one_d, **kw, **solver))
+        table = pd.concat(parts, ignore_index=True)
+        axis = ",".join(a for a, g in (("speed", args.speeds), ("w_d", args.overlaps))
+                        if g is not None)
+    if out is not None:
+        write_table(table, out, params=base, method=args.method, extra={"command": "sweep",
+                                                                        "axis": axis})
+    if args.json:
+        print(json.dumps({"axis": axis, "columns": list(table.columns),
+                          "rows": json.loads(table.to_json(orient="values"))}))
+    elif out is None:
+        sys.stdout.write(table.to_csv(index=False))
+    else:
+        print(f"{len(table)} rows written to {out}")
+    return 0
+
+
+def _params_command(args):
+    from . import physical
+
+    _print(physical.parameter_report(args.table, baseline(), args.load), args.json)
+    return 0
+
+
+def _one_line(message) -> str:
+    return " ".join(str(message).split())
+
+
+def _option(name: str, command: str):
+    if command == "single" and name == "omega":  # single sets omega = speed / R
+        return "--speed"
+    return OPTION_OF.get(name)
+
+
+def _explain(exc: ParameterError, command: str) -> str:
+    option = _option(exc.name, command)
+    return f"{option}: {exc}" if option else str(exc)
+
+
+def _explain_failure(exc, command: str) -> str:
+    """A SimulationError names its parameter as 'name=value: ...'; lead with the option."""
+    text = str(exc)
+    option = _option(text.split("=", 1)[0], command) if "=" in text else None
+    return f"{option}: simulation failed: {text}" if option else f"simulation failed: {text}"
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    from .simulate import SimulationError
+
+    def one_line_warning(message, category, filename, lineno, file=None, line=None):
+        print(f"plectrum: warning: {_one_line(message)}", file=sys.stderr)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("default")
+        warnings.showwarning = one_line_warning
+        try:
+            if args.command == "params":
+                return _params_command(args)
+            if args.command == "sweep":
+                return _sweep(args)
+            return _run(args)
+        except CliError as exc:
+            message = str(exc)
+        except ParameterError as exc:
+            message = _explain(exc, args.command)
+        except SimulationError as exc:
+            message = _explain_failure(exc, args.command)
+        except OSError as exc:  # writing --out or --plot
+            message = f"{getattr(exc, 'filename', None) or 'output'}: {exc.strerror or exc}"
+        except Exception as exc:  # never a traceback; say what broke, in one line
+            message = f"internal error ({type(exc).__name__}): {exc}"
+    print(f"plectrum: error: {_one_line(message)}", file=sys.stderr)
+    return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -50,6 +50,8 @@ class Parameters:
     def __post_init__(self):
         for f in fields(self):
             value = getattr(self, f.name)
+            if isinstance(value, bool | str | bytes):  # float() would accept True and "3"
+                raise ParameterError(f.name, value, "must be a real number")
             try:
                 as_float = float(value)
             except (TypeError, ValueError):

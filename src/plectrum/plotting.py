@@ -218,3 +218,50 @@ def appendix_b_figure(series, revolutions, w_d_mm, frequency_hz):
         b.legend(loc="lower right", fontsize=7)
         fig.tight_layout()
     return fig
+
+
+# --- the command line's --plot ------------------------------------------------------------
+
+
+def run_figure(series, title, columns=None, zone=None):
+    """One run of ``plectrum single`` or ``plectrum periodic``: displacement with the plectrum,
+    voltage and load power against time (one column of panels).
+
+    ``columns`` maps the roles t, x, u, y, power to the table's column names and axis labels
+    (dimensionless by default; the CLI passes the SI names with --units si). ``zone`` =
+    (lo, hi) shades the contact zone on the displacement panel."""
+    names = {"t": ("t", r"$\tau$ (ND)"), "x": ("x", r"$x$ (ND)"),
+             "u": ("u", r"$u$ (ND)"), "y": ("y", r"$y$ (ND)"),
+             "power": ("power", r"$P=(\rho/\theta_e)\,y^2$ (ND)")}
+    names.update(columns or {})
+    t = series[names["t"][0]]
+    with plt.rc_context({**STYLE, "savefig.dpi": 200}):
+        fig, axes = plt.subplots(3, 1, figsize=(7.0, 6.0), sharex=True)
+        ax_x, ax_y, ax_p = axes
+        ax_x.plot(t, series[names["x"][0]], lw=0.7, color="tab:blue", label="beam tip x")
+        ax_x.plot(t, series[names["u"][0]], lw=0.7, color="tab:gray", ls="--",
+                  label="plectrum u")
+        if zone is not None:
+            ax_x.axhspan(*zone, color="tab:orange", alpha=0.3, lw=0, label="contact zone")
+        x = np.asarray(series[names["x"][0]], dtype=float)
+        if x.size and np.all(np.isfinite(x)):  # keep the beam visible under a large plectrum
+            span = max(float(np.max(np.abs(x))), 1e-12)
+            ax_x.set_ylim(-1.5 * span, 1.5 * span)
+        ax_x.set(ylabel=names["x"][1], title=title)
+        ax_x.legend(loc="upper right", fontsize=7, frameon=True)
+        ax_y.plot(t, series[names["y"][0]], lw=0.7, color="tab:purple")
+        ax_y.set(ylabel=names["y"][1])
+        ax_p.plot(t, series[names["power"][0]], lw=0.7, color="tab:green")
+        ax_p.set(ylabel=names["power"][1], xlabel=names["t"][1])
+        fig.tight_layout()
+    return fig
+
+
+def save_one(fig, path) -> Path:
+    """Write one figure file (.png or .pdf, from the suffix) with fixed metadata."""
+    path = Path(path)
+    meta = ({"Software": None} if path.suffix == ".png" else
+            {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})
+    fig.savefig(path, metadata=meta, bbox_inches="tight")
+    plt.close(fig)
+    return path
