@@ -175,10 +175,10 @@ def _output_options(sub, series: bool):
     what = "the time series" if series else "the sweep table"
     g.add_argument("--out", metavar="FILE", help=f"write {what} to FILE.parquet or FILE.csv "
                    "(parameters and method in the Parquet metadata or a FILE.csv.meta.json "
-                   "sidecar); the directory must exist")
+                   "sidecar); the directory must exist (default: no file)")
     if series:
         g.add_argument("--plot", metavar="FILE", help="draw displacement, plectrum, voltage "
-                       "and power against time into FILE.png or FILE.pdf")
+                       "and power against time into FILE.png or FILE.pdf (default: no plot)")
 
 
 def _si_options(sub):
@@ -189,7 +189,8 @@ def _si_options(sub):
                            "--out then writes the series in SI with unit-suffixed columns",
                            "nd"))
     g.add_argument("--table", choices=TABLES, help="harvester table of the paper for --units "
-                   "si: 1 (Table 1) or A1 (Table A1, Appendix A); required with --units si")
+                   "si: 1 (Table 1) or A1 (Table A1, Appendix A) (default: none; required with "
+                   "--units si)")
     g.add_argument("--load", type=_positive, metavar="OHMS",
                    help="load resistance in ohm for --units si (default: the load that gives "
                         "rho = 4.78, the paper's value)")
@@ -257,11 +258,12 @@ def build_parser() -> argparse.ArgumentParser:
                             "bar goes to stderr."), formatter_class=_Formatter)
     grids = sweep.add_argument_group("grids (at least one)")
     grids.add_argument("--speeds", type=_grid, metavar="GRID",
-                       help="plucking speeds v_p = R omega of single plucks")
+                       help="plucking speeds v_p = R omega of single plucks (default: none)")
     grids.add_argument("--overlaps", type=_grid, metavar="GRID",
-                       help="overlap lengths w_d of single plucks (at the --speed)")
+                       help="overlap lengths w_d of single plucks, at the --speed (default: "
+                       "none)")
     grids.add_argument("--omegas", type=_grid, metavar="GRID",
-                       help="plectrum frequencies of periodic runs")
+                       help="plectrum frequencies of periodic runs (default: none)")
     sweep.add_argument("--speed", type=_finite, metavar="V",
                        help=_d("plucking speed of an --overlaps sweep", base.plucking_speed))
     sweep.add_argument("--t-end", type=_finite, default=500.0, metavar="T",
@@ -465,9 +467,13 @@ def _sweep(args):
             raise CliError("--method", "linear runs single plucks only (not --omegas)")
         validation.check_sweep(len(args.omegas), "runs")
         for w in args.omegas:  # everything checked before the first run
-            validation.check_periodic(base.replace(omega=float(w)), args.method,
-                                      args.revolutions, args.zone, None, 1e300, args.rtol,
-                                      args.atol)
+            try:
+                validation.check_periodic(base.replace(omega=float(w)), args.method,
+                                          args.revolutions, args.zone, None, 1e300,
+                                          args.rtol, args.atol)
+            except ParameterError as exc:
+                raise CliError(_option(exc.name, "sweep") if exc.name != "omega"
+                               else "--omegas", str(exc)) from None
         from tqdm import tqdm
 
         rows = []
@@ -499,8 +505,13 @@ def _sweep(args):
         speeds = args.speeds if args.speeds is not None else [base.plucking_speed]
         for w in overlaps:  # every pluck checked before the first runs
             for s in speeds:
-                validation.check_single(base.replace(w_d=float(w)).with_speed(float(s)),
-                                        args.method, args.t_end, 2, args.rtol, args.atol)
+                try:
+                    validation.check_single(base.replace(w_d=float(w)).with_speed(float(s)),
+                                            args.method, args.t_end, 2, args.rtol, args.atol)
+                except ParameterError as exc:
+                    grid = {"w_d": "--overlaps", "omega": "--speeds", "speed": "--speeds"}
+                    raise CliError(grid.get(exc.name) or _option(exc.name, "sweep")
+                                   or exc.name, str(exc)) from None
         from tqdm import tqdm
 
         parts = []

@@ -390,7 +390,7 @@ def _schema_error(err) -> ConfigError:
         reason = {"type": f"must be of type {err.validator_value}",
                   "enum": f"must be one of {err.validator_value}",
                   "minimum": f"must be >= {err.validator_value}",
-                  "maximum": f"must be <= {err.validator_value} (size limit)",
+                  "maximum": f"must be <= {err.validator_value}",
                   "exclusiveMinimum": f"must be > {err.validator_value}",
                   "exclusiveMaximum": f"must be < {err.validator_value}",
                   "minItems": f"must have at least {err.validator_value} entries",
@@ -470,6 +470,14 @@ def _baseline(config, prefix="baseline", **changes) -> Parameters:
         raise _param_error(where, exc) from None
 
 
+def _mdtm_domain(field, value, params):
+    """fig2 and the error study run mdtm: its domain, reported on the config's own field."""
+    try:
+        check_method_domain(params, "mdtm")
+    except ParameterError as exc:
+        raise ConfigError(field, value, f"outside method mdtm's domain: {exc}") from None
+
+
 def _guard(field, fn, *args):
     """Run a library check; a ParameterError becomes a ConfigError naming ``field``."""
     try:
@@ -508,15 +516,15 @@ def _overlap_check(field, w_d, R):
         raise ConfigError(field, w_d, f"must satisfy 0 < w_d < R (baseline.R = {R})")
 
 
-def _t_end_check(field, t_end, w_d, R, speed, vary):
-    """A single pluck's t_end must pass the zone exit asin(w_d/R)/omega."""
-    omega = speed / R if vary == "omega" else None
-    if omega is None:
+def _t_end_check(field, t_end, w_d, R, speed, vary, source):
+    """A single pluck's t_end (``field``) must pass the zone exit asin(w_d/R)/omega of the
+    pluck at ``speed`` (named by ``source``)."""
+    if vary != "omega":  # vary = radius: omega is the baseline's, R = speed / omega
         return
-    t_geo = math.asin(min(w_d / R, 1.0)) / omega
+    t_geo = math.asin(min(w_d / R, 1.0)) / (speed / R)
     if not t_end > t_geo:
         raise ConfigError(field, t_end, f"must exceed the contact zone exit {t_geo:.6g} of "
-                          f"the pluck at v_p = {speed:g}, w_d = {w_d:g}")
+                          f"the pluck at v_p = {speed:g}, w_d = {w_d:g} ({source})")
 
 
 @config_check
@@ -532,10 +540,10 @@ def _check_scenarios(config):
     # Fig. 2
     f2 = config["fig2"]
     _overlap_check("fig2.w_d", f2["w_d"], R)
-    _t_end_check("fig2.t_end", f2["t_end"], f2["w_d"], R, f2["speed"], vary)
+    _t_end_check("fig2.t_end", f2["t_end"], f2["w_d"], R, f2["speed"], vary, "fig2")
     _guard("fig2.t_end", lambda: _span_limit(f2["t_end"]))
     p2 = _baseline(config, "fig2", w_d=f2["w_d"], gamma=f2["gamma"]).with_speed(f2["speed"])
-    _guard("fig2.speed", check_method_domain, p2, "mdtm")
+    _mdtm_domain("fig2.speed", f2["speed"], p2)
     # Figs. 3-6
     _sweep_check("fig3.sweep", config["fig3"]["sweep"])
     _sweep_check("fig5.sweep", config["fig5"]["sweep"])
@@ -543,12 +551,14 @@ def _check_scenarios(config):
         _guard(f"{fig}.sweep.n", check_sweep, config[fig]["sweep"]["n"], "n")
     for i, w in enumerate(config["fig5"]["overlaps"]):
         _overlap_check(f"fig5.overlaps[{i}]", w, R)
-        _t_end_check("single.t_end", t_end, w, R, speed0, vary)
+        _t_end_check("single.t_end", t_end, w, R, speed0, vary, f"fig5.overlaps[{i}]")
     _overlap_check("fig5.sweep.max", config["fig5"]["sweep"]["max"], R)
-    _t_end_check("single.t_end", t_end, config["fig5"]["sweep"]["max"], R, speed0, vary)
+    _t_end_check("single.t_end", t_end, config["fig5"]["sweep"]["max"], R, speed0, vary,
+                 "fig5.sweep.max")
     for i, s in enumerate(config["fig3"]["speeds"]):
-        _t_end_check(f"fig3.speeds[{i}]", t_end, w0, R, s, vary)
-    _t_end_check("fig3.sweep.min", t_end, w0, R, config["fig3"]["sweep"]["min"], vary)
+        _t_end_check("single.t_end", t_end, w0, R, s, vary, f"fig3.speeds[{i}]")
+    _t_end_check("single.t_end", t_end, w0, R, config["fig3"]["sweep"]["min"], vary,
+                 "fig3.sweep.min")
     _index_check(config, "fig4", "fig3", "speeds")
     _index_check(config, "fig6", "fig5", "overlaps")
 
@@ -606,8 +616,8 @@ def _check_errata(config):
     for key in ("speeds", "overlap_speeds"):
         _guard(f"errata.{key}", check_sweep, len(e[key]), key)
         for i, s in enumerate(e[key]):
-            _t_end_check(f"errata.{key}[{i}]", t_end, base.w_d, base.R, s,
-                         config["single"].get("vary", "omega"))
+            _t_end_check("single.t_end", t_end, base.w_d, base.R, s,
+                         config["single"].get("vary", "omega"), f"errata.{key}[{i}]")
 
 
 @config_check
@@ -618,10 +628,10 @@ def _check_error_study(config):
     for name, case in st["cases"].items():
         _overlap_check(f"error_study.cases.{name}.w_d", case["w_d"], base.R)
         _t_end_check("error_study.t_end", st["t_end"], case["w_d"], base.R, case["speed"],
-                     "omega")
+                     "omega", f"error_study.cases.{name}")
         for g in st["gammas"]:
             p = base.replace(w_d=case["w_d"], gamma=g).with_speed(case["speed"])
-            _guard(f"error_study.cases.{name}.speed", check_method_domain, p, "mdtm")
+            _mdtm_domain(f"error_study.cases.{name}.speed", case["speed"], p)
 
 
 @config_check

@@ -1,0 +1,214 @@
+"""Bad input never becomes a wrong answer (issue 15): tolerances, sizes, method domains,
+any finite phase, and a scan of written tables for NaN and inf."""
+
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import plectrum
+from plectrum import ParameterError, SimulationError, validation
+from plectrum.contact import zone_passes
+
+
+def _refused(fn, name):
+    with pytest.raises(ParameterError) as info:
+        fn()
+    assert info.value.name == name, str(info.value)
+    return str(info.value)
+
+
+@pytest.fixture
+def no_compute(monkeypatch):
+    """Fail loudly if a driver reaches the integrator: the refusal must come first."""
+    from plectrum import engine, pade
+
+    def boom(*_a, **_k):
+        raise AssertionError("computed before refusing")
+
+    monkeypatch.setattr(engine, "run", boom)
+    monkeypatch.setattr(pade, "mdtm_run", boom)
+    monkeypatch.setattr(plectrum.simulate, "zone_passes", boom)
+
+
+# --- tolerances -------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("rtol", "atol"), [(0.5, 1e-12), (1e300, 1e-12), (1e-20, 1e-12),
+                                            (1e-10, 0.0), (1e-10, 1.0), (math.nan, 1e-12)])
+def test_loose_or_absurd_tolerances_are_refused(rtol, atol, no_compute):
+    name = "rtol" if not 1e-14 <= rtol <= 1e-3 or math.isnan(rtol) else "atol"
+    msg = _refused(lambda: plectrum.single_pluck(plectrum.baseline(), 24.0, rtol=rtol,
+                                                 atol=atol), name)
+    assert "1e-14" in msg or "1e-18" in msg or "finite" in msg
+
+
+def test_rtol_half_is_refused_in_periodic_and_sweeps(no_compute):
+    base = plectrum.baseline()
+    _refused(lambda: plectrum.periodic_pluck(base, omega=0.05, rtol=0.5), "rtol")
+
+
+def test_taylor_accepts_the_error_study_tolerance():
+    validation.check_solver(1e-15, 1e-15, "taylor")
+    with pytest.raises(ParameterError):
+        validation.check_solver(1e-15, 1e-15, "rk")
+
+
+# --- size guard, before compute ---------------------------------------------------------
+
+
+@pytest.mark.parametrize(("call", "name"), [
+    (lambda b: plectrum.periodic_pluck(b, omega=0.05, revolutions=1_000_000_000), "revolutions"),
+    (lambda b: plectrum.periodic_pluck(b, omega=1e-9, revolutions=5), "omega"),
+    (lambda b: plectrum.periodic_pluck(b, omega=0.05, dt_sample=1e-7), "dt_sample"),
+    (lambda b: plectrum.periodic_pluck(b, omega=0.05, t_end=1e300), "t_end"),
+    (lambda b: plectrum.single_pluck(b, 24.0, n_samples=10**9), "n_samples"),
+    (lambda b: plectrum.single_pluck(b, 24.0, n_samples=1e300), "n_samples"),
+    (lambda b: plectrum.single_pluck(b, 24.0, t_end=1e300), "t_end"),
+    (lambda b: plectrum.simulate.pluck_sweep(b, speeds=np.ones(10**6)), "sweep"),
+])
+def test_sizes_are_refused_before_compute(call, name, no_compute):
+    msg = _refused(lambda: call(plectrum.baseline()), name)
+    assert "limit" in msg or "<=" in msg  # the message names the limit
+
+
+# --- mdtm's domain and its error estimate -----------------------------------------------
+
+
+@pytest.mark.parametrize(("speed", "w_d", "name"), [
+    (0.01, 3.0, "omega"),  # was impulse 0.575 against rk's 448.7
+    (0.1, 3.0, "omega"),  # was 5.76 against 45.1
+    (24.0, 299.9, "w_d"),  # one zone pass of 19.3 time units: re-contacts were missed
+    (30.0, 299.9, "w_d"),  # 15.4 > 15: inside the margin
+])
+def test_mdtm_refuses_outside_its_measured_domain(speed, w_d, name, no_compute):
+    base = plectrum.baseline(w_d=w_d)
+    msg = _refused(lambda: plectrum.single_pluck(base, speed, t_end=600.0, method="mdtm"), name)
+    assert "rk or taylor" in msg
+    assert str(validation.MDTM_MIN_OMEGA) in msg or "15" in msg
+
+
+@pytest.mark.parametrize(("speed", "w_d"), [(0.3, 3.0), (15.0, 200.0), (1.0, 0.5)])
+def test_mdtm_is_exact_at_the_edge_of_its_domain(speed, w_d):
+    base = plectrum.baseline(w_d=w_d)
+    rk = plectrum.single_pluck(base, speed, n_samples=2)
+    md = plectrum.single_pluck(base, speed, n_samples=2, method="mdtm")
+    assert md.impulse == pytest.approx(rk.impulse, rel=1e-7)
+    assert md.harvested_energy == pytest.approx(rk.harvested_energy, rel=1e-7)
+    assert md.stats["mdtm_error_estimate"]["harvested_energy"] < 1e-7
+
+
+def test_mdtm_gamma_nonzero_warns_with_the_estimate_in_stats():
+    base = plectrum.baseline(gamma=0.1)
+    with pytest.warns(validation.MdtmAccuracyWarning, match="differ from taylor"):
+        res = plectrum.single_pluck(base, 24.0, method="mdtm")
+    est = res.stats["mdtm_error_estimate"]
+    assert est["harvested_energy"] > 0.9  # 0.36 for 197.7: the estimate sees it
+    assert est["threshold"] == validation.MDTM_WARN_THRESHOLD
+
+
+def test_mdtm_gamma_zero_is_silent_and_its_dissipation_is_filled():
+    base = plectrum.baseline()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        md = plectrum.periodic_pluck(base, omega=0.05, revolutions=3, method="mdtm")
+    ref = plectrum.periodic_pluck(base, omega=0.05, revolutions=3, method="taylor", rtol=1e-12,
+                                  atol=1e-14)
+    assert np.all(np.isfinite(md.trajectory.final_state))
+    np.testing.assert_allclose(md.trajectory.final_state, ref.trajectory.final_state,
+                               rtol=1e-7, atol=1e-7)
+    assert not md.trajectory.event_table["dissipated"].isna().any()
+
+
+def test_negative_gamma_mdtm_refused_rk_explains_the_escape():
+    base = plectrum.baseline(gamma=-0.1)
+    msg = _refused(lambda: plectrum.single_pluck(base, 24.0, method="mdtm"), "gamma")
+    assert "1/(4|gamma|)" in msg
+    for method in ("rk", "taylor"):
+        with pytest.raises(SimulationError) as info:
+            plectrum.single_pluck(base, 24.0, method=method)
+        text = str(info.value)
+        assert text.startswith("gamma=-0.1: the beam escaped over the softening barrier")
+        assert "1/(4|gamma|) = 2.5" in text
+
+
+def test_small_negative_gamma_inside_the_well_is_supported():
+    res = plectrum.single_pluck(plectrum.baseline(gamma=-1e-4), 30.0, n_samples=2)
+    assert math.isfinite(res.harvested_energy) and res.harvested_energy > 0
+
+
+# --- any finite phase -------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("phi0", [1e15, 1e17, 1e20, 1e300, -1e300, 7.0])
+def test_zone_passes_for_any_finite_phase(phi0):
+    b = plectrum.baseline(omega=0.05, phi0=phi0)
+    assert 0.0 <= abs(b.phi0) < 2 * math.pi
+    for zone in ("rising", "symmetric"):
+        entry, exit_ = zone_passes(b, zone, 0.0, 5)
+        assert np.all(exit_ > entry) and np.all(np.diff(entry) > 0)
+        np.testing.assert_allclose(np.diff(exit_), 2 * math.pi / b.omega, rtol=1e-12)
+
+
+def test_phase_1e300_finishes_like_its_reduced_phase():
+    res = plectrum.periodic_pluck(plectrum.baseline(phi0=1e300), omega=0.05, revolutions=3)
+    ref = plectrum.periodic_pluck(plectrum.baseline(phi0=math.fmod(1e300, 2 * math.pi)),
+                                  omega=0.05, revolutions=3)
+    assert res.summary() == ref.summary()
+
+
+def test_phases_within_a_turn_are_kept_exactly():
+    assert plectrum.baseline(phi0=2 * math.pi / 3).phi0 == 2 * math.pi / 3
+
+
+# --- no NaN or inf in written tables -----------------------------------------------------
+
+
+def nonfinite_cells(results_dir, allow=()) -> list[tuple[str, str, int]]:
+    """Every (file, column, count) of NaN or +-inf cells in the CSV and Parquet tables under
+    ``results_dir`` (recursively). ``allow``: (file-name glob, column) pairs where NaN is a
+    documented "not applicable" (e.g. the contact time of a pass that did not pluck).
+
+    The workflow test calls it on its run directory::
+
+        from test_validation import nonfinite_cells
+        assert nonfinite_cells(work / "results") == []
+    """
+    from plectrum.tables import read_table
+
+    bad = []
+    for path in sorted(Path(results_dir).rglob("*")):
+        if path.suffix not in (".csv", ".parquet"):
+            continue
+        df, _ = read_table(path)
+        numeric = df.select_dtypes(include=[np.number])
+        for col in numeric.columns:
+            if any(path.match(glob) and col == c for glob, c in allow):
+                continue
+            n = int((~np.isfinite(numeric[col].to_numpy(dtype=float))).sum())
+            if n:
+                bad.append((str(path.relative_to(results_dir)), col, n))
+    return bad
+
+
+def test_nonfinite_scan_finds_nan_and_inf(tmp_path):
+    from plectrum.tables import write_table
+
+    (tmp_path / "a").mkdir()
+    write_table(pd.DataFrame({"x": [1.0, 2.0], "y": [np.nan, 1.0]}), tmp_path / "a/t.csv")
+    write_table(pd.DataFrame({"z": [np.inf, 0.0], "s": ["a", "b"]}), tmp_path / "b.parquet")
+    assert nonfinite_cells(tmp_path) == [("a/t.csv", "y", 1), ("b.parquet", "z", 1)]
+    assert nonfinite_cells(tmp_path, allow=[("t.csv", "y")]) == [("b.parquet", "z", 1)]
+
+
+def test_library_results_are_finite():
+    """What the drivers return for the workflow's scenarios has no NaN (revolutions table
+    aside: an unplucked pass has no contact time)."""
+    base = plectrum.baseline()
+    single = plectrum.single_pluck(base, 24.0, t_end=50.0, n_samples=101, method="mdtm")
+    assert np.all(np.isfinite(single.series.to_numpy(dtype=float)))
+    per = plectrum.periodic_pluck(base, omega=0.05, revolutions=3, method="mdtm")
+    assert np.all(np.isfinite(per.series.to_numpy(dtype=float)))
