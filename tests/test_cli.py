@@ -332,12 +332,25 @@ def test_mdtm_warning_is_one_line(capsys):
     assert len(lines) == 1 and lines[0].startswith("plectrum: warning: mdtm at gamma = 0.1")
 
 
-def test_cli_keeps_the_design_contract(capsys):
+def test_cli_keeps_the_design_contract(capsys, tmp_path):
+    import math
+
     code, out, _ = run(capsys, "single", "--speed", 24, "--t-end", 50, "--json")
-    assert set(json.loads(out)) == {"separation_time", "contact_end", "impulse",
-                                    "release_displacement", "release_velocity",
-                                    "max_contact_force", "rms_voltage", "rms_window",
-                                    "harvested_energy"}
+    data = json.loads(out)
+    assert set(data) == {"separation_time", "contact_end", "impulse", "release_displacement",
+                         "release_velocity", "max_contact_force", "rms_voltage", "rms_window",
+                         "harvested_energy"}
+    assert data["contact_end"] == "geometric"
+    assert data["separation_time"] == pytest.approx(math.asin(0.01) / 0.08, abs=1e-12)
+    path = tmp_path / "series.parquet"
+    code, out, _ = run(capsys, "periodic", "--omega", 0.17, "--revolutions", 3, "--json",
+                       "--out", path)
+    data = json.loads(out)
+    assert data["revolutions"] == 3 and len(data["impulses"]) == len(data["plucked_revolutions"])
+    df, meta = read_table(path)
+    assert list(df.columns) == ["t", "x", "v", "y", "u", "force", "power", "impulse",
+                                "harvested_energy"]
+    assert meta["params"]["omega"] == 0.17 and meta["method"] == "rk"
     code, out, _ = run(capsys, "periodic", "--omega", 0.17, "--revolutions", 3, "--zone",
                        "rising", "--phase", 0, "--overlap", 3, "--radius", 300, "--gamma", 0,
                        "--json")

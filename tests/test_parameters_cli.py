@@ -1,9 +1,6 @@
-"""Parameter validation, the contact zone in closed form, and the CLI contract."""
+"""Parameter validation and the contact zone in closed form (the CLI: tests/test_cli.py)."""
 
-import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -61,55 +58,6 @@ def test_zone_passes_closed_form(zone):
     np.testing.assert_allclose(u_in[1:], expected_in, atol=1e-10)
     np.testing.assert_allclose(np.diff(entry[1:]), 2 * math.pi / b.omega, rtol=1e-12)
     assert entry[0] == 0.0 and exit_[0] == pytest.approx(a / b.omega)
-
-
-def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "plectrum.cli", *args], capture_output=True,
-                          text=True, timeout=300)
-
-
-def test_cli_single_json_keys():
-    out = _cli("single", "--speed", "24", "--t-end", "50", "--json")
-    assert out.returncode == 0, out.stderr
-    data = json.loads(out.stdout)
-    assert set(data) == {"separation_time", "contact_end", "impulse", "release_displacement",
-                         "release_velocity", "max_contact_force", "rms_voltage", "rms_window",
-                         "harvested_energy"}
-    assert data["contact_end"] == "geometric"
-    assert data["separation_time"] == pytest.approx(math.asin(0.01) / 0.08, abs=1e-12)
-
-
-def test_cli_periodic_json_and_parquet(tmp_path):
-    path = tmp_path / "series.parquet"
-    out = _cli("periodic", "--omega", "0.17", "--revolutions", "3", "--json", "--out", str(path))
-    assert out.returncode == 0, out.stderr
-    data = json.loads(out.stdout)
-    assert set(data) == {"plucked_revolutions", "impulses", "rms_voltage", "harvested_energy",
-                         "revolutions"}
-    assert data["revolutions"] == 3 and len(data["impulses"]) == len(data["plucked_revolutions"])
-    from plectrum.tables import read_table
-
-    df, meta = read_table(path)
-    assert list(df.columns) == ["t", "x", "v", "y", "u", "force", "power", "impulse",
-                                "harvested_energy"]
-    assert meta["params"]["omega"] == 0.17 and meta["method"] == "rk"
-
-
-@pytest.mark.parametrize(("args", "name"), [
-    (["single", "--speed", "-3"], "speed"),
-    (["single", "--speed", "24", "--overlap", "400"], "w_d"),
-    (["single", "--speed", "24", "--t-end", "0"], "t_end"),
-    (["periodic", "--omega", "0", "--revolutions", "2"], "omega"),
-    (["periodic", "--omega", "0.1", "--revolutions", "0"], "revolutions"),
-    (["single", "--speed", "nan"], "--speed"),
-    (["periodic", "--omega", "0.1", "--zone", "sideways"], "--zone"),
-])
-def test_cli_bad_input_one_line_exit_2(args, name):
-    out = _cli(*args)
-    assert out.returncode == 2
-    lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and name in lines[0]
-    assert "Traceback" not in out.stderr
 
 
 def test_config_baseline_is_the_library_baseline():
