@@ -47,9 +47,9 @@ BYTES_PER_EVENT = 8 * 11 * 64  # event-log rows reserved per zone pass
 
 # --- mdtm's domain ------------------------------------------------------------------------
 
-# Measured against rk (rtol 1e-10) on 360 single plucks (w_d 0.5 ... 299.9, v_p 0.05 ... 90,
-# baseline eta, kappa, rho, theta_e, gamma = 0): inside both limits the impulse and harvested
-# energy agree to <= 1e-8 relative. Below omega = 1e-3 the forcing poles +-i omega of the
+# Measured against rk (rtol 1e-10) on 346 single plucks (w_d 0.5 ... 299.9, v_p 0.05 ... 90,
+# baseline eta, kappa, rho, theta_e, gamma = 0): the 173 inside both limits agree in impulse
+# and harvested energy to <= 5e-9 relative. Below omega = 1e-3 the forcing poles +-i omega of the
 # contact phase are resolved poorly (errors 1e-5 ... 7e-3); when one zone pass lasts more than
 # ~16 time units the beam chatters (loses and regains contact) with gaps shorter than the
 # closed form's crossing scan, re-contacts are missed and the results are wrong by 50-100 %
