@@ -98,7 +98,18 @@ def test_mdtm_is_exact_at_the_edge_of_its_domain(speed, w_d):
     md = plectrum.single_pluck(base, speed, n_samples=2, method="mdtm")
     assert md.impulse == pytest.approx(rk.impulse, rel=1e-7)
     assert md.harvested_energy == pytest.approx(rk.harvested_energy, rel=1e-7)
-    assert md.stats["mdtm_error_estimate"]["harvested_energy"] < 1e-7
+    assert md.stats["mdtm_error_estimate"]["harvested_energy"] is None  # exact: no check run
+
+
+def test_mdtm_estimate_is_small_where_mdtm_is_good():
+    """gamma = 1e-8: the closed form drifts by ~2e-5 (the error grows ~linearly in gamma),
+    and the estimate sees that without a warning."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = plectrum.single_pluck(plectrum.baseline(gamma=1e-8), 24.0, t_end=50.0,
+                                    method="mdtm")
+    est = res.stats["mdtm_error_estimate"]
+    assert est["impulse"] < 1e-9 and 1e-6 < est["harvested_energy"] < 1e-4
 
 
 def test_mdtm_gamma_nonzero_warns_with_the_estimate_in_stats():

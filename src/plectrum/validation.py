@@ -59,7 +59,7 @@ MDTM_MIN_OMEGA = 1e-3
 MDTM_MAX_ZONE_TIME = 15.0
 # Above this relative difference from a taylor run (impulse or harvested energy) mdtm warns.
 MDTM_WARN_THRESHOLD = 1e-3
-MDTM_CHECK_RTOL = 1e-12
+MDTM_CHECK_RTOL = 1e-9  # the estimate's own error ~1e-8, far below the threshold
 
 
 class MdtmAccuracyWarning(UserWarning):
@@ -217,10 +217,18 @@ def estimate_mdtm_error(result, **kwargs) -> dict | None:
 
     Stored in ``result.stats["mdtm_error_estimate"]``; warns (:class:`MdtmAccuracyWarning`)
     above MDTM_WARN_THRESHOLD, never raises: the paper's Fig. 2 is mdtm at gamma = 0.01.
+    At gamma = 0 no taylor run is made (it would triple mdtm's cost): there the closed form is
+    exact inside the domain that check_method_domain enforces, and the entries are None.
     Returns the estimate (None for other methods). ``kwargs``: the periodic run's zone and
     t_end."""
     if getattr(result, "method", None) != "mdtm":
         return None
+    if result.params.gamma == 0.0:  # exact inside the domain check_method_domain enforces
+        est = {"impulse": None, "harvested_energy": None,
+               "reference": "none: gamma = 0 inside mdtm's measured domain (agrees with rk "
+                            "to 5e-9)", "threshold": MDTM_WARN_THRESHOLD}
+        result.stats["mdtm_error_estimate"] = est
+        return est
     from .simulate import PeriodicPluck, periodic_pluck, single_pluck
 
     tol = {"rtol": MDTM_CHECK_RTOL, "atol": MDTM_CHECK_RTOL * 1e-2}
@@ -270,7 +278,7 @@ def fill_mdtm_dissipation(trajectory) -> None:
 
     from .engine import EVENT_COLUMNS
     from .model import I_DISS
-    from .pade import _integrate
+    from .pade import _integrate, exp_sum_integrals
 
     phases = (trajectory.closed_forms or {}).get("phases")
     if not phases:
@@ -280,7 +288,14 @@ def fill_mdtm_dissipation(trajectory) -> None:
 
     def part(ph, b):
         t0, _t1, _c, cx, _cy = ph
-        return eta * _integrate(lambda s: cx.derivative(s) ** 2, t0, b) if b > t0 else 0.0
+        if not b > t0 or len(cx.poles) == 0:
+            return 0.0
+        if np.any(cx.powers > 0):  # repeated poles: quadrature of the closed form
+            return eta * _integrate(lambda s: cx.derivative(s) ** 2, t0, b)
+        # x' = Re sum r p e^{p tau} is a sum of exponentials too: int x'^2 in closed form
+        out = np.empty(1)
+        exp_sum_integrals(t0, cx.poles, cx.residues * cx.poles, np.array([b]), out, True)
+        return eta * float(out[0])
 
     full = np.array([part(ph, ph[1]) for ph in phases])
     before = np.concatenate(([0.0], np.cumsum(full)))
