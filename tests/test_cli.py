@@ -65,6 +65,10 @@ BAD = [
     (["single", "--speed", "24", "--gamma", "-0.1", "--method", "mdtm"], "--gamma"),
     (["single", "--speed", "24", "--gamma", "-0.5"], "--gamma"),  # escapes over the barrier
     (["single", "--speed", "24", "--gamma", "-0.5", "--method", "taylor"], "--gamma"),
+    (["single", "--speed", "24", "--kappa", "1e300"], "--kappa"),  # too stiff to integrate
+    (["single", "--speed", "24", "--rho", "1e300"], "--rho"),
+    (["single", "--speed", "24", "--gamma", "1e300", "--method", "mdtm"], "--gamma"),
+    (["single", "--speed", "24", "--kappa", "1e12", "--method", "mdtm"], "--kappa"),
     (["single", "--speed", "24", "--units", "si"], "--table"),
     (["single", "--speed", "24", "--table", "1"], "--units"),
     (["single", "--speed", "24", "--load", "100"], "--units"),

@@ -196,6 +196,8 @@ def cross_field_cases():
         ("fig3.sweep.n", 1e300, "fig3.sweep.n"),
         ("fig3.sweep.n", 10**9, "fig3.sweep.n"),
         ("baseline", [1, 2], "baseline"),
+        ("baseline.kappa", 1e300, "baseline.kappa"),  # too stiff for any solver
+        ("baseline.rho", 1e300, "baseline.rho"),
         ("claims", "", "claims"),
         ("periodic.zone", "sideways", "periodic.zone"),
         ("single.vary", "kappa", "single.vary"),

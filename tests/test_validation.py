@@ -75,6 +75,20 @@ def test_sizes_are_refused_before_compute(call, name, no_compute):
     assert "limit" in msg or "<=" in msg  # the message names the limit
 
 
+@pytest.mark.parametrize("field", ["kappa", "eta", "rho", "theta_e", "gamma"])
+def test_a_hopelessly_stiff_model_is_refused_naming_the_parameter(field, no_compute):
+    base = plectrum.baseline(**{field: 1e300})
+    for method in ("rk", "taylor", "mdtm"):
+        msg = _refused(lambda m=method: plectrum.single_pluck(base, 24.0, method=m), field)
+        assert "too stiff" in msg
+
+
+def test_a_stiff_but_feasible_contact_runs():
+    res = plectrum.single_pluck(plectrum.baseline(kappa=1e8), 24.0, method="taylor",
+                                n_samples=2)
+    assert res.contact_end == "loss" and res.impulse == pytest.approx(48.0, rel=1e-4)
+
+
 # --- mdtm's domain and its error estimate -----------------------------------------------
 
 
@@ -132,6 +146,20 @@ def test_mdtm_gamma_zero_is_silent_and_its_dissipation_is_filled():
     np.testing.assert_allclose(md.trajectory.final_state, ref.trajectory.final_state,
                                rtol=1e-7, atol=1e-7)
     assert not md.trajectory.event_table["dissipated"].isna().any()
+
+
+def test_mdtm_outside_its_verified_box_is_checked_and_refused_when_wrong():
+    """kappa = 1e12 (verified: 1 ... 1000): mdtm gave an impulse of 1.9e11 for 48."""
+    with pytest.raises(SimulationError) as info:
+        plectrum.single_pluck(plectrum.baseline(kappa=1e12), 24.0, method="mdtm", n_samples=2)
+    assert str(info.value).startswith("kappa=1000000000000.0: outside the range")
+    ok = plectrum.single_pluck(plectrum.baseline(kappa=3000.0), 24.0, method="mdtm")
+    assert ok.stats["mdtm_error_estimate"]["impulse"] < validation.MDTM_WARN_THRESHOLD
+
+
+def test_mdtm_refuses_large_gamma(no_compute):
+    _refused(lambda: plectrum.single_pluck(plectrum.baseline(gamma=2.0), 24.0,
+                                           method="mdtm"), "gamma")
 
 
 def test_negative_gamma_mdtm_refused_rk_explains_the_escape():

@@ -42,6 +42,9 @@ MAX_SPAN = 1.0e6  # dimensionless time units of one run (~160 000 natural period
 MAX_SWEEP_POINTS = 100_000  # plucks of one pluck_sweep (~1 ms each)
 MAX_GRID_CELLS = 10_000_000  # cells of one exact (linear) sweep grid
 MAX_MEMORY_BYTES = 2 * 1024**3  # estimated memory of one run's arrays
+# (fastest rate of the model) x (time it acts): beyond this an explicit step underflows or
+# runs out of steps, and the closed form's root scan would never end.
+MAX_STIFFNESS = 1e7
 BYTES_PER_SAMPLE = 8 * (6 + 9)  # engine sample columns + the series table
 BYTES_PER_EVENT = 8 * 11 * 64  # event-log rows reserved per zone pass
 
@@ -57,6 +60,14 @@ BYTES_PER_EVENT = 8 * 11 * 64  # event-log rows reserved per zone pass
 # is set with a margin below 16.
 MDTM_MIN_OMEGA = 1e-3
 MDTM_MAX_ZONE_TIME = 15.0
+# The same comparison over kappa, eta, rho, theta_e one at a time (five plucks each, against
+# taylor at rtol 1e-11): <= 3e-7 inside this box; outside it up to 3e-4 (kappa 3000 at
+# v_p = 1), 3e2 (rho = 1000). Inside the box at gamma = 0 mdtm runs unchecked; outside it the
+# a-posteriori estimate runs and refuses a result above MDTM_WARN_THRESHOLD.
+MDTM_VERIFIED = {"kappa": (1.0, 1e3), "eta": (0.0, 1.0), "rho": (0.1, 30.0),
+                 "theta_e": (1e-4, 10.0)}
+# Above this the single-stage form is meaningless (its energy error is ~100 % at 0.1).
+MDTM_MAX_GAMMA = 1.0
 # Above this relative difference from a taylor run (impulse or harvested energy) mdtm warns.
 MDTM_WARN_THRESHOLD = 1e-3
 MDTM_CHECK_RTOL = 1e-9  # the estimate's own error ~1e-8, far below the threshold
@@ -124,6 +135,29 @@ def _span(name, value, span):
                              f"than the limit {MAX_SPAN:g}")
 
 
+def rates(params: Parameters) -> tuple[dict, dict]:
+    """The model's fastest rates (1/time) out of and in contact, per parameter: natural
+    frequency 1, damping eta, circuit rho, coupling sqrt(theta_e), Duffing sqrt(3|gamma|) x
+    at x ~ max(w_d, 1), contact sqrt(1 + kappa)."""
+    x = max(params.w_d, 1.0)
+    free = {"eta": params.eta, "rho": params.rho, "theta_e": math.sqrt(params.theta_e),
+            "gamma": math.sqrt(3.0 * abs(params.gamma)) * x}
+    return free, {**free, "kappa": math.sqrt(1.0 + params.kappa)}
+
+
+def check_stiffness(params: Parameters, span: float, contact_span: float) -> None:
+    """Refuse a model so stiff that no solver finishes: rate x time above MAX_STIFFNESS,
+    naming the parameter with the fastest rate."""
+    free, contact = rates(params)
+    name = max(contact, key=lambda k: contact[k] * (contact_span + (span if k in free else 0)))
+    cost = max(1.0, *free.values()) * span + max(1.0, *contact.values()) * contact_span
+    if cost > MAX_STIFFNESS:
+        value = getattr(params, name)
+        raise ParameterError(name, value, f"makes the model too stiff to integrate: rate x "
+                             f"time {cost:.3g} > {MAX_STIFFNESS:g} (fastest rate "
+                             f"{contact[name]:.3g} from {name})")
+
+
 def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) -> None:
     """Everything a single pluck needs checked before it runs (``params`` at its speed)."""
     t_end = _real("t_end", t_end)
@@ -133,6 +167,7 @@ def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) 
     _memory("n_samples", n_samples, n)
     if method in RTOL_RANGE:
         check_solver(rtol, atol, method)
+    check_stiffness(params, max(t_end, 0.0), zone_time(params))
     check_method_domain(params, method, "rising")
 
 
@@ -159,6 +194,7 @@ def check_periodic(params: Parameters, method: str, revolutions, zone, t_end, dt
     _memory("dt_sample", dt_sample, n_samples, n)
     if method in RTOL_RANGE:
         check_solver(rtol, atol, method)
+    check_stiffness(params, max(span, 0.0), min(n * zone_time(params, zone), max(span, 0.0)))
     check_method_domain(params, method, zone)
 
 
@@ -196,6 +232,10 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
         raise ParameterError("gamma", params.gamma, "must be >= 0 for method mdtm (a "
                              "softening spring can escape over its barrier 1/(4|gamma|), "
                              "which the closed form cannot represent); use rk or taylor")
+    if params.gamma > MDTM_MAX_GAMMA:
+        raise ParameterError("gamma", params.gamma, f"must be <= {MDTM_MAX_GAMMA:g} for "
+                             "method mdtm (the single-stage closed form's energy is off by "
+                             "~100 % already at gamma = 0.1); use rk or taylor")
     if params.omega < MDTM_MIN_OMEGA:
         raise ParameterError("omega", params.omega, f"must be >= {MDTM_MIN_OMEGA:g} for "
                              f"method mdtm (plucking speed R omega >= "
@@ -223,7 +263,9 @@ def estimate_mdtm_error(result, **kwargs) -> dict | None:
     t_end."""
     if getattr(result, "method", None) != "mdtm":
         return None
-    if result.params.gamma == 0.0:  # exact inside the domain check_method_domain enforces
+    p = result.params
+    outside = [k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(p, k) <= hi]
+    if p.gamma == 0.0 and not outside:  # exact inside the domain verified against rk
         est = {"impulse": None, "harvested_energy": None,
                "reference": "none: gamma = 0 inside mdtm's measured domain (agrees with rk "
                             "to 5e-9)", "threshold": MDTM_WARN_THRESHOLD}
@@ -252,6 +294,15 @@ def estimate_mdtm_error(result, **kwargs) -> dict | None:
            "threshold": MDTM_WARN_THRESHOLD}
     result.stats["mdtm_error_estimate"] = est
     worst = max(est["impulse"], est["harvested_energy"])
+    if worst > MDTM_WARN_THRESHOLD and p.gamma == 0.0:  # claimed exact: refuse, never warn
+        from .simulate import SimulationError
+
+        k = outside[0]
+        lo, hi = MDTM_VERIFIED[k]
+        raise SimulationError(f"{k}={getattr(p, k)!r}: outside the range {lo:g} <= {k} <= "
+                              f"{hi:g} where mdtm was verified, and its result differs from "
+                              f"taylor by {worst:.3g} (relative, above "
+                              f"{MDTM_WARN_THRESHOLD:g}); use rk or taylor")
     if worst > MDTM_WARN_THRESHOLD:
         warnings.warn(f"mdtm at gamma = {result.params.gamma:g}: impulse and harvested energy "
                       f"differ from taylor by up to {worst:.3g} (relative), above "
@@ -326,6 +377,11 @@ def integration_failure(params: Parameters, status: str, t_end=None, rtol=None,
     if "steps" in status:
         return (f"t_end={t_end!r}: the run needs more than max_steps={max_steps} steps at "
                 f"rtol={rtol!r} ({status}); shorten t_end or loosen rtol")
+    _, contact = rates(params)
+    name = max(contact, key=contact.get)
+    if contact[name] > 1e3:  # stiff: the step the fastest mode needs is below round-off
+        return (f"{name}={getattr(params, name)!r}: the model is too stiff here (fastest "
+                f"rate {contact[name]:.3g} from {name}; {status})")
     return f"rtol={rtol!r}: integration stopped ({status}); loosen rtol or atol"
 
 
@@ -503,7 +559,13 @@ def _guard(field, fn, *args):
 
 @config_check
 def _check_model(config):
-    _baseline(config)
+    base = _baseline(config)
+    t_end = config["single"]["t_end"]
+    if isinstance(t_end, int | float) and t_end > 0:
+        try:
+            check_stiffness(base, float(t_end), zone_time(base))
+        except ParameterError as exc:
+            raise _param_error("baseline", exc) from None
     s = config["solver"]
     # the workflow runs rk and taylor at these tolerances: the stricter (rk) range applies
     try:
