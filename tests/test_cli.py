@@ -105,6 +105,7 @@ BAD = [
     (["sweep", "--speeds", "10,20", "--method", "linear", "--gamma", "0.1"], "--gamma"),
     (["sweep", "--speeds", "0.01,20", "--method", "mdtm"], "--speed"),
     (["sweep", "--overlaps", "1,400"], "--overlap"),
+    (["sweep", "--speeds", "0.5,24", "--method", "linear"], "--method"),  # re-contacts at 0.5
     (["params"], "--table"),
     (["params", "--table", "2"], "--table"),
     (["params", "--table", "1", "--load", "0"], "--load"),

@@ -498,6 +498,7 @@ def _sweep(args):
         validation.check_grid(len(speeds) * len(overlaps), "plucks")
         validation.check_single(base, "linear", args.t_end, 2, args.rtol, args.atol)
         table, axis = linear.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
+        _check_single_contact(base, table, args.t_end)
     else:
         overlaps = args.overlaps if args.overlaps is not None else [base.w_d]
         n = (len(args.speeds) if args.speeds is not None else 1) * len(overlaps)
@@ -538,6 +539,33 @@ def _sweep(args):
     else:
         print(f"{len(table)} rows written to {out}")
     return 0
+
+
+def _check_single_contact(base, table, t_end):
+    """linear ends a pluck at its first loss of contact. Where the plectrum is still in the
+    zone after that loss, its exact release is sampled (64 points per unit time) up to the zone
+    exit: delta = u - x > 0 there means the beam is caught again, which linear cannot
+    represent, and the sweep is refused."""
+    import numpy as np
+
+    from .contact import geometric_separation_time
+    from .linear import ExactPluck
+
+    exact = ExactPluck(base)
+    for row in table[table["loss"]].itertuples():
+        p = base.replace(w_d=float(row.w_d)).with_speed(float(row.speed))
+        t_geo = geometric_separation_time(p)
+        if row.separation_time >= t_geo:
+            continue
+        n = int(min(64 * (t_geo - row.separation_time), 1e6)) + 2
+        t = np.linspace(row.separation_time, t_geo, n)[1:]
+        x, _y, _ = exact.series(float(row.speed), float(row.w_d), t)
+        u = p.R * np.sin(p.omega * t)
+        if np.any(u - x > 1e-12 * (1.0 + np.abs(u))):
+            raise CliError("--method", f"linear: the pluck at v_p = {row.speed:g}, w_d = "
+                           f"{row.w_d:g} loses contact at tau = {row.separation_time:.4g} "
+                           "and is caught again before the zone exit, which the exact "
+                           "single-contact path cannot represent; use rk or taylor")
 
 
 def _params_command(args):
