@@ -253,6 +253,21 @@ def test_defaults_are_filled():
     assert cfg["baseline"]["phi0"] == 0.0 and cfg["periodic"]["zone"] == "rising"
 
 
+def test_checks_follow_the_schema_when_a_key_is_dropped():
+    """A key the schema stops requiring (e.g. errata.speeds, once one scenario list serves
+    both) is simply absent: the cross-field checks skip what is not there."""
+    schema = copy.deepcopy(SCHEMA)
+    errata = schema["properties"]["errata"]
+    errata["required"].remove("speeds")
+    del errata["properties"]["speeds"]
+    cfg = copy.deepcopy(CONFIG)
+    del cfg["errata"]["speeds"]
+    validate_config(cfg, schema)
+    cfg["errata"]["rms_windows"]["max"] = 1e4  # the other errata checks still run
+    with pytest.raises(ConfigError, match=r"errata\.rms_windows\.max"):
+        validate_config(cfg, schema)
+
+
 def test_a_new_block_validates_through_its_schema_entry():
     """Room for design: (or any block): its schema entry is all it needs to be accepted, and
     it is checked like the rest (unknown keys, NaN)."""

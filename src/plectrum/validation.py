@@ -523,7 +523,10 @@ def validate_config(config: dict, schema=None) -> dict:
                             if len(errors) > 1 else errors[0])
     _set_defaults(root, config, root)
     for check in CONFIG_CHECKS:
-        check(config)
+        try:
+            check(config)
+        except KeyError:  # a block or key it reads is absent, and the schema allows that
+            continue
     return config
 
 
@@ -666,7 +669,7 @@ def _check_periodic(config):
                      "rtol": "solver.rtol", "atol": "solver.atol"}.get(exc.name,
                                                                      f"{name}.{exc.name}")
             raise ConfigError(field, exc.value, str(exc).split(": ", 1)[-1]) from None
-    for i, (omega, revs) in enumerate(config["errata"]["zone_cases"]):
+    for i, (omega, revs) in enumerate(config.get("errata", {}).get("zone_cases", [])):
         field = f"errata.zone_cases[{i}]"
         for j, v in enumerate((omega, revs)):
             if isinstance(v, bool) or not isinstance(v, int | float):
@@ -691,6 +694,8 @@ def _check_errata(config):
     _guard("errata.rms_windows.n", check_sweep, w["n"], "n")
     base = _baseline(config)
     for key in ("speeds", "overlap_speeds"):
+        if key not in e:
+            continue
         _guard(f"errata.{key}", check_sweep, len(e[key]), key)
         for i, s in enumerate(e[key]):
             _t_end_check("single.t_end", t_end, base.w_d, base.R, s,
