@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from . import dtm, engine
+from . import engine, steppers
 from .columns import (
     EV_HARVESTED,
     EV_IMPULSE,
@@ -102,9 +102,8 @@ def _taylor_batch(p_base, omega, w_d, symmetric, revolutions, opts, per_pass, pe
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
-        status, n_ev, _, _ = engine.run(dtm.taylor_prepare, dtm.taylor_stepper_step, opts, p,
-                                        np.zeros(N_STATE), 0.0, t_end, entries, exits, no_t,
-                                        no_samples, events, final)
+        status, n_ev, _, _ = engine.run(steppers.TAYLOR, opts, p, np.zeros(N_STATE), 0.0,
+                                        t_end, entries, exits, no_t, no_samples, events, final)
         if status != engine.STATUS_OK:
             n_ev = events.shape[0] + 1  # flags the cell
         _finish_cell(events, n_ev, final, np.nan, t_end, per_pass[c], per_cell[c])

@@ -70,6 +70,8 @@ def zone_passes(params: Parameters, zone: str, t_start: float, n_passes: int):
     check_zone(zone)
     if n_passes < 0:
         raise ParameterError("revolutions", n_passes, "must be >= 0")
+    if not math.isfinite(t_start):
+        raise ParameterError("t_start", t_start, "must be finite")
     entries, exits = np.empty(int(n_passes)), np.empty(int(n_passes))
     pass_times(params.omega, params.phi0, zone_half_angle(params), zone == "symmetric",
                float(t_start), entries, exits)
@@ -83,9 +85,12 @@ def pass_times(omega, phi0, a, symmetric, t_start, entries, exits):
     two_pi = 2.0 * math.pi
     ph = phi0 % two_pi
     lo = -a if symmetric else 0.0
-    # first k whose pass ends after t_start
+    # first k whose pass ends after t_start: floor() is right to within one pass (bounded
+    # loop: a phase beyond float resolution cannot hang it)
     k = math.floor((omega * t_start + ph - a) / two_pi)
-    while (two_pi * k + a - ph) / omega <= t_start:
+    for _ in range(4):
+        if (two_pi * k + a - ph) / omega > t_start:
+            break
         k += 1
     for i in range(entries.shape[0]):
         entries[i] = max((two_pi * (k + i) + lo - ph) / omega, t_start)

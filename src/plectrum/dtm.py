@@ -183,6 +183,9 @@ def taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
     poly = ws.poly
     n_coef = taylor_poly(t, s, 1.0, n, in_contact, p, ws.X, ws.Y, poly)  # unscaled first
     h_nat = natural_step(s, poly, n, rtol, atol)
+    if not h_nat > 0.0 or not math.isfinite(poly[IX, n]):
+        return 2.0, n_coef, h, 0.0  # the series blew up (an escaping softening spring): the
+        # loop sees a rejected step with no size left and stops with "step size underflow"
     h_done = min(h, h_nat)
     scale = 1.0
     for k in range(n_coef):

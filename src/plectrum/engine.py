@@ -1,9 +1,9 @@
 """The event-driven integration loop, entirely in numba.
 
-A stepper is a pair of jitted functions (``prepare``, ``step``) passed in as arguments
-(:mod:`plectrum.rk`: Dormand-Prince; :mod:`plectrum.dtm`: Taylor); each owns its step-size
-control and leaves the step's dense output in the workspace as a polynomial in
-theta = (t' - t)/h. The loop never asks which stepper it runs. It
+A stepper is a pair of jitted functions (``prepare``, ``step``) reached through the registry
+:mod:`plectrum.steppers` by its number (:mod:`plectrum.rk`: Dormand-Prince; :mod:`plectrum.dtm`:
+Taylor); each owns its step-size control and leaves the step's dense output in the workspace as
+a polynomial in theta = (t' - t)/h. The loop never asks which stepper it runs. It
 
 * lands exactly on the closed-form zone entry and exit times (never detects them) and applies
   the contact law of :mod:`plectrum.contact` there (:func:`_cross_boundaries`);
@@ -24,6 +24,7 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
+from . import steppers
 from .columns import (
     EV_KIND,
     EV_MAX_FORCE,
@@ -188,7 +189,7 @@ def _next_boundary(zone, entries, exits, t_end):
 
 
 @njit(cache=True)
-def _attempt(step, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
+def _attempt(stepper, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
     """Steps from (t, s) towards t_b until one is accepted. Returns (status, h_done, h_next,
     landing, n_coef, n_accepted, n_rejected)."""
     n_rej = 0
@@ -201,7 +202,8 @@ def _attempt(step, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
             h_try = t_b - t
         elif h_try <= MIN_STEP * max(1.0, abs(t)):
             return STATUS_STEP_TOO_SMALL, 0.0, h, False, 0, 0, n_rej
-        err, n_coef, h_done, h_next = step(t, s, h_try, in_contact, p, ws, opts.rtol, opts.atol)
+        err, n_coef, h_done, h_next = steppers.step(stepper, t, s, h_try, in_contact, p, ws,
+                                                    opts.rtol, opts.atol)
         if err <= 1.0:
             landing = landing and h_done == h_try
             return STATUS_OK, h_done, max(h_next, h) if landing else h_next, landing, n_coef, \
@@ -243,13 +245,14 @@ def _peak_delta(poly, n_coef, t, h, p, n_check, i_best, theta_end):
 
 
 @njit(cache=True)
-def _polish_event(step, t, s, h, theta, in_contact, p, ws, opts):
+def _polish_event(stepper, t, s, h, theta, in_contact, p, ws, opts):
     """Newton on real steps from (t, s): delta(t + h_ev) -> 0 to the integrator's accuracy.
     Leaves the step to the event in the workspace; returns (h_ev, n_coef)."""
     h_ev = theta * h
     n_coef = 0
     for it in range(NEWTON_ITERS):
-        _, n_coef, h_ev, _ = step(t, s, h_ev, in_contact, p, ws, opts.rtol, opts.atol)
+        _, n_coef, h_ev, _ = steppers.step(stepper, t, s, h_ev, in_contact, p, ws, opts.rtol,
+                                           opts.atol)
         if it == NEWTON_ITERS - 1:
             break
         d_ev = indentation(t + h_ev, ws.s_new[IX], p)
@@ -264,11 +267,11 @@ def _polish_event(step, t, s, h, theta, in_contact, p, ws, opts):
 
 
 @njit(cache=True)
-def run(prepare, step, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events,
-        s_out):
+def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
     """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]] with
-    the stepper (prepare, step). Returns (status, n_events, n_steps, n_rejected); the final
-    state is written to s_out, samples beyond the last reached time stay as they were."""
+    the stepper number ``stepper`` (:mod:`plectrum.steppers`). Returns (status, n_events,
+    n_steps, n_rejected); the final state is written to s_out, samples beyond the last
+    reached time stay as they were."""
     ws = new_workspace()
     s = s0.copy()
     t = t0
@@ -292,9 +295,10 @@ def run(prepare, step, opts, p, s0, t0, t_end, entries, exits, t_samples, sample
             break
         in_contact = zone[1] == 1
         t_b = _next_boundary(zone, entries, exits, t_end)
-        h = prepare(t, s, h, in_contact, p, ws, opts.rtol, opts.atol, t_end - t0)
+        h = steppers.prepare(stepper, t, s, h, in_contact, p, ws, opts.rtol, opts.atol,
+                             t_end - t0)
         status, h_used, h, landing, n_coef, n_acc, n_rej = _attempt(
-            step, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
+            stepper, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
         n_steps += n_acc
         n_rejected += n_rej
         if status != STATUS_OK:
@@ -310,8 +314,8 @@ def run(prepare, step, opts, p, s0, t0, t_end, entries, exits, t_samples, sample
                                    theta if switched else 1.0)
                 max_force = max(max_force, p[P_KAPPA] * peak)
             if switched:
-                h_used, n_coef = _polish_event(step, t, s, h_used, theta, in_contact, p, ws,
-                                               opts)
+                h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
+                                               ws, opts)
                 t_new = t + h_used
         isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, ws.poly, n_coef, in_contact,
                               p, samples)

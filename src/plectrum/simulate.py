@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from . import dtm, engine, rk
+from . import engine, steppers, validation
 from .columns import EV_HARVESTED, EV_KIND, EV_PASS, N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
 from .contact import ZONE_ENTRY, check_zone, geometric_separation_time, zone_passes
 from .linear import exact_run
@@ -26,9 +26,8 @@ __all__ = ["DEFAULT_ATOL", "DEFAULT_RTOL", "METHODS", "STEPPERS", "SimulationErr
            "integrate", "periodic_pluck", "pluck_sweep", "single_pluck"]
 
 METHODS = ("rk", "taylor", "mdtm", "exact")  # exact: gamma = 0 only (plectrum.linear)
-# The event-loop methods and their steppers (prepare, step); mdtm has its own driver.
-STEPPERS = {"rk": (rk.dp_prepare, rk.dp_stepper_step),
-            "taylor": (dtm.taylor_prepare, dtm.taylor_stepper_step)}
+# The event-loop methods and their stepper numbers; mdtm and exact have their own drivers.
+STEPPERS = steppers.NAMES
 DEFAULT_RTOL = 1e-10
 DEFAULT_ATOL = 1e-12
 
@@ -57,7 +56,6 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     _check_method(method)
     if method not in STEPPERS:
         raise ParameterError("method", method, "has no event-loop stepper; use plectrum.mdtm")
-    prepare, step = STEPPERS[method]
     opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, int(max_steps))
     for name, tol in (("rtol", rtol), ("atol", atol)):
         _check_positive(name, tol)
@@ -74,13 +72,14 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
         events = np.zeros((capacity, N_EVENT_COLS))
         s_out = np.empty(N_STATE)
         status, n_events, n_steps, n_rej = engine.run(
-            prepare, step, opts, p, state, float(t0), float(t_end), entries, exits, t_samples,
+            STEPPERS[method], opts, p, state, float(t0), float(t_end), entries, exits, t_samples,
             samples, events, s_out)
         if status != engine.STATUS_EVENT_CAPACITY:
             break
         capacity *= 4
     if status != engine.STATUS_OK:
-        raise SimulationError(f"integration stopped: {engine.STATUS_MESSAGES[status]}")
+        raise SimulationError(validation.integration_failure(
+            params, engine.STATUS_MESSAGES[status], t_end, rtol, max_steps))
 
     return Trajectory(params, method, t_samples, samples, events[:n_events], s_out,
                       float(t_end), n_steps, n_rej)
@@ -98,6 +97,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     _check_method(method)
     p = params.with_speed(speed, vary) if speed is not None else params
     p = p.replace(phi0=0.0)  # u(0) = 0 rising: first contact at tau = 0
+    validation.check_single(p, method, t_end, n_samples, rtol, atol)
     t_end = _check_positive("t_end", t_end)
     t_geo = geometric_separation_time(p)
     if t_end <= t_geo:
@@ -116,7 +116,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     if len(eps["end"]) == 0:  # cannot happen from rest (delta rises from 0), kept as a guard
         raise SimulationError("no contact in a single pluck")
     window = (0.0, t_end) if rms_window is None else tuple(float(w) for w in rms_window)
-    return SinglePluck(
+    return validation.finish(SinglePluck(
         params=p,
         speed=p.plucking_speed,
         method=method,
@@ -132,7 +132,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         rms_window=window,
         harvested_energy=float(traj.final_state[I_LOAD]),
         stats={"n_steps": traj.n_steps, "n_rejected": traj.n_rejected},
-    )
+    ))
 
 
 def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: int = 5, *,
@@ -148,6 +148,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     _check_method(method)
     zone = check_zone(zone)
     p = params.replace(omega=omega) if omega is not None else params
+    validation.check_periodic(p, method, revolutions, zone, t_end, dt_sample, rtol, atol)
     if int(revolutions) != revolutions or revolutions < 1:
         raise ParameterError("revolutions", revolutions, "must be a whole number >= 1")
     revolutions = int(revolutions)
@@ -195,9 +196,10 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     table = pd.DataFrame(rows)
     harvested = float(traj.final_state[I_LOAD])
     rms = rms_from_load_energy(harvested, p.rho, p.theta_e, t_end)
-    return PeriodicPluck(p, zone, method, traj, table, episodes, rms, harvested,
-                         {"n_steps": traj.n_steps, "n_rejected": traj.n_rejected,
-                          "t_end": t_end})
+    return validation.finish(PeriodicPluck(p, zone, method, traj, table, episodes, rms,
+                                           harvested, {"n_steps": traj.n_steps,
+                                                       "n_rejected": traj.n_rejected,
+                                                       "t_end": t_end}))
 
 
 def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float = 500.0,
@@ -212,6 +214,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
     """
     if (speeds is None) == (overlaps is None):
         raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")
+    validation.check_sweep(len(speeds if speeds is not None else overlaps))
     cases = ([(float(s), params.w_d) for s in speeds] if speeds is not None
              else [(params.plucking_speed, float(w)) for w in overlaps])
     if progress:
