@@ -31,8 +31,8 @@ def rms_window(series: dict[str, pd.DataFrame], paper: dict[str, float], rho, th
         for name, df in series.items():
             q = np.interp(w, df["t"], df["harvested_energy"])
             row[name] = math.sqrt(q * theta_e / rho / w)
-        row["log_misfit"] = float(np.sqrt(np.mean(
-            [math.log(row[n] / paper[n]) ** 2 for n in series if n in paper])))
+        logs = [math.log(row[n] / paper[n]) ** 2 for n in series if n in paper]
+        row["log_misfit"] = float(np.sqrt(np.mean(logs))) if logs else float("nan")
         rows.append(row)
     out = pd.DataFrame(rows)
     out["best"] = out["log_misfit"] == out["log_misfit"].min()

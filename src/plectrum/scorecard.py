@@ -1,15 +1,38 @@
 """The scorecard: every claim of the paper measured from the cached tables.
 
 Claims live in ``config/paper_claims.yaml``: an id, where the claim is, the paper's value or
-statement, a ``measure`` (one of :data:`MEASURES`, with its arguments) and a tolerance. A
-verdict is computed, never typed: ``reproduced`` when the measurement is within tolerance (or
-the statement holds), else ``explained`` when the claim names an ``explained_by`` measurement
-(e.g. the same quantity under the best-fitting reading of an ambiguity) that is within
-tolerance, else ``not reproduced``.
+statement, a ``measure`` (one of :data:`MEASURES`, with its arguments) and a tolerance.
+
+**Scenarios, not positions.** A measure's table arguments are *selectors*: a mapping with the
+key ``in`` (a glob over the table names of this run, relative to ``results/tables``) and the
+parameters the table must have recorded, e.g. ``{in: "fig3/S*.parquet", speed: 32, w_d: 3}``
+or ``{in: "periodic/*_revolutions.csv", omega: 0.05, revolutions: {min: 2}}``. The scorecard
+picks the table whose recorded parameters (:func:`recorded`) match. When no table of this run
+matches, the claim is ``not evaluated`` (scenario not in this run) — never a verdict computed
+on another scenario's table.
+
+**Verdicts** (computed, never typed):
+
+- ``reproduced``: the measurement is within the claim's tolerance (or the statement holds).
+- ``explained``: it is not, and a side calculation the claim names (``explained_by``, on an
+  errata table E1-E8 of this run) accounts for the paper's value, in one of two ways:
+  ``reading`` — the same measurement under an alternative reading that the paper's own text
+  allows (e.g. another RMS window, the other contact zone) is within the claim's tolerance;
+  ``inconsistency`` — a computed check shows that the paper's value contradicts another of its
+  own printed values under every such reading (e.g. no RMS window brings both within
+  tolerance), so no implementation can reproduce both. A side calculation that only names a
+  probable cause (E6's critical overlap per speed, E8's drift of the single-stage closed form)
+  is not an explanation: those claims stay ``not reproduced`` and cite the erratum.
+- ``not reproduced``: otherwise.
+
+**Errors.** A numeric claim states its error measure through its tolerance: ``{rel: r}`` is
+the relative error |ours - paper| / |paper|, ``{abs: a}`` the absolute error |ours - paper|.
+A claim whose paper value is 0 must use ``abs`` (a relative error to 0 is undefined).
 """
 
 from __future__ import annotations
 
+import fnmatch
 import math
 from functools import cache
 from pathlib import Path
@@ -17,16 +40,71 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from . import analysis
 from .tables import read_table
 
+__all__ = ["VERDICTS", "STATUSES", "MEASURES", "NotEvaluated", "Tables", "recorded",
+           "evaluate", "check_claims", "format_value"]
+
 VERDICTS = ("reproduced", "explained", "not reproduced")
+#: what a scorecard row's ``verdict`` column can hold: a verdict, or no verdict at all
+STATUSES = (*VERDICTS, "not evaluated")
+
+
+class NotEvaluated(Exception):
+    """A claim's scenario is not among this run's tables."""
+
+
+def recorded(meta: dict) -> dict:
+    """The parameters a table recorded: its model parameters, then its summary's and its own
+    top-level scalar entries (speed, zone, axis, revolutions, method, ...)."""
+    out = dict(meta.get("params", {}))
+    for source in (meta.get("summary", {}), meta):
+        out.update({k: v for k, v in source.items() if isinstance(v, int | float | str)})
+    return out
+
+
+def _matches(value, want) -> bool:
+    if isinstance(want, dict):  # a range {min:, max:}
+        return (value is not None and not isinstance(value, str)
+                and value >= want.get("min", -math.inf) and value <= want.get("max", math.inf))
+    if isinstance(want, str) or isinstance(value, str):
+        return str(value) == str(want)
+    return value is not None and math.isclose(float(value), float(want), rel_tol=1e-9,
+                                              abs_tol=1e-12)
+
+
+def _glob(name: str, pattern: str) -> bool:
+    """Shell-style match part by part (``*`` does not cross a ``/``)."""
+    a, b = name.split("/"), pattern.split("/")
+    return len(a) == len(b) and all(fnmatch.fnmatchcase(x, y) for x, y in zip(a, b, strict=True))
+
+
+def describe_selector(sel: dict) -> str:
+    conds = []
+    for k, v in sel.items():
+        if k == "in":
+            continue
+        if isinstance(v, dict):
+            conds.append(" and ".join(
+                f"{k} {op} {v[key]:g}" for key, op in (("min", ">="), ("max", "<="))
+                if key in v))
+        else:
+            conds.append(f"{k} = {v:g}" if isinstance(v, float | int) else f"{k} = {v}")
+    return f"{sel['in']} with {', '.join(conds)}" if conds else sel["in"]
 
 
 class Tables:
-    """Read-only access to ``results/tables`` (cached)."""
+    """Read-only access to the tables of one run (cached). ``names``: the run's tables,
+    relative to ``root`` (default: every table under it)."""
 
-    def __init__(self, root):
+    def __init__(self, root, names=None):
         self.root = Path(root)
+        if names is None:
+            names = [p.relative_to(self.root).as_posix() for p in sorted(self.root.rglob("*"))
+                     if p.suffix in (".parquet", ".csv")]
+        self.names = sorted(names)
+        self.used: list[str] = []
 
     @cache  # noqa: B019 - one instance per scorecard run
     def read(self, name):
@@ -38,12 +116,50 @@ class Tables:
     def meta(self, name) -> dict:
         return self.read(name)[1]
 
+    def select(self, sel) -> str:
+        """The name of the table a selector (or a plain table name) picks out."""
+        if isinstance(sel, str):
+            if sel not in self.names:
+                raise NotEvaluated(f"table {sel} not in this run")
+            return sel
+        want = {k: v for k, v in sel.items() if k != "in"}
+        for name in self.names:
+            if _glob(name, sel["in"]):
+                rec = recorded(self.meta(name))
+                if all(_matches(rec.get(k), v) for k, v in want.items()):
+                    if name not in self.used:
+                        self.used.append(name)
+                    return name
+        raise NotEvaluated(f"scenario not in this run: no table {describe_selector(sel)}")
+
+
+def _is_selector(v) -> bool:
+    return isinstance(v, dict) and "in" in v
+
+
+def _resolve(tables: Tables, spec: dict) -> dict:
+    """A measure spec with every selector replaced by the table name it picks."""
+    out = {}
+    for k, v in spec.items():
+        if _is_selector(v) or (isinstance(v, str) and v.endswith((".csv", ".parquet"))):
+            out[k] = tables.select(v)
+        elif isinstance(v, list) and v and all(_is_selector(x) for x in v):
+            out[k] = [tables.select(x) for x in v]
+        else:
+            out[k] = v
+    return out
+
 
 # --- measurements: (tables, **args) -> value (float or bool) ------------------------------
 
 
 def summary(t: Tables, table, key):
-    return float(t.meta(table)["summary"][key])
+    """A summary value the run recorded with its table (e.g. the RMS voltage over the run;
+    detail: its window, as recorded)."""
+    s = t.meta(table)["summary"]
+    window = s.get("rms_window") if key == "rms_voltage" else None
+    detail = f"over {window[0]:g} <= tau <= {window[1]:g}" if window else ""
+    return float(s[key]), detail
 
 
 def period(t: Tables, table):
@@ -53,14 +169,29 @@ def period(t: Tables, table):
 
 
 def inverse_omega(t: Tables, table):
+    """1/omega = omega_n/Omega (time in units of 1/omega_n)."""
     return 1.0 / float(t.meta(table)["params"]["omega"])
 
 
+def _axis(t: Tables, table):
+    return t.meta(table).get("axis", "speed")
+
+
 def critical_speed(t: Tables, table):
-    """Largest swept speed whose contact ends by loss (separation time saturated below it)."""
-    s = t.frame(table)
-    loss = s[s["contact_end"] == "loss"]
-    return float(loss["speed"].max()) if len(loss) else float("nan")
+    """The critical speed of :func:`plectrum.analysis.critical_point`."""
+    p = analysis.critical_point(t.frame(table), _axis(t, table))
+    return p.value if p else float("nan")
+
+
+def critical_overlap(t: Tables, table):
+    """The critical overlap of :func:`plectrum.analysis.critical_point` (Fig. 5b)."""
+    p = analysis.critical_point(t.frame(table), _axis(t, table))
+    return p.value if p else float("nan")
+
+
+def optimum_speed(t: Tables, table):
+    """The speed of the largest impulse, :func:`plectrum.analysis.optimum_point`."""
+    return analysis.optimum_point(t.frame(table), _axis(t, table)).value
 
 
 def saturates_below_critical(t: Tables, table):
@@ -72,11 +203,6 @@ def saturates_below_critical(t: Tables, table):
     return bool(len(loss) >= 2 and len(geo) >= 2 and loss.std() <= 0.01 * loss.mean())
 
 
-def optimum_speed(t: Tables, table):
-    s = t.frame(table)
-    return float(s.loc[s["impulse"].idxmax(), "speed"])
-
-
 def interior_maximum(t: Tables, table, column, by):
     s = t.frame(table).sort_values(by)
     i = int(np.argmax(s[column].to_numpy()))
@@ -86,13 +212,6 @@ def interior_maximum(t: Tables, table, column, by):
 def monotone_nondecreasing(t: Tables, table, column, by, rel=1e-9):
     s = t.frame(table).sort_values(by)[column].to_numpy()
     return bool(np.all(np.diff(s) >= -rel * np.max(np.abs(s))))
-
-
-def critical_overlap(t: Tables, table):
-    """Smallest swept overlap whose contact ends by loss: beyond it the impulse saturates."""
-    s = t.frame(table)
-    loss = s[s["contact_end"] == "loss"]
-    return float(loss["w_d"].min()) if len(loss) else float("nan")
 
 
 def cycles_repeat(t: Tables, table, rel=0.01):
@@ -107,9 +226,10 @@ def first_impulse_largest(t: Tables, table):
     return bool(len(imp) >= 2 and imp[0] > np.max(imp[1:]))
 
 
-def revolution_plucked(t: Tables, table, revolution):
+def revolution_missed(t: Tables, table, revolution):
+    """The given pass (1-based) goes through the zone without plucking."""
     r = t.frame(table)
-    return bool(r.loc[r["revolution"] == revolution, "plucked"].iloc[0])
+    return bool(not r.loc[r["revolution"] == revolution, "plucked"].iloc[0])
 
 
 def plucked_revolutions(t: Tables, table):
@@ -118,11 +238,13 @@ def plucked_revolutions(t: Tables, table):
 
 
 def plucked_pattern(t: Tables, table, expected):
-    return plucked_revolutions(t, table) == list(expected)
+    """Exactly the ``expected`` passes pluck (detail: the passes that do)."""
+    got = plucked_revolutions(t, table)
+    return got == list(expected), "plucked passes: " + (", ".join(map(str, got)) or "none")
 
 
 def greater(t: Tables, a, b, key="rms_voltage"):
-    return bool(summary(t, a, key) > summary(t, b, key))
+    return bool(summary(t, a, key)[0] > summary(t, b, key)[0])
 
 
 def peak_order(t: Tables, largest, others, column="x"):
@@ -143,95 +265,145 @@ def relative_difference(t: Tables, a, b, column="x"):
 
 def rms_at_best_window(t: Tables, table, window_table, key="rms_voltage"):
     """The RMS voltage over the window length that fits the paper's six values best
-    (``window_table``, written by the errata stage)."""
+    (``window_table``, written by the errata stage, E1)."""
     w = t.frame(window_table)
-    best = w.loc[w["best"], "window"].iloc[0]
-    row = w[(w["window"] == best)]
-    return float(row[table].iloc[0])
+    if not w["best"].any():
+        raise NotEvaluated("no best-fitting RMS window (no paper RMS value in this run)")
+    return float(w.loc[w["best"], table].iloc[0])
+
+
+def no_common_window(t: Tables, table, reference, window_table, rel):
+    """E1's consistency check. A window scales all plucks' RMS voltages nearly alike (they
+    decay with one envelope), so what a window cannot change is the ratio of two of them. If
+    at every window examined the ratio ours(table)/ours(reference) differs from the paper's
+    ratio by more than two tolerances allow, no window — and no common scale factor at all —
+    puts both values within ``rel`` of the paper's (``window_table``'s recorded ``paper``):
+    the paper's two values contradict each other for this model."""
+    w = t.frame(window_table)
+    paper = t.meta(window_table)["paper"]
+    p_ratio = paper[table] / paper[reference]
+    q = (w[table] / w[reference]).to_numpy() / p_ratio  # ours/paper, per window
+    lo, hi = (1 - rel) / (1 + rel), (1 + rel) / (1 - rel)
+    contradicts = bool(np.all((q < lo) | (q > hi)))
+    ours = (w[table] / w[reference]).to_numpy()
+    return contradicts, (f"ratio to {reference}: ours {ours.min():.4g}-{ours.max():.4g} over "
+                         f"every window, paper's {p_ratio:.4g}")
 
 
 MEASURES = {f.__name__: f for f in (
-    summary, period, inverse_omega, critical_speed, saturates_below_critical, optimum_speed,
-    interior_maximum, monotone_nondecreasing, critical_overlap, cycles_repeat,
-    first_impulse_largest, revolution_plucked, plucked_pattern, greater, peak_order,
-    increasing_peaks, relative_difference, rms_at_best_window)}
+    summary, period, inverse_omega, critical_speed, critical_overlap, optimum_speed,
+    saturates_below_critical, interior_maximum, monotone_nondecreasing, cycles_repeat,
+    first_impulse_largest, revolution_missed, plucked_pattern, greater, peak_order,
+    increasing_peaks, relative_difference, rms_at_best_window, no_common_window)}
 
 
 def _measure(tables: Tables, spec: dict):
-    spec = dict(spec)
+    """(value, detail) of a measure spec; selectors resolved against the run's tables."""
+    spec = _resolve(tables, spec)
     name = spec.pop("name")
     if name not in MEASURES:
         raise KeyError(f"unknown measure {name!r} (known: {', '.join(MEASURES)})")
-    return MEASURES[name](tables, **spec)
+    out = MEASURES[name](tables, **spec)
+    return out if isinstance(out, tuple) else (out, "")
 
 
-def _within(value, paper, tol: dict) -> tuple[bool, float]:
-    """(ok, relative error) of a numeric measurement against the paper's value."""
-    if isinstance(value, bool) or paper is None or isinstance(paper, bool | str):
-        return bool(value) == bool(paper if isinstance(paper, bool) else True), float("nan")
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return False, float("nan")
-    err = abs(value - paper)
-    rel = err / abs(paper) if paper else float("inf")
-    ok = ("rel" in tol and rel <= tol["rel"]) or ("abs" in tol and err <= tol["abs"])
-    return bool(ok), float(rel)
+def check_claims(claims: list[dict]) -> None:
+    """Reject claims the scorecard could only misreport."""
+    for c in claims:
+        tol = c.get("tolerance", {})
+        if "paper" in c and c["paper"] == 0 and "rel" in tol:
+            raise ValueError(f"claim {c['id']}: paper value 0 needs an absolute tolerance")
+        if len(tol) > 1:
+            raise ValueError(f"claim {c['id']}: one tolerance (rel or abs), not {tol}")
 
 
-def _fmt(v):
+def format_value(v) -> str:
     if isinstance(v, bool):
-        return "yes" if v else "no"
+        return "holds" if v else "does not hold"
     if isinstance(v, float):
-        return f"{v:.4g}"
+        return "never" if math.isnan(v) else f"{v:.4g}"
     return str(v)
 
 
-def evaluate(claims: list[dict], tables_root) -> pd.DataFrame:
-    """One row per claim: id, where, paper, reproduced, relative_error, tolerance, verdict,
-    reason."""
-    tables = Tables(tables_root)
-    rows = []
-    for c in claims:
-        tol = c.get("tolerance", {})
-        paper = c.get("paper")
+def _error(value, paper, tol) -> tuple[float, str]:
+    """(error, measure) of a numeric value against the paper's, as the tolerance says."""
+    if "abs" in tol:
+        return abs(value - paper), "absolute"
+    return abs(value - paper) / abs(paper), "relative"
+
+
+def _explanation(tables, alt, claim, tol):
+    """(explains, text) of one ``explained_by`` entry."""
+    value, detail = _measure(tables, alt["measure"])
+    if alt["kind"] == "inconsistency":
+        ok = bool(value)
+    elif isinstance(value, bool):
+        ok = value == claim.get("expect", True)
+    else:
+        ok = not math.isnan(value) and _error(value, claim["paper"], tol)[0] <= next(
+            iter(tol.values()))
+    shown = detail or format_value(value)
+    return ok, f"{alt['text']} ({shown})"
+
+
+def _evaluate_one(tables: Tables, c: dict) -> dict:
+    tol = c.get("tolerance", {})
+    statement = "paper" not in c
+    value, detail = _measure(tables, c["measure"])
+    if statement:
         expect = c.get("expect", True)
-        value = _measure(tables, c["measure"])
-        statement = isinstance(value, bool)
-        if statement:
-            ok, rel = value == expect, float("nan")
+        ok = bool(value) == expect
+        measured = ("holds" if ok else "does not hold") + (f" ({detail})" if detail else "")
+        error, measure, tol_text = float("nan"), "", "statement"
+    else:
+        measured = format_value(value) + (f" ({detail})" if detail else "")
+        if isinstance(value, float) and math.isnan(value):
+            ok, error, measure = False, float("nan"), ""
         else:
-            ok, rel = _within(value, paper, tol)
-        verdict, reason = "reproduced", c.get("note", "")
-        tol_text = ", ".join(f"{k} {v:g}" for k, v in tol.items()) or "statement"
-        if ok:
-            reason = reason or (f"within {tol_text}" if not isinstance(value, bool)
-                                else "statement holds")
-        else:
-            alt = c.get("explained_by")
-            alt_ok = False
-            if alt:
-                alt_value = _measure(tables, alt)
-                alt_ok, alt_rel = ((alt_value == expect, float("nan"))
-                                   if isinstance(alt_value, bool)
-                                   else _within(alt_value, paper, tol))
-            if alt_ok:
-                verdict = "explained"
-                reason = f"{c.get('explanation', 'see errata')} ({_fmt(alt_value)})"
-            else:
-                verdict = "not reproduced"
-                measured = ("the statement does not hold" if statement
-                            else f"measured {_fmt(value)} against {_fmt(paper)}")
-                reason = f"{measured}: {c.get('failure', 'outside tolerance')}" + (
-                    f" [{c['errata']}]" if c.get("errata") else "")
-        rows.append({
-            "id": c["id"],
-            "where": c.get("where", ""),
-            "claim": c.get("claim", ""),
-            "paper": c.get("statement", "holds" if statement else _fmt(paper)),
-            "reproduced": ("holds" if ok else "does not hold") if statement else _fmt(value),
-            "relative_error": rel,
-            "tolerance": tol_text,
-            "verdict": verdict,
-            "reason": reason,
-            "errata": c.get("errata", ""),
-        })
+            error, measure = _error(value, c["paper"], tol)
+            ok = error <= next(iter(tol.values()))
+        key, bound = next(iter(tol.items()))
+        tol_text = f"{'relative' if key == 'rel' else 'absolute'} error <= {bound:g}"
+    row = {"measured": measured, "error": error, "error_measure": measure,
+           "tolerance": tol_text}
+    if ok:
+        return {**row, "verdict": "reproduced",
+                "reason": "statement holds" if statement else f"within tolerance ({tol_text})"}
+    refs = f" [{c['errata']}]" if c.get("errata") else ""
+    for alt in c.get("explained_by", []):
+        try:
+            explains, text = _explanation(tables, alt, c, tol)
+        except NotEvaluated:  # the side calculation is not in this run: it explains nothing
+            continue
+        if explains:
+            return {**row, "verdict": "explained", "reason": f"{alt['kind']}: {text}{refs}"}
+    return {**row, "verdict": "not reproduced",
+            "reason": f"{c.get('failure', 'outside tolerance')}{refs}"}
+
+
+def paper_text(c: dict) -> str:
+    """The paper's side of a claim, one wording for the scorecard and the figure boxes."""
+    if "paper" not in c:
+        return c.get("statement", "holds")
+    value = f"{c['paper']:g}"
+    return f"{value} ({c['statement']})" if c.get("statement") else value
+
+
+def evaluate(claims: list[dict], tables_root, tables: list[str] | None = None) -> pd.DataFrame:
+    """One row per claim: id, where, claim, paper, measured, error, error_measure, tolerance,
+    verdict, reason, errata, tables. ``tables``: the names (relative to ``tables_root``) of
+    this run's tables; a claim whose scenario is in none of them is ``not evaluated``."""
+    check_claims(claims)
+    rows = []
+    t = Tables(tables_root, tables)
+    for c in claims:
+        t.used = []
+        try:
+            out = _evaluate_one(t, c)
+        except NotEvaluated as exc:
+            out = {"measured": "", "error": float("nan"), "error_measure": "",
+                   "tolerance": "", "verdict": "not evaluated", "reason": str(exc)}
+        rows.append({"id": c["id"], "where": c.get("where", ""), "claim": c.get("claim", ""),
+                     "paper": paper_text(c), **out, "errata": c.get("errata", ""),
+                     "tables": ", ".join(t.used)})
     return pd.DataFrame(rows)
