@@ -1,11 +1,13 @@
 # plectrum: replication of Sensors 2023, 23(13), 5978. `snakemake` builds every figure;
-# `snakemake fig3` one of them. Parameters live in config/config.yaml.
+# `snakemake fig3` one of them. Parameters live in config/config.yaml, the figure registry in
+# config/figures.yaml.
 from snakemake.utils import min_version
 
 min_version("9.0")
 
 
 configfile: "config/config.yaml"
+configfile: f"{workflow.basedir}/config/figures.yaml"
 
 
 include: "workflow/rules/common.smk"

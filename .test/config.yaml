@@ -4,9 +4,9 @@ baseline: {eta: 0.0146, gamma: 0.0, kappa: 316.23, R: 300.0, omega: 0.1, phi0: 0
 solver: {rtol: 1.0e-8, atol: 1.0e-10}
 single: {t_end: 40.0, n_samples: 401, vary: omega}
 fig2: {w_d: 0.6, gamma: 0.01, speed: 30.0, t_end: 30.0}
-fig3: {speeds: [15.0, 24.0, 32.0, 40.0], sweep: {min: 5.0, max: 60.0, n: 6}}
+fig3: {axis: speed, speeds: [15.0, 24.0, 32.0, 40.0], sweep: {min: 5.0, max: 60.0, n: 6}}
 fig4: {points: [0, 2, 3]}
-fig5: {overlaps: [0.5, 1.3, 2.0, 2.8], sweep: {min: 0.1, max: 7.0, n: 6}}
+fig5: {axis: w_d, overlaps: [0.5, 1.3, 2.0, 2.8], sweep: {min: 0.1, max: 7.0, n: 6}}
 fig6: {points: [0, 1, 2]}
 periodic: {zone: rising, dt_sample: 0.5}
 fig7: {a: {omega: 0.01, revolutions: 2}, b: {omega: 0.05, revolutions: 2}}
@@ -24,7 +24,6 @@ appendix_b: {table: A1, pluck_frequency_hz: 19.5, paper_period_ms: 50.3, revolut
 errata:
   rms_windows: {min: 5.0, max: 40.0, n: 8}
   zone_cases: [[0.05, 2], [0.17, 3]]
-  speeds: [15.0, 40.0]
   overlap_speeds: [15.0, 30.0]
   laplace_speed: 24.0
 claims: config/paper_claims.yaml

@@ -26,13 +26,15 @@ fig2:                # single pluck, MDTM against RK
   speed: 30.0
   t_end: 200.0
 
-fig3:                # plucking speed
+fig3:                # plucking speed (the speeds of Figs. 3a and 4 and of errata E5 live here)
+  axis: speed                             # the swept quantity: speed, or a baseline parameter
   speeds: [15.0, 24.0, 32.0, 40.0]       # S1..S4
   sweep: {min: 5.0, max: 60.0, n: 220}
 fig4:
-  points: [0, 2, 3]                       # S1, S3, S4 of fig3.speeds
+  points: [0, 2, 3]                       # S1, S3, S4 of fig3.speeds (0-based positions)
 
 fig5:                # overlap length at the baseline speed
+  axis: w_d
   overlaps: [0.5, 1.3, 2.0, 2.8]          # S1..S4
   sweep: {min: 0.1, max: 7.0, n: 220}
 fig6:
@@ -77,7 +79,7 @@ appendix_b:          # Fig. A1: the Table A1 harvester plucked periodically
 errata:              # evidence for the paper's ambiguities (report, issue 5)
   rms_windows: {min: 10.0, max: 500.0, n: 50}
   zone_cases: [[0.01, 4], [0.05, 5], [0.17, 5]]
-  speeds: [15.0, 24.0, 32.0, 40.0]
   overlap_speeds: [10.0, 15.0, 16.0, 20.0, 24.0, 30.0, 40.0]
   laplace_speed: 24.0
 claims: config/paper_claims.yaml
+

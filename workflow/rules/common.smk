@@ -15,9 +15,10 @@ SOURCE = os.path.dirname(os.path.abspath(workflow.main_snakefile))
 CLAIMS = os.path.join(SOURCE, config["claims"])
 CAPTIONS = os.path.join(SOURCE, "workflow", "report")
 
-FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "figA1", "mdtm_error"]
+FIGURES = list(config["figures"])  # the figure registry, config/figures.yaml
 WARMUP = "results/.numba_warmup"
 LOGS = "results/logs"
+TABLES = "results/tables"
 
 
 def code_hash(*modules):
@@ -30,11 +31,16 @@ def code_hash(*modules):
     return h.hexdigest()[:16]
 
 
+def file_hash(path):
+    with open(path, "rb") as fh:
+        return hashlib.sha256(fh.read()).hexdigest()[:16]
+
+
 NUMERICS = code_hash("parameters", "contact", "model", "rk", "dtm", "engine", "pade",
                      "simulate", "accuracy", "tables")
 PARAMETER_TABLES = expand("results/tables/parameters/table_{t}.csv",
                           t=config["parameters"]["tables"])
-PLOTTING = code_hash("plotting", "tables")
+PLOTTING = code_hash("plotting", "analysis", "tables")
 
 
 def baseline(**changes):
@@ -45,38 +51,60 @@ def solver():
     return config["solver"]
 
 
-def periodic_case(w):
-    return config["fig8"] if w.case == "fig8" else config["fig7"][w.case]
+# --- scenarios: each list has one home in config/config.yaml -------------------------------
+PERIODIC_CASES = {**config["fig7"], "fig8": config["fig8"]}  # Figs. 7a, 7b, 8
+POINT_LISTS = {"speed": "speeds", "w_d": "overlaps"}  # the config key of each axis' points
+SWEEP_FIGURES = [f for f, c in config.items() if isinstance(c, dict) and "axis" in c]
 
 
 def sweep_points(fig):
-    """The named points S1..Sn of a sweep figure, on their fine contact-phase grid."""
-    n = len(config[fig]["speeds" if fig == "fig3" else "overlaps"])
-    return [f"results/tables/{fig}/S{i}_contact.parquet" for i in range(1, n + 1)]
+    """The named points S1..Sn of a sweep figure's scenario (fig3: speeds, fig5: overlaps)."""
+    return config[fig][POINT_LISTS[config[fig]["axis"]]]
 
 
-def grid_points(fig, src):
-    return [f"results/tables/{src}/S{i + 1}.parquet" for i in config[fig]["points"]]
+def point_scenario(fig, i):
+    """(baseline, speed) of point S{i}: the sweep's axis set to the point's value, the rest
+    from the baseline (speed: v_p = R omega, through omega at fixed R)."""
+    axis, value = config[fig]["axis"], sweep_points(fig)[int(i) - 1]
+    if axis == "speed":
+        return baseline(), value
+    b = baseline(**{axis: value})
+    return b, b["R"] * b["omega"]
 
 
-FIGURE_INPUTS = {
-    "fig2": {m + s: f"results/tables/fig2/{m}{s}.parquet"
-             for m in ("rk", "mdtm") for s in ("", "_contact")},
-    "fig3": {"points": sweep_points("fig3"), "sweep": "results/tables/fig3/sweep.csv"},
-    "fig4": {"points": grid_points("fig4", "fig3")},
-    "fig5": {"points": sweep_points("fig5"), "sweep": "results/tables/fig5/sweep.csv"},
-    "fig6": {"points": grid_points("fig6", "fig5")},
-    "fig7": {"series": expand("results/tables/periodic/{c}.parquet", c=["a", "b"]),
-             "revolutions": expand("results/tables/periodic/{c}_revolutions.csv",
-                                   c=["a", "b"])},
-    "fig8": {"series": ["results/tables/periodic/fig8.parquet"],
-             "revolutions": ["results/tables/periodic/fig8_revolutions.csv"]},
-    "figA1": {"series": "results/tables/figA1/series.parquet",
-              "revolutions": "results/tables/figA1/revolutions.csv"},
-    "mdtm_error": {
-        "errors": expand("results/tables/error_study/{c}.parquet",
-                         c=list(config["error_study"]["cases"])),
-        "horizons": expand("results/tables/error_study/{c}_horizon.csv",
-                           c=list(config["error_study"]["cases"])),
-    },
-}
+# every named pluck S1..Sn of every sweep scenario (full-length series)
+POINT_TABLES = [f"{TABLES}/{fig}/S{i}.parquet" for fig in SWEEP_FIGURES
+                for i in range(1, len(sweep_points(fig)) + 1)]
+
+
+def config_path(dotted):
+    node = config
+    for key in dotted.split("."):
+        node = node[key]
+    return node
+
+
+def expand_tables(spec):
+    """One table entry of the figure registry -> a path or a list of paths (results/tables)."""
+    if isinstance(spec, str):
+        return os.path.join(TABLES, spec)
+    if isinstance(spec, list):
+        return [os.path.join(TABLES, s) for s in spec]
+    if "each" in spec:
+        names = [spec["pattern"].format(i=i) for i in range(1, len(config_path(spec["each"])) + 1)]
+    elif "pick" in spec:
+        names = [spec["pattern"].format(i=p + 1) for p in config_path(spec["pick"])]
+    else:
+        names = [spec["pattern"].format(key=k) for k in config_path(spec["keys"])]
+    return [os.path.join(TABLES, n) for n in names]
+
+
+FIGURE_INPUTS = {fig: {name: expand_tables(spec)
+                       for name, spec in config["figures"][fig]["tables"].items()}
+                 for fig in FIGURES}
+
+
+def figure_tables():
+    """Every table a figure reads (the scorecard's candidates), sorted."""
+    return sorted({f for inputs in FIGURE_INPUTS.values() for v in inputs.values()
+                   for f in ([v] if isinstance(v, str) else v)})

@@ -1,3 +1,6 @@
+# One plot rule per entry of the figure registry (config/figures.yaml): it reads only tables,
+# writes PNG + PDF and the caption, generated from its template workflow/report/<fig>.rst
+# and the parameters the tables recorded (so an override never leaves a caption false).
 for _fig in FIGURES:
 
     rule:
@@ -6,9 +9,11 @@ for _fig in FIGURES:
         input:
             **FIGURE_INPUTS[_fig],
         output:
-            png=report(f"results/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
+            png=report(f"results/figures/{_fig}.png",
+                       caption=os.path.abspath(f"results/figures/{_fig}.rst"),
                        category="Figures"),
             pdf=f"results/figures/{_fig}.pdf",
+            caption=f"results/figures/{_fig}.rst",
         log:
             f"{LOGS}/plot_{_fig}.log",
         benchmark:
@@ -16,6 +21,11 @@ for _fig in FIGURES:
         params:
             code=PLOTTING,
             figure=_fig,
-            points=lambda w, f=_fig: config[f].get("points") if f in ("fig4", "fig6") else None,
+            plot=config["figures"][_fig]["plot"],
+            options=config["figures"][_fig].get("options", {}),
+            template=f"{CAPTIONS}/{_fig}.rst",
+            template_hash=file_hash(f"{CAPTIONS}/{_fig}.rst"),
+        group:
+            "figures"
         script:
             "../scripts/plot.py"

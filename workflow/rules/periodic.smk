@@ -12,11 +12,13 @@ rule periodic:
     params:
         code=NUMERICS,
         base=baseline(),
-        case=periodic_case,
+        case=lambda w: PERIODIC_CASES[w.case],
         zone=config["periodic"]["zone"],
         dt_sample=config["periodic"]["dt_sample"],
         solver=solver(),
     wildcard_constraints:
-        case="a|b|fig8",
+        case="|".join(PERIODIC_CASES),
+    group:
+        "points"
     script:
         "../scripts/periodic.py"

@@ -4,7 +4,7 @@ rule fig2_pluck:
         WARMUP,
     output:
         "results/tables/fig2/{method}.parquet",
-        contact="results/tables/fig2/{method}_contact.parquet",
+        contact="results/tables/fig2/contact/{method}.parquet",
     log:
         f"{LOGS}/fig2_pluck_{{method}}.log",
     benchmark:
@@ -19,35 +19,37 @@ rule fig2_pluck:
         solver=solver(),
     wildcard_constraints:
         method="rk|mdtm",
+    group:
+        "points"
     script:
         "../scripts/single_pluck.py"
 
 
 rule pluck_point:
-    """One pluck of a sweep's named points: S{i} of fig3 (speeds) or fig5 (overlaps)."""
+    """One pluck of a sweep's named points S{i} (fig3: the speeds, fig5: the overlaps)."""
     input:
         WARMUP,
     output:
         "results/tables/{fig}/S{i}.parquet",
-        contact="results/tables/{fig}/S{i}_contact.parquet",
+        contact="results/tables/{fig}/contact/S{i}.parquet",
     log:
         f"{LOGS}/pluck_point_{{fig}}_S{{i}}.log",
     benchmark:
         "results/benchmarks/pluck_point/{fig}_S{i}.tsv"
     params:
         code=NUMERICS,
-        base=lambda w: baseline() if w.fig == "fig3" else baseline(
-            w_d=config["fig5"]["overlaps"][int(w.i) - 1]),
-        speed=lambda w: config["fig3"]["speeds"][int(w.i) - 1] if w.fig == "fig3" else
-        config["baseline"]["R"] * config["baseline"]["omega"],
+        base=lambda w: point_scenario(w.fig, w.i)[0],
+        speed=lambda w: point_scenario(w.fig, w.i)[1],
         t_end=config["single"]["t_end"],
         n_samples=config["single"]["n_samples"],
         vary=config["single"]["vary"],
         solver=solver(),
         method="rk",
     wildcard_constraints:
-        fig="fig3|fig5",
+        fig="|".join(SWEEP_FIGURES),
         i=r"\d+",
+    group:
+        "points"
     script:
         "../scripts/single_pluck.py"
 
@@ -65,13 +67,13 @@ rule sweep:
     params:
         code=NUMERICS,
         base=baseline(),
-        axis=lambda w: "speed" if w.fig == "fig3" else "w_d",
+        axis=lambda w: config[w.fig]["axis"],
         grid=lambda w: config[w.fig]["sweep"],
         t_end=config["single"]["t_end"],
         vary=config["single"]["vary"],
         solver=solver(),
     wildcard_constraints:
-        fig="fig3|fig5",
+        fig="|".join(SWEEP_FIGURES),
     group:
         "sweeps"
     script:

@@ -124,10 +124,9 @@ properties:
     properties:
       rms_windows: {$ref: "#/definitions/sweep"}
       zone_cases: {type: array, items: {type: array, minItems: 2, maxItems: 2}}
-      speeds: {type: array, items: {$ref: "#/definitions/positive"}}
       overlap_speeds: {type: array, items: {$ref: "#/definitions/positive"}}
       laplace_speed: {$ref: "#/definitions/positive"}
-    required: [rms_windows, zone_cases, speeds, overlap_speeds, laplace_speed]
+    required: [rms_windows, zone_cases, overlap_speeds, laplace_speed]
   claims: {type: string}
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
            error_study, parameters, appendix_b, errata, claims]

@@ -14,7 +14,7 @@ tables = {
     "zone_comparison": errata.zone_comparison(base, e["zone_cases"], **solver),
     "phase_comparison": errata.phase_comparison(base, **solver),
     "laplace_coefficients": errata.laplace_coefficients(base, e["laplace_speed"]),
-    "speed_parametrisation": errata.speed_parametrisation(base, e["speeds"], **solver),
+    "speed_parametrisation": errata.speed_parametrisation(base, sm.params.speeds, **solver),
     "critical_overlap": errata.critical_overlap(base, e["overlap_speeds"], **solver),
 }
 for name, table in tables.items():

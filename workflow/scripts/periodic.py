@@ -11,7 +11,7 @@ case = sm.params.case
 res = plectrum.periodic_pluck(plectrum.Parameters(**sm.params.base), omega=case["omega"],
                               revolutions=case["revolutions"], zone=sm.params.zone,
                               dt_sample=sm.params.dt_sample, **sm.params.solver)
-extra = {"summary": res.summary(), "zone": res.zone}
+extra = {"summary": res.summary(), "zone": res.zone, "revolutions": case["revolutions"]}
 write_table(res.series, sm.output.series, params=res.params, method=res.method, extra=extra)
 write_table(res.revolutions, sm.output.revolutions, params=res.params, method=res.method,
             extra=extra)
