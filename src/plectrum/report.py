@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .scorecard import VERDICTS
+from .scorecard import STATUSES
 
 CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,sans-serif;max-width:1100px;margin:2em auto;
@@ -30,10 +30,10 @@ table{border-collapse:collapse;margin:.6em 0;font-size:.86em}
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:top}
 th{background:#f3f3f3}
 tr.reproduced td.verdict{background:#e3f5e1}tr.explained td.verdict{background:#fff4d6}
-tr.not-reproduced td.verdict{background:#fbe0e0}
+tr.not-reproduced td.verdict{background:#fbe0e0}tr.not-evaluated td.verdict{background:#e8e8e8}
 .counts span{display:inline-block;margin-right:1.2em;padding:.3em .7em;border-radius:4px}
 .c-reproduced{background:#e3f5e1}.c-explained{background:#fff4d6}
-.c-not-reproduced{background:#fbe0e0}
+.c-not-reproduced{background:#fbe0e0}.c-not-evaluated{background:#e8e8e8}
 figure{margin:1.2em 0}figure img{max-width:100%;border:1px solid #eee}
 figcaption{font-size:.9em;color:#444}
 .claims{font-size:.85em;background:#fafafa;border-left:3px solid #999;padding:.3em .8em}
@@ -52,35 +52,55 @@ window.addEventListener('load', function () {
 </script>"""
 
 
+#: quantities whose last digits the computation does not support (they change with the BLAS
+#: thread count), shown as a bound: the same text on the report page and in ``plectrum params``
+PRECISION = {"fe_relative_difference": 1e-6}
+
+
+def format_quantity(name: str, value) -> str:
+    """One quantity of a parameter table as the report and the CLI print it."""
+    if isinstance(value, bool) or not isinstance(value, int | float | np.floating):
+        return str(value)
+    bound = PRECISION.get(name)
+    if bound is not None:
+        return f"< {bound:g}" if abs(value) < bound else f"{value:.1e}"
+    return f"{value:.6g}"
+
+
 def _img(path: Path, alt: str) -> str:
     data = base64.b64encode(Path(path).read_bytes()).decode()
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
 
 
-def _table(df: pd.DataFrame, table_id: str | None = None, floatfmt="{:.4g}") -> str:
-    def fmt(v):
-        if isinstance(v, float):
-            return "" if math.isnan(v) else floatfmt.format(v)
-        return html.escape(str(v))
+def _cell(v, floatfmt="{:.4g}", nan_text="–") -> str:
+    if isinstance(v, float | np.floating):
+        return nan_text if math.isnan(v) else floatfmt.format(v)
+    if v is None:
+        return nan_text
+    return html.escape(str(v))
 
+
+def _table(df: pd.DataFrame, table_id: str | None = None, floatfmt="{:.4g}",
+           nan_text="–") -> str:
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
-    body = "".join("<tr>" + "".join(f"<td>{fmt(v)}</td>" for v in row) + "</tr>"
-                   for row in df.itertuples(index=False))
+    body = "".join("<tr>" + "".join(f"<td>{_cell(v, floatfmt, nan_text)}</td>" for v in row)
+                   + "</tr>" for row in df.itertuples(index=False))
     ident = f' id="{table_id}"' if table_id else ""
     return f"<table{ident}><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
+SCORECARD_COLUMNS = ["id", "where", "claim", "paper", "measured", "error", "error_measure",
+                     "tolerance", "verdict", "reason"]
+
+
 def _scorecard_table(sc: pd.DataFrame) -> str:
-    cols = ["id", "where", "claim", "paper", "reproduced", "relative_error", "tolerance",
-            "verdict", "reason"]
-    head = "".join(f"<th>{c.replace('_', ' ')}</th>" for c in cols)
+    head = "".join(f"<th>{c.replace('_', ' ')}</th>" for c in SCORECARD_COLUMNS)
     rows = []
     for r in sc.itertuples(index=False):
         cells = []
-        for c in cols:
+        for c in SCORECARD_COLUMNS:
             v = getattr(r, c)
-            text = ("" if isinstance(v, float) and math.isnan(v) else
-                    f"{v:.3g}" if isinstance(v, float) else html.escape(str(v)))
+            text = _cell(v, "{:.2g}", "–") if c == "error" else _cell(v, nan_text="")
             cls = ' class="verdict"' if c == "verdict" else ""
             cells.append(f"<td{cls}>{text}</td>")
         rows.append(f'<tr class="{r.verdict.replace(" ", "-")}">{"".join(cells)}</tr>')
@@ -88,19 +108,107 @@ def _scorecard_table(sc: pd.DataFrame) -> str:
             f'<tbody>{"".join(rows)}</tbody></table>')
 
 
-def provenance(config: dict, root: Path) -> pd.DataFrame:
+VERDICT_RULES = """<h3 id='verdict-rules'>How verdicts are computed</h3><ul>
+<li><b>Scenario.</b> Each claim names its scenario by parameters (speed, overlap, ω, γ, number
+of passes, ...), not by position; the scorecard takes the table of this run whose recorded
+parameters match (listed under <i>tables</i> in <code>results/tables/scorecard.csv</code>).
+When none does, the claim is <i>not evaluated</i> — no verdict is computed on another
+scenario's table.</li>
+<li><b>reproduced</b>: the measurement is within the claim's tolerance, or the statement holds.
+The tolerance states the error measure: <i>relative</i> |ours − paper| / |paper| or
+<i>absolute</i> |ours − paper| (claims whose paper value is 0 use the absolute one).</li>
+<li><b>explained</b>: not within tolerance, but a side calculation the claim names (an erratum
+E1–E8 below, computed in this run) accounts for the paper's value, in one of two ways:
+<i>reading</i> — the same measurement under an alternative reading the paper's own text allows
+(another RMS window, the other contact zone, ...) is within the claim's tolerance; or
+<i>inconsistency</i> — a computed check shows that the paper's value contradicts another of its
+own printed values under every such reading (e.g. no RMS window brings both within
+tolerance), so no implementation of the stated model can reproduce both. An erratum that only
+names a probable cause (E6: the critical overlap at the baseline speed; E8: the drift of the
+single-stage closed form) does not explain a claim: it stays <i>not reproduced</i> and cites
+the erratum.</li>
+<li><b>not reproduced</b>: otherwise.</li></ul>"""
+
+
+def _figure_label(name: str) -> str:
+    return name.replace("figA", "Fig. A").replace("fig", "Fig. ")
+
+
+def _claim_box(sc: pd.DataFrame, name: str) -> str:
+    label = _figure_label(name)
+    rows = sc[sc["where"].str.match(rf"{label}(?![0-9])")]
+    if not len(rows):
+        return ""
+    items = "".join(
+        f"<li><b>{html.escape(r.id)}</b>: {html.escape(r.claim)} — paper: "
+        f"{html.escape(str(r.paper))}; measured: {html.escape(str(r.measured) or '–')} "
+        f"(<i>{html.escape(r.verdict)}</i>)</li>" for r in rows.itertuples())
+    return f"<div class='claims'>The paper's claims for this figure:<ul>{items}</ul></div>"
+
+
+def _git(root: Path, *args) -> str | None:
+    try:
+        out = subprocess.run(["git", *args], capture_output=True, text=True, cwd=root,
+                             timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out.stdout if out.returncode == 0 else None
+
+
+def _differences(a, b, prefix="") -> list[str]:
+    """Dotted keys where two nested configs differ."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        out = []
+        for k in sorted(set(a) | set(b), key=str):
+            out += _differences(a.get(k), b.get(k), f"{prefix}{k}.")
+        return out
+    return [] if a == b else [prefix.rstrip(".")]
+
+
+def _shown_path(path: str, root: Path) -> str:
+    """A path as the page shows it: relative to the repository, never absolute."""
+    try:
+        return Path(path).resolve().relative_to(root.resolve()).as_posix()
+    except ValueError:
+        return f"{Path(path).name} (outside the repository)"
+
+
+def provenance(config: dict, root: Path, overrides: dict | None = None,
+               configfiles=()) -> pd.DataFrame:
+    """Package versions, the commit, and how this run's config relates to the committed
+    config/config.yaml: the --configfile files, the --config overrides, the keys that differ."""
+    import yaml
+
     rows = [("plectrum", metadata.version("plectrum")), ("python", platform.python_version())]
     for pkg in ("numpy", "scipy", "numba", "pandas", "matplotlib", "snakemake"):
         try:
             rows.append((pkg, metadata.version(pkg)))
         except metadata.PackageNotFoundError:
             rows.append((pkg, "not installed"))
-    try:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                                cwd=root, timeout=10).stdout.strip() or "not a git checkout"
-    except (OSError, subprocess.SubprocessError):
-        commit = "unknown"
-    rows.append(("git commit", commit))
+    top = _git(root, "rev-parse", "--show-toplevel")
+    root = Path(top.strip()) if top else Path(root)
+    commit = _git(root, "rev-parse", "HEAD")
+    rows.append(("git commit", commit.strip() if commit else "not a git checkout"))
+    if commit:
+        dirty = _git(root, "status", "--porcelain", "--", "config", "workflow", "Snakefile",
+                     "src")
+        rows.append(("uncommitted changes (config, workflow, src)",
+                     "none" if not dirty else ", ".join(
+                         line[3:] for line in dirty.splitlines())))
+        committed = _git(root, "show", "HEAD:config/config.yaml")
+        figures = _git(root, "show", "HEAD:config/figures.yaml")
+        if committed is not None:
+            ref = yaml.safe_load(committed) or {}
+            ref.update(yaml.safe_load(figures or "") or {})
+            diff = _differences({k: v for k, v in config.items()},
+                                {k: ref.get(k) for k in set(ref) | set(config)})
+            rows.append(("config against the committed config/config.yaml",
+                         "identical" if not diff else "differs in " + ", ".join(diff)))
+    rows.append(("--configfile", ", ".join(_shown_path(f, root) for f in configfiles)
+                 or "none"))
+    rows.append(("--config overrides", "; ".join(
+        f"{k}={json.dumps(v, sort_keys=True)}" for k, v in sorted((overrides or {}).items()))
+        or "none"))
     digest = hashlib.sha256(json.dumps(config, sort_keys=True, default=str).encode())
     rows.append(("config sha256", digest.hexdigest()[:16]))
     return pd.DataFrame(rows, columns=["item", "value"])
@@ -142,10 +250,13 @@ def _benchmark_section(bench_dir: Path) -> list[str]:
     return out
 
 
-def build(scorecard: pd.DataFrame, claims: list[dict], figures: dict[str, Path],
-          captions: dict[str, str], errata: dict[str, tuple[str, pd.DataFrame]],
-          parameters: dict[str, pd.DataFrame], config: dict, root: Path,
-          bench_dir: Path) -> str:
+def build(scorecard: pd.DataFrame, figures: dict[str, Path], captions: dict[str, str],
+          errata: dict[str, tuple[str, pd.DataFrame]], parameters: dict[str, pd.DataFrame],
+          config: dict, provenance_table: pd.DataFrame, bench_dir: Path) -> str:
+    """The page. Deterministic: nothing in it depends on when or how fast it was built (wall
+    times go to :func:`timings_page`)."""
+    text = [c for c in scorecard.columns if c != "error"]  # CSV reads empty cells as NaN
+    scorecard = scorecard.astype({c: object for c in text}).fillna({c: "" for c in text})
     counts = scorecard["verdict"].value_counts()
     parts = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
              "<title>plectrum: replication report</title>",
@@ -154,56 +265,51 @@ def build(scorecard: pd.DataFrame, claims: list[dict], figures: dict[str, Path],
              "harvester</h1>",
              "<p>Every claim of the paper that can be checked, set beside what the "
              "<code>plectrum</code> workflow reproduced. Verdicts are computed from the "
-             "cached tables and the tolerances of <code>config/paper_claims.yaml</code>.</p>",
+             "cached tables and the tolerances of <code>config/paper_claims.yaml</code> "
+             "(<a href='#verdict-rules'>rules</a>).</p>",
              "<div class='counts'>"]
-    for v in VERDICTS:
+    for v in STATUSES:
         parts.append(f"<span class='c-{v.replace(' ', '-')}'>{v}: "
                      f"<b id='count-{v.replace(' ', '-')}'>{int(counts.get(v, 0))}</b></span>")
     parts.append(f"<span>claims: <b>{len(scorecard)}</b></span></div>")
 
     parts.append("<h2 id='scorecard-section'>Scorecard</h2>")
     parts.append(_scorecard_table(scorecard))
+    parts.append(VERDICT_RULES)
 
     parts.append("<h2>Figures</h2>")
     for name, path in figures.items():
-        label = name.replace("fig", "Fig. ").replace("FigA1", "Fig. A1")
-        related = [c for c in claims if c.get("where", "").startswith(
-            label.replace("Fig. ", "Fig. "))]
         parts.append(f"<figure id='{name}'>{_img(path, name)}<figcaption>"
                      f"{html.escape(captions.get(name, ''))}</figcaption></figure>")
-        if related:
-            items = "".join(
-                f"<li><b>{html.escape(c['id'])}</b>: {html.escape(c.get('claim', ''))} — "
-                f"paper: {html.escape(str(c.get('paper', c.get('expect', ''))))}; ours: "
-                f"{html.escape(str(scorecard.set_index('id').loc[c['id'], 'reproduced']))} "
-                f"({scorecard.set_index('id').loc[c['id'], 'verdict']})</li>"
-                for c in related)
-            parts.append(f"<div class='claims'>The paper's claims for this figure:<ul>"
-                         f"{items}</ul></div>")
+        parts.append(_claim_box(scorecard, name))
+    parts.extend(extra_sections(config))
 
     parts.append("<h2>Parameters</h2><h3>Dimensionless (section 3.3 baseline)</h3>")
-    base = pd.DataFrame([config["baseline"]])
-    parts.append(_table(base))
+    parts.append(_table(pd.DataFrame([config["baseline"]])))
     for name, df in parameters.items():
         parts.append(f"<h3>Physical: Table {html.escape(name)}</h3>")
-        parts.append(_table(df.T.reset_index().rename(columns={"index": "quantity",
-                                                               0: "value"})))
+        row = df.iloc[0]
+        parts.append(_table(pd.DataFrame({"quantity": list(df.columns),
+                                          "value": [format_quantity(k, row[k])
+                                                    for k in df.columns]})))
 
     parts.append("<h2 id='errata'>Ambiguities and errata</h2>")
     for key, (text, df) in errata.items():
         parts.append(f"<h3 id='{key.split()[0]}'>{html.escape(key)}</h3>"
                      f"<p>{html.escape(text)}</p>")
         if df is not None:
-            parts.append(_table(df))
+            nan_text = "never" if key.startswith("E8") else "–"
+            parts.append(_table(df, nan_text=nan_text))
 
     solver = config.get("solver", {})
     parts.append("<h2>Method notes</h2><ul>"
                  "<li><b>Contact law.</b> δ = u − x, u = R sin(ωt + φ0). Contact starts only at "
                  "an upward zero crossing of δ inside the zone (or at the entry when δ = 0 and "
                  "rising); f = κδ while in contact; it ends at a downward crossing (loss) or at "
-                 "the zone exit u = w_d (geometric). Re-contact within a pass is allowed. The "
-                 f"zone is <code>{html.escape(str(config.get('periodic', {}).get('zone')))}"
-                 "</code> (eq. 24) unless stated.</li>"
+                 "the zone exit u = w_d (geometric). Re-contact within a pass is allowed. "
+                 "Periodic runs of this report use the "
+                 f"<code>{html.escape(str(config.get('periodic', {}).get('zone')))}</code> "
+                 "zone (each figure states its own).</li>"
                  "<li><b>Power.</b> P = (ρ/θ_e) y² (dimensionless load power); harvested energy "
                  "= ∫P dt, from E = ½x′² + ½x² + ¼γx⁴ + y²/(2θ_e), dE/dt = f x′ − ηx′² − P.</li>"
                  "<li><b>RMS voltage.</b> sqrt(∫y² dτ / τ_end) over the whole run unless E1 "
@@ -214,18 +320,38 @@ def build(scorecard: pd.DataFrame, claims: list[dict], figures: dict[str, Path],
                  "Laplace–Padé closed form per phase.</li></ul>")
 
     parts.extend(_benchmark_section(bench_dir))
-    parts.append("<h2>Provenance</h2>")
-    parts.append(_table(provenance(config, root)))
-    times = stage_times(bench_dir)
-    if len(times):
-        parts.append("<h3>Wall time per stage (Snakemake benchmarks)</h3>")
-        parts.append(_table(times, floatfmt="{:.2f}"))
+    parts.append("<h2 id='provenance'>Provenance</h2>")
+    parts.append(_table(provenance_table))
+    parts.append("<p>Wall time per stage: <a href='timings.html'>timings.html</a> (kept apart "
+                 "so that two runs' pages can be compared byte for byte).</p>")
     parts.append(LOAD_CHECK)
     parts.append("</body></html>")
-    return "\n".join(parts)
+    return "\n".join(parts) + "\n"
 
 
-def errata_items(root, config: dict, claims: list[dict]) -> dict:
+#: hooks that add sections after the figures: functions config -> list of HTML strings
+#: (e.g. the design maps, "Beyond the paper")
+SECTIONS: list = []
+
+
+def extra_sections(config: dict) -> list[str]:
+    out = []
+    for section in SECTIONS:
+        out.extend(section(config))
+    return out
+
+
+def timings_page(bench_dir: Path) -> str:
+    """Wall time per stage, the one part of the report that changes from run to run."""
+    times = stage_times(bench_dir)
+    body = (_table(times, floatfmt="{:.2f}") if len(times)
+            else "<p>No Snakemake benchmark files yet.</p>")
+    return ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>plectrum: "
+            f"wall times</title><style>{CSS}</style></head><body><h1>Wall time per stage "
+            "(Snakemake benchmarks, the last run of each job)</h1>" + body + "</body></html>\n")
+
+
+def errata_items(root, config: dict, claims: list[dict], scorecard=None) -> dict:
     """E1-E8: a sentence of evidence (numbers from the tables) and the table behind it."""
     from .tables import read_table
 
@@ -236,32 +362,61 @@ def errata_items(root, config: dict, claims: list[dict]) -> dict:
 
     items = {}
     # E1 RMS window
-    w = t("errata/rms_window.csv")
-    best = w.loc[w["best"]].iloc[0]
-    full = w.iloc[-1]
+    w_table, w_meta = read_table(root / "errata/rms_window.csv")
+    w = w_table
+    paper = w_meta.get("paper", {})  # table -> the paper's value, bound by the claims
     point_cols = [c for c in w.columns if c.endswith(".parquet")]
-    paper = {c["measure"]["table"]: c["paper"] for c in claims
-             if c["measure"].get("key") == "rms_voltage"}
-    ratio_paper = paper["fig5/S1.parquet"] / paper["fig3/S1.parquet"]
-    ratio_ours = full["fig5/S1.parquet"] / full["fig3/S1.parquet"]
-    shown = w.iloc[sorted({0, len(w) // 4, len(w) // 2, int(best.name), len(w) - 1})]
+    full = w.iloc[-1]
+    if w["best"].any():
+        best = w.loc[w["best"]].iloc[0]
+        shown = w.iloc[sorted({0, len(w) // 4, len(w) // 2, int(best.name), len(w) - 1})]
+        text = (f"The paper does not say over which window the RMS voltage is taken. Over "
+                f"0 ≤ τ ≤ {full['window']:g} the log-misfit to the {len(paper)} printed "
+                f"values of this run's scenarios is {full['log_misfit']:.3f}; the best window "
+                f"is τ = {best['window']:.3g} (misfit {best['log_misfit']:.3f}"
+                + (", at the edge of the windows examined"
+                   if int(best.name) in (0, len(w) - 1) else "") + "). ")
+    else:
+        shown = w.iloc[sorted({0, len(w) // 2, len(w) - 1})]
+        text = "No claimed RMS scenario is in this run, so no window is fitted. "
+    used = {} if scorecard is None else {
+        r.id: r.tables.split(", ")[0] for r in scorecard.itertuples()
+        if isinstance(r.tables, str) and r.tables}
+    a, b = used.get("fig4_rms_S1"), used.get("fig6_rms_S1")
+    if a in paper and b in paper and a in w and b in w:
+        ratio = w[b] / w[a]
+        text += (f"All plucks decay with the same envelope, so a window scales them alike: "
+                 f"the ratio Fig. 6 S1 / Fig. 4 S1 ({b} / {a}) is {ratio.mean():.4f} for "
+                 f"every window (spread {np.ptp(ratio):.1e}), against "
+                 f"{paper[b] / paper[a]:.4f} in the paper — no window reconciles both "
+                 "figures.")
     items["E1 — the RMS window"] = (
-        f"The paper does not say over which window the RMS voltage is taken. Over "
-        f"0 ≤ τ ≤ {full['window']:g} the log-misfit to the six printed values is "
-        f"{full['log_misfit']:.3f}; the best window is τ = {best['window']:.3g} (misfit "
-        f"{best['log_misfit']:.3f}"
-        + (", at the edge of the windows examined" if int(best.name) in (0, len(w) - 1) else "")
-        + f"). All six plucks decay with the same envelope, so a window "
-        f"scales them alike: the ratio Fig. 6 S1 / Fig. 4 S1 is {ratio_ours:.4f} for every "
-        f"window, against {ratio_paper:.4f} in the paper — no window reconciles both figures.",
-        shown[["window", *point_cols, "log_misfit", "best"]])
+        text, shown[["window", *point_cols, "log_misfit", "best"]])
     # E2 contact zone
     z = t("errata/zone_comparison.csv")
+    z["plucked"] = z["plucked"].fillna("").astype(str)
+
+    def zones_where(omega, test):
+        rows = z[(z["omega"] - omega).abs() < 1e-12]
+        return [r.zone for r in rows.itertuples() if test([int(v) for v in r.plucked.split()],
+                                                          int(r.revolutions))]
+
+    findings = []
+    for omega, what, need, test in (
+            (0.05, "Fig. 7b (the second pass fails)", 2, lambda p, n: 2 not in p),
+            (0.17, "Fig. 8 (the first pass plucks, the next four fail)", 5,
+             lambda p, n: p == [1])):
+        rows = z[(z["omega"] - omega).abs() < 1e-12]
+        if len(rows) and rows["revolutions"].max() < need:
+            findings.append(f"{what} needs {need} passes, this run has "
+                            f"{int(rows['revolutions'].max())}")
+        elif len(rows):
+            zones = zones_where(omega, lambda p, n, t=test, k=need: n >= k and t(p, n))
+            findings.append(f"{what} is reproduced by "
+                            + (" and ".join(f"the {zn} zone" for zn in zones) or "neither zone"))
     items["E2 — the contact zone, eq. (24) against eq. (25)"] = (
-        "Eq. (24) bounds the zone by 0 < u ≤ w_d, eq. (25) by |u| ≤ w_d. Only the rising zone "
-        "reproduces Fig. 7b (second pass fails) and Fig. 8 (one pluck, then four failures); "
-        "the symmetric zone catches the vibrating beam from below on the descending side too.",
-        z)
+        "Eq. (24) bounds the zone by 0 < u ≤ w_d, eq. (25) by |u| ≤ w_d. The table lists the "
+        "passes each zone plucks. " + ("; ".join(findings) + "." if findings else ""), z)
     # E3 phase
     ph = t("errata/phase_comparison.csv")
     d_sep = float(ph["separation_tau"].max() - ph["separation_tau"].min())
@@ -325,18 +480,32 @@ def errata_items(root, config: dict, claims: list[dict]) -> dict:
         "the paper's 0.035 sits much closer to the value without the factor. Appendix B gives "
         "19.5 Hz and a 50.3 ms period, which do not match.", pd.DataFrame(rows))
     # E8 the paper's method for gamma != 0
-    hz = [read_table(f)[0].assign(case=f.stem.replace("_horizon", ""))
-          for f in sorted((root / "error_study").glob("*_horizon.csv"))]
+    cases = list(config.get("error_study", {}).get("cases", {}))
+    hz = [read_table(root / f"error_study/{c}_horizon.csv")[0].assign(case=c) for c in cases
+          if (root / f"error_study/{c}_horizon.csv").exists()]
     if hz:
         h = pd.concat(hz)
         m5 = h[(h["method"] == "mdtm") & (h["M"] == h.loc[h["method"] == "mdtm", "M"].median())]
         tay = h[h["method"] == "taylor"][["case", "gamma", "max_error"]]
         h = m5[["case", "gamma", "M", "max_error", "horizon"]].merge(
-            tay, on=["case", "gamma"], suffixes=("_mdtm", "_taylor"))
+            tay, on=["case", "gamma"], suffixes=("_mdtm", "_taylor")).rename(columns={
+                "max_error_mdtm": "max |x − x_RK| mdtm", "max_error_taylor":
+                "max |x − x_RK| taylor", "horizon": "horizon (1 % of max |x|)"})
+        fig2 = h[(h["case"] == "fig2") & (h["gamma"] > 0)]
+        at = ""
+        if len(fig2):
+            r = fig2.iloc[(fig2["gamma"] - config.get("fig2", {}).get("gamma", 0.01)).abs()
+                          .argmin()]
+            hor = r["horizon (1 % of max |x|)"]
+            at = (f" For the Fig. 2 case at γ = {r['gamma']:g} the MDTM error first exceeds "
+                  f"1 % of max |x| at τ = {hor:g}" if not math.isnan(hor) else
+                  f" For the Fig. 2 case at γ = {r['gamma']:g} the MDTM error never exceeds "
+                  "1 % of max |x|") + f" (absolute error up to {r['max |x − x_RK| mdtm']:.3g})."
         items["E8 — single-stage MDTM for γ ≠ 0 (Fig. 2)"] = (
             "The paper's closed form (one Laplace–Padé form per phase) is exact for γ = 0, "
-            "but for the Fig. 2 case (γ = 0.01) its release phase leaves RK within the "
-            "horizons below (first time the error exceeds 1 % of max |x|; NaN = never). The "
-            "multistage DTM (taylor) stays within 1e-9. Fig. 2's 'strong agreement' does not "
-            "hold beyond the first few periods.", h)
+            "but for γ ≠ 0 its release phase leaves RK. The table gives the absolute error "
+            "max |x − x_RK| over the run and the horizon: the first time the error exceeds "
+            "1 % of max |x| (never: it stays below)." + at + " The scorecard's Fig. 2 claim "
+            "uses the relative measure max |x_MDTM − x_RK| / max |x_RK| over the Fig. 2 run. "
+            "The multistage DTM (taylor) stays within 1e-9.", h)
     return items

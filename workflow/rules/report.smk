@@ -1,4 +1,4 @@
-RMS_POINTS = grid_points("fig4", "fig3") + grid_points("fig6", "fig5")  # Figs. 4 and 6
+RMS_POINTS = POINT_TABLES  # E1 looks at every named pluck; the claims pick theirs
 ERRATA = {name: f"results/tables/errata/{name}.csv" for name in (
     "zone_comparison", "phase_comparison", "laplace_coefficients", "speed_parametrisation",
     "critical_overlap")}
@@ -34,6 +34,7 @@ rule errata:
         code=NUMERICS + code_hash("errata"),
         base=baseline(),
         errata=config["errata"],
+        speeds=config["fig3"]["speeds"],  # E5 compares the Fig. 3 speeds (one home)
         solver=solver(),
     script:
         "../scripts/errata.py"
@@ -43,16 +44,16 @@ rule scorecard:
     """Every claim of config/paper_claims.yaml measured from the tables, with its verdict."""
     input:
         claims=CLAIMS,
-        tables=lambda w: sorted(set(
-            [f for fig in FIGURES for v in FIGURE_INPUTS[fig].values()
-             for f in ([v] if isinstance(v, str) else v)]
-            + ["results/tables/errata/rms_window.csv"])),
+        # this run's tables: a claim whose scenario is in none of them is "not evaluated"
+        tables=sorted(set(figure_tables() + POINT_TABLES))
+        + ["results/tables/errata/rms_window.csv"],
     output:
         "results/tables/scorecard.csv",
     log:
         f"{LOGS}/scorecard.log",
     params:
-        code=code_hash("scorecard", "tables"),
+        code=code_hash("scorecard", "analysis", "tables"),
+        claims=config["claims"],  # as configured (relative), never an absolute path
     script:
         "../scripts/scorecard.py"
 
@@ -63,17 +64,21 @@ rule report:
         scorecard="results/tables/scorecard.csv",
         claims=CLAIMS,
         figures=expand("results/figures/{fig}.png", fig=FIGURES),
+        captions=expand("results/figures/{fig}.rst", fig=FIGURES),
         errata=list(ERRATA.values()) + ["results/tables/errata/rms_window.csv"],
         horizons=expand("results/tables/error_study/{c}_horizon.csv",
                         c=list(config["error_study"]["cases"])),
         parameters=PARAMETER_TABLES,
     output:
-        "results/report/index.html",
+        page="results/report/index.html",
+        # wall times apart from the page, so two runs' pages compare byte for byte
+        timings="results/report/timings.html",
     log:
         f"{LOGS}/report.log",
     params:
-        code=code_hash("report", "tables"),
+        code=code_hash("report", "scorecard", "physical", "tables"),
         config=config,
-        captions=CAPTIONS,
+        overrides=dict(workflow.config_settings.config),
+        configfiles=[str(f) for f in workflow.config_settings.configfiles],
     script:
         "../scripts/report.py"

@@ -1,4 +1,5 @@
-"""The report page: scorecard, figures with captions and claims, parameters, errata."""
+"""The report page: scorecard, figures with captions and claims, parameters, errata; the wall
+times on a page of their own."""
 
 import sys
 from pathlib import Path
@@ -13,14 +14,15 @@ sys.stderr = open(sm.log[0], "w")
 claims = yaml.safe_load(open(sm.input.claims))["claims"]
 scorecard, _ = read_table(sm.input.scorecard)
 figures = {Path(f).stem: Path(f) for f in sm.input.figures}
-captions = {}
-for name in figures:
-    rst = Path(sm.params.captions) / f"{name}.rst"
-    captions[name] = " ".join(rst.read_text().split()) if rst.exists() else ""
+captions = {Path(f).stem: " ".join(Path(f).read_text().split()) for f in sm.input.captions}
 parameters = {Path(f).stem.replace("table_", ""): read_table(f)[0] for f in sm.input.parameters}
 root = Path(sm.input.scorecard).parent  # results/tables
-page = report.build(scorecard, claims, figures, captions,
-                    report.errata_items(root, sm.params.config, claims), parameters,
-                    sm.params.config, Path.cwd(), root.parent / "benchmarks")
-Path(sm.output[0]).parent.mkdir(parents=True, exist_ok=True)
-Path(sm.output[0]).write_text(page)
+source = Path(sm.input.claims).parent  # inside the repository: provenance asks git there
+provenance = report.provenance(sm.params.config, source, sm.params.overrides,
+                               sm.params.configfiles)
+page = report.build(scorecard, figures, captions,
+                    report.errata_items(root, sm.params.config, claims, scorecard), parameters,
+                    sm.params.config, provenance, root.parent / "benchmarks")
+Path(sm.output.page).parent.mkdir(parents=True, exist_ok=True)
+Path(sm.output.page).write_text(page)
+Path(sm.output.timings).write_text(report.timings_page(root.parent / "benchmarks"))
