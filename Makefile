@@ -27,5 +27,14 @@ bench: setup
 	$(BIN)/pip install --quiet -e ".[bench]"
 	$(BIN)/python benchmarks/bench_all.py
 
+# ruff, and snakemake's linter with its one piece of advice we decline (per-rule conda
+# environments: every rule runs in the package's own environment, see README "The workflow")
+lint: setup
+	$(BIN)/ruff check .
+	@! $(BIN)/snakemake --lint 2>&1 | grep '^ *\* ' | grep -v 'Specify a conda environment'
+	@echo "snakemake --lint: only the per-rule conda advice"
+
+# generated files and every numba cache (the checkout's, and any numba wrote beside the code)
 clean:
-	rm -rf results .snakemake .numba_cache
+	rm -rf results .snakemake .numba_cache report.html
+	find src -name '*.nbi' -delete -o -name '*.nbc' -delete
