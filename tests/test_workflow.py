@@ -8,7 +8,16 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-FIGURES = ["fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "figA1", "mdtm_error"]
+
+
+def _registry():
+    """The workflow's figure registry (config/figures.yaml): the targets come from there."""
+    import yaml
+
+    return yaml.safe_load((ROOT / "config/figures.yaml").read_text())["figures"]
+
+
+FIGURES = list(_registry())
 
 pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None and
                                 not (Path(sys.executable).parent / "snakemake").exists(),
@@ -17,7 +26,15 @@ pytestmark = pytest.mark.skipif(shutil.which("snakemake") is None and
 
 def _snakemake(*args, cwd=ROOT):
     exe = shutil.which("snakemake") or str(Path(sys.executable).parent / "snakemake")
-    return subprocess.run([exe, *args], cwd=cwd, capture_output=True, text=True, timeout=300)
+    return subprocess.run([exe, *args], cwd=cwd, capture_output=True, text=True, timeout=600)
+
+
+def test_every_registered_figure_is_a_target_rule():
+    out = _snakemake("--list-target-rules")
+    assert out.returncode == 0, out.stderr[-2000:]
+    rules = set(out.stdout.split())
+    for fig in FIGURES:
+        assert {fig, f"plot_{fig}"} <= rules, fig
 
 
 @pytest.mark.parametrize("target", FIGURES)
@@ -64,7 +81,7 @@ def test_small_run_produces_every_figure_and_table(small_run):
         for ext in ("png", "pdf"):
             assert (work / f"results/figures/{fig}.{ext}").stat().st_size > 1000
     for path in sorted((work / "results/tables").rglob("*.parquet")):
-        if "error_study" in path.parts or "figA1" in path.parts:
+        if "error_study" in path.parts or "figA1" in path.parts or "contact" in path.parts:
             continue
         df, meta = read_table(path)
         assert list(df.columns) == SERIES_COLUMNS, path
@@ -92,10 +109,24 @@ def test_rerun_does_nothing_and_report_builds(small_run):
 def test_figures_are_byte_reproducible(small_run):
     work, common = small_run
     before = {p.name: p.read_bytes() for p in (work / "results/figures").iterdir()}
-    out = _snakemake("--cores", "2", *common, "--forcerun", "plot_fig3", "plot_fig8")
+    page = (work / "results/report/index.html").read_bytes()
+    out = _snakemake("--cores", "2", *common, "--forcerun", "plot_fig3", "plot_fig8", "report")
     assert out.returncode == 0, out.stderr[-2000:]
-    for name in ("fig3.png", "fig3.pdf", "fig8.png", "fig8.pdf"):
+    for name in ("fig3.png", "fig3.pdf", "fig3.rst", "fig8.png", "fig8.pdf", "fig8.rst"):
         assert (work / "results/figures" / name).read_bytes() == before[name], name
+    # the page has no wall time in it (timings.html has): two runs' pages are identical
+    assert (work / "results/report/index.html").read_bytes() == page
+
+
+def test_figures_fit_print(small_run):
+    """PNGs at >= 200 dpi: at least 1500 pixels across for the wide figures."""
+    import struct
+
+    work, _ = small_run
+    for fig in FIGURES:
+        head = (work / f"results/figures/{fig}.png").read_bytes()[:24]
+        width = struct.unpack(">I", head[16:20])[0]
+        assert width >= 1500, (fig, width)
 
 
 def test_lint_reports_only_conda_advice():
@@ -138,6 +169,11 @@ def test_report_page_in_headless_chromium(small_run, tmp_path):
     assert int(attrs["images-total"]) == len(FIGURES)
     assert attrs["images-loaded"] == attrs["images-total"]
     assert int(attrs["scorecard-rows"]) == len(claims)
+    text = re.sub(r"<(script|style)\b.*?</\1>", " ", out.stdout, flags=re.S)
+    text = re.sub(r"<[^>]+>", " ", text)  # the text a reader sees (no image data, no tags)
+    for word in ("ERROR", "NaN", "Undefined substitution"):
+        assert word not in text, word
+    assert not re.search(r"\binf\b", text)
 
 
 def test_failed_claims_have_reasons_and_errata_resolve(small_run):
@@ -151,8 +187,10 @@ def test_failed_claims_have_reasons_and_errata_resolve(small_run):
     work, _ = small_run
     sc, _ = read_table(work / "results/tables/scorecard.csv")
     html = (work / "results/report/index.html").read_text()
-    for row in sc[sc["verdict"] == "not reproduced"].itertuples():
+    for row in sc[sc["verdict"] != "reproduced"].itertuples():
         assert isinstance(row.reason, str) and len(row.reason) > 10, row.id
+    assert set(sc["verdict"]) <= {"reproduced", "explained", "not reproduced",
+                                  "not evaluated"}
     claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
     for c in claims:
         if "failure" in c:
@@ -160,3 +198,64 @@ def test_failed_claims_have_reasons_and_errata_resolve(small_run):
         for ref in str(c.get("errata", "")).split(","):
             if ref.strip():
                 assert f"id='{ref.strip()}'" in html, (c["id"], ref)
+
+
+def test_report_page_is_deterministic_and_paths_are_relative(small_run):
+    """The page keeps wall times apart (timings.html); no absolute path leaks into the
+    scorecard's sidecar or the page."""
+    work, _ = small_run
+    page = (work / "results/report/index.html").read_text()
+    assert "timings.html" in page and "wall_s" not in page
+    assert (work / "results/report/timings.html").exists()
+    meta = (work / "results/tables/scorecard.csv.meta.json").read_text()
+    for text in (page, meta):
+        assert str(ROOT) not in text and str(work) not in text
+    assert "--configfile" in page and ".test/config.yaml" in page
+
+
+@pytest.fixture(scope="module")
+def edited_run(small_run, tmp_path_factory):
+    """A copy of the small run with an edited scenario list and another contact zone."""
+    work, _ = small_run
+    copy = tmp_path_factory.mktemp("edited") / "work"
+    shutil.copytree(work, copy, symlinks=True)
+    # the edited list as a second config file (--config parses numbers in lists as strings)
+    (copy / "edited.yaml").write_text("fig3: {speeds: [10.0, 20.0, 28.0, 36.0, 50.0]}\n")
+    common = ["--directory", str(copy), "--snakefile", str(ROOT / "Snakefile"),
+              "--configfile", str(ROOT / ".test/config.yaml"), str(copy / "edited.yaml")]
+    out = _snakemake("results/report/index.html", "--cores", "2", *common, "--config",
+                     "periodic={zone: symmetric}")
+    assert out.returncode == 0, out.stderr[-3000:]
+    return copy
+
+
+def test_edited_scenarios_give_no_verdict_on_mismatched_tables(edited_run):
+    from plectrum.tables import read_table
+
+    sc, _ = read_table(edited_run / "results/tables/scorecard.csv")
+    sc = sc.set_index("id")
+    for cid in ("fig4_rms_S1", "fig4_rms_S3", "fig4_rms_S4", "fig4_S3_largest"):
+        assert sc.loc[cid, "verdict"] == "not evaluated", cid
+        assert "scenario not in this run" in sc.loc[cid, "reason"]
+    page = (edited_run / "results/report/index.html").read_text()
+    assert "fig3.speeds" in page and "edited.yaml (outside the repository)" in page
+    assert "periodic={&quot;zone&quot;: &quot;symmetric&quot;}" in page
+
+
+def test_zone_override_reaches_the_fig8_caption_and_annotation(edited_run):
+    from plectrum import plotting
+
+    rev = plotting.load(edited_run / "results/tables/periodic/fig8_revolutions.csv")
+    series = plotting.load(edited_run / "results/tables/periodic/fig8.parquet")
+    assert series.attrs["meta"]["zone"] == "symmetric"
+    caption = (edited_run / "results/figures/fig8.rst").read_text()
+    assert "symmetric zone" in caption and "rising" not in caption
+    assert plotting.describe_passes(rev) in caption
+    fig, facts = plotting.FIGURES["periodic"]([series], [rev])
+    texts = [t.get_text() for ax in fig.axes for t in ax.texts + [ax.title]]
+    texts += [t.get_text() for ax in fig.axes if ax.get_legend()
+              for t in ax.get_legend().get_texts()]
+    assert any("symmetric zone" in t for t in texts)
+    assert any("-w_d" in t for t in texts)  # the zone band's lower boundary is marked
+    page = (edited_run / "results/report/index.html").read_text()
+    assert caption.strip() in page
