@@ -27,7 +27,7 @@ fig2:                # single pluck, MDTM against RK
   t_end: 200.0
 
 fig3:                # plucking speed (the speeds of Figs. 3a and 4 and of errata E5 live here)
-  axis: speed                             # the swept quantity: speed, or a baseline parameter
+  axis: speed                             # the swept quantity (speed or w_d)
   speeds: [15.0, 24.0, 32.0, 40.0]       # S1..S4
   sweep: {min: 5.0, max: 60.0, n: 220}
 fig4:

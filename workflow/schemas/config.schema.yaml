@@ -54,6 +54,7 @@ properties:
   fig3:
     type: object
     properties:
+      axis: {enum: [speed, w_d], default: speed}
       speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       sweep: {$ref: "#/definitions/sweep"}
     required: [speeds, sweep]
@@ -65,6 +66,7 @@ properties:
   fig5:
     type: object
     properties:
+      axis: {enum: [speed, w_d], default: w_d}
       overlaps: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       sweep: {$ref: "#/definitions/sweep"}
     required: [overlaps, sweep]
@@ -128,5 +130,14 @@ properties:
       laplace_speed: {$ref: "#/definitions/positive"}
     required: [rms_windows, zone_cases, overlap_speeds, laplace_speed]
   claims: {type: string}
+  figures:   # the figure registry (config/figures.yaml)
+    type: object
+    additionalProperties:
+      type: object
+      properties:
+        plot: {type: string}
+        tables: {type: object, minProperties: 1}
+        options: {type: object}
+      required: [plot, tables]
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
            error_study, parameters, appendix_b, errata, claims]
