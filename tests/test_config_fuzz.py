@@ -253,19 +253,19 @@ def test_defaults_are_filled():
     assert cfg["baseline"]["phi0"] == 0.0 and cfg["periodic"]["zone"] == "rising"
 
 
-def test_checks_follow_the_schema_when_a_key_is_dropped():
-    """A key the schema stops requiring (e.g. errata.speeds, once one scenario list serves
-    both) is simply absent: the cross-field checks skip what is not there."""
-    schema = copy.deepcopy(SCHEMA)
-    errata = schema["properties"]["errata"]
-    errata["required"].remove("speeds")
-    del errata["properties"]["speeds"]
+def test_one_home_per_scenario_list():
+    """errata.speeds is gone (E5 reads fig3.speeds): the config validates without it, the
+    other errata checks still run, and putting a second copy back is refused."""
     cfg = copy.deepcopy(CONFIG)
+    assert "speeds" not in cfg["errata"]
+    validate_config(cfg, SCHEMA)
+    cfg["errata"]["speeds"] = [15.0]
+    with pytest.raises(ConfigError, match=r"errata"):
+        validate_config(cfg, SCHEMA)
     del cfg["errata"]["speeds"]
-    validate_config(cfg, schema)
-    cfg["errata"]["rms_windows"]["max"] = 1e4  # the other errata checks still run
+    cfg["errata"]["rms_windows"]["max"] = 1e4
     with pytest.raises(ConfigError, match=r"errata\.rms_windows\.max"):
-        validate_config(cfg, schema)
+        validate_config(cfg, SCHEMA)
 
 
 def test_a_new_block_validates_through_its_schema_entry():

@@ -71,6 +71,7 @@ properties:
     type: object
     additionalProperties: false
     properties:
+      axis: {enum: [speed, w_d], default: speed}
       speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       sweep: {$ref: "#/definitions/sweep"}
     required: [speeds, sweep]
@@ -84,6 +85,7 @@ properties:
     type: object
     additionalProperties: false
     properties:
+      axis: {enum: [speed, w_d], default: w_d}
       overlaps: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       sweep: {$ref: "#/definitions/sweep"}
     required: [overlaps, sweep]
@@ -163,10 +165,19 @@ properties:
           minItems: 2
           maxItems: 2
           prefixItems: [{$ref: "#/definitions/positive"}, {$ref: "#/definitions/count"}]
-      speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       overlap_speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       laplace_speed: {$ref: "#/definitions/positive"}
-    required: [rms_windows, zone_cases, speeds, overlap_speeds, laplace_speed]
+    required: [rms_windows, zone_cases, overlap_speeds, laplace_speed]
   claims: {type: string, minLength: 1}
+  figures:   # the figure registry (config/figures.yaml)
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        plot: {type: string, minLength: 1}
+        tables: {type: object, minProperties: 1}
+        options: {type: object}
+      required: [plot, tables]
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
            error_study, parameters, appendix_b, errata, claims]
