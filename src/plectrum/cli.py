@@ -19,6 +19,10 @@ from .contact import ZONES
 from .parameters import ParameterError, baseline
 from .simulate import DEFAULT_ATOL, DEFAULT_RTOL, METHODS
 
+__all__ = ["CliError", "DESCRIPTION", "EPILOG", "OPTION_OF", "PLOT_SUFFIXES", "SI_PLOT_COLUMNS",
+           "SWEEP_METHODS", "TABLES", "TABLE_SUFFIXES", "build_parser", "check_output", "main",
+           "si_series"]
+
 TABLE_SUFFIXES = (".parquet", ".csv")
 PLOT_SUFFIXES = (".png", ".pdf")
 SWEEP_METHODS = METHODS

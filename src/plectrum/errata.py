@@ -20,6 +20,9 @@ from .contact import geometric_separation_time
 from .parameters import Parameters
 from .simulate import periodic_pluck, single_pluck
 
+__all__ = ["critical_overlap", "laplace_coefficients", "phase_comparison", "rms_window",
+           "speed_parametrisation", "zone_comparison"]
+
 
 def rms_window(series: dict[str, pd.DataFrame], paper: dict[str, float], rho, theta_e,
                windows) -> pd.DataFrame:

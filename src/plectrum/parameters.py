@@ -11,6 +11,8 @@ from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
+__all__ = ["KERNEL_FIELDS", "ParameterError", "Parameters", "SimulationError", "baseline"]
+
 
 class ParameterError(ValueError):
     """A parameter has a value outside its domain. ``name`` and ``value`` say which."""
@@ -19,6 +21,10 @@ class ParameterError(ValueError):
         self.name = name
         self.value = value
         super().__init__(f"invalid {name}={value!r}: {reason}")
+
+
+class SimulationError(RuntimeError):
+    """A run could not finish (step limit, step underflow, a method outside its domain)."""
 
 
 @dataclass(frozen=True)

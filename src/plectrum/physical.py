@@ -31,6 +31,12 @@ from scipy.optimize import brentq
 
 from .parameters import ParameterError, Parameters
 
+__all__ = ["DEFAULT_LENGTH_SCALE", "Harvester", "Layer", "ModalModel", "ModeShape", "Scales",
+           "SteppedBeam", "TABLES", "TABLE_1", "TABLE_A1", "UNIFORM_ROOT", "dimensionless",
+           "harvester", "hermite_fe_frequency", "load_for_rho", "modal_model", "mode_shape",
+           "natural_frequency", "parameter_report", "periodic_summary_si", "si_model",
+           "single_summary_si", "stepped_beam"]
+
 UNIFORM_ROOT = 1.8751040687119611  # beta L of a uniform clamped-free beam, first mode
 
 

@@ -26,6 +26,10 @@ from matplotlib.patches import Patch  # noqa: E402
 from . import analysis  # noqa: E402
 from .tables import read_table  # noqa: E402
 
+__all__ = ["AXIS_TEXT", "COLORS", "FIGURES", "PASS_HANDLES", "STYLE", "ZONE_TEXT", "appendix_b",
+           "caption", "describe_passes", "error_study", "fig2", "load", "periodic", "response",
+           "run_figure", "save", "save_one", "sweep"]
+
 STYLE = {"figure.dpi": 110, "savefig.dpi": 200, "font.size": 9, "axes.grid": True,
          "grid.alpha": 0.3, "legend.frameon": False, "svg.hashsalt": "plectrum",
          "axes.titlesize": 9}

@@ -22,6 +22,10 @@ import pandas as pd
 
 from .scorecard import STATUSES
 
+__all__ = ["CSS", "LOAD_CHECK", "PRECISION", "SCORECARD_COLUMNS", "VERDICT_RULES", "build",
+           "errata_items", "extra_sections", "format_quantity", "provenance", "stage_times",
+           "timings_page"]
+
 CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,sans-serif;max-width:1100px;margin:2em auto;
 padding:0 1em;color:#222;line-height:1.45}

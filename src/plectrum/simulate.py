@@ -19,7 +19,7 @@ from .linear import exact_run
 from .mdtm import mdtm_run, mdtm_single_pluck
 from .metrics import rms_from_load_energy, rms_voltage
 from .model import I_LOAD, N_STATE
-from .parameters import ParameterError, Parameters
+from .parameters import ParameterError, Parameters, SimulationError
 from .results import EPISODE_COLUMNS, PeriodicPluck, SinglePluck, Trajectory, contact_episodes
 
 __all__ = ["DEFAULT_ATOL", "DEFAULT_RTOL", "METHODS", "STEPPERS", "SimulationError",
@@ -30,10 +30,6 @@ METHODS = ("rk", "taylor", "mdtm", "exact")  # exact: gamma = 0 only (plectrum.l
 STEPPERS = steppers.NAMES
 DEFAULT_RTOL = 1e-10
 DEFAULT_ATOL = 1e-12
-
-
-class SimulationError(RuntimeError):
-    """The integrator could not finish (step limit, step underflow)."""
 
 
 def _check_method(method: str) -> str:
@@ -116,7 +112,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     if len(eps["end"]) == 0:  # cannot happen from rest (delta rises from 0), kept as a guard
         raise SimulationError("no contact in a single pluck")
     window = (0.0, t_end) if rms_window is None else tuple(float(w) for w in rms_window)
-    return validation.finish(SinglePluck(
+    return _finish(SinglePluck(
         params=p,
         speed=p.plucking_speed,
         method=method,
@@ -196,10 +192,31 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     table = pd.DataFrame(rows)
     harvested = float(traj.final_state[I_LOAD])
     rms = rms_from_load_energy(harvested, p.rho, p.theta_e, t_end)
-    return validation.finish(PeriodicPluck(p, zone, method, traj, table, episodes, rms,
+    return _finish(PeriodicPluck(p, zone, method, traj, table, episodes, rms,
                                            harvested, {"n_steps": traj.n_steps,
                                                        "n_rejected": traj.n_rejected,
                                                        "t_end": t_end}))
+
+
+def _finish(result):
+    """After a driver's run: an mdtm result outside the box where it is exact gets its error
+    estimate against a taylor run of the same case (:func:`validation.judge_mdtm`)."""
+    if result.method != "mdtm" or not validation.mdtm_needs_reference(result.params):
+        if result.method == "mdtm":
+            validation.judge_mdtm(result, None, None)
+        return result
+    tol = {"rtol": validation.MDTM_CHECK_RTOL, "atol": validation.MDTM_CHECK_RTOL * 1e-2}
+    if isinstance(result, PeriodicPluck):
+        ref = periodic_pluck(result.params, revolutions=len(result.revolutions),
+                             zone=result.zone, t_end=result.stats["t_end"],
+                             dt_sample=result.stats["t_end"], method="taylor", **tol)
+        impulse = float(ref.revolutions["impulse"].sum())
+    else:
+        ref = single_pluck(result.params, t_end=result.trajectory.t_end, n_samples=2,
+                           method="taylor", **tol)
+        impulse = ref.impulse
+    validation.judge_mdtm(result, impulse, ref.harvested_energy)
+    return result
 
 
 def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float = 500.0,

@@ -15,6 +15,8 @@ import pyarrow.parquet as pq
 
 from . import __version__
 
+__all__ = ["META_KEY", "provenance", "read_table", "write_table"]
+
 META_KEY = b"plectrum"
 
 

@@ -7,7 +7,7 @@ Bad input must never become a wrong answer. This module holds, in one place:
   :func:`check_sweep`): samples, revolutions, time span and a memory estimate, each refusal
   naming the field, its value and the limit;
 * the domain of each method (:func:`check_method_domain`): where ``mdtm`` is refused and why,
-  and the a-posteriori error estimate it carries elsewhere (:func:`estimate_mdtm_error`);
+  and the a-posteriori error estimate it carries elsewhere (:func:`judge_mdtm`);
 * the explanation of an integrator failure in the user's terms (:func:`integration_failure`),
   e.g. a softening spring (gamma < 0) whose pluck escapes over the barrier 1/(4|gamma|);
 * the workflow config check (:func:`validate_config`): the JSON schema, finite numbers,
@@ -24,7 +24,16 @@ import warnings
 from collections.abc import Callable, Mapping
 from pathlib import Path
 
-from .parameters import ParameterError, Parameters
+from .parameters import ParameterError, Parameters, SimulationError
+
+__all__ = ["ATOL_RANGE", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE", "ConfigError", "MAX_GRID_CELLS",
+           "MAX_MEMORY_BYTES", "MAX_REVOLUTIONS", "MAX_SAMPLES", "MAX_SPAN", "MAX_STIFFNESS",
+           "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL", "MDTM_MAX_GAMMA", "MDTM_MAX_ZONE_TIME",
+           "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning",
+           "RTOL_RANGE", "check_grid", "check_method_domain", "check_periodic", "check_single",
+           "check_solver", "check_stiffness", "check_sweep", "config_check", "default_schema_path",
+           "integration_failure", "judge_mdtm", "mdtm_needs_reference", "rates", "validate_config",
+           "zone_time"]
 
 # --- tolerances ---------------------------------------------------------------------------
 
@@ -256,72 +265,53 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
                              "taylor")
 
 
-def estimate_mdtm_error(result, **kwargs) -> dict | None:
-    """A-posteriori error estimate of an mdtm result: relative differences of its impulse and
-    harvested energy from a taylor run (rtol MDTM_CHECK_RTOL, no series) of the same case.
+def mdtm_needs_reference(params: Parameters) -> bool:
+    """Does an mdtm result at these parameters need an a-posteriori check? Not at gamma = 0
+    inside the box verified against rk (MDTM_VERIFIED), where it agrees to 5e-9."""
+    outside = [k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(params, k) <= hi]
+    return params.gamma != 0.0 or bool(outside)
 
-    Stored in ``result.stats["mdtm_error_estimate"]``; warns (:class:`MdtmAccuracyWarning`)
-    above MDTM_WARN_THRESHOLD, never raises: the paper's Fig. 2 is mdtm at gamma = 0.01.
-    At gamma = 0 no taylor run is made (it would triple mdtm's cost): there the closed form is
-    exact inside the domain that check_method_domain enforces, and the entries are None.
-    Returns the estimate (None for other methods). ``kwargs``: the periodic run's zone and
-    t_end."""
-    if getattr(result, "method", None) != "mdtm":
-        return None
-    p = result.params
-    outside = [k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(p, k) <= hi]
-    if p.gamma == 0.0 and not outside:  # exact inside the domain verified against rk
+
+def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
+    """The a-posteriori error estimate of an mdtm result: relative differences of its impulse
+    and harvested energy from a taylor run (rtol MDTM_CHECK_RTOL) of the same case, made by
+    the driver (None, None: no reference needed, see :func:`mdtm_needs_reference`).
+
+    Stored in ``result.stats["mdtm_error_estimate"]``. Above MDTM_WARN_THRESHOLD it warns
+    (:class:`MdtmAccuracyWarning`; the paper's Fig. 2 is mdtm at gamma = 0.01) or, at
+    gamma = 0 where mdtm is claimed exact, refuses with a SimulationError."""
+    if ref_impulse is None:
         est = {"impulse": None, "harvested_energy": None,
                "reference": "none: gamma = 0 inside mdtm's measured domain (agrees with rk "
                             "to 5e-9)", "threshold": MDTM_WARN_THRESHOLD}
         result.stats["mdtm_error_estimate"] = est
         return est
-    from .simulate import PeriodicPluck, periodic_pluck, single_pluck
-
-    tol = {"rtol": MDTM_CHECK_RTOL, "atol": MDTM_CHECK_RTOL * 1e-2}
-    if isinstance(result, PeriodicPluck):
-        ref = periodic_pluck(result.params, revolutions=len(result.revolutions),
-                             zone=result.zone, t_end=result.stats["t_end"],
-                             dt_sample=result.stats["t_end"], method="taylor", **tol)
-        impulse = float(result.revolutions["impulse"].sum())
-        ref_impulse = float(ref.revolutions["impulse"].sum())
-    else:
-        ref = single_pluck(result.params, t_end=result.trajectory.t_end, n_samples=2,
-                           method="taylor", **tol)
-        impulse, ref_impulse = result.impulse, ref.impulse
+    p = result.params
+    impulse = (float(result.revolutions["impulse"].sum()) if hasattr(result, "revolutions")
+               else result.impulse)
 
     def rel(a, b):
         return abs(a - b) / max(abs(b), 1e-300) if b != 0 else abs(a)
 
     est = {"impulse": rel(impulse, ref_impulse),
-           "harvested_energy": rel(result.harvested_energy, ref.harvested_energy),
+           "harvested_energy": rel(result.harvested_energy, ref_harvested),
            "reference": f"taylor rtol {MDTM_CHECK_RTOL:g}",
            "threshold": MDTM_WARN_THRESHOLD}
     result.stats["mdtm_error_estimate"] = est
     worst = max(est["impulse"], est["harvested_energy"])
     if worst > MDTM_WARN_THRESHOLD and p.gamma == 0.0:  # claimed exact: refuse, never warn
-        from .simulate import SimulationError
-
-        k = outside[0]
+        k = next(k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(p, k) <= hi)
         lo, hi = MDTM_VERIFIED[k]
         raise SimulationError(f"{k}={getattr(p, k)!r}: outside the range {lo:g} <= {k} <= "
                               f"{hi:g} where mdtm was verified, and its result differs from "
                               f"taylor by {worst:.3g} (relative, above "
                               f"{MDTM_WARN_THRESHOLD:g}); use rk or taylor")
     if worst > MDTM_WARN_THRESHOLD:
-        warnings.warn(f"mdtm at gamma = {result.params.gamma:g}: impulse and harvested energy "
-                      f"differ from taylor by up to {worst:.3g} (relative), above "
-                      f"{MDTM_WARN_THRESHOLD:g}; the single-stage closed form drifts for "
-                      "gamma != 0 (use taylor for accuracy)", MdtmAccuracyWarning,
-                      stacklevel=4)
+        warnings.warn(f"mdtm at gamma = {p.gamma:g}: impulse and harvested energy differ from "
+                      f"taylor by up to {worst:.3g} (relative), above {MDTM_WARN_THRESHOLD:g}; "
+                      "the single-stage closed form drifts for gamma != 0 (use taylor for "
+                      "accuracy)", MdtmAccuracyWarning, stacklevel=4)
     return est
-
-
-def finish(result):
-    """After a driver's run: for mdtm, attach the error estimate. Returns ``result``."""
-    if getattr(result, "method", None) == "mdtm":
-        estimate_mdtm_error(result)
-    return result
 
 
 # --- integrator failures in the user's terms ----------------------------------------------

@@ -9,8 +9,8 @@ from plectrum.validation import validate_config
 validate_config(config, os.path.join(os.path.dirname(os.path.abspath(workflow.main_snakefile)),
                                      "workflow", "schemas", "config.schema.yaml"))
 
-# one numba cache per working directory; the warm-up job fills it before parallel jobs run
-os.environ.setdefault("NUMBA_CACHE_DIR", os.path.abspath(".numba_cache"))
+# One numba cache per checkout: importing plectrum above set NUMBA_CACHE_DIR (a folder keyed
+# by the library's source hash) and every job inherits it; the warm-up job fills it first.
 
 # files of the workflow itself (not results): relative to the Snakefile, so --directory works
 SOURCE = os.path.dirname(os.path.abspath(workflow.main_snakefile))
@@ -38,8 +38,12 @@ def file_hash(path):
         return hashlib.sha256(fh.read()).hexdigest()[:16]
 
 
-NUMERICS = code_hash("parameters", "contact", "model", "rk", "dtm", "engine", "pade",
-                     "simulate", "accuracy", "tables")
+# every library module that computes (all but the presentation layer): editing any of them
+# reruns the simulations
+PRESENTATION = {"plotting", "analysis", "report", "scorecard", "cli", "__init__", "__main__"}
+LIBRARY = os.path.dirname(importlib.util.find_spec("plectrum").origin)
+NUMERICS = code_hash(*sorted(f[:-3] for f in os.listdir(LIBRARY)
+                             if f.endswith(".py") and f[:-3] not in PRESENTATION))
 PARAMETER_TABLES = expand("results/tables/parameters/table_{t}.csv",
                           t=config["parameters"]["tables"])
 PLOTTING = code_hash("plotting", "analysis", "tables")
