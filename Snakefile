@@ -9,6 +9,7 @@ configfile: "config/config.yaml"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/resources.smk"
 include: "workflow/rules/warmup.smk"
 include: "workflow/rules/single_pluck.smk"
 include: "workflow/rules/periodic.smk"

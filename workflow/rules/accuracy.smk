@@ -1,5 +1,7 @@
 rule error_study:
     """Errors of mdtm (each Pade order) and taylor against a tight RK run, per case."""
+    resources: **RESOURCES["error_study"]
+    group: "simulations"
     input:
         WARMUP,
     output:

@@ -3,6 +3,8 @@ for _fig in FIGURES:
     rule:
         name:
             f"plot_{_fig}"
+        resources: **RESOURCES["plot"]
+        group: "summary"
         input:
             **FIGURE_INPUTS[_fig],
         output:

@@ -1,5 +1,7 @@
 rule periodic:
     """Figs. 7a, 7b and 8: periodic plucking from rest."""
+    resources: **RESOURCES["periodic"]
+    group: "simulations"
     input:
         WARMUP,
     output:

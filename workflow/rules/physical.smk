@@ -1,5 +1,7 @@
 rule parameters:
     """Tables 1 and A1 -> natural frequency, modal quantities, C_p, theta, eqs. (4)-(5)."""
+    resources: **RESOURCES["parameters"]
+    group: "simulations"
     output:
         "results/tables/parameters/table_{table}.csv",
     log:
@@ -18,6 +20,8 @@ rule parameters:
 
 rule appendix_b:
     """Fig. A1: the Table A1 harvester plucked periodically, in SI units (model only)."""
+    resources: **RESOURCES["appendix_b"]
+    group: "simulations"
     input:
         WARMUP,
     output:

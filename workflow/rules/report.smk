@@ -6,6 +6,8 @@ ERRATA = {name: f"results/tables/errata/{name}.csv" for name in (
 
 rule errata_rms_window:
     """E1: RMS voltage against the window length for the Fig. 4 and Fig. 6 plucks."""
+    resources: **RESOURCES["errata_rms_window"]
+    group: "summary"
     input:
         points=RMS_POINTS,
         claims=CLAIMS,
@@ -22,6 +24,8 @@ rule errata_rms_window:
 
 rule errata:
     """E2-E6: simulations that settle the paper's ambiguities (one small table each)."""
+    resources: **RESOURCES["errata"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -41,6 +45,8 @@ rule errata:
 
 rule scorecard:
     """Every claim of config/paper_claims.yaml measured from the tables, with its verdict."""
+    resources: **RESOURCES["scorecard"]
+    group: "summary"
     input:
         claims=CLAIMS,
         tables=lambda w: sorted(set(
@@ -59,6 +65,8 @@ rule scorecard:
 
 rule report:
     """The replication report: one self-contained HTML page."""
+    resources: **RESOURCES["report"]
+    group: "summary"
     input:
         scorecard="results/tables/scorecard.csv",
         claims=CLAIMS,

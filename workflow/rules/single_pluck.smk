@@ -1,5 +1,7 @@
 rule fig2_pluck:
     """Fig. 2: single pluck with w_d = 0.6, gamma = 0.01 by one method (rk or mdtm)."""
+    resources: **RESOURCES["fig2_pluck"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -25,6 +27,8 @@ rule fig2_pluck:
 
 rule pluck_point:
     """One pluck of a sweep's named points: S{i} of fig3 (speeds) or fig5 (overlaps)."""
+    resources: **RESOURCES["pluck_point"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -54,6 +58,7 @@ rule pluck_point:
 
 rule sweep:
     """Figs. 3b-c (plucking speed) and 5b-c (overlap length): one row per pluck."""
+    resources: **RESOURCES["sweep"]
     input:
         WARMUP,
     output:

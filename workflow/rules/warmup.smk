@@ -1,5 +1,6 @@
 rule numba_warmup:
     """Compile every numba kernel once, so parallel jobs load it from the cache."""
+    resources: **RESOURCES["numba_warmup"]
     output:
         touch(WARMUP),
     log:
