@@ -1,0 +1,184 @@
+"""The workflow on SLURM through profiles/slurm: every job goes through sbatch, and the tables
+and figures are the bytes a local run writes.
+
+Needs a reachable SLURM cluster (`.ci/slurm-up` starts a single-node one; `.ci/run` does it for
+CI). Without one the tests skip, unless SLURM is expected (CI or PLECTRUM_EXPECT_SLURM set):
+then they fail.
+"""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / ".test/config.yaml"
+# What the cluster run builds: one list, so a new target (e.g. the design maps) is one entry.
+TARGETS = ["all"]
+# the partition and account of the test cluster (.ci/slurm-up); any other cluster: set these
+PARTITION = os.environ.get("PLECTRUM_SLURM_PARTITION", "debug")
+ACCOUNT = os.environ.get("PLECTRUM_SLURM_ACCOUNT", "plectrum-ci")
+TIMEOUT = 600  # seconds for the whole cluster run; `timeout -k` then kills what is left
+COMPARED = ("results/tables", "results/figures")
+
+
+def _exe(name):
+    return shutil.which(name) or str(Path(sys.executable).parent / name)
+
+
+def _slurm_problem():
+    """Why SLURM cannot run the workflow here, or None."""
+    try:
+        import snakemake_executor_plugin_slurm  # noqa: F401
+    except ImportError:
+        return "snakemake-executor-plugin-slurm not installed (pip install -e '.[workflow]')"
+    for tool in ("sinfo", "sbatch", "squeue", "scontrol"):
+        if shutil.which(tool) is None:
+            return f"no SLURM here ({tool} not found; .ci/slurm-up starts a test cluster)"
+    out = subprocess.run(["sinfo", "-h", "-p", PARTITION, "-o", "%a %t"], capture_output=True,
+                         text=True, timeout=30)
+    states = out.stdout.split()
+    if out.returncode != 0 or not states:
+        return f"SLURM partition {PARTITION!r} not reachable: {out.stderr.strip()[-300:]}"
+    if "up" not in states or not set(states) & {"idle", "mix", "alloc"}:
+        return f"SLURM partition {PARTITION!r} has no usable node: {out.stdout.strip()}"
+    return None
+
+
+def _slurm_jobs():
+    """slurmctld's own record of jobs: id -> fields (Name, JobState, WorkDir). From the job
+    completion log when the cluster keeps one (permanent), and from squeue (finished jobs stay
+    for MinJobAge)."""
+    jobs = {}
+    config = subprocess.run(["scontrol", "show", "config"], capture_output=True, text=True,
+                            timeout=30).stdout
+    settings = dict(re.findall(r"^(\w+)\s*=\s*(.*?)\s*$", config, re.M))
+    jobcomp = Path(settings.get("JobCompLoc", ""))
+    if settings.get("JobCompType") == "jobcomp/filetxt" and jobcomp.is_file():
+        for line in jobcomp.read_text().splitlines():
+            fields = dict(re.findall(r"(\w+)=(\S*)", line))
+            if "JobId" in fields:
+                jobs[fields["JobId"]] = fields
+    out = subprocess.run(["squeue", "-h", "-t", "all", "-o", "%i|%j|%T|%Z"],
+                         capture_output=True, text=True, timeout=30).stdout
+    for line in out.splitlines():
+        jobid, name, state, workdir = line.split("|", 3)
+        jobs.setdefault(jobid, {"Name": name, "JobState": state, "WorkDir": workdir})
+    return jobs
+
+
+def _snakemake(args, cwd, env, timeout):
+    t0 = time.monotonic()
+    out = subprocess.run(["timeout", "-k", "30", str(timeout), _exe("snakemake"), *args],
+                         cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True, timeout=timeout + 60)
+    return out, time.monotonic() - t0
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """The .test workflow twice: through SLURM with profiles/slurm, and locally."""
+    problem = _slurm_problem()
+    if problem:
+        if os.environ.get("CI") or os.environ.get("PLECTRUM_EXPECT_SLURM"):
+            pytest.fail(f"SLURM is expected here (CI / PLECTRUM_EXPECT_SLURM) but {problem}")
+        pytest.skip(problem)
+    common = ["--snakefile", str(ROOT / "Snakefile"), "--configfile", str(CONFIG)]
+
+    cluster = tmp_path_factory.mktemp("slurm")
+    # no NUMBA_CACHE_DIR: the workflow's default, <workdir>/.numba_cache on the shared file
+    # system, which the warm-up job fills and every other job loads
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    out, seconds = _snakemake(
+        [*TARGETS, *common, "--directory", str(cluster),
+         "--profile", str(ROOT / "profiles/slurm"),
+         "--default-resources", f"slurm_partition={PARTITION}", f"slurm_account={ACCOUNT}",
+         "--slurm-init-seconds-before-status-checks", "1",
+         "--slurm-status-command", "squeue",  # the test cluster has no slurmdbd for sacct
+         "--slurm-keep-successful-logs"],
+        cwd=ROOT, env=env, timeout=TIMEOUT)
+    assert out.returncode == 0, f"cluster run failed after {seconds:.0f} s:\n{out.stdout[-4000:]}"
+
+    local = tmp_path_factory.mktemp("local")
+    out_local, _ = _snakemake([*TARGETS, *common, "--directory", str(local), "--cores", "2"],
+                              cwd=ROOT, env=dict(os.environ), timeout=TIMEOUT)
+    assert out_local.returncode == 0, out_local.stdout[-3000:]
+    return {"dir": cluster, "log": out.stdout, "seconds": seconds, "local": local}
+
+
+def _submissions(log):
+    """SLURM job id -> its log file, for every sbatch of the run."""
+    found = re.findall(r"has been submitted with SLURM jobid (\d+) \(log: (.+?)\)\.?$", log,
+                       re.M)
+    return {jobid: Path(path) for jobid, path in found}
+
+
+def _paths(line):
+    return {p.strip() for p in line.split(",") if p.strip()}
+
+
+def test_every_job_ran_under_slurm(runs):
+    log, work = runs["log"], runs["dir"]
+    run_id = re.search(r"SLURM run ID: (\S+)", log).group(1)
+    submitted = _submissions(log)
+    assert submitted, log[-3000:]
+
+    # slurmctld saw each submission as a job of this run, in this directory, and it completed
+    record = _slurm_jobs()
+    for jobid in submitted:
+        assert jobid in record, f"SLURM has no record of job {jobid}"
+        job = record[jobid]
+        assert job["Name"] == run_id, job
+        assert job["JobState"] == "COMPLETED", job
+        assert Path(job["WorkDir"]).resolve() == work.resolve(), job
+
+    # what the jobs inside SLURM wrote, from their SLURM logs
+    produced = set()
+    for jobid, path in submitted.items():
+        text = path.read_text()
+        assert "(100%) done" in text, f"SLURM job {jobid} did not finish its work: {path}"
+        for line in re.findall(r"^\s*(?:output|log|benchmark): (.*)$", text, re.M):
+            produced |= _paths(line)
+
+    # no rule job ran in the Snakemake process itself: the only local jobs are target rules,
+    # which write nothing
+    blocks = re.findall(r"^localrule (\w+):\n((?:    .*\n)*)", log, re.M)
+    assert [name for name, body in blocks if "output:" in body] == [], blocks
+    # and every file of results/ was written inside a SLURM job (a CSV table's .meta.json
+    # sidecar comes with its table)
+    written = {p.relative_to(work).as_posix() for p in (work / "results").rglob("*")
+               if p.is_file()}
+    assert written, "the cluster run wrote no results"
+    assert sorted(p for p in written - produced
+                  if p.removesuffix(".meta.json") not in produced) == []
+
+    # small jobs are grouped: far fewer cluster jobs than rule jobs
+    steps = int(re.search(r"(\d+) of \d+ steps \(100%\) done", log).group(1))
+    assert len(submitted) <= steps // 3, (len(submitted), steps)
+
+
+def test_numba_cache_filled_once_by_the_warmup_job(runs):
+    """The warm-up job compiles into the shared cache; no later job compiles again."""
+    work = runs["dir"]
+    cache = [p for p in (work / ".numba_cache").rglob("*") if p.is_file()]
+    assert any(p.suffix == ".nbi" for p in cache), "the warm-up job left no numba cache"
+    warmed = (work / "results/.numba_warmup").stat().st_mtime
+    late = sorted(p.name for p in cache if p.stat().st_mtime > warmed)
+    assert late == [], f"kernels compiled after the warm-up job: {late}"
+
+
+def test_tables_and_figures_match_a_local_run(runs):
+    cluster, local = runs["dir"], runs["local"]
+    for sub in COMPARED:
+        a = {p.relative_to(cluster / sub) for p in (cluster / sub).rglob("*") if p.is_file()}
+        b = {p.relative_to(local / sub) for p in (local / sub).rglob("*") if p.is_file()}
+        assert a == b, sorted(a ^ b)
+        assert a, f"nothing in {sub}"
+        differ = [str(p) for p in sorted(a)
+                  if (cluster / sub / p).read_bytes() != (local / sub / p).read_bytes()]
+        assert differ == [], f"{sub}: differ from the local run: {differ}"
