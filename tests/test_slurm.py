@@ -118,8 +118,24 @@ def _submissions(log):
     return {jobid: Path(path) for jobid, path in found}
 
 
-def _paths(line):
-    return {p.strip() for p in line.split(",") if p.strip()}
+def _written_outside_slurm(work, submitted):
+    """Files of results/ that no SLURM job of `submitted` wrote, by their SLURM logs (a CSV
+    table's .meta.json sidecar comes with its table)."""
+    produced = set()
+    for path in submitted.values():
+        for line in re.findall(r"^\s*(?:output|log|benchmark): (.*)$", path.read_text(), re.M):
+            produced |= {p.strip() for p in line.split(",") if p.strip()}
+    written = {p.relative_to(work).as_posix() for p in (work / "results").rglob("*")
+               if p.is_file()}
+    assert written, "the run wrote no results"
+    return sorted(p for p in written - produced if p.removesuffix(".meta.json") not in produced)
+
+
+def _local_rule_jobs(log):
+    """Rule jobs the submitting Snakemake ran itself: `localrule` blocks that write files
+    (target rules such as `all` write none)."""
+    blocks = re.findall(r"^localrule (\w+):\n((?:    .*\n)*)", log, re.M)
+    return [name for name, body in blocks if "output:" in body]
 
 
 def test_every_job_ran_under_slurm(runs):
@@ -130,36 +146,33 @@ def test_every_job_ran_under_slurm(runs):
 
     # slurmctld saw each submission as a job of this run, in this directory, and it completed
     record = _slurm_jobs()
-    for jobid in submitted:
+    for jobid, path in submitted.items():
         assert jobid in record, f"SLURM has no record of job {jobid}"
         job = record[jobid]
         assert job["Name"] == run_id, job
         assert job["JobState"] == "COMPLETED", job
         assert Path(job["WorkDir"]).resolve() == work.resolve(), job
+        assert "(100%) done" in path.read_text(), f"SLURM job {jobid} did not finish: {path}"
 
-    # what the jobs inside SLURM wrote, from their SLURM logs
-    produced = set()
-    for jobid, path in submitted.items():
-        text = path.read_text()
-        assert "(100%) done" in text, f"SLURM job {jobid} did not finish its work: {path}"
-        for line in re.findall(r"^\s*(?:output|log|benchmark): (.*)$", text, re.M):
-            produced |= _paths(line)
-
-    # no rule job ran in the Snakemake process itself: the only local jobs are target rules,
-    # which write nothing
-    blocks = re.findall(r"^localrule (\w+):\n((?:    .*\n)*)", log, re.M)
-    assert [name for name, body in blocks if "output:" in body] == [], blocks
-    # and every file of results/ was written inside a SLURM job (a CSV table's .meta.json
-    # sidecar comes with its table)
-    written = {p.relative_to(work).as_posix() for p in (work / "results").rglob("*")
-               if p.is_file()}
-    assert written, "the cluster run wrote no results"
-    assert sorted(p for p in written - produced
-                  if p.removesuffix(".meta.json") not in produced) == []
+    assert _local_rule_jobs(log) == []
+    assert _written_outside_slurm(work, submitted) == []
 
     # small jobs are grouped: far fewer cluster jobs than rule jobs
     steps = int(re.search(r"(\d+) of \d+ steps \(100%\) done", log).group(1))
     assert len(submitted) <= steps // 3, (len(submitted), steps)
+
+
+def test_the_checks_see_a_job_that_ran_outside_slurm(runs):
+    """Take away the SLURM job that built the report: its files count as written elsewhere;
+    a rule job run by the submitting Snakemake shows as a localrule block with outputs."""
+    log, work = runs["log"], runs["dir"]
+    submitted = _submissions(log)
+    report = [j for j, p in submitted.items() if "results/report/index.html" in p.read_text()]
+    assert len(report) == 1
+    del submitted[report[0]]
+    assert "results/report/index.html" in _written_outside_slurm(work, submitted)
+    fake = log + "localrule report:\n    output: results/report/index.html\n    jobid: 1\n"
+    assert _local_rule_jobs(fake) == ["report"]
 
 
 def test_numba_cache_filled_once_by_the_warmup_job(runs):
