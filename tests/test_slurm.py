@@ -23,7 +23,7 @@ TARGETS = ["all"]
 # the partition and account of the test cluster (.ci/slurm-up); any other cluster: set these
 PARTITION = os.environ.get("PLECTRUM_SLURM_PARTITION", "debug")
 ACCOUNT = os.environ.get("PLECTRUM_SLURM_ACCOUNT", "plectrum-ci")
-TIMEOUT = 600  # seconds for the whole cluster run; `timeout -k` then kills what is left
+TIMEOUT = 900  # seconds for each run; `timeout -k` then kills what is left
 COMPARED = ("results/tables", "results/figures")
 
 
@@ -72,43 +72,57 @@ def _slurm_jobs():
     return jobs
 
 
-def _snakemake(args, cwd, env, timeout):
-    t0 = time.monotonic()
-    out = subprocess.run(["timeout", "-k", "30", str(timeout), _exe("snakemake"), *args],
-                         cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                         text=True, timeout=timeout + 60)
-    return out, time.monotonic() - t0
+def _start(args, env, log):
+    """Snakemake in the background under `timeout -k`, its output into `log`."""
+    with open(log, "w") as fh:
+        return subprocess.Popen(["timeout", "-k", "30", str(TIMEOUT), _exe("snakemake"), *args],
+                                cwd=ROOT, env=env, stdout=fh, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL)
+
+
+def _finish(proc, log):
+    try:
+        proc.wait(timeout=TIMEOUT + 60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+    return proc.returncode, Path(log).read_text()
 
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    """The .test workflow twice: through SLURM with profiles/slurm, and locally."""
+    """The .test workflow twice: through SLURM with profiles/slurm, and locally (side by side:
+    the local run fills the cores the cluster run leaves idle while it waits on SLURM)."""
     problem = _slurm_problem()
     if problem:
         if os.environ.get("CI") or os.environ.get("PLECTRUM_EXPECT_SLURM"):
             pytest.fail(f"SLURM is expected here (CI / PLECTRUM_EXPECT_SLURM) but {problem}")
         pytest.skip(problem)
-    common = ["--snakefile", str(ROOT / "Snakefile"), "--configfile", str(CONFIG)]
+    common = [*TARGETS, "--snakefile", str(ROOT / "Snakefile"), "--configfile", str(CONFIG)]
+    logs = tmp_path_factory.mktemp("logs")
+
+    local = tmp_path_factory.mktemp("local")
+    local_run = _start([*common, "--directory", str(local), "--cores", "2"],
+                       dict(os.environ), logs / "local.txt")
 
     cluster = tmp_path_factory.mktemp("slurm")
     # no NUMBA_CACHE_DIR: the workflow's default, <workdir>/.numba_cache on the shared file
     # system, which the warm-up job fills and every other job loads
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
-    out, seconds = _snakemake(
-        [*TARGETS, *common, "--directory", str(cluster),
-         "--profile", str(ROOT / "profiles/slurm"),
+    t0 = time.monotonic()
+    cluster_run = _start(
+        [*common, "--directory", str(cluster), "--profile", str(ROOT / "profiles/slurm"),
          "--default-resources", f"slurm_partition={PARTITION}", f"slurm_account={ACCOUNT}",
          "--slurm-init-seconds-before-status-checks", "1",
          "--slurm-status-command", "squeue",  # the test cluster has no slurmdbd for sacct
          "--slurm-keep-successful-logs"],
-        cwd=ROOT, env=env, timeout=TIMEOUT)
-    assert out.returncode == 0, f"cluster run failed after {seconds:.0f} s:\n{out.stdout[-4000:]}"
-
-    local = tmp_path_factory.mktemp("local")
-    out_local, _ = _snakemake([*TARGETS, *common, "--directory", str(local), "--cores", "2"],
-                              cwd=ROOT, env=dict(os.environ), timeout=TIMEOUT)
-    assert out_local.returncode == 0, out_local.stdout[-3000:]
-    return {"dir": cluster, "log": out.stdout, "seconds": seconds, "local": local}
+        env, logs / "cluster.txt")
+    status, log = _finish(cluster_run, logs / "cluster.txt")
+    seconds = time.monotonic() - t0
+    local_status, local_log = _finish(local_run, logs / "local.txt")
+    assert status == 0, f"cluster run failed (status {status}, {seconds:.0f} s):\n{log[-4000:]}"
+    assert local_status == 0, local_log[-3000:]
+    return {"dir": cluster, "log": log, "seconds": seconds, "local": local}
 
 
 def _submissions(log):
