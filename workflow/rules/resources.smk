@@ -37,4 +37,14 @@ RESOURCES = {
     "errata_rms_window": _SMALL,
     "scorecard": _SMALL,
     "report": _SMALL,
+    # the design maps (workflow/rules/design.smk, when it lands): each chunk a job of its own
+    # (no group; 10-160 s each on the 2-core machine), the studies and the merge beside them,
+    # figures and report section in `summary`
+    "design_chunk": _scaled(60, 2000),
+    "design_gather": _scaled(10, 2000),
+    "design_studies": _scaled(30, 2000),
+    "design_sensitivity": _scaled(30, 2000),
+    "design_optimum": _scaled(30, 2000),
+    "design_figures": _SMALL,
+    "design_section": _SMALL,
 }
