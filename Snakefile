@@ -11,6 +11,7 @@ configfile: f"{workflow.basedir}/config/figures.yaml"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/resources.smk"
 include: "workflow/rules/warmup.smk"
 include: "workflow/rules/single_pluck.smk"
 include: "workflow/rules/periodic.smk"

@@ -6,6 +6,8 @@ for _fig in FIGURES:
     rule:
         name:
             f"plot_{_fig}"
+        resources: **RESOURCES["plot"]
+        group: "summary"
         input:
             **FIGURE_INPUTS[_fig],
         output:
@@ -25,7 +27,5 @@ for _fig in FIGURES:
             options=config["figures"][_fig].get("options", {}),
             template=f"{CAPTIONS}/{_fig}.rst",
             template_hash=file_hash(f"{CAPTIONS}/{_fig}.rst"),
-        group:
-            "figures"
         script:
             "../scripts/plot.py"

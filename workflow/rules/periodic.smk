@@ -1,5 +1,7 @@
 rule periodic:
     """Figs. 7a, 7b and 8: periodic plucking from rest."""
+    resources: **RESOURCES["periodic"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -18,7 +20,5 @@ rule periodic:
         solver=solver(),
     wildcard_constraints:
         case="|".join(PERIODIC_CASES),
-    group:
-        "points"
     script:
         "../scripts/periodic.py"

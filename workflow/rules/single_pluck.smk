@@ -1,5 +1,7 @@
 rule fig2_pluck:
     """Fig. 2: single pluck with w_d = 0.6, gamma = 0.01 by one method (rk or mdtm)."""
+    resources: **RESOURCES["fig2_pluck"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -19,14 +21,14 @@ rule fig2_pluck:
         solver=solver(),
     wildcard_constraints:
         method="rk|mdtm",
-    group:
-        "points"
     script:
         "../scripts/single_pluck.py"
 
 
 rule pluck_point:
     """One pluck of a sweep's named points S{i} (fig3: the speeds, fig5: the overlaps)."""
+    resources: **RESOURCES["pluck_point"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -48,14 +50,13 @@ rule pluck_point:
     wildcard_constraints:
         fig="|".join(SWEEP_FIGURES),
         i=r"\d+",
-    group:
-        "points"
     script:
         "../scripts/single_pluck.py"
 
 
 rule sweep:
     """Figs. 3b-c (plucking speed) and 5b-c (overlap length): one row per pluck."""
+    resources: **RESOURCES["sweep"]
     input:
         WARMUP,
     output:
