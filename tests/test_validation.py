@@ -3,7 +3,6 @@ any finite phase, and a scan of written tables for NaN and inf."""
 
 import math
 import warnings
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -206,34 +205,7 @@ def test_phases_within_a_turn_are_kept_exactly():
 # --- no NaN or inf in written tables -----------------------------------------------------
 
 
-def nonfinite_cells(results_dir, allow=()) -> list[tuple[str, str, int]]:
-    """Every (file, column, count) of NaN or +-inf cells in the CSV and Parquet tables under
-    ``results_dir`` (recursively). ``allow``: (file-name glob, column) pairs where NaN is a
-    documented "not applicable" (e.g. the contact time of a pass that did not pluck).
-
-    The workflow test calls it on its run directory::
-
-        from test_validation import nonfinite_cells
-        assert nonfinite_cells(work / "results") == []
-    """
-    from plectrum.tables import read_table
-
-    bad = []
-    for path in sorted(Path(results_dir).rglob("*")):
-        if path.suffix not in (".csv", ".parquet"):
-            continue
-        df, _ = read_table(path)
-        numeric = df.select_dtypes(include=[np.number])
-        for col in numeric.columns:
-            if any(path.match(glob) and col == c for glob, c in allow):
-                continue
-            n = int((~np.isfinite(numeric[col].to_numpy(dtype=float))).sum())
-            if n:
-                bad.append((str(path.relative_to(results_dir)), col, n))
-    return bad
-
-
-def test_nonfinite_scan_finds_nan_and_inf(tmp_path):
+def test_nonfinite_scan_finds_nan_and_inf(tmp_path, nonfinite_cells):
     from plectrum.tables import write_table
 
     (tmp_path / "a").mkdir()

@@ -95,6 +95,18 @@ def test_small_run_produces_every_figure_and_table(small_run):
         assert list(df.columns) == REVOLUTION_COLUMNS
 
 
+# "Not applicable" cells, by definition, not numerics: the contact times and ending of a pass
+# that did not pluck, and the usable horizon of a method that never leaves the 1 % band.
+NOT_APPLICABLE = [("*_revolutions.csv", "contact_start"), ("*_revolutions.csv", "contact_end"),
+                  ("figA1/revolutions.csv", "contact_start"),
+                  ("figA1/revolutions.csv", "contact_end"), ("*_horizon.csv", "horizon")]
+
+
+def test_no_table_holds_nan_or_inf(small_run, nonfinite_cells):
+    work, _ = small_run
+    assert nonfinite_cells(work / "results", allow=NOT_APPLICABLE) == []
+
+
 def test_rerun_does_nothing_and_report_builds(small_run):
     work, common = small_run
     out = _snakemake("-n", *common)
