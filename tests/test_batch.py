@@ -72,3 +72,22 @@ def test_six_episode_recontact_through_all_four_methods():
 def test_exact_method_refuses_nonlinear_stiffness():
     with pytest.raises(plectrum.ParameterError, match="gamma"):
         plectrum.single_pluck(plectrum.baseline(gamma=0.01), 24.0, method="exact")
+
+
+@pytest.mark.parametrize(("speed", "w_d"), [(0.01, 3.0), (0.1, 3.0), (24.0, 299.9)])
+def test_slow_chatter_is_followed_by_every_method(speed, w_d):
+    """A slow pluck chatters: the beam is lost and caught again within a fraction of a step
+    or scan cell (58-74 episodes). The slope test finds every re-contact in the Taylor loop
+    and in the exact closed form alike (rk, with its short steps, is the reference)."""
+    base = plectrum.baseline(w_d=w_d)
+    t_end = 3000.0 if speed < 0.05 else 500.0
+    kw = {"t_end": t_end, "n_samples": 2, "rtol": 1e-12, "atol": 1e-14}
+    ref = plectrum.single_pluck(base, speed, method="rk", **kw)
+    assert len(ref.episodes) > 20
+    for m in ("taylor", "exact"):
+        r = plectrum.single_pluck(base, speed, method=m, **kw)
+        assert len(r.episodes) == len(ref.episodes), m
+        assert r.separation_time == pytest.approx(ref.separation_time, abs=1e-8), m
+        # grazing episodes make the totals sensitive: 1e-4 relative
+        assert r.impulse == pytest.approx(ref.impulse, rel=1e-4), m
+        assert r.harvested_energy == pytest.approx(ref.harvested_energy, rel=1e-4), m

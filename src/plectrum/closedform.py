@@ -302,21 +302,56 @@ def grid_cells(poles, a, b):
 
 
 @njit(cache=True)
+def _extremum(t0, poles, residues, powers, p, a, fa, b, fb):
+    """Where d delta/dt vanishes in [a, b], given its values fa, fb of opposite sign."""
+    side = 0
+    for _ in range(MAX_ITER):
+        c = secant_point(a, fa, b, fb)
+        fc = _ddelta(c, t0, poles, residues, powers, p)
+        if fc == 0.0:
+            return c
+        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
+        if bracket_small(a, b, 4e-16):
+            break
+    return secant_point(a, fa, b, fb)
+
+
+@njit(cache=True)
 def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
     """First crossing of delta on (a, b] that switches the contact state (downward if
-    ``in_contact``, upward otherwise); NaN if none. Sign scan, then Illinois."""
+    ``in_contact``, upward otherwise); NaN if none.
+
+    A sign scan on cells, then Illinois. A pair of crossings inside one cell leaves the cell's
+    end signs equal; it is caught by the slope of delta changing sign there (a dip below zero
+    between two non-negative ends, or a hump above zero between two negative ends): the
+    extremum is located and, where it lies on the other side, the crossing is bracketed by it.
+    This is what finds the re-contact that follows a loss of contact within a fraction of a
+    cell when the plectrum moves slowly."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
     ta = a
     da = _delta(ta, t0, poles, residues, powers, p)
+    sa = _ddelta(ta, t0, poles, residues, powers, p)
     for i in range(1, n_grid + 1):
         tb = a + i * h if i < n_grid else b
         db = _delta(tb, t0, poles, residues, powers, p)
+        sb = _ddelta(tb, t0, poles, residues, powers, p)
         if is_switch(da, db, in_contact):
             if db == 0.0:
                 return tb
             return _root(t0, poles, residues, powers, p, ta, da, tb, db)
-        ta, da = tb, db
+        dip = da >= 0.0 and db >= 0.0 and sa < 0.0 < sb
+        hump = not in_contact and da < 0.0 and db < 0.0 and sa > 0.0 > sb
+        if dip or hump:
+            tm = _extremum(t0, poles, residues, powers, p, ta, sa, tb, sb)
+            dm = _delta(tm, t0, poles, residues, powers, p)
+            if dip and dm < 0.0:  # down through zero before tm, up again after it
+                if in_contact:
+                    return _root(t0, poles, residues, powers, p, ta, max(da, 1e-300), tm, dm)
+                return _root(t0, poles, residues, powers, p, tm, dm, tb, db)
+            if hump and dm >= 0.0:
+                return _root(t0, poles, residues, powers, p, ta, da, tm, dm)
+        ta, da, sa = tb, db, sb
     return np.nan
 
 

@@ -94,12 +94,20 @@ def _poly_delta(theta, poly, n_coef, t, h, p):
 
 
 @njit(cache=True)
-def _root_on_poly(poly, n_coef, t, h, p, a, fa, b, fb):
-    """theta of the zero of delta in [a, b] (fa, fb of opposite sign), by Illinois."""
+def _poly_slope(theta, poly, n_coef, t, h, p):
+    """d delta/dt = u' - v at theta on the step's dense output."""
+    return plectrum_du(t + theta * h, p) - _poly_eval(poly, n_coef, IV, theta)
+
+
+@njit(cache=True)
+def _root_on_poly(poly, n_coef, t, h, p, a, fa, b, fb, slope=False):
+    """theta of the zero of delta (or of its slope) in [a, b] (fa, fb of opposite sign), by
+    Illinois."""
     side = 0
     for _ in range(MAX_ITER):
         c = secant_point(a, fa, b, fb)
-        fc = _poly_delta(c, poly, n_coef, t, h, p)
+        fc = (_poly_slope(c, poly, n_coef, t, h, p) if slope
+              else _poly_delta(c, poly, n_coef, t, h, p))
         if fc == 0.0:
             return c
         a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
@@ -215,20 +223,40 @@ def _attempt(stepper, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
 @njit(cache=True)
 def _scan_step(poly, n_coef, t, h, d_end, in_contact, p, n_check):
     """Sign of delta at n_check points of the step: (switched, theta of the first switching
-    crossing, index of the largest delta among the points)."""
+    crossing, index of the largest delta among the points).
+
+    Two crossings between neighbouring points leave their signs equal; the slope of delta
+    (u' - v, also on the dense output) changing sign there flags them: a dip below zero
+    between non-negative points or, out of contact, a hump above zero between negative ones.
+    A long Taylor step over a slow pluck's chatter would otherwise miss re-contacts."""
     d_prev = indentation(t, poly[IX, 0], p)
+    s_prev = _poly_slope(0.0, poly, n_coef, t, h, p)
     th_prev = 0.0
     d_best, i_best = d_prev, 0
     for i in range(1, n_check + 1):
         th = i / n_check
         d = d_end if i == n_check else _poly_delta(th, poly, n_coef, t, h, p)
+        sl = _poly_slope(th, poly, n_coef, t, h, p)
         if in_contact and d > d_best:
             d_best, i_best = d, i
         if is_switch(d_prev, d, in_contact):
             if d == 0.0:
                 return True, th, i_best
             return True, _root_on_poly(poly, n_coef, t, h, p, th_prev, d_prev, th, d), i_best
-        d_prev, th_prev = d, th
+        dip = d_prev >= 0.0 and d >= 0.0 and s_prev < 0.0 < sl
+        hump = not in_contact and d_prev < 0.0 and d < 0.0 and s_prev > 0.0 > sl
+        if dip or hump:
+            tm = _root_on_poly(poly, n_coef, t, h, p, th_prev, s_prev, th, sl, True)
+            dm = _poly_delta(tm, poly, n_coef, t, h, p)
+            if dip and dm < 0.0:
+                if in_contact:
+                    return True, _root_on_poly(poly, n_coef, t, h, p, th_prev,
+                                               max(d_prev, 1e-300), tm, dm), i_best
+                return True, _root_on_poly(poly, n_coef, t, h, p, tm, dm, th, d), i_best
+            if hump and dm >= 0.0:
+                return True, _root_on_poly(poly, n_coef, t, h, p, th_prev, d_prev, tm, dm), \
+                    i_best
+        d_prev, s_prev, th_prev = d, sl, th
     return False, 1.0, i_best
 
 
