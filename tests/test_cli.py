@@ -60,8 +60,7 @@ BAD = [
     (["single", "--speed", "24", "--method", "euler"], "--method"),
     (["single", "--speed", "0.01", "--method", "mdtm"], "--speed"),
     (["single", "--speed", "0.1", "--method", "mdtm"], "--speed"),
-    (["single", "--speed", "24", "--overlap", "299.9", "--method", "mdtm", "--t-end", "600"],
-     "--overlap"),
+    (["single", "--speed", "0.2", "--method", "mdtm"], "--speed"),
     (["single", "--speed", "24", "--gamma", "-0.1", "--method", "mdtm"], "--gamma"),
     (["single", "--speed", "24", "--gamma", "-0.5"], "--gamma"),  # escapes over the barrier
     (["single", "--speed", "24", "--gamma", "-0.5", "--method", "taylor"], "--gamma"),
@@ -90,7 +89,7 @@ BAD = [
     (["periodic", "--omega", "0.05", "--dt-sample", "0"], "--dt-sample"),
     (["periodic", "--omega", "0.05", "--dt-sample", "1e-9"], "--dt-sample"),
     (["periodic", "--omega", "0.05", "--t-end", "1e300"], "--t-end"),
-    (["periodic", "--omega", "0.001", "--method", "mdtm", "--overlap", "200"], "--overlap"),
+    (["periodic", "--omega", "0.0005", "--method", "mdtm"], "--omega"),
     (["periodic", "--omega", "0.05", "--rtol", "0.5"], "--rtol"),
     (["sweep"], "--speeds"),
     (["sweep", "--speeds", "1:2"], "--speeds"),

@@ -94,17 +94,17 @@ def test_a_stiff_but_feasible_contact_runs():
 @pytest.mark.parametrize(("speed", "w_d", "name"), [
     (0.01, 3.0, "omega"),  # was impulse 0.575 against rk's 448.7
     (0.1, 3.0, "omega"),  # was 5.76 against 45.1
-    (24.0, 299.9, "w_d"),  # one zone pass of 19.3 time units: re-contacts were missed
-    (30.0, 299.9, "w_d"),  # 15.4 > 15: inside the margin
+    (0.2, 3.0, "omega"),  # 2e-3 off: the slow forcing poles
 ])
 def test_mdtm_refuses_outside_its_measured_domain(speed, w_d, name, no_compute):
     base = plectrum.baseline(w_d=w_d)
     msg = _refused(lambda: plectrum.single_pluck(base, speed, t_end=600.0, method="mdtm"), name)
     assert "rk or taylor" in msg
-    assert str(validation.MDTM_MIN_OMEGA) in msg or "15" in msg
+    assert str(validation.MDTM_MIN_OMEGA) in msg
 
 
-@pytest.mark.parametrize(("speed", "w_d"), [(0.3, 3.0), (15.0, 200.0), (1.0, 0.5)])
+@pytest.mark.parametrize(("speed", "w_d"), [(0.3, 3.0), (15.0, 200.0), (1.0, 0.5),
+                                           (24.0, 299.9), (0.6, 10.0)])  # long chattering passes
 def test_mdtm_is_exact_at_the_edge_of_its_domain(speed, w_d):
     base = plectrum.baseline(w_d=w_d)
     rk = plectrum.single_pluck(base, speed, n_samples=2)

@@ -28,7 +28,7 @@ from .parameters import ParameterError, Parameters, SimulationError
 
 __all__ = ["ATOL_RANGE", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE", "ConfigError", "MAX_GRID_CELLS",
            "MAX_MEMORY_BYTES", "MAX_REVOLUTIONS", "MAX_SAMPLES", "MAX_SPAN", "MAX_STIFFNESS",
-           "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL", "MDTM_MAX_GAMMA", "MDTM_MAX_ZONE_TIME",
+           "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL", "MDTM_MAX_GAMMA",
            "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning",
            "RTOL_RANGE", "check_grid", "check_method_domain", "check_periodic", "check_single",
            "check_solver", "check_stiffness", "check_sweep", "config_check", "default_schema_path",
@@ -62,13 +62,12 @@ BYTES_PER_EVENT = 8 * 11 * 64  # event-log rows reserved per zone pass
 # Measured against rk (rtol 1e-10) on 346 single plucks (w_d 0.5 ... 299.9, v_p 0.05 ... 90,
 # baseline eta, kappa, rho, theta_e, gamma = 0): the 173 inside both limits agree in impulse
 # and harvested energy to <= 5e-9 relative. Below omega = 1e-3 the forcing poles +-i omega of the
-# contact phase are resolved poorly (errors 1e-5 ... 7e-3); when one zone pass lasts more than
-# ~16 time units the beam chatters (loses and regains contact) with gaps shorter than the
-# closed form's crossing scan, re-contacts are missed and the results are wrong by 50-100 %
-# (v_p = 0.01: impulse 0.575 for 448.7; w_d = 299.9 at v_p = 24: 1783 for 3036). The limit
-# is set with a margin below 16.
+# contact phase are resolved poorly (errors 1e-5 ... 7e-3: v_p = 0.2, 0.1, 0.05 give 2e-3,
+# 5e-4, 1e-2 in impulse or energy). Long zone passes (slow plucks, w_d near R), where the beam
+# chatters, are right since the crossing search follows slope sign changes (24 to 75 episodes,
+# zone passes of 8.6 to 50 time units: <= 4e-7); before, re-contacts were missed (v_p = 0.01:
+# impulse 0.575 for 448.7; w_d = 299.9 at v_p = 24: 1783 for 3713).
 MDTM_MIN_OMEGA = 1e-3
-MDTM_MAX_ZONE_TIME = 15.0
 # The same comparison over kappa, eta, rho, theta_e one at a time (five plucks each, against
 # taylor at rtol 1e-11): <= 3e-7 inside this box; outside it up to 3e-4 (kappa 3000 at
 # v_p = 1), 3e2 (rho = 1000). Inside the box at gamma = 0 mdtm runs unchecked; outside it the
@@ -231,8 +230,8 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
     """Refuse a method outside the domain where it is known to be right.
 
     mdtm: gamma >= 0 (a softening spring can escape over its barrier, which one closed form
-    per phase cannot represent); omega >= MDTM_MIN_OMEGA and one zone pass no longer than
-    MDTM_MAX_ZONE_TIME (see the constants). rk and taylor have no a-priori limit; a softening
+    per phase cannot represent); gamma <= MDTM_MAX_GAMMA; omega >= MDTM_MIN_OMEGA (see the
+    constants). exact: gamma = 0. rk and taylor have no a-priori limit; a softening
     pluck that escapes is explained by :func:`integration_failure`.
     """
     if method == "exact":
@@ -255,14 +254,6 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
                              f"method mdtm (plucking speed R omega >= "
                              f"{params.R * MDTM_MIN_OMEGA:.6g} at R = {params.R:g}): slower "
                              "forcing is resolved poorly by the closed form; use rk or taylor")
-    tz = zone_time(params, zone)
-    if tz > MDTM_MAX_ZONE_TIME:
-        a = math.asin(params.w_d / params.R) * (1 if zone == "rising" else 2)
-        raise ParameterError("w_d", params.w_d, f"with omega = {params.omega:.6g}: one pass "
-                             f"through the contact zone lasts {tz:.4g} > {MDTM_MAX_ZONE_TIME:g} "
-                             "time units, where mdtm misses re-contacts (needs omega >= "
-                             f"{a / MDTM_MAX_ZONE_TIME:.4g} or a smaller w_d/R); use rk or "
-                             "taylor")
 
 
 def mdtm_needs_reference(params: Parameters) -> bool:
