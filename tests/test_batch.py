@@ -91,3 +91,22 @@ def test_slow_chatter_is_followed_by_every_method(speed, w_d):
         # grazing episodes make the totals sensitive: 1e-4 relative
         assert r.impulse == pytest.approx(ref.impulse, rel=1e-4), m
         assert r.harvested_energy == pytest.approx(ref.harvested_energy, rel=1e-4), m
+
+
+def test_cells_vary_any_field_and_mix_methods():
+    """Cells may vary any parameter; gamma = 0 cells run exact, the others taylor."""
+    from plectrum.batch import periodic_cells
+
+    base = plectrum.baseline()
+    cells = {"omega": [0.05, 0.05, 0.12], "rho": [1.0, 4.78, 2.0], "gamma": [0.0, 0.01, 0.0],
+             "kappa": [316.23, 100.0, 316.23]}
+    out = periodic_cells(base, cells, revolutions=4)
+    assert list(out["method"]) == ["exact", "taylor", "exact"]
+    for i in range(3):
+        p = base.replace(**{k: v[i] for k, v in cells.items()})
+        run = plectrum.periodic_pluck(p, revolutions=4, method=out["method"][i])
+        np.testing.assert_array_equal(out["plucked"][i], run.revolutions["plucked"])
+        np.testing.assert_allclose(out["impulse"][i], run.revolutions["impulse"], rtol=1e-12)
+        assert out["harvested_energy"][i] == pytest.approx(run.harvested_energy, rel=1e-12)
+    with pytest.raises(plectrum.ParameterError, match="w_d"):
+        periodic_cells(base, {"w_d": [1.0, 400.0]})

@@ -32,12 +32,12 @@ from .contact import (
     check_zone,
     pass_times,
 )
+from .linear import System, system
 from .linear import _run as exact_kernel
-from .linear import system
 from .model import I_LOAD, I_WORK, N_STATE
 from .parameters import P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
 
-__all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch"]
+__all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
 
 BATCH_METHODS = ("auto", "exact", "taylor")
 PER_PASS = ("plucked", "n_contacts", "impulse", "max_force", "pass_harvested_energy")
@@ -79,12 +79,14 @@ def _cell_passes(p, w_d, symmetric, revolutions):
 
 
 @njit(cache=True, parallel=True)
-def _exact_batch(p_base, sys, omega, w_d, symmetric, revolutions, per_pass, per_cell):
+def _exact_batch(P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, symmetric,
+                 revolutions, per_pass, per_cell):
     no_t = np.zeros(0)
     no_samples = np.zeros((0, N_SAMPLE_COLS))
-    for c in prange(omega.shape[0]):
-        p = p_base.copy()
-        p[P_OMEGA] = omega[c]
+    for c in prange(P.shape[0]):
+        k = sys_index[c]
+        sys = System(A_c[k], lam[k], Vc[k], Vc_inv[k], mu[k], Vf[k], Vf_inv[k])
+        p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, no_t, no_samples,
@@ -93,12 +95,11 @@ def _exact_batch(p_base, sys, omega, w_d, symmetric, revolutions, per_pass, per_
 
 
 @njit(cache=True, parallel=True)
-def _taylor_batch(p_base, omega, w_d, symmetric, revolutions, opts, per_pass, per_cell):
+def _taylor_batch(P, w_d, symmetric, revolutions, opts, per_pass, per_cell):
     no_t = np.zeros(0)
     no_samples = np.zeros((0, N_SAMPLE_COLS))
-    for c in prange(omega.shape[0]):
-        p = p_base.copy()
-        p[P_OMEGA] = omega[c]
+    for c in prange(P.shape[0]):
+        p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
@@ -125,37 +126,86 @@ def _finish_cell(events, n_ev, final, x_max, t_end, per_pass, per_cell):
 def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising",
                    method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12) -> dict:
     """Periodic plucking from rest for every cell (omega[c], w_d[c]) at the base's other
-    parameters. Returns a dict of arrays: PER_PASS names -> (n_cells, revolutions), PER_CELL
-    names -> (n_cells,). ``max_displacement`` (max |x| over the run) is computed by the exact
-    method only (NaN for taylor); ``ok`` is 0 for a cell whose run failed or whose passes had
-    more than EVENTS_PER_PASS/2 - 1 contacts each (its per-pass rows are NaN).
+    parameters: :func:`periodic_cells` with those two fields."""
+    omega = np.ravel(np.asarray(omega, dtype=float))
+    return periodic_cells(base, {"omega": omega, "w_d": np.broadcast_to(w_d, omega.shape)},
+                          revolutions, zone, method, rtol, atol)
+
+
+def _cell_rows(base: Parameters, cells: dict, n: int):
+    """The cells' parameters, validated, as kernel rows (n x KERNEL_FIELDS) and w_d."""
+    fields = {name: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for name, v in
+              cells.items()}
+    unknown = set(fields) - set(base.as_dict())
+    if unknown:
+        name = sorted(unknown)[0]
+        raise ParameterError(name, cells[name], "is not a model parameter")
+    for name, v in fields.items():
+        if not np.all(np.isfinite(v)):
+            raise ParameterError(name, v, "needs finite values")
+    rows = [base.replace(**{k: float(v[i]) for k, v in fields.items()}) for i in range(n)]
+    P = np.array([r.kernel_array() for r in rows]).reshape(n, -1)
+    return rows, P, np.array([r.w_d for r in rows])
+
+
+def _systems(rows):
+    """The eigensystems of the distinct (eta, kappa, rho, theta_e) among gamma = 0 rows,
+    stacked, and each row's index into them."""
+    keys, index = {}, np.zeros(len(rows), np.int64)
+    for i, r in enumerate(rows):
+        index[i] = keys.setdefault((r.eta, r.kappa, r.rho, r.theta_e), len(keys))
+    by_key = {}
+    for r in rows:
+        by_key.setdefault((r.eta, r.kappa, r.rho, r.theta_e), r)
+    systems = [system(by_key[k]) for k in keys]
+    stacked = [np.ascontiguousarray(np.stack([getattr(sy, f) for sy in systems]))
+               for f in System._fields] if systems else None
+    return index, stacked
+
+
+def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: str = "rising",
+                   method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12) -> dict:
+    """Periodic plucking from rest for every cell: cell c is ``base`` with the fields of
+    ``cells`` (names of :class:`Parameters` -> arrays of one length, scalars broadcast) set to
+    their c-th values, run for ``revolutions`` passes exactly as periodic_pluck does.
+
+    Returns a dict of arrays: PER_PASS names -> (n_cells, revolutions), PER_CELL names ->
+    (n_cells,), and ``method`` (per cell: "exact" or "taylor"). ``method="auto"`` runs the
+    exact method where gamma = 0 and taylor elsewhere. ``max_displacement`` (max |x| over the
+    run) comes from the exact method only (NaN for taylor cells); ``ok`` is False for a cell
+    whose run failed or whose passes had too many contacts (its per-pass rows are NaN).
     """
     zone = check_zone(zone)
     if method not in BATCH_METHODS:
         raise ParameterError("method", method, f"must be one of {', '.join(BATCH_METHODS)}")
-    if method == "auto":
-        method = "exact" if base.gamma == 0.0 else "taylor"
-    omega = np.ascontiguousarray(omega, dtype=np.float64).ravel()
-    w_d = np.ascontiguousarray(np.broadcast_to(w_d, omega.shape), dtype=np.float64)
-    if omega.size and not (np.all(np.isfinite(omega)) and np.all(omega > 0)):
-        raise ParameterError("omega", omega, "needs finite values > 0")
-    if w_d.size and not (np.all(np.isfinite(w_d)) and np.all(w_d > 0)
-                         and np.all(w_d < base.R)):
-        raise ParameterError("w_d", w_d, f"needs 0 < w_d < R = {base.R}")
     revolutions = int(revolutions)
     if revolutions < 1:
         raise ParameterError("revolutions", revolutions, "must be >= 1")
-    per_pass = np.zeros((omega.size, revolutions, len(PER_PASS)))
-    per_cell = np.zeros((omega.size, len(PER_CELL)))
-    p = base.kernel_array()
+    n = max((np.size(v) for v in cells.values()), default=1)
+    rows, P, w_d = _cell_rows(base, cells, n)
+    gamma0 = np.array([r.gamma == 0.0 for r in rows], dtype=bool)
+    exact = gamma0 if method == "auto" else np.full(n, method == "exact")
+    if method == "exact" and not gamma0.all():
+        raise ParameterError("gamma", base.gamma, "must be 0 in every cell for method exact")
+    per_pass = np.zeros((n, revolutions, len(PER_PASS)))
+    per_cell = np.zeros((n, len(PER_CELL)))
     symmetric = zone == "symmetric"
-    if method == "exact":
-        _exact_batch(p, system(base), omega, w_d, symmetric, revolutions, per_pass, per_cell)
-    else:
-        opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, engine.MAX_STEPS)
-        _taylor_batch(p, omega, w_d, symmetric, revolutions, opts, per_pass, per_cell)
+    for use_exact in (True, False):
+        sel = np.flatnonzero(exact == use_exact)
+        if not sel.size:
+            continue
+        pp = np.zeros((sel.size, revolutions, len(PER_PASS)))
+        pc = np.zeros((sel.size, len(PER_CELL)))
+        if use_exact:
+            index, stacked = _systems([rows[i] for i in sel])
+            _exact_batch(P[sel], w_d[sel], index, *stacked, symmetric, revolutions, pp, pc)
+        else:
+            opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, engine.MAX_STEPS)
+            _taylor_batch(P[sel], w_d[sel], symmetric, revolutions, opts, pp, pc)
+        per_pass[sel], per_cell[sel] = pp, pc
     out = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
     out["plucked"] = out["plucked"] == 1.0
     out.update({name: per_cell[:, i] for i, name in enumerate(PER_CELL)})
     out["ok"] = out["ok"] == 1.0
+    out["method"] = np.where(exact, "exact", "taylor")
     return out
