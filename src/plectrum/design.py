@@ -1,0 +1,504 @@
+"""Beyond the paper: design maps, load and coupling, nonlinearity, sensitivity, best design.
+
+Every study here is a batch of independent periodic-plucking runs ("cells"), and every cell goes
+through ONE function, :func:`simulate_cells`. Today it loops over
+:func:`plectrum.periodic_pluck`; a batch kernel (numba ``prange`` over cells) can replace its
+body without changing anything else, as long as it keeps the contract stated in its docstring.
+
+Definitions used throughout (DESIGN.md, "Power and energy"): the load power is
+P = (rho/theta_e) y^2 and the harvested energy is its time integral. A cell starts with the beam
+at rest at t = 0 and the plectrum at phase phi0; passes are numbered 1, 2, ... as for
+:func:`plectrum.periodic_pluck`, whose default end time (half a period after the last pass's
+zone exit) is the cell's elapsed time.
+
+* ``mean_power``     harvested energy / elapsed time t_end,
+* ``energy_per_pass`` harvested energy / number of passes,
+* ``energy_per_pluck`` harvested energy / number of plucked passes,
+* ``efficiency``     harvested energy / work done by the plectrum (integral of f u'),
+* ``pattern``        the plucking pattern after the transient (the first 10 passes): ``every``,
+  ``every 2nd``, ``every 3rd``, ... (one pluck per period), ``2 in 5`` (two plucks per period
+  of five passes), ``irregular`` (no period that repeats at least twice), ``none``.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+
+from .parameters import ParameterError, Parameters
+from .simulate import periodic_pluck, single_pluck
+
+PASS_KEYS = ("plucked", "impulse", "harvested", "max_force")
+CELL_KEYS = ("work", "harvested_energy", "max_displacement", "t_end")
+MAP_COLUMNS = ("omega", "w_d", "zone", "revolutions", "plucked_passes", "n_plucked",
+               "pluck_fraction", "pattern", "pattern_period", "energy_per_pass",
+               "energy_per_pluck", "mean_power", "max_force", "max_displacement",
+               "efficiency", "harvested_energy", "work", "t_end")
+TRANSIENT = 10
+DEFAULT_METHOD = "taylor"
+DEFAULT_DT_SAMPLE = 0.1
+FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "w_d", "rho", "theta_e")
+
+
+# --- the one per-cell entry point -------------------------------------------------------------
+
+
+def _progress(iterable, progress, total, desc):
+    if not progress:
+        return iterable
+    from tqdm import tqdm
+
+    file = progress if hasattr(progress, "write") else sys.stderr
+    return tqdm(iterable, total=total, desc=desc, unit="cell", file=file, mininterval=2.0)
+
+
+def _cell_arrays(cells: Mapping, n: int | None = None) -> tuple[dict, int]:
+    unknown = set(cells) - set(FIELDS)
+    if unknown:
+        name = sorted(unknown)[0]
+        raise ParameterError(name, cells[name], "is not a model parameter")
+    arrays = {k: np.atleast_1d(np.asarray(v, dtype=np.float64)) for k, v in cells.items()}
+    sizes = {a.size for a in arrays.values() if a.size != 1}
+    if len(sizes) > 1:
+        raise ParameterError("cells", {k: a.size for k, a in arrays.items()},
+                             "all per-cell arrays must have the same length")
+    n = sizes.pop() if sizes else (n or 1)
+    return {k: np.broadcast_to(a.ravel(), (n,)) for k, a in arrays.items()}, n
+
+
+def max_abs_displacement(t, x, event_x=()) -> float:
+    """max |x| from samples, refined by the parabola through the largest sample and its two
+    neighbours (uniform spacing), and the exact event states (contact starts/ends)."""
+    x = np.asarray(x)
+    best = float(np.max(np.abs(event_x))) if len(event_x) else 0.0
+    if x.size == 0:
+        return best
+    a = np.abs(x)
+    i = int(np.argmax(a))
+    peak = float(a[i])
+    if 0 < i < x.size - 1 and math.isclose(t[i + 1] - t[i], t[i] - t[i - 1], rel_tol=1e-9):
+        s = math.copysign(1.0, x[i])
+        ym, y0, yp = s * x[i - 1], s * x[i], s * x[i + 1]
+        curv = ym - 2.0 * y0 + yp
+        if curv < 0.0:
+            peak = max(peak, y0 - (yp - ym) ** 2 / (8.0 * curv))
+    return max(best, peak)
+
+
+def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
+                   zone: str = "rising", *, method: str = DEFAULT_METHOD,
+                   dt_sample: float = DEFAULT_DT_SAMPLE, rtol: float = 1e-10,
+                   atol: float = 1e-12, progress=False) -> dict:
+    """Periodic plucking from rest for a batch of independent cells.
+
+    Contract (what a batch kernel must reproduce):
+
+    * ``cells`` maps Parameters field names (any of eta, gamma, kappa, R, omega, phi0, w_d,
+      rho, theta_e) to 1-D arrays of one common length n (length-1 arrays and scalars are
+      broadcast). Cell i is ``base.replace(**{k: cells[k][i]})``; fields not given are base's.
+    * Each cell is ``periodic_pluck(cell, revolutions=revolutions, zone=zone, method=method)``:
+      beam at rest at t = 0, plectrum at phase phi0, ``revolutions`` zone passes, end time
+      t_end = last zone exit + half a period.
+    * Returns a dict of float64 numpy arrays (``plucked`` is bool):
+
+      - per pass, shape (n, revolutions): ``plucked`` (the pass had a contact), ``impulse``
+        (integral of f over the pass's contacts), ``harvested`` (load energy from this pass's
+        zone entry to the next one's, the last pass to t_end), ``max_force`` (0 if no contact);
+      - per cell, shape (n,): ``work`` (work done by the plectrum, final_state[4]),
+        ``harvested_energy`` (final_state[6] = the sum of ``harvested``), ``max_displacement``
+        (max |x| over [0, t_end]), ``t_end``.
+
+    Accuracy: the integrator's (rtol/atol; taylor or rk), except ``max_displacement``, which is
+    the largest of the exact event states and the samples every ``dt_sample`` refined by a
+    parabola: at dt_sample = 0.1 it is within 1e-5 relative of dt_sample = 0.01 over
+    omega 0.005-0.3, w_d 0.5-7.5 (3e-6 measured; 7e-4 at 0.25; tests/test_design.py checks
+    it). Sampling costs ~10 % of a cell's time at dt_sample = 0.1.
+    ``progress`` (True or a file) shows a tqdm bar.
+    """
+    arrays, n = _cell_arrays(cells)
+    revolutions = int(revolutions)
+    out = {k: np.zeros((n, revolutions)) for k in PASS_KEYS}
+    out["plucked"] = np.zeros((n, revolutions), dtype=bool)
+    out.update({k: np.zeros(n) for k in CELL_KEYS})
+    for i in _progress(range(n), progress, n, "cells"):
+        p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
+        res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=method,
+                             dt_sample=dt_sample, rtol=rtol, atol=atol)
+        rev = res.revolutions
+        m = len(rev)
+        out["plucked"][i, :m] = rev["plucked"].to_numpy()
+        out["impulse"][i, :m] = rev["impulse"].to_numpy()
+        out["harvested"][i, :m] = rev["harvested_energy"].to_numpy()
+        out["max_force"][i, :m] = rev["max_force"].to_numpy()
+        traj = res.trajectory
+        out["work"][i] = traj.final_state[4]
+        out["harvested_energy"][i] = res.harvested_energy
+        out["max_displacement"][i] = max_abs_displacement(traj.t, traj.samples[:, 0],
+                                                          traj.events[:, 3])
+        out["t_end"][i] = res.stats["t_end"]
+    return out
+
+
+# --- patterns ------------------------------------------------------------------------------------
+
+
+def ordinal(k: int) -> str:
+    if 10 <= k % 100 <= 20:
+        suffix = "th"
+    else:
+        suffix = {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix}"
+
+
+def pattern_period(plucked) -> int:
+    """Smallest period k of the boolean sequence that repeats at least twice; 0 if nothing
+    plucks, -1 if no period fits (irregular)."""
+    seq = np.asarray(plucked, dtype=bool)
+    if not seq.any():
+        return 0
+    for k in range(1, seq.size // 2 + 1):
+        if np.array_equal(seq[k:], seq[:-k]):
+            return k
+    return -1
+
+
+def classify_pattern(plucked, transient: int = TRANSIENT) -> str:
+    """The pattern of the passes after ``transient`` (at most half the passes are skipped, so
+    short runs still get a pattern): every, every 2nd, ..., 'm in k', irregular, none."""
+    seq = np.asarray(plucked, dtype=bool)
+    seq = seq[min(int(transient), seq.size // 2):]
+    k = pattern_period(seq)
+    if k == 0:
+        return "none"
+    if k < 0:
+        return "irregular"
+    m = int(seq[:k].sum())
+    if m == k:
+        return "every"
+    if m == 1:
+        return f"every {ordinal(k)}"
+    return f"{m} in {k}"
+
+
+def _tail_period(plucked, transient: int = TRANSIENT) -> int:
+    seq = np.asarray(plucked, dtype=bool)
+    return pattern_period(seq[min(int(transient), seq.size // 2):])
+
+
+# --- the pluck map ---------------------------------------------------------------------------
+
+
+def grid_cells(omega, w_d) -> tuple[np.ndarray, np.ndarray]:
+    """The Cartesian grid as flat cell arrays, omega outer, w_d inner (the row order)."""
+    omega = np.asarray(omega, dtype=np.float64).ravel()
+    w_d = np.asarray(w_d, dtype=np.float64).ravel()
+    return np.repeat(omega, w_d.size), np.tile(w_d, omega.size)
+
+
+def chunk_slice(n_cells: int, chunk: int, n_chunks: int) -> slice:
+    """Cells of chunk ``chunk`` (0-based) of ``n_chunks`` near-equal contiguous chunks."""
+    if not 0 <= chunk < n_chunks:
+        raise ParameterError("chunk", chunk, f"must be in 0..{n_chunks - 1}")
+    bounds = np.linspace(0, n_cells, n_chunks + 1).round().astype(int)
+    return slice(int(bounds[chunk]), int(bounds[chunk + 1]))
+
+
+def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIENT
+                ) -> pd.DataFrame:
+    """One row per cell from :func:`simulate_cells` output; ``columns`` are the leading
+    per-cell input columns (e.g. omega, w_d)."""
+    plucked = sim["plucked"]
+    n, revs = plucked.shape
+    n_plucked = plucked.sum(axis=1)
+    harvested = sim["harvested_energy"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        per_pluck = np.where(n_plucked > 0, harvested / np.maximum(n_plucked, 1), 0.0)
+        efficiency = np.where(sim["work"] > 0, harvested / sim["work"], np.nan)
+    df = pd.DataFrame({k: np.asarray(v, dtype=np.float64) for k, v in columns.items()})
+    df["zone"] = zone
+    df["revolutions"] = revs
+    df["plucked_passes"] = [",".join(str(j + 1) for j in np.flatnonzero(row))
+                            for row in plucked]
+    df["n_plucked"] = n_plucked.astype(int)
+    df["pluck_fraction"] = n_plucked / revs
+    df["pattern"] = [classify_pattern(row, transient) for row in plucked]
+    df["pattern_period"] = [_tail_period(row, transient) for row in plucked]
+    df["energy_per_pass"] = harvested / revs
+    df["energy_per_pluck"] = per_pluck
+    df["mean_power"] = harvested / sim["t_end"]
+    df["max_force"] = sim["max_force"].max(axis=1)
+    df["max_displacement"] = sim["max_displacement"]
+    df["efficiency"] = efficiency
+    df["harvested_energy"] = harvested
+    df["work"] = sim["work"]
+    df["t_end"] = sim["t_end"]
+    return df
+
+
+def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising", *,
+              chunk: int = 0, n_chunks: int = 1, method: str = DEFAULT_METHOD,
+              dt_sample: float = DEFAULT_DT_SAMPLE, transient: int = TRANSIENT,
+              progress=False, **solver) -> pd.DataFrame:
+    """Periodic plucking from rest on the grid omega x w_d: one row per cell (MAP_COLUMNS),
+    omega outer and w_d inner. ``chunk``/``n_chunks`` compute one contiguous part of the rows;
+    concatenating all chunks in order gives exactly the unchunked table."""
+    om, wd = grid_cells(omega, w_d)
+    sl = chunk_slice(om.size, chunk, n_chunks)
+    om, wd = om[sl], wd[sl]
+    sim = simulate_cells(params, {"omega": om, "w_d": wd}, revolutions, zone, method=method,
+                         dt_sample=dt_sample, progress=progress, **solver)
+    return cells_table(sim, {"omega": om, "w_d": wd}, zone, transient)
+
+
+def gather(chunks) -> pd.DataFrame:
+    """The chunk tables of one map, in chunk order, as one table (fresh row index)."""
+    return pd.concat(list(chunks), ignore_index=True)
+
+
+def optimum_per_overlap(df: pd.DataFrame, quantity: str = "mean_power",
+                        every_pass: bool = False) -> pd.DataFrame:
+    """For each w_d (and zone) the omega that maximises ``quantity`` (optionally among the cells
+    where every pass plucks)."""
+    d = df[df["pluck_fraction"] == 1.0] if every_pass else df
+    idx = d.groupby(["zone", "w_d"])[quantity].idxmax()
+    out = d.loc[idx.to_numpy(), ["zone", "w_d", "omega", quantity, "pattern",
+                                  "pluck_fraction"]]
+    return out.rename(columns={"omega": "omega_opt"}).reset_index(drop=True)
+
+
+# --- load and coupling ------------------------------------------------------------------------
+
+
+def single_energy(base: Parameters, cells: Mapping, t_end: float) -> np.ndarray:
+    """Harvested energy of one pluck from rest over [0, t_end] per cell (single_pluck at the
+    cell's own speed R omega): the exact linear path when gamma = 0, taylor otherwise."""
+    from . import linear
+
+    arrays, n = _cell_arrays(cells)
+    out = np.empty(n)
+    for i in range(n):
+        p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
+        if p.gamma == 0.0:
+            row = linear.sweep(p, [p.plucking_speed], [p.w_d], t_end=t_end)
+            out[i] = row["harvested_energy"].iloc[0]
+        else:
+            out[i] = single_pluck(p, t_end=t_end, n_samples=2,
+                                  method="taylor").harvested_energy
+    return out
+
+
+def load_coupling_map(base: Parameters, rho, theta_e, revolutions: int = 30,
+                      zone: str = "rising", t_single: float = 2000.0, **kw) -> pd.DataFrame:
+    """rho x theta_e at base's omega and w_d: single-pluck energy (from rest, over t_single)
+    and the periodic map columns."""
+    r, th = grid_cells(rho, theta_e)
+    cells = {"rho": r, "theta_e": th}
+    sim = simulate_cells(base, cells, revolutions, zone, **kw)
+    df = cells_table(sim, cells, zone)
+    df.insert(2, "single_pluck_energy", single_energy(base, cells, t_single))
+    return df
+
+
+def optimal_rho(df: pd.DataFrame, quantity: str) -> pd.DataFrame:
+    """For each theta_e the rho that maximises ``quantity``."""
+    idx = df.groupby("theta_e")[quantity].idxmax()
+    return (df.loc[idx.to_numpy(), ["theta_e", "rho", quantity]]
+            .rename(columns={"rho": "rho_opt"}).reset_index(drop=True))
+
+
+def si_load_speed_map(base: Parameters, table: str, loads_kohm, rpm, revolutions: int = 30,
+                      zone: str = "rising", length_scale: float = 1e-4, **kw) -> pd.DataFrame:
+    """The Table ``table`` harvester (its theta_e; rho from the load) with base's plectrum
+    (R, w_d, kappa dimensionless in units of ``length_scale``): mean power in uW and energy per
+    pluck in uJ over load [kOhm] x rotation speed [rpm]."""
+    from .physical import si_model
+
+    rows = []
+    loads_kohm = np.asarray(loads_kohm, dtype=np.float64)
+    rpm = np.asarray(rpm, dtype=np.float64)
+    for load in loads_kohm:
+        p, sc = si_model(table, base, load_ohm=load * 1e3, length_scale=length_scale)
+        omega = rpm * 2.0 * math.pi / 60.0 * sc.T  # Omega / omega_n
+        sim = simulate_cells(p, {"omega": omega}, revolutions, zone, **kw)
+        df = cells_table(sim, {"omega": omega}, zone)
+        energy_uj = sc.energy(df["harvested_energy"].to_numpy(), p.rho, p.theta_e) * 1e6
+        rows.append(pd.DataFrame({
+            "load_kohm": load, "rpm": rpm, "omega": omega, "rho": p.rho,
+            "theta_e": p.theta_e, "radius_mm": p.R * length_scale * 1e3,
+            "overlap_mm": p.w_d * length_scale * 1e3, "pattern": df["pattern"],
+            "pluck_fraction": df["pluck_fraction"],
+            "mean_power_uw": energy_uj / (df["t_end"].to_numpy() * sc.T),
+            "energy_per_pluck_uj": energy_uj / np.maximum(df["n_plucked"].to_numpy(), 1),
+            "max_displacement_mm": df["max_displacement"] * length_scale * 1e3,
+        }))
+    return pd.concat(rows, ignore_index=True)
+
+
+# --- nonlinearity -----------------------------------------------------------------------------
+
+
+def gamma_single(base: Parameters, gammas, t_end: float = 2000.0) -> pd.DataFrame:
+    """Single plucks (taylor) at base's speed and overlap against gamma: energy per pluck,
+    separation time, contact end, impulse, max force."""
+    rows = []
+    for g in np.asarray(gammas, dtype=np.float64):
+        r = single_pluck(base.replace(gamma=float(g)), t_end=t_end, n_samples=2,
+                         method="taylor")
+        rows.append({"gamma": float(g), "energy_per_pluck": r.harvested_energy,
+                     "separation_time": r.separation_time, "contact_end": r.contact_end,
+                     "impulse": r.impulse, "max_contact_force": r.max_contact_force})
+    return pd.DataFrame(rows)
+
+
+def gamma_map(base: Parameters, gammas, omega, revolutions: int = 30, zone: str = "rising",
+              **kw) -> pd.DataFrame:
+    """Pluck pattern and power over gamma x omega at base's overlap (taylor)."""
+    g, om = grid_cells(gammas, omega)
+    cells = {"gamma": g, "omega": om}
+    sim = simulate_cells(base, cells, revolutions, zone, method="taylor", **kw)
+    return cells_table(sim, cells, zone)
+
+
+# --- global sensitivity -----------------------------------------------------------------------
+
+SENSITIVITY_INPUTS = ("eta", "kappa", "w_d", "v_p", "rho", "theta_e", "gamma")
+SENSITIVITY_OUTPUTS = ("mean_power", "energy_per_pluck")
+DUMMY = "dummy"
+
+
+def sobol_problem(ranges: Mapping, dummy: bool = True) -> dict:
+    names = [k for k in ranges]
+    bounds = [[float(ranges[k][0]), float(ranges[k][1])] for k in names]
+    if dummy:
+        names.append(DUMMY)
+        bounds.append([0.0, 1.0])
+    return {"num_vars": len(names), "names": names, "bounds": bounds}
+
+
+def sensitivity_model(base: Parameters, X: np.ndarray, names, revolutions: int, zone: str,
+                      **kw) -> pd.DataFrame:
+    """The model the Sobol analysis sees: one periodic run per row of X (columns ``names``;
+    v_p enters as omega = v_p / R; the dummy column is ignored)."""
+    cells = {}
+    for j, name in enumerate(names):
+        if name == DUMMY:
+            continue
+        if name == "v_p":
+            cells["omega"] = X[:, j] / base.R
+        else:
+            cells[name] = X[:, j]
+    sim = simulate_cells(base, cells, revolutions, zone, **kw)
+    return cells_table(sim, cells, zone)
+
+
+def sobol_indices(base: Parameters, ranges: Mapping, n_base: int = 1024, revolutions: int = 10,
+                  zone: str = "rising", seed: int = 1, num_resamples: int = 200,
+                  conf_level: float = 0.95, dummy: bool = True, model=None,
+                  **kw) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """First- and total-order Sobol indices (SALib: Saltelli's scheme on a scrambled Sobol
+    sequence, N (D + 2) runs, bootstrap confidence intervals) of SENSITIVITY_OUTPUTS to the
+    inputs of ``ranges`` (uniform over each range) and a dummy input the model ignores.
+
+    Returns (indices table: output, input, S1, S1_conf, ST, ST_conf; the samples with outputs).
+    ``model(X, names) -> DataFrame with the output columns`` replaces the plucking model (tests).
+    """
+    from SALib.analyze import sobol as sobol_analyze
+    from SALib.sample import sobol as sobol_sample
+
+    problem = sobol_problem(ranges, dummy)
+    X = sobol_sample.sample(problem, int(n_base), calc_second_order=False, seed=int(seed))
+    if model is None:
+        out = sensitivity_model(base, X, problem["names"], revolutions, zone, **kw)
+    else:
+        out = model(X, problem["names"])
+    rows = []
+    for q in SENSITIVITY_OUTPUTS:
+        Y = np.asarray(out[q], dtype=np.float64)
+        Si = sobol_analyze.analyze(problem, Y, calc_second_order=False,
+                                   num_resamples=int(num_resamples), conf_level=conf_level,
+                                   seed=int(seed))
+        for j, name in enumerate(problem["names"]):
+            rows.append({"output": q, "input": name, "S1": float(Si["S1"][j]),
+                         "S1_conf": float(Si["S1_conf"][j]), "ST": float(Si["ST"][j]),
+                         "ST_conf": float(Si["ST_conf"][j])})
+    samples = pd.DataFrame(X, columns=problem["names"])
+    for q in SENSITIVITY_OUTPUTS:
+        samples[q] = np.asarray(out[q], dtype=np.float64)
+    return pd.DataFrame(rows), samples
+
+
+# --- best design under limits -------------------------------------------------------------------
+
+DESIGN_VARS = ("omega", "w_d", "rho")
+
+
+def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: int,
+                 zone: str, **kw) -> pd.DataFrame:
+    """Map columns for the designs X (rows: omega, w_d, rho) with their feasibility: every
+    pass plucks, max contact force <= limits['max_force'], max |x| <= limits['max_displacement']
+    (the violation is the sum of the relative excesses)."""
+    X = np.atleast_2d(np.asarray(X, dtype=np.float64))
+    cells = dict(zip(DESIGN_VARS, X.T, strict=True))
+    sim = simulate_cells(base, cells, revolutions, zone, **kw)
+    df = cells_table(sim, cells, zone)
+    f_lim, x_lim = float(limits["max_force"]), float(limits["max_displacement"])
+    violation = ((1.0 - df["pluck_fraction"])
+                 + np.maximum(df["max_force"] / f_lim - 1.0, 0.0)
+                 + np.maximum(df["max_displacement"] / x_lim - 1.0, 0.0))
+    df["violation"] = violation
+    df["feasible"] = violation <= 0.0
+    return df
+
+
+def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions: int = 30,
+                zone: str = "rising", seed: int = 1, popsize: int = 15, maxiter: int = 40,
+                tol: float = 1e-6, **kw) -> dict:
+    """Maximise the mean power over (omega, w_d, rho) within ``bounds`` subject to ``limits``
+    with scipy's differential evolution (seeded, deterministic: the population is evaluated as
+    one batch per generation through simulate_cells, ``updating='deferred'``, no polishing).
+
+    Infeasible designs score their constraint violation (> 0), feasible ones -mean_power (< 0),
+    so any feasible design beats any infeasible one. Returns the optimum's row, the baseline's
+    row (base's omega, w_d, rho) and the optimiser's statistics.
+    """
+    from scipy.optimize import differential_evolution
+
+    b = [tuple(float(v) for v in bounds[k]) for k in DESIGN_VARS]
+    history = []
+
+    def objective(X):  # X: (3, S), scipy's vectorized layout
+        df = design_table(base, X.T, limits, revolutions, zone, **kw)
+        history.append(df)
+        return np.where(df["feasible"], -df["mean_power"], df["violation"]).astype(float)
+
+    res = differential_evolution(objective, b, seed=int(seed), popsize=int(popsize),
+                                 maxiter=int(maxiter), tol=tol, polish=False,
+                                 vectorized=True, updating="deferred", init="sobol")
+    everything = pd.concat(history, ignore_index=True)
+    x = np.asarray(res.x)
+    opt = design_table(base, x[None, :], limits, revolutions, zone, **kw).iloc[0]
+    ref = design_table(base, np.array([[base.omega, base.w_d, base.rho]]), limits,
+                       revolutions, zone, **kw).iloc[0]
+    return {"optimum": opt, "baseline": ref, "evaluations": everything,
+            "nfev": int(res.nfev), "nit": int(res.nit), "message": str(res.message)}
+
+
+def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapping,
+               revolutions: int = 30, zone: str = "rising", rel_width: float = 0.05,
+               n: int = 5, **kw) -> pd.DataFrame:
+    """Brute force around the optimum: an n x n x n grid over +-rel_width (relative, clipped to
+    the bounds) of omega, w_d and rho, each with its feasibility and mean power; the column
+    ``better`` marks feasible points whose mean power exceeds the optimum's."""
+    axes = []
+    for k in DESIGN_VARS:
+        c = float(optimum[k])
+        lo, hi = (float(v) for v in bounds[k])
+        axes.append(np.linspace(max(lo, c * (1 - rel_width)), min(hi, c * (1 + rel_width)), n))
+    G = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
+    df = design_table(base, G, limits, revolutions, zone, **kw)
+    df["better"] = df["feasible"] & (df["mean_power"] > float(optimum["mean_power"]))
+    return df
