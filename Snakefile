@@ -14,6 +14,7 @@ include: "workflow/rules/single_pluck.smk"
 include: "workflow/rules/periodic.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/physical.smk"
+include: "workflow/rules/design.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/figures.smk"
 
@@ -24,6 +25,7 @@ rule all:
         expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
         PARAMETER_TABLES,
         "results/report/index.html",
+        rules.design.input,
 
 
 for _fig in FIGURES:

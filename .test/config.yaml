@@ -28,3 +28,34 @@ errata:
   overlap_speeds: [15.0, 30.0]
   laplace_speed: 24.0
 claims: config/paper_claims.yaml
+design:
+  method: taylor
+  dt_sample: 0.1
+  chunks: 2
+  zones: [rising, symmetric]
+  transient: 10
+  map: {omega: {min: 0.05, max: 0.17, n: 3}, w_d: {min: 1.0, max: 3.0, n: 2}, revolutions: 6}
+  paper_points: [[0.05, 3.0], [0.17, 3.0]]
+  load: {rho: {min: 1.0, max: 10.0, n: 2, log: true}, theta_e: {min: 0.02, max: 0.05, n: 2},
+         revolutions: 4, t_single: 200.0}
+  si: {table: "1", loads_kohm: {min: 5.0, max: 50.0, n: 2, log: true},
+       rpm: {min: 1000.0, max: 2000.0, n: 2}, revolutions: 4}
+  gamma: {gammas: {min: 0.0, max: 0.1, n: 2}, omega: {min: 0.05, max: 0.17, n: 2},
+          revolutions: 4, t_single: 200.0}
+  sensitivity:
+    n_base: 8
+    revolutions: 3
+    seed: 1
+    num_resamples: 20
+    conf_level: 0.95
+    ranges: {eta: [0.005, 0.03], kappa: [100.0, 1000.0], w_d: [1.0, 5.0], v_p: [10.0, 60.0],
+             rho: [1.0, 20.0], theta_e: [0.01, 0.1], gamma: [0.0, 0.1]}
+  optimum:
+    bounds: {omega: [0.05, 0.2], w_d: [1.0, 5.0], rho: [1.0, 10.0]}
+    limits: {max_force: 600.0, max_displacement: 40.0}
+    revolutions: 4
+    seed: 1
+    popsize: 3
+    maxiter: 2
+    polish_step: 0.0002
+    grid: {rel_width: 0.02, n: 2}

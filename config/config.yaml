@@ -81,3 +81,58 @@ errata:              # evidence for the paper's ambiguities (report, issue 5)
   overlap_speeds: [10.0, 15.0, 16.0, 20.0, 24.0, 30.0, 40.0]
   laplace_speed: 24.0
 claims: config/paper_claims.yaml
+
+design:              # beyond the paper (issue 13): design maps, load, gamma, sensitivity, optimum
+  method: taylor     # per-cell solver (taylor or rk); gamma != 0 studies always use taylor
+  dt_sample: 0.1     # sampling of x for max |x| (parabola-refined; within 1e-5 relative)
+  chunks: 16         # every grid map is split into this many jobs, then gathered
+  zones: [rising, symmetric]
+  transient: 10      # the pluck pattern is read after the first 10 passes
+  map:               # periodic plucking from rest over omega x w_d
+    omega: {min: 0.005, max: 0.3, n: 200}
+    w_d: {min: 0.1, max: 8.0, n: 120}
+    revolutions: 30
+  paper_points:      # (omega, w_d) marked on the maps: Figs. 7a, 7b and 8
+    - [0.01, 3.0]
+    - [0.05, 3.0]
+    - [0.17, 3.0]
+  load:              # rho x theta_e at the baseline omega and w_d
+    rho: {min: 0.1, max: 40.0, n: 40, log: true}
+    theta_e: {min: 0.005, max: 0.2, n: 30, log: true}
+    revolutions: 30
+    t_single: 2000.0 # one pluck from rest, load energy over [0, t_single]
+  si:                # the Table 1 harvester: load [kOhm] x rotation speed [rpm]
+    table: "1"
+    loads_kohm: {min: 1.0, max: 1000.0, n: 30, log: true}
+    rpm: {min: 100.0, max: 4500.0, n: 60}
+    revolutions: 30
+  gamma:             # nonlinearity (taylor): gamma x omega at the baseline w_d
+    gammas: {min: 0.0, max: 0.1, n: 41}
+    omega: {min: 0.005, max: 0.3, n: 120}
+    revolutions: 30
+    t_single: 2000.0
+  sensitivity:       # Sobol (SALib), uniform inputs; v_p through omega at the baseline R
+    n_base: 1024     # N: N (D + 2) runs with D = 7 inputs + a dummy
+    revolutions: 10
+    seed: 1
+    num_resamples: 200
+    conf_level: 0.95
+    ranges:
+      eta: [0.005, 0.03]
+      kappa: [100.0, 1000.0]
+      w_d: [1.0, 5.0]
+      v_p: [10.0, 60.0]
+      rho: [1.0, 20.0]
+      theta_e: [0.01, 0.1]
+      gamma: [0.0, 0.1]
+  optimum:           # maximise mean power over (omega, w_d, rho) under the limits
+    bounds: {omega: [0.005, 0.3], w_d: [0.1, 8.0], rho: [0.5, 20.0]}
+    limits:          # dimensionless: force in units of the modal stiffness x W, x in W
+      max_force: 600.0
+      max_displacement: 40.0
+    revolutions: 30
+    seed: 1
+    popsize: 15
+    maxiter: 40
+    polish_step: 0.01
+    grid: {rel_width: 0.02, n: 7}   # brute-force check: 7^3 points within +-2 %

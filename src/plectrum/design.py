@@ -239,19 +239,44 @@ def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIE
     return df
 
 
-def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising", *,
-              chunk: int = 0, n_chunks: int = 1, method: str = DEFAULT_METHOD,
-              dt_sample: float = DEFAULT_DT_SAMPLE, transient: int = TRANSIENT,
-              progress=False, **solver) -> pd.DataFrame:
-    """Periodic plucking from rest on the grid omega x w_d: one row per cell (MAP_COLUMNS),
-    omega outer and w_d inner. ``chunk``/``n_chunks`` compute one contiguous part of the rows;
-    concatenating all chunks in order gives exactly the unchunked table."""
-    om, wd = grid_cells(omega, w_d)
-    sl = chunk_slice(om.size, chunk, n_chunks)
-    om, wd = om[sl], wd[sl]
-    sim = simulate_cells(params, {"omega": om, "w_d": wd}, revolutions, zone, method=method,
-                         dt_sample=dt_sample, progress=progress, **solver)
-    return cells_table(sim, {"omega": om, "w_d": wd}, zone, transient)
+def axis_values(spec) -> np.ndarray:
+    """Grid axis from config: a list of values, or {min, max, n[, log]} (log: geometric)."""
+    if isinstance(spec, Mapping):
+        lo, hi, n = float(spec["min"]), float(spec["max"]), int(spec["n"])
+        if spec.get("log", False):
+            return np.geomspace(lo, hi, n)
+        return np.linspace(lo, hi, n)
+    return np.asarray(spec, dtype=np.float64).ravel()
+
+
+def grid_map(base: Parameters, axes: Mapping, revolutions: int = 30, zone: str = "rising", *,
+             chunk: int = 0, n_chunks: int = 1, method: str = DEFAULT_METHOD,
+             dt_sample: float = DEFAULT_DT_SAMPLE, transient: int = TRANSIENT,
+             single_t_end: float | None = None, progress=False, **solver) -> pd.DataFrame:
+    """Periodic plucking from rest on the Cartesian grid of two parameter axes (``axes``: an
+    ordered mapping name -> values, first outer): one row per cell, the two axis columns then
+    MAP_COLUMNS' quantities. ``chunk``/``n_chunks`` compute one contiguous part of the rows;
+    concatenating all chunks in order gives exactly the unchunked table. ``single_t_end`` adds
+    ``single_pluck_energy``, the load energy of one pluck from rest over [0, single_t_end]."""
+    (a_name, a_vals), (b_name, b_vals) = list(axes.items())
+    a, b = grid_cells(a_vals, b_vals)
+    sl = chunk_slice(a.size, chunk, n_chunks)
+    cells = {a_name: a[sl], b_name: b[sl]}
+    sim = simulate_cells(base, cells, revolutions, zone, method=method, dt_sample=dt_sample,
+                         progress=progress, **solver)
+    df = cells_table(sim, cells, zone, transient)
+    if single_t_end is not None:
+        df.insert(2, "single_pluck_energy", single_energy(base, cells, single_t_end))
+    return df
+
+
+def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising",
+              **kw) -> pd.DataFrame:
+    """The pluck map (DESIGN.md "Design maps"): periodic plucking from rest on the grid
+    omega x w_d, one row per cell (MAP_COLUMNS), omega outer and w_d inner; a cell equals
+    ``periodic_pluck(params.replace(omega=.., w_d=..), revolutions=.., zone=..)``. Keywords as
+    for :func:`grid_map` (chunk, n_chunks, method, dt_sample, transient, progress)."""
+    return grid_map(params, {"omega": omega, "w_d": w_d}, revolutions, zone, **kw)
 
 
 def gather(chunks) -> pd.DataFrame:
@@ -295,12 +320,8 @@ def load_coupling_map(base: Parameters, rho, theta_e, revolutions: int = 30,
                       zone: str = "rising", t_single: float = 2000.0, **kw) -> pd.DataFrame:
     """rho x theta_e at base's omega and w_d: single-pluck energy (from rest, over t_single)
     and the periodic map columns."""
-    r, th = grid_cells(rho, theta_e)
-    cells = {"rho": r, "theta_e": th}
-    sim = simulate_cells(base, cells, revolutions, zone, **kw)
-    df = cells_table(sim, cells, zone)
-    df.insert(2, "single_pluck_energy", single_energy(base, cells, t_single))
-    return df
+    return grid_map(base, {"rho": rho, "theta_e": theta_e}, revolutions, zone,
+                    single_t_end=t_single, **kw)
 
 
 def optimal_rho(df: pd.DataFrame, quantity: str) -> pd.DataFrame:
@@ -357,10 +378,8 @@ def gamma_single(base: Parameters, gammas, t_end: float = 2000.0) -> pd.DataFram
 def gamma_map(base: Parameters, gammas, omega, revolutions: int = 30, zone: str = "rising",
               **kw) -> pd.DataFrame:
     """Pluck pattern and power over gamma x omega at base's overlap (taylor)."""
-    g, om = grid_cells(gammas, omega)
-    cells = {"gamma": g, "omega": om}
-    sim = simulate_cells(base, cells, revolutions, zone, method="taylor", **kw)
-    return cells_table(sim, cells, zone)
+    return grid_map(base, {"gamma": gammas, "omega": omega}, revolutions, zone,
+                    **{"method": "taylor", **kw})
 
 
 # --- global sensitivity -----------------------------------------------------------------------
@@ -434,6 +453,7 @@ def sobol_indices(base: Parameters, ranges: Mapping, n_base: int = 1024, revolut
 # --- best design under limits -------------------------------------------------------------------
 
 DESIGN_VARS = ("omega", "w_d", "rho")
+GRID_REL_TOL = 1e-4
 
 
 def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: int,
@@ -454,45 +474,80 @@ def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: 
     return df
 
 
+def _score(df: pd.DataFrame) -> np.ndarray:
+    """Objective to minimise: -mean_power if feasible, else the violation (> 0)."""
+    return np.where(df["feasible"], -df["mean_power"], df["violation"]).astype(float)
+
+
+def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
+                   revolutions: int = 30, zone: str = "rising", step: float = 0.01,
+                   min_step: float = 1e-4, max_iter: int = 150, **kw) -> tuple[np.ndarray, int]:
+    """Deterministic compass search from x0 (relative steps of each coordinate, halved when no
+    neighbour improves): the polish after differential evolution, since the power landscape
+    has edges (where a pass stops plucking) that gradient polishers cannot handle. Each
+    iteration evaluates the 2 x 3 neighbours as one batch. Returns (x, evaluations)."""
+    lo = np.array([float(bounds[k][0]) for k in DESIGN_VARS])
+    hi = np.array([float(bounds[k][1]) for k in DESIGN_VARS])
+    x = np.clip(np.asarray(x0, dtype=np.float64), lo, hi)
+    f = _score(design_table(base, x[None, :], limits, revolutions, zone, **kw))[0]
+    nfev, h = 1, float(step)
+    for _ in range(int(max_iter)):
+        if h < min_step:
+            break
+        cand = np.repeat(x[None, :], 2 * len(x), axis=0)
+        for j in range(len(x)):
+            cand[2 * j, j] *= 1.0 + h
+            cand[2 * j + 1, j] *= 1.0 - h
+        cand = np.clip(cand, lo, hi)
+        scores = _score(design_table(base, cand, limits, revolutions, zone, **kw))
+        nfev += len(cand)
+        k = int(np.argmin(scores))
+        if scores[k] < f:
+            x, f = cand[k], scores[k]
+        else:
+            h *= 0.5
+    return x, nfev
+
+
 def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions: int = 30,
                 zone: str = "rising", seed: int = 1, popsize: int = 15, maxiter: int = 40,
-                tol: float = 1e-6, **kw) -> dict:
+                tol: float = 1e-6, polish_step: float = 0.01, **kw) -> dict:
     """Maximise the mean power over (omega, w_d, rho) within ``bounds`` subject to ``limits``
     with scipy's differential evolution (seeded, deterministic: the population is evaluated as
-    one batch per generation through simulate_cells, ``updating='deferred'``, no polishing).
+    one batch per generation through simulate_cells, ``updating='deferred'``), then polish with
+    :func:`pattern_search` (deterministic too).
 
     Infeasible designs score their constraint violation (> 0), feasible ones -mean_power (< 0),
     so any feasible design beats any infeasible one. Returns the optimum's row, the baseline's
-    row (base's omega, w_d, rho) and the optimiser's statistics.
+    row (base's omega, w_d, rho), the DE result before polishing and the evaluation counts.
     """
     from scipy.optimize import differential_evolution
 
     b = [tuple(float(v) for v in bounds[k]) for k in DESIGN_VARS]
-    history = []
 
     def objective(X):  # X: (3, S), scipy's vectorized layout
-        df = design_table(base, X.T, limits, revolutions, zone, **kw)
-        history.append(df)
-        return np.where(df["feasible"], -df["mean_power"], df["violation"]).astype(float)
+        return _score(design_table(base, X.T, limits, revolutions, zone, **kw))
 
     res = differential_evolution(objective, b, seed=int(seed), popsize=int(popsize),
                                  maxiter=int(maxiter), tol=tol, polish=False,
                                  vectorized=True, updating="deferred", init="sobol")
-    everything = pd.concat(history, ignore_index=True)
-    x = np.asarray(res.x)
-    opt = design_table(base, x[None, :], limits, revolutions, zone, **kw).iloc[0]
-    ref = design_table(base, np.array([[base.omega, base.w_d, base.rho]]), limits,
-                       revolutions, zone, **kw).iloc[0]
-    return {"optimum": opt, "baseline": ref, "evaluations": everything,
-            "nfev": int(res.nfev), "nit": int(res.nit), "message": str(res.message)}
+    x, n_polish = pattern_search(base, res.x, bounds, limits, revolutions, zone,
+                                 step=polish_step, **kw)
+    X = np.array([x, res.x, [base.omega, base.w_d, base.rho]])
+    rows = design_table(base, X, limits, revolutions, zone, **kw)
+    return {"optimum": rows.iloc[0], "de": rows.iloc[1], "baseline": rows.iloc[2],
+            "nfev": int(res.nfev), "nit": int(res.nit), "polish_nfev": n_polish,
+            "message": str(res.message)}
 
 
 def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapping,
                revolutions: int = 30, zone: str = "rising", rel_width: float = 0.05,
-               n: int = 5, **kw) -> pd.DataFrame:
+               n: int = 5, rel_tol: float = GRID_REL_TOL, **kw) -> pd.DataFrame:
     """Brute force around the optimum: an n x n x n grid over +-rel_width (relative, clipped to
     the bounds) of omega, w_d and rho, each with its feasibility and mean power; the column
-    ``better`` marks feasible points whose mean power exceeds the optimum's."""
+    ``better`` marks feasible points whose mean power exceeds the optimum's by more than
+    ``rel_tol`` (relative; the optimum is a local one to that accuracy: near it the power
+    surface is flat to ~1e-5 along a ridge the compass search follows slowly)."""
     axes = []
     for k in DESIGN_VARS:
         c = float(optimum[k])
@@ -500,5 +555,18 @@ def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapp
         axes.append(np.linspace(max(lo, c * (1 - rel_width)), min(hi, c * (1 + rel_width)), n))
     G = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
     df = design_table(base, G, limits, revolutions, zone, **kw)
-    df["better"] = df["feasible"] & (df["mean_power"] > float(optimum["mean_power"]))
+    p_opt = float(optimum["mean_power"])
+    df["gain_over_optimum"] = df["mean_power"] / p_opt - 1.0
+    df["better"] = df["feasible"] & (df["gain_over_optimum"] > rel_tol)
     return df
+
+
+def write_gathered(chunks, meta: Mapping, path) -> None:
+    """Write the gathered map with the chunks' shared provenance (chunk numbers dropped, so
+    the file is the same bytes for any number of chunks)."""
+    from .tables import write_table
+
+    extra = {k: v for k, v in meta.items()
+             if k not in ("chunk", "n_chunks", "params", "method", "plectrum_version")}
+    write_table(gather(chunks), path, params=meta.get("params"), method=meta.get("method"),
+                extra=extra)

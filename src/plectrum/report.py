@@ -145,7 +145,7 @@ def _benchmark_section(bench_dir: Path) -> list[str]:
 def build(scorecard: pd.DataFrame, claims: list[dict], figures: dict[str, Path],
           captions: dict[str, str], errata: dict[str, tuple[str, pd.DataFrame]],
           parameters: dict[str, pd.DataFrame], config: dict, root: Path,
-          bench_dir: Path) -> str:
+          bench_dir: Path, extra_html: str = "") -> str:
     counts = scorecard["verdict"].value_counts()
     parts = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
              "<title>plectrum: replication report</title>",
@@ -196,6 +196,7 @@ def build(scorecard: pd.DataFrame, claims: list[dict], figures: dict[str, Path],
         if df is not None:
             parts.append(_table(df))
 
+    parts.append(extra_html)  # "Beyond the paper" (plectrum.design_report)
     solver = config.get("solver", {})
     parts.append("<h2>Method notes</h2><ul>"
                  "<li><b>Contact law.</b> δ = u − x, u = R sin(ωt + φ0). Contact starts only at "

@@ -67,6 +67,7 @@ rule report:
         horizons=expand("results/tables/error_study/{c}_horizon.csv",
                         c=list(config["error_study"]["cases"])),
         parameters=PARAMETER_TABLES,
+        design=DESIGN_SECTION,  # "Beyond the paper" (design.smk)
     output:
         "results/report/index.html",
     log:

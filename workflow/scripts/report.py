@@ -21,6 +21,8 @@ parameters = {Path(f).stem.replace("table_", ""): read_table(f)[0] for f in sm.i
 root = Path(sm.input.scorecard).parent  # results/tables
 page = report.build(scorecard, claims, figures, captions,
                     report.errata_items(root, sm.params.config, claims), parameters,
-                    sm.params.config, Path.cwd(), root.parent / "benchmarks")
+                    sm.params.config, Path.cwd(), root.parent / "benchmarks",
+                    extra_html=Path(sm.input.design).read_text() if "design" in sm.input.keys()
+                    else "")
 Path(sm.output[0]).parent.mkdir(parents=True, exist_ok=True)
 Path(sm.output[0]).write_text(page)

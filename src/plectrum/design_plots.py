@@ -1,0 +1,229 @@
+"""Figures of the design studies (plectrum.design): tables in, matplotlib figures out.
+
+Power is the dimensionless load power P = (rho/theta_e) y^2 (DESIGN.md); mean power = harvested
+energy / elapsed time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm
+from matplotlib.patches import Patch
+
+from .plotting import STYLE, plt
+
+PATTERN_CLASSES = ("every", "every 2nd", "every 3rd", "every 4th", "every 5th",
+                   "every 6th or rarer", "other periodic", "irregular", "none")
+PATTERN_COLORS = ("#1a9850", "#91cf60", "#d9ef8b", "#fee08b", "#fdae61", "#f46d43",
+                  "#74add1", "#999999", "#202020")
+
+
+def pattern_class(pattern: str) -> int:
+    """Index into PATTERN_CLASSES of a design.classify_pattern string."""
+    if pattern in PATTERN_CLASSES[:5]:
+        return PATTERN_CLASSES.index(pattern)
+    if pattern.startswith("every "):
+        return 5
+    if " in " in pattern:
+        return 6
+    return PATTERN_CLASSES.index(pattern)
+
+
+def _grid(df: pd.DataFrame, x: str, y: str, value):
+    """(x values, y values, 2-D array [y, x]) of a Cartesian-grid table."""
+    xs, ys = np.unique(df[x]), np.unique(df[y])
+    z = np.full((ys.size, xs.size), np.nan)
+    ix, iy = np.searchsorted(xs, df[x]), np.searchsorted(ys, df[y])
+    z[iy, ix] = value if np.ndim(value) else df[value]
+    return xs, ys, z
+
+
+def _pattern_panel(ax, df, x, y):
+    cls = np.array([pattern_class(p) for p in df["pattern"]], dtype=float)
+    xs, ys, z = _grid(df, x, y, cls)
+    cmap = ListedColormap(PATTERN_COLORS)
+    norm = BoundaryNorm(np.arange(len(PATTERN_CLASSES) + 1) - 0.5, cmap.N)
+    ax.pcolormesh(xs, ys, z, cmap=cmap, norm=norm, shading="nearest", rasterized=True)
+    present = sorted(set(cls.astype(int)))
+    return [Patch(color=PATTERN_COLORS[i], label=PATTERN_CLASSES[i]) for i in present]
+
+
+def _mark_points(ax, points):
+    for om, wd in points:
+        ax.plot(om, wd, "o", ms=7, mfc="none", mec="white", mew=2.2)
+        ax.plot(om, wd, "o", ms=7, mfc="none", mec="crimson", mew=1.2)
+        ax.annotate(f"ω={om:g}", (om, wd), xytext=(4, 5), textcoords="offset points",
+                    color="crimson", fontsize=7)
+
+
+def pattern_map(maps: dict[str, pd.DataFrame], points):
+    """Pluck pattern (after the transient) over omega x w_d, one panel per zone."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, len(maps), figsize=(5.2 * len(maps), 4.2), squeeze=False,
+                                 sharey=True)
+        handles = {}
+        for ax, (zone, df) in zip(axes[0], maps.items(), strict=True):
+            for h in _pattern_panel(ax, df, "omega", "w_d"):
+                handles[h.get_label()] = h
+            _mark_points(ax, points)
+            ax.set(title=f"{zone} zone: pluck pattern after pass {_transient(df)}",
+                   xlabel="ω (plectrum frequency / ω_n)")
+            ax.grid(False)
+        axes[0][0].set_ylabel("w_d (overlap)")
+        order = [handles[c] for c in PATTERN_CLASSES if c in handles]
+        fig.legend(handles=order, loc="lower center", ncol=min(len(order), 9), fontsize=7,
+                   bbox_to_anchor=(0.5, -0.06))
+        fig.tight_layout()
+    return fig
+
+
+def _transient(df) -> int:
+    return int(df.attrs.get("transient", 10))
+
+
+def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
+    """Mean power over omega x w_d (log colour), with the optimum omega per w_d (among cells
+    where every pass plucks: white dots)."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, len(maps), figsize=(5.6 * len(maps), 4.2), squeeze=False,
+                                 sharey=True)
+        vals = pd.concat(maps.values())["mean_power"]
+        pos = vals[vals > 0]
+        norm = LogNorm(vmin=max(pos.min(), pos.max() * 1e-4), vmax=pos.max())
+        for ax, (zone, df) in zip(axes[0], maps.items(), strict=True):
+            xs, ys, z = _grid(df, "omega", "w_d", "mean_power")
+            mesh = ax.pcolormesh(xs, ys, np.clip(z, norm.vmin, None), norm=norm,
+                                 cmap="viridis", shading="nearest", rasterized=True)
+            o = optima[optima["zone"] == zone]
+            ax.plot(o["omega_opt"], o["w_d"], ".", color="white", ms=3,
+                    label="optimum ω per w_d (every pass plucks)")
+            _mark_points(ax, points)
+            ax.set(title=f"{zone} zone: mean power", xlabel="ω")
+            ax.grid(False)
+            ax.legend(loc="upper right", fontsize=7, labelcolor="white")
+        axes[0][0].set_ylabel("w_d (overlap)")
+        fig.colorbar(mesh, ax=axes[0].tolist(), label="mean load power (ND)")
+    return fig
+
+
+def optimum_omega(optima_all: pd.DataFrame, optima_every: pd.DataFrame):
+    """The omega that maximises the mean power at each w_d, and that power."""
+    with plt.rc_context(STYLE):
+        fig, (a, b) = plt.subplots(1, 2, figsize=(9.5, 3.6))
+        for i, zone in enumerate(sorted(set(optima_all["zone"]))):
+            c = f"C{i}"
+            for df, ls, what in ((optima_all, "-", "any pattern"),
+                                 (optima_every, "--", "every pass plucks")):
+                d = df[df["zone"] == zone]
+                a.plot(d["w_d"], d["omega_opt"], ls, color=c, label=f"{zone}, {what}")
+                b.plot(d["w_d"], d["mean_power"], ls, color=c, label=f"{zone}, {what}")
+        a.set(xlabel="w_d", ylabel="optimum ω", title="rotation rate of maximum mean power")
+        b.set(xlabel="w_d", ylabel="mean power at the optimum (ND)", yscale="log",
+              title="maximum mean power")
+        a.legend(fontsize=7)
+        fig.tight_layout()
+    return fig
+
+
+def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
+    """Energy per pluck and mean power over rho x theta_e (optimal rho per theta_e), and the
+    Table 1 harvester in SI: mean power over load x rotation speed (optimal load per speed)."""
+    from .design import optimal_rho
+
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(14.5, 4.0))
+        for ax, q, label in ((axes[0], "single_pluck_energy", "energy of one pluck (ND)"),
+                             (axes[1], "mean_power", "mean power, periodic (ND)")):
+            xs, ys, z = _grid(load, "rho", "theta_e", q)
+            m = ax.pcolormesh(xs, ys, z, cmap="magma", shading="nearest", rasterized=True)
+            o = optimal_rho(load, q)
+            ax.plot(o["rho_opt"], o["theta_e"], "c.-", ms=4, label="optimal ρ per θ_e")
+            ax.plot(base["rho"], base["theta_e"], "w*", ms=10, label="baseline")
+            ax.set(xscale="log", yscale="log", xlabel="ρ = 1/(R_load C_p ω_n)",
+                   ylabel="θ_e", title=label)
+            ax.legend(fontsize=7, loc="lower left")
+            ax.grid(False)
+            fig.colorbar(m, ax=ax)
+        ax = axes[2]
+        xs, ys, z = _grid(si, "load_kohm", "rpm", "mean_power_uw")
+        m = ax.pcolormesh(xs, ys, z, cmap="magma", shading="nearest", rasterized=True)
+        idx = si.groupby("rpm")["mean_power_uw"].idxmax()
+        ax.plot(si.loc[idx, "load_kohm"], si.loc[idx, "rpm"], "c.", ms=4,
+                label="optimal load per speed")
+        ax.set(xscale="log", xlabel="load [kΩ]", ylabel="rotation speed [rpm]",
+               title=f"Table 1 harvester, R = {si['radius_mm'].iloc[0]:g} mm, "
+                     f"w_d = {si['overlap_mm'].iloc[0]:g} mm: mean power [µW]")
+        ax.legend(fontsize=7, loc="lower left")
+        ax.grid(False)
+        fig.colorbar(m, ax=ax)
+        fig.tight_layout()
+    return fig
+
+
+def gamma_study(single: pd.DataFrame, gmap: pd.DataFrame, points):
+    """Single plucks against gamma (energy, separation time) and the pattern over gamma x omega."""
+    with plt.rc_context(STYLE):
+        fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.0), gridspec_kw={"width_ratios": [1, 1.4]})
+        a.plot(single["gamma"], single["energy_per_pluck"], "C0.-")
+        a.set(xlabel="γ", ylabel="energy of one pluck (ND)", title="one pluck at the baseline")
+        a2 = a.twinx()
+        a2.plot(single["gamma"], single["separation_time"], "C1.--")
+        a2.set_ylabel("separation time τ_s", color="C1")
+        a2.grid(False)
+        handles = _pattern_panel(b, gmap, "omega", "gamma")
+        for om, _ in points:
+            b.axvline(om, color="crimson", lw=0.8, ls=":")
+        b.set(xlabel="ω", ylabel="γ", title="pluck pattern over ω × γ (w_d of the baseline)")
+        b.grid(False)
+        b.legend(handles=handles, fontsize=6, loc="upper right", ncol=2)
+        fig.tight_layout()
+    return fig
+
+
+def sensitivity(indices: pd.DataFrame):
+    """First- and total-order Sobol indices with bootstrap confidence intervals."""
+    outputs = list(dict.fromkeys(indices["output"]))
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, len(outputs), figsize=(5.2 * len(outputs), 3.6),
+                                 squeeze=False, sharey=True)
+        for ax, q in zip(axes[0], outputs, strict=True):
+            d = indices[indices["output"] == q]
+            x = np.arange(len(d))
+            ax.bar(x - 0.2, d["S1"], 0.4, yerr=d["S1_conf"], capsize=2, label="first order S1")
+            ax.bar(x + 0.2, d["ST"], 0.4, yerr=d["ST_conf"], capsize=2, label="total ST")
+            ax.set_xticks(x, d["input"], rotation=30)
+            ax.set(title=q.replace("_", " "), ylim=(min(0, d["S1"].min() - 0.05), None))
+        axes[0][0].set_ylabel("Sobol index")
+        axes[0][0].legend(fontsize=7)
+        fig.tight_layout()
+    return fig
+
+
+def optimum(table: pd.DataFrame, grid: pd.DataFrame):
+    """Mean power on lines through the optimum (from the brute-force grid), feasible points
+    filled, infeasible hollow; the optimum starred."""
+    opt = table.set_index("design").loc["optimum"]
+    names = ("omega", "w_d", "rho")
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(12, 3.4), sharey=True)
+        for ax, v in zip(axes, names, strict=True):
+            others = [o for o in names if o != v]
+            near = np.ones(len(grid), dtype=bool)
+            for o in others:
+                vals = np.unique(grid[o])
+                c = vals[np.argmin(np.abs(vals - opt[o]))]
+                near &= np.isclose(grid[o], c)
+            d = grid[near].sort_values(v)
+            ax.plot(d[v], d["mean_power"], "-", color="0.6")
+            f = d[d["feasible"]]
+            ax.plot(f[v], f["mean_power"], "o", color="C0", label="feasible")
+            nf = d[~d["feasible"]]
+            ax.plot(nf[v], nf["mean_power"], "o", mfc="none", color="C3", label="infeasible")
+            ax.plot(opt[v], opt["mean_power"], "*", color="gold", mec="k", ms=12,
+                    label="optimum")
+            ax.set(xlabel=v, title=f"{v} through the optimum")
+        axes[0].set_ylabel("mean power (ND)")
+        axes[0].legend(fontsize=7)
+        fig.tight_layout()
+    return fig

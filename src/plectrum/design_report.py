@@ -1,0 +1,139 @@
+"""The report's "Beyond the paper" section: every number read from the design tables."""
+
+from __future__ import annotations
+
+import base64
+import html
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .design import optimal_rho, optimum_per_overlap
+
+
+def _img(path: Path, alt: str) -> str:
+    data = base64.b64encode(Path(path).read_bytes()).decode()
+    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
+
+
+def _fmt(v, digits=4):
+    if isinstance(v, (float, np.floating)):
+        return f"{v:.{digits}g}"
+    return html.escape(str(v))
+
+
+def _table(df: pd.DataFrame) -> str:
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
+    body = "".join("<tr>" + "".join(f"<td>{_fmt(v)}</td>" for v in row) + "</tr>"
+                   for row in df.itertuples(index=False))
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def _cell(df: pd.DataFrame, omega: float, w_d: float) -> pd.Series:
+    """The grid cell nearest to (omega, w_d)."""
+    d = (df["omega"] - omega).abs() / df["omega"].max() + (df["w_d"] - w_d).abs() / df[
+        "w_d"].max()
+    return df.loc[d.idxmin()]
+
+
+def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame,
+             gamma_single: pd.DataFrame, gamma_map: pd.DataFrame, sobol: pd.DataFrame,
+             optimum: pd.DataFrame, grid: pd.DataFrame, points, base: dict) -> list[str]:
+    """The section's statements, one sentence each, numbers from the tables."""
+    out = []
+    t = optimum.set_index("design")
+    o, b = t.loc["optimum"], t.loc["baseline"]
+    feasible_b = "satisfies" if bool(b["feasible"]) else "violates"
+    out.append(
+        f"<b>Best design.</b> Mean power {o['mean_power']:.4g} at ω = {o['omega']:.4g}, "
+        f"w_d = {o['w_d']:.4g}, ρ = {o['rho']:.4g} (pattern: {o['pattern']}, max contact "
+        f"force {o['max_force']:.4g}, max |x| {o['max_displacement']:.4g}), "
+        f"{o['gain_over_baseline']:.3g}× the paper's baseline (ω = {b['omega']:.4g}, "
+        f"w_d = {b['w_d']:.4g}, ρ = {b['rho']:.4g}: mean power {b['mean_power']:.4g}, "
+        f"plucked {int(b['n_plucked'])} of {int(b['revolutions'])} passes; the baseline "
+        f"{feasible_b} the limits).")
+    n_feas = int(grid["feasible"].sum())
+    out.append(
+        f"<b>Grid check.</b> {len(grid)} points around the optimum, {n_feas} feasible; "
+        f"{int(grid['better'].sum())} feasible points beat it by more than 1e-4 relative "
+        f"(largest gain found {grid.loc[grid['feasible'], 'gain_over_optimum'].max():.2g}).")
+    for zone, df in maps.items():
+        every = float((df["pluck_fraction"] == 1.0).mean())
+        best = df.loc[df["mean_power"].idxmax()]
+        counts = df["pattern"].value_counts(normalize=True)
+        top = ", ".join(f"{k} {v:.0%}" for k, v in counts.head(4).items())
+        pts = "; ".join(
+            f"ω = {om:g}, w_d = {wd:g}: {c['pattern']} (plucked {c['plucked_passes'][:20]}"
+            f"{'…' if len(c['plucked_passes']) > 20 else ''})"
+            for om, wd in points for c in [_cell(df, om, wd)])
+        out.append(
+            f"<b>Pluck map, {zone} zone.</b> Every pass plucks in {every:.0%} of the "
+            f"{len(df)} cells (patterns: {top}). Highest mean power {best['mean_power']:.4g} "
+            f"at ω = {best['omega']:.4g}, w_d = {best['w_d']:.4g} ({best['pattern']}). "
+            f"At the paper's points: {pts}.")
+    opt = optimum_per_overlap(pd.concat(maps.values()), every_pass=True)
+    for zone, d in opt.groupby("zone"):
+        out.append(
+            f"<b>Optimum ω per w_d ({zone}, every pass plucking).</b> From "
+            f"{d['omega_opt'].min():.3g} to {d['omega_opt'].max():.3g} (median "
+            f"{d['omega_opt'].median():.3g}).")
+    th0 = load["theta_e"].iloc[(load["theta_e"] - base["theta_e"]).abs().argmin()]
+    r_e = optimal_rho(load, "single_pluck_energy")
+    r_p = optimal_rho(load, "mean_power")
+    re0 = r_e.loc[r_e["theta_e"] == th0].iloc[0]
+    rp0 = r_p.loc[r_p["theta_e"] == th0].iloc[0]
+    out.append(
+        f"<b>Load and coupling.</b> At θ_e = {th0:.3g} the energy of one pluck peaks at "
+        f"ρ = {re0['rho_opt']:.3g} ({re0['single_pluck_energy']:.4g}) and the mean power at "
+        f"ρ = {rp0['rho_opt']:.3g} ({rp0['mean_power']:.4g}); the baseline ρ is "
+        f"{base['rho']:g}. Over θ_e {load['theta_e'].min():.3g}–{load['theta_e'].max():.3g} "
+        f"the optimal ρ for the energy runs from {r_e['rho_opt'].min():.3g} to "
+        f"{r_e['rho_opt'].max():.3g}.")
+    s = si.loc[si["mean_power_uw"].idxmax()]
+    out.append(
+        f"<b>Table 1 harvester (SI).</b> With R = {s['radius_mm']:g} mm and overlap "
+        f"{s['overlap_mm']:g} mm the mean power peaks at {s['mean_power_uw']:.4g} µW for a "
+        f"{s['load_kohm']:.3g} kΩ load at {s['rpm']:.4g} rpm ({s['pattern']}).")
+    g0, g1 = gamma_single.iloc[0], gamma_single.iloc[-1]
+    ref = gamma_map[gamma_map["gamma"] == gamma_map["gamma"].min()].set_index("omega")
+    top = gamma_map[gamma_map["gamma"] == gamma_map["gamma"].max()].set_index("omega")
+    changed = float((ref["pattern"] != top.loc[ref.index, "pattern"]).mean())
+    out.append(
+        f"<b>Nonlinearity.</b> From γ = {g0['gamma']:g} to {g1['gamma']:g} the energy of one "
+        f"pluck goes from {g0['energy_per_pluck']:.4g} to {g1['energy_per_pluck']:.4g} and the "
+        f"separation time from {g0['separation_time']:.4g} to {g1['separation_time']:.4g}; "
+        f"the pluck pattern differs from γ = 0 at {changed:.0%} of the ω values at "
+        f"γ = {g1['gamma']:g}.")
+    for q, d in sobol.groupby("output", sort=False):
+        d = d.sort_values("ST", ascending=False)
+        top = ", ".join(f"{r.input} (ST {r.ST:.2f} ± {r.ST_conf:.2f}, S1 {r.S1:.2f})"
+                        for r in d.head(3).itertuples())
+        dummy = d[d["input"] == "dummy"]
+        dtxt = (f"; the dummy input gets ST {dummy['ST'].iloc[0]:.3f}" if len(dummy) else "")
+        out.append(f"<b>Sensitivity of {q.replace('_', ' ')}.</b> Largest total indices: "
+                   f"{top}{dtxt}.")
+    return out
+
+
+def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, points,
+                 base: dict, figures: dict, captions: dict) -> str:
+    """The "Beyond the paper" HTML section (figures embedded as data URIs)."""
+    parts = ["<h2 id='beyond-the-paper'>Beyond the paper: design maps</h2>",
+             "<p>Periodic plucking from rest over the design space (plectrum.design). Mean "
+             "power = harvested load energy ∫(ρ/θ_e) y² dt over the elapsed time; "
+             "efficiency = harvested energy / work done by the plectrum.</p><ul>"]
+    parts += [f"<li>{s}</li>" for s in findings(maps, load, si, gamma_single, gamma_map,
+                                                sobol, optimum, grid, points, base)]
+    parts.append("</ul>")
+    parts.append("<h3>Best design, differential evolution and baseline</h3>")
+    cols = ["design", "omega", "w_d", "rho", "mean_power", "gain_over_baseline",
+            "pluck_fraction", "pattern", "max_force", "max_displacement", "efficiency",
+            "feasible"]
+    parts.append(_table(optimum[cols]))
+    parts.append("<h3>Sobol indices</h3>")
+    parts.append(_table(sobol))
+    for name, path in figures.items():
+        parts.append(f"<figure id='{name}'>{_img(path, name)}<figcaption>"
+                     f"{html.escape(captions.get(name, ''))}</figcaption></figure>")
+    return "\n".join(parts)

@@ -1,0 +1,184 @@
+# Beyond the paper (issue 13): design maps over omega x w_d, load and coupling, nonlinearity,
+# Sobol sensitivity and a constrained best design. Every grid map is split into
+# config["design"]["chunks"] jobs and gathered (byte-identical for any number of chunks).
+DESIGN = config["design"]
+DESIGN_DIR = "results/tables/design"
+DESIGN_CODE = NUMERICS + code_hash("design")
+DESIGN_GRIDS = {"map": DESIGN["zones"], "load": DESIGN["zones"][:1],
+                "gamma": DESIGN["zones"][:1]}
+DESIGN_MAPS = [f"{DESIGN_DIR}/{s}_{z}.parquet" for s, zs in DESIGN_GRIDS.items() for z in zs]
+DESIGN_FIGURES = ["design_pattern_map", "design_power_map", "design_optimum_omega",
+                  "design_load", "design_gamma", "design_sensitivity", "design_optimum"]
+DESIGN_TABLES = {
+    "maps": DESIGN_MAPS,
+    "si": f"{DESIGN_DIR}/si_load_speed.csv",
+    "gamma_single": f"{DESIGN_DIR}/gamma_single.csv",
+    "sobol": f"{DESIGN_DIR}/sobol_indices.csv",
+    "optimum": f"{DESIGN_DIR}/optimum.csv",
+    "optimum_grid": f"{DESIGN_DIR}/optimum_grid.csv",
+}
+DESIGN_SECTION = "results/report/design_section.html"
+
+
+def design_grid(study):
+    """The study's grid spec (axes from config, first outer) for plectrum.design.grid_map."""
+    if study == "map":
+        c = DESIGN["map"]
+        return {"axes": {"omega": c["omega"], "w_d": c["w_d"]}, "revolutions": c["revolutions"],
+                "method": DESIGN["method"], "single_t_end": None}
+    if study == "load":
+        c = DESIGN["load"]
+        return {"axes": {"rho": c["rho"], "theta_e": c["theta_e"]},
+                "revolutions": c["revolutions"], "method": DESIGN["method"],
+                "single_t_end": c["t_single"]}
+    c = DESIGN["gamma"]
+    return {"axes": {"gamma": c["gammas"], "omega": c["omega"]},
+            "revolutions": c["revolutions"], "method": "taylor", "single_t_end": None}
+
+
+rule design_chunk:
+    """One chunk of a grid map: periodic plucking from rest, one row per cell."""
+    input:
+        WARMUP,
+    output:
+        f"{DESIGN_DIR}/chunks/{{study}}_{{zone}}/{{chunk}}.parquet",
+    log:
+        f"{LOGS}/design/{{study}}_{{zone}}_{{chunk}}.log",
+    benchmark:
+        "results/benchmarks/design/{study}_{zone}_{chunk}.tsv"
+    wildcard_constraints:
+        study="map|load|gamma",
+        zone="rising|symmetric",
+        chunk=r"\d+",
+    params:
+        code=DESIGN_CODE,
+        base=baseline(),
+        grid=lambda w: design_grid(w.study),
+        n_chunks=DESIGN["chunks"],
+        dt_sample=DESIGN["dt_sample"],
+        transient=DESIGN["transient"],
+        solver=solver(),
+    script:
+        "../scripts/design_chunk.py"
+
+
+rule design_gather:
+    """All chunks of one map, in order, as one table with its provenance."""
+    input:
+        lambda w: expand(f"{DESIGN_DIR}/chunks/{w.study}_{w.zone}/{{c}}.parquet",
+                         c=range(DESIGN["chunks"])),
+    output:
+        f"{DESIGN_DIR}/{{study}}_{{zone}}.parquet",
+    log:
+        f"{LOGS}/design/gather_{{study}}_{{zone}}.log",
+    wildcard_constraints:
+        study="map|load|gamma",
+        zone="rising|symmetric",
+    params:
+        code=DESIGN_CODE,
+    script:
+        "../scripts/design_gather.py"
+
+
+rule design_studies:
+    """The small studies: SI load x speed, single plucks against gamma (one job each)."""
+    input:
+        WARMUP,
+    output:
+        f"{DESIGN_DIR}/{{study}}.csv",
+    log:
+        f"{LOGS}/design/{{study}}.log",
+    benchmark:
+        "results/benchmarks/design/{study}.tsv"
+    wildcard_constraints:
+        study="si_load_speed|gamma_single",
+    params:
+        code=DESIGN_CODE,
+        base=baseline(),
+        design=DESIGN,
+        solver=solver(),
+    script:
+        "../scripts/design_studies.py"
+
+
+rule design_sensitivity:
+    """Sobol first- and total-order indices (SALib) with bootstrap confidence intervals."""
+    input:
+        WARMUP,
+    output:
+        indices=DESIGN_TABLES["sobol"],
+        samples=f"{DESIGN_DIR}/sobol_samples.parquet",
+    log:
+        f"{LOGS}/design/sensitivity.log",
+    benchmark:
+        "results/benchmarks/design/sensitivity.tsv"
+    params:
+        code=DESIGN_CODE,
+        base=baseline(),
+        design=DESIGN,
+        solver=solver(),
+    script:
+        "../scripts/design_sensitivity.py"
+
+
+rule design_optimum:
+    """Best design under the limits (differential evolution + polish) and its grid check."""
+    input:
+        WARMUP,
+    output:
+        optimum=DESIGN_TABLES["optimum"],
+        grid=DESIGN_TABLES["optimum_grid"],
+    log:
+        f"{LOGS}/design/optimum.log",
+    benchmark:
+        "results/benchmarks/design/optimum.tsv"
+    params:
+        code=DESIGN_CODE,
+        base=baseline(),
+        design=DESIGN,
+        solver=solver(),
+    script:
+        "../scripts/design_optimum.py"
+
+
+rule design_figures:
+    """Every design figure from the tables (no simulation)."""
+    input:
+        **DESIGN_TABLES,
+    output:
+        **{f: report(f"results/figures/{f}.png", caption=f"../report/{f}.rst",
+                     category="Beyond the paper") for f in DESIGN_FIGURES},
+        pdf=expand("results/figures/{f}.pdf", f=DESIGN_FIGURES),
+    log:
+        f"{LOGS}/design/figures.log",
+    params:
+        code=PLOTTING + code_hash("design_plots"),
+        design=DESIGN,
+        base=baseline(),
+    script:
+        "../scripts/design_figures.py"
+
+
+rule design_section:
+    """The report's "Beyond the paper" section (HTML fragment, figures embedded)."""
+    input:
+        **DESIGN_TABLES,
+        figures=expand("results/figures/{f}.png", f=DESIGN_FIGURES),
+    output:
+        DESIGN_SECTION,
+    log:
+        f"{LOGS}/design/section.log",
+    params:
+        code=code_hash("design_report", "tables"),
+        design=DESIGN,
+        base=baseline(),
+        captions=CAPTIONS,
+    script:
+        "../scripts/design_section.py"
+
+
+rule design:
+    """`snakemake design`: every design table, figure and the report section."""
+    input:
+        expand("results/figures/{f}.{ext}", f=DESIGN_FIGURES, ext=["png", "pdf"]),
+        DESIGN_SECTION,
