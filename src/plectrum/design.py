@@ -167,10 +167,11 @@ def pattern_period(plucked) -> int:
 
 
 def classify_pattern(plucked, transient: int = TRANSIENT) -> str:
-    """The pattern of the passes after ``transient`` (at most half the passes are skipped, so
-    short runs still get a pattern): every, every 2nd, ..., 'm in k', irregular, none."""
+    """The pattern of the passes after ``transient`` (at most a third of the passes are
+    skipped, so short runs still get a pattern): every, every 2nd, ..., 'm in k', irregular,
+    none."""
     seq = np.asarray(plucked, dtype=bool)
-    seq = seq[min(int(transient), seq.size // 2):]
+    seq = seq[_skip(seq.size, transient):]
     k = pattern_period(seq)
     if k == 0:
         return "none"
@@ -184,9 +185,13 @@ def classify_pattern(plucked, transient: int = TRANSIENT) -> str:
     return f"{m} in {k}"
 
 
+def _skip(n: int, transient: int) -> int:
+    return min(int(transient), n // 3)
+
+
 def _tail_period(plucked, transient: int = TRANSIENT) -> int:
     seq = np.asarray(plucked, dtype=bool)
-    return pattern_period(seq[min(int(transient), seq.size // 2):])
+    return pattern_period(seq[_skip(seq.size, transient):])
 
 
 # --- the pluck map ---------------------------------------------------------------------------
@@ -454,6 +459,7 @@ def sobol_indices(base: Parameters, ranges: Mapping, n_base: int = 1024, revolut
 
 DESIGN_VARS = ("omega", "w_d", "rho")
 GRID_REL_TOL = 1e-4
+MAX_STEP = 0.2
 
 
 def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: int,
@@ -482,28 +488,32 @@ def _score(df: pd.DataFrame) -> np.ndarray:
 def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
                    revolutions: int = 30, zone: str = "rising", step: float = 0.01,
                    min_step: float = 1e-4, max_iter: int = 150, **kw) -> tuple[np.ndarray, int]:
-    """Deterministic compass search from x0 (relative steps of each coordinate, halved when no
-    neighbour improves): the polish after differential evolution, since the power landscape
-    has edges (where a pass stops plucking) that gradient polishers cannot handle. Each
-    iteration evaluates the 2 x 3 neighbours as one batch. Returns (x, evaluations)."""
+    """Deterministic pattern search from x0: each iteration evaluates, as one batch, the 26
+    neighbours x * (1 + h d), d in {-1, 0, 1}^3 without 0, moves to the best if it improves
+    (and doubles h, up to MAX_STEP) and halves h otherwise; when h falls below ``min_step``
+    after a round that moved, it starts again at ``step``, so the result beats all its
+    neighbours at every scale
+    step, step/2, ..., min_step (the polish after differential evolution: the power landscape
+    has edges where a pass stops plucking, which gradient polishers cannot handle).
+    Returns (x, evaluations)."""
     lo = np.array([float(bounds[k][0]) for k in DESIGN_VARS])
     hi = np.array([float(bounds[k][1]) for k in DESIGN_VARS])
+    dirs = np.array([d for d in np.ndindex(3, 3, 3) if d != (1, 1, 1)], dtype=float) - 1.0
     x = np.clip(np.asarray(x0, dtype=np.float64), lo, hi)
     f = _score(design_table(base, x[None, :], limits, revolutions, zone, **kw))[0]
-    nfev, h = 1, float(step)
+    nfev, h, moved = 1, float(step), False
     for _ in range(int(max_iter)):
         if h < min_step:
-            break
-        cand = np.repeat(x[None, :], 2 * len(x), axis=0)
-        for j in range(len(x)):
-            cand[2 * j, j] *= 1.0 + h
-            cand[2 * j + 1, j] *= 1.0 - h
-        cand = np.clip(cand, lo, hi)
+            if not moved:
+                break
+            h, moved = float(step), False
+        cand = np.clip(x[None, :] * (1.0 + h * dirs), lo, hi)
         scores = _score(design_table(base, cand, limits, revolutions, zone, **kw))
         nfev += len(cand)
         k = int(np.argmin(scores))
         if scores[k] < f:
-            x, f = cand[k], scores[k]
+            x, f, moved = cand[k], scores[k], True
+            h = min(2.0 * h, MAX_STEP)  # a walk along a ridge speeds up
         else:
             h *= 0.5
     return x, nfev
@@ -511,7 +521,8 @@ def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
 
 def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions: int = 30,
                 zone: str = "rising", seed: int = 1, popsize: int = 15, maxiter: int = 40,
-                tol: float = 1e-6, polish_step: float = 0.01, **kw) -> dict:
+                tol: float = 1e-6, polish_step: float = 0.01, polish_iter: int = 150,
+                polish_min_step: float = 1e-4, **kw) -> dict:
     """Maximise the mean power over (omega, w_d, rho) within ``bounds`` subject to ``limits``
     with scipy's differential evolution (seeded, deterministic: the population is evaluated as
     one batch per generation through simulate_cells, ``updating='deferred'``), then polish with
@@ -532,7 +543,8 @@ def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions:
                                  maxiter=int(maxiter), tol=tol, polish=False,
                                  vectorized=True, updating="deferred", init="sobol")
     x, n_polish = pattern_search(base, res.x, bounds, limits, revolutions, zone,
-                                 step=polish_step, **kw)
+                                 step=polish_step, max_iter=polish_iter,
+                                 min_step=polish_min_step, **kw)
     X = np.array([x, res.x, [base.omega, base.w_d, base.rho]])
     rows = design_table(base, X, limits, revolutions, zone, **kw)
     return {"optimum": rows.iloc[0], "de": rows.iloc[1], "baseline": rows.iloc[2],
