@@ -107,8 +107,8 @@ design:              # beyond the paper (issue 13): design maps, load, gamma, se
     rpm: {min: 100.0, max: 4500.0, n: 60}
     revolutions: 30
   gamma:             # nonlinearity (taylor): gamma x omega at the baseline w_d
-    gammas: {min: 0.0, max: 0.1, n: 41}
-    omega: {min: 0.005, max: 0.3, n: 120}
+    gammas: {min: 0.0, max: 0.1, n: 21}
+    omega: {min: 0.005, max: 0.3, n: 100}
     revolutions: 30
     t_single: 2000.0
   sensitivity:       # Sobol (SALib), uniform inputs; v_p through omega at the baseline R
