@@ -79,7 +79,10 @@ def pattern_map(maps: dict[str, pd.DataFrame], points):
 
 
 def _transient(df) -> int:
-    return int(df.attrs.get("transient", 10))
+    """Passes skipped before the pattern is read (design.classify_pattern's rule)."""
+    from .design import _skip
+
+    return _skip(int(df["revolutions"].iloc[0]), int(df.attrs.get("transient", 10)))
 
 
 def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):

@@ -129,5 +129,150 @@ properties:
       laplace_speed: {$ref: "#/definitions/positive"}
     required: [rms_windows, zone_cases, speeds, overlap_speeds, laplace_speed]
   claims: {type: string}
+  design:             # beyond the paper (issue 13); self-contained, owned by plectrum.design
+    $defs:
+      design_revolutions: {type: integer, minimum: 1, maximum: 100000}
+      design_range:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, minimum: 0, maximum: 1.0e+6}
+      design_axis:
+        oneOf:
+          - type: object
+            additionalProperties: false
+            properties:
+              min: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+              max: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+              n: {type: integer, minimum: 1, maximum: 100000}
+              log: {type: boolean}
+            required: [min, max, n]
+          - type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      design_axis_from_zero:
+        oneOf:
+          - type: object
+            additionalProperties: false
+            properties:
+              min: {type: number, minimum: 0, maximum: 1.0e+6}
+              max: {type: number, minimum: 0, maximum: 1.0e+6}
+              n: {type: integer, minimum: 1, maximum: 100000}
+              log: {type: boolean}
+            required: [min, max, n]
+          - type: array
+            minItems: 1
+            items: {type: number, minimum: 0, maximum: 1.0e+6}
+    type: object
+    additionalProperties: false
+    properties:
+      method: {enum: [rk, taylor]}
+      dt_sample: {type: number, exclusiveMinimum: 0, maximum: 1}
+      chunks: {type: integer, minimum: 1, maximum: 10000}
+      zones:
+        type: array
+        minItems: 1
+        maxItems: 2
+        uniqueItems: true
+        items: {enum: [rising, symmetric]}
+      transient: {type: integer, minimum: 0, maximum: 1000}
+      map:
+        type: object
+        additionalProperties: false
+        properties:
+          omega: {$ref: "#/properties/design/$defs/design_axis"}
+          w_d: {$ref: "#/properties/design/$defs/design_axis"}
+          revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+        required: [omega, w_d, revolutions]
+      paper_points:
+        type: array
+        items:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      load:
+        type: object
+        additionalProperties: false
+        properties:
+          rho: {$ref: "#/properties/design/$defs/design_axis"}
+          theta_e: {$ref: "#/properties/design/$defs/design_axis"}
+          revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+          t_single: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+        required: [rho, theta_e, revolutions, t_single]
+      si:
+        type: object
+        additionalProperties: false
+        properties:
+          table: {enum: ["1", "A1"]}
+          loads_kohm: {$ref: "#/properties/design/$defs/design_axis"}
+          rpm: {$ref: "#/properties/design/$defs/design_axis"}
+          revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+        required: [table, loads_kohm, rpm, revolutions]
+      gamma:
+        type: object
+        additionalProperties: false
+        properties:
+          gammas: {$ref: "#/properties/design/$defs/design_axis_from_zero"}
+          omega: {$ref: "#/properties/design/$defs/design_axis"}
+          revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+          t_single: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+        required: [gammas, omega, revolutions, t_single]
+      sensitivity:
+        type: object
+        additionalProperties: false
+        properties:
+          n_base: {type: integer, minimum: 2, maximum: 1048576}
+          revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+          seed: {type: integer, minimum: 0, maximum: 4294967295}
+          num_resamples: {type: integer, minimum: 1, maximum: 100000}
+          conf_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          ranges:
+            type: object
+            additionalProperties: false
+            properties:
+              eta: {$ref: "#/properties/design/$defs/design_range"}
+              kappa: {$ref: "#/properties/design/$defs/design_range"}
+              w_d: {$ref: "#/properties/design/$defs/design_range"}
+              v_p: {$ref: "#/properties/design/$defs/design_range"}
+              rho: {$ref: "#/properties/design/$defs/design_range"}
+              theta_e: {$ref: "#/properties/design/$defs/design_range"}
+              gamma: {$ref: "#/properties/design/$defs/design_range"}
+            minProperties: 1
+        required: [n_base, revolutions, seed, num_resamples, conf_level, ranges]
+      optimum:
+        type: object
+        additionalProperties: false
+        properties:
+          bounds:
+            type: object
+            additionalProperties: false
+            properties:
+              omega: {$ref: "#/properties/design/$defs/design_range"}
+              w_d: {$ref: "#/properties/design/$defs/design_range"}
+              rho: {$ref: "#/properties/design/$defs/design_range"}
+            required: [omega, w_d, rho]
+          limits:
+            type: object
+            additionalProperties: false
+            properties:
+              max_force: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+              max_displacement: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+            required: [max_force, max_displacement]
+          revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+          seed: {type: integer, minimum: 0, maximum: 4294967295}
+          popsize: {type: integer, minimum: 1, maximum: 1000}
+          maxiter: {type: integer, minimum: 0, maximum: 100000}
+          polish_step: {type: number, exclusiveMinimum: 0, maximum: 0.2}
+          grid:
+            type: object
+            additionalProperties: false
+            properties:
+              rel_width: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+              n: {type: integer, minimum: 2, maximum: 50}
+            required: [rel_width, n]
+        required: [bounds, limits, revolutions, seed, popsize, maxiter, polish_step, grid]
+    required: [method, dt_sample, chunks, zones, transient, map, paper_points, load, si,
+               gamma, sensitivity, optimum]
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
            error_study, parameters, appendix_b, errata, claims]
