@@ -20,20 +20,18 @@ DESIGN_TABLES = {
 DESIGN_SECTION = "results/report/design_section.html"
 
 
-def design_grid(study):
-    """The study's grid spec (axes from config, first outer) for plectrum.design.grid_map."""
-    if study == "map":
-        c = DESIGN["map"]
-        return {"axes": {"omega": c["omega"], "w_d": c["w_d"]}, "revolutions": c["revolutions"],
-                "method": DESIGN["method"], "single_t_end": None}
-    if study == "load":
-        c = DESIGN["load"]
-        return {"axes": {"rho": c["rho"], "theta_e": c["theta_e"]},
-                "revolutions": c["revolutions"], "method": DESIGN["method"],
-                "single_t_end": c["t_single"]}
-    c = DESIGN["gamma"]
-    return {"axes": {"gamma": c["gammas"], "omega": c["omega"]},
-            "revolutions": c["revolutions"], "method": "taylor", "single_t_end": None}
+# each grid study's spec (axes from config, first outer) for plectrum.design.grid_map
+DESIGN_GRID_SPECS = {
+    "map": {"axes": {"omega": DESIGN["map"]["omega"], "w_d": DESIGN["map"]["w_d"]},
+            "revolutions": DESIGN["map"]["revolutions"], "method": DESIGN["method"],
+            "single_t_end": None},
+    "load": {"axes": {"rho": DESIGN["load"]["rho"], "theta_e": DESIGN["load"]["theta_e"]},
+             "revolutions": DESIGN["load"]["revolutions"], "method": DESIGN["method"],
+             "single_t_end": DESIGN["load"]["t_single"]},
+    "gamma": {"axes": {"gamma": DESIGN["gamma"]["gammas"], "omega": DESIGN["gamma"]["omega"]},
+              "revolutions": DESIGN["gamma"]["revolutions"], "method": "taylor",
+              "single_t_end": None},
+}
 
 
 rule design_chunk:
@@ -53,7 +51,7 @@ rule design_chunk:
     params:
         code=DESIGN_CODE,
         base=baseline(),
-        grid=lambda w: design_grid(w.study),
+        grid=lambda w: DESIGN_GRID_SPECS[w.study],
         n_chunks=DESIGN["chunks"],
         dt_sample=DESIGN["dt_sample"],
         transient=DESIGN["transient"],
