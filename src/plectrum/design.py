@@ -530,13 +530,16 @@ def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions:
 
     Infeasible designs score their constraint violation (> 0), feasible ones -mean_power (< 0),
     so any feasible design beats any infeasible one. Returns the optimum's row, the baseline's
-    row (base's omega, w_d, rho), the DE result before polishing and the evaluation counts.
+    row (base's omega, w_d, rho), the DE result before polishing and the evaluation counts
+    (``nfev``: designs DE evaluated, ``polish_nfev``: designs the polish evaluated).
     """
     from scipy.optimize import differential_evolution
 
     b = [tuple(float(v) for v in bounds[k]) for k in DESIGN_VARS]
+    n_cells = [0]
 
     def objective(X):  # X: (3, S), scipy's vectorized layout
+        n_cells[0] += X.shape[1]
         return _score(design_table(base, X.T, limits, revolutions, zone, **kw))
 
     res = differential_evolution(objective, b, seed=int(seed), popsize=int(popsize),
@@ -548,7 +551,7 @@ def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions:
     X = np.array([x, res.x, [base.omega, base.w_d, base.rho]])
     rows = design_table(base, X, limits, revolutions, zone, **kw)
     return {"optimum": rows.iloc[0], "de": rows.iloc[1], "baseline": rows.iloc[2],
-            "nfev": int(res.nfev), "nit": int(res.nit), "polish_nfev": n_polish,
+            "nfev": n_cells[0], "nit": int(res.nit), "polish_nfev": n_polish,
             "message": str(res.message)}
 
 
