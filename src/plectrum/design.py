@@ -284,6 +284,17 @@ def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str =
     return grid_map(params, {"omega": omega, "w_d": w_d}, revolutions, zone, **kw)
 
 
+def point_table(base: Parameters, points, revolutions: int = 30, zones=("rising",),
+                **kw) -> pd.DataFrame:
+    """Map rows at given (omega, w_d) points (not a grid), for each zone: e.g. the paper's
+    rotation rates exactly, which a map grid need not contain."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    cells = {"omega": pts[:, 0], "w_d": pts[:, 1]}
+    transient = kw.pop("transient", TRANSIENT)
+    return pd.concat([cells_table(simulate_cells(base, cells, revolutions, z, **kw), cells, z,
+                                  transient) for z in zones], ignore_index=True)
+
+
 def gather(chunks) -> pd.DataFrame:
     """The chunk tables of one map, in chunk order, as one table (fresh row index)."""
     return pd.concat(list(chunks), ignore_index=True)

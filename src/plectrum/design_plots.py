@@ -50,11 +50,13 @@ def _pattern_panel(ax, df, x, y):
 
 
 def _mark_points(ax, points):
-    for om, wd in points:
+    for i, (om, wd) in enumerate(points):
         ax.plot(om, wd, "o", ms=7, mfc="none", mec="white", mew=2.2)
         ax.plot(om, wd, "o", ms=7, mfc="none", mec="crimson", mew=1.2)
-        ax.annotate(f"ω={om:g}", (om, wd), xytext=(4, 5), textcoords="offset points",
-                    color="crimson", fontsize=7)
+        ax.annotate(f"ω={om:g}", (om, wd), xytext=(3, 7 if i % 2 == 0 else -13),
+                    textcoords="offset points", color="crimson", fontsize=7,
+                    bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none",
+                          "alpha": 0.7})
 
 
 def pattern_map(maps: dict[str, pd.DataFrame], points):

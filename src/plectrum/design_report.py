@@ -37,23 +37,52 @@ def _cell(df: pd.DataFrame, omega: float, w_d: float) -> pd.Series:
     return df.loc[d.idxmin()]
 
 
+def _passes(s: str, n: int = 8) -> str:
+    p = s.split(",") if s else []
+    return ",".join(p[:n]) + ("…" if len(p) > n else "") if p else "none"
+
+
+def _violations(row, limits: dict) -> str:
+    bad = []
+    if row["pluck_fraction"] < 1.0:
+        bad.append(f"plucks {int(row['n_plucked'])} of {int(row['revolutions'])} passes")
+    if limits and row["max_force"] > limits["max_force"]:
+        bad.append(f"max force {row['max_force']:.4g} > {limits['max_force']:g}")
+    if limits and row["max_displacement"] > limits["max_displacement"]:
+        bad.append(f"max |x| {row['max_displacement']:.4g} > {limits['max_displacement']:g}")
+    return "satisfies the limits" if not bad else "is infeasible: " + "; ".join(bad)
+
+
 def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame,
              gamma_single: pd.DataFrame, gamma_map: pd.DataFrame, sobol: pd.DataFrame,
-             optimum: pd.DataFrame, grid: pd.DataFrame, points, base: dict) -> list[str]:
+             optimum: pd.DataFrame, grid: pd.DataFrame, points, base: dict,
+             paper_points: pd.DataFrame | None = None, limits: dict | None = None
+             ) -> list[str]:
     """The section's statements, one sentence each, numbers from the tables."""
     out = []
     t = optimum.set_index("design")
     o, b = t.loc["optimum"], t.loc["baseline"]
-    feasible_b = "satisfies" if bool(b["feasible"]) else "violates"
+    feasible_b = _violations(b, limits or {})
     out.append(
         f"<b>Best design.</b> Mean power {o['mean_power']:.4g} at ω = {o['omega']:.4g}, "
         f"w_d = {o['w_d']:.4g}, ρ = {o['rho']:.4g} (pattern: {o['pattern']}, max contact "
         f"force {o['max_force']:.4g}, max |x| {o['max_displacement']:.4g}), "
         f"{o['gain_over_baseline']:.3g}× the paper's baseline (ω = {b['omega']:.4g}, "
         f"w_d = {b['w_d']:.4g}, ρ = {b['rho']:.4g}: mean power {b['mean_power']:.4g}, "
-        f"plucked {int(b['n_plucked'])} of {int(b['revolutions'])} passes; the baseline "
-        f"{feasible_b} the limits).")
+        f"the baseline {feasible_b}).")
     n_feas = int(grid["feasible"].sum())
+    om = grid["omega"].to_numpy()
+    line = grid[np.isclose(grid["w_d"], o["w_d"], rtol=1e-9) & np.isclose(
+        grid["rho"], o["rho"], rtol=1e-9)] if len(grid) else grid
+    if len(line) > 1:
+        side = line[~np.isclose(line["omega"], o["omega"], rtol=1e-9)]
+        out.append(
+            f"<b>A narrow optimum.</b> On the grid line through it, ω within "
+            f"±{(om.max() / o['omega'] - 1):.1%} of the optimum gives at most "
+            f"{side['mean_power'].max() / o['mean_power']:.0%} of its power "
+            f"({int((~side['feasible']).sum())} of {len(side)} such points infeasible): the "
+            f"optimum is a narrow window of ω where every pass meets the beam in phase; w_d and "
+            f"ρ matter little near it.")
     out.append(
         f"<b>Grid check.</b> {len(grid)} points around the optimum, {n_feas} feasible; "
         f"{int(grid['better'].sum())} feasible points beat it by more than 1e-4 relative "
@@ -63,15 +92,24 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
         best = df.loc[df["mean_power"].idxmax()]
         counts = df["pattern"].value_counts(normalize=True)
         top = ", ".join(f"{k} {v:.0%}" for k, v in counts.head(4).items())
-        pts = "; ".join(
-            f"ω = {om:g}, w_d = {wd:g}: {c['pattern']} (plucked {c['plucked_passes'][:20]}"
-            f"{'…' if len(c['plucked_passes']) > 20 else ''})"
-            for om, wd in points for c in [_cell(df, om, wd)])
+        pts = []
+        for om, wd in points:
+            c = _cell(df, om, wd)
+            txt = f"nearest cell ω = {c['omega']:.4g}: {c['pattern']}"
+            if paper_points is not None:
+                e = paper_points[(paper_points["zone"] == zone)
+                                 & np.isclose(paper_points["omega"], om)
+                                 & np.isclose(paper_points["w_d"], wd)]
+                if len(e):
+                    e = e.iloc[0]
+                    txt = (f"{e['pattern']}, passes {_passes(e['plucked_passes'])}; " + txt)
+            pts.append(f"ω = {om:g}, w_d = {wd:g}: {txt}")
         out.append(
             f"<b>Pluck map, {zone} zone.</b> Every pass plucks in {every:.0%} of the "
             f"{len(df)} cells (patterns: {top}). Highest mean power {best['mean_power']:.4g} "
-            f"at ω = {best['omega']:.4g}, w_d = {best['w_d']:.4g} ({best['pattern']}). "
-            f"At the paper's points: {pts}.")
+            f"at ω = {best['omega']:.4g}, w_d = {best['w_d']:.4g} ({best['pattern']}; max |x| "
+            f"{best['max_displacement']:.4g}, max force {best['max_force']:.4g}). At the "
+            f"paper's points: {'; '.join(pts)}.")
     opt = optimum_per_overlap(pd.concat(maps.values()), every_pass=True)
     for zone, d in opt.groupby("zone"):
         out.append(
@@ -117,20 +155,28 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
 
 
 def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, points,
-                 base: dict, figures: dict, captions: dict) -> str:
+                 base: dict, figures: dict, captions: dict, paper_points=None,
+                 limits: dict | None = None) -> str:
     """The "Beyond the paper" HTML section (figures embedded as data URIs)."""
     parts = ["<h2 id='beyond-the-paper'>Beyond the paper: design maps</h2>",
              "<p>Periodic plucking from rest over the design space (plectrum.design). Mean "
              "power = harvested load energy ∫(ρ/θ_e) y² dt over the elapsed time; "
              "efficiency = harvested energy / work done by the plectrum.</p><ul>"]
     parts += [f"<li>{s}</li>" for s in findings(maps, load, si, gamma_single, gamma_map,
-                                                sobol, optimum, grid, points, base)]
+                                                sobol, optimum, grid, points, base,
+                                                paper_points, limits)]
     parts.append("</ul>")
     parts.append("<h3>Best design, differential evolution and baseline</h3>")
     cols = ["design", "omega", "w_d", "rho", "mean_power", "gain_over_baseline",
             "pluck_fraction", "pattern", "max_force", "max_displacement", "efficiency",
             "feasible"]
     parts.append(_table(optimum[cols]))
+    if paper_points is not None:
+        parts.append("<h3>The paper's rotation rates, exactly (30 passes from rest)</h3>")
+        pp = paper_points.assign(plucked_passes=paper_points["plucked_passes"].map(_passes))
+        parts.append(_table(pp[["zone", "omega", "w_d", "plucked_passes", "pattern",
+                                "pluck_fraction", "mean_power", "max_force",
+                                "max_displacement"]]))
     parts.append("<h3>Sobol indices</h3>")
     parts.append(_table(sobol))
     for name, path in figures.items():

@@ -13,6 +13,7 @@ DESIGN_TABLES = {
     "maps": DESIGN_MAPS,
     "si": f"{DESIGN_DIR}/si_load_speed.csv",
     "gamma_single": f"{DESIGN_DIR}/gamma_single.csv",
+    "paper_points": f"{DESIGN_DIR}/paper_points.csv",
     "sobol": f"{DESIGN_DIR}/sobol_indices.csv",
     "optimum": f"{DESIGN_DIR}/optimum.csv",
     "optimum_grid": f"{DESIGN_DIR}/optimum_grid.csv",
@@ -79,7 +80,7 @@ rule design_gather:
 
 
 rule design_studies:
-    """The small studies: SI load x speed, single plucks against gamma (one job each)."""
+    """The small studies: SI load x speed, single plucks against gamma, the paper's points."""
     input:
         WARMUP,
     output:
@@ -89,7 +90,7 @@ rule design_studies:
     benchmark:
         "results/benchmarks/design/{study}.tsv"
     wildcard_constraints:
-        study="si_load_speed|gamma_single",
+        study="si_load_speed|gamma_single|paper_points",
     params:
         code=DESIGN_CODE,
         base=baseline(),

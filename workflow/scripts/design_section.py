@@ -21,6 +21,7 @@ page = design_report.section_html(
     maps, load, read_table(sm.input.si)[0], read_table(sm.input.gamma_single)[0], gmap,
     read_table(sm.input.sobol)[0], read_table(sm.input.optimum)[0],
     read_table(sm.input.optimum_grid)[0], [tuple(p) for p in sm.params.design["paper_points"]],
-    sm.params.base, figures, captions)
+    sm.params.base, figures, captions, paper_points=read_table(sm.input.paper_points)[0],
+    limits=sm.params.design["optimum"]["limits"])
 Path(sm.output[0]).parent.mkdir(parents=True, exist_ok=True)
 Path(sm.output[0]).write_text(page)

@@ -1,4 +1,5 @@
-"""Small design studies: SI load x speed map of the Table 1 harvester; plucks against gamma."""
+"""Small design studies: SI load x speed map of the Table 1 harvester; plucks against gamma;
+the map quantities at the paper's exact rotation rates."""
 
 import sys
 
@@ -20,6 +21,11 @@ if study == "si_load_speed":
                                   method=cfg["method"], dt_sample=cfg["dt_sample"],
                                   **sm.params.solver)
     extra = {"table": c["table"], "length_scale_m": length, "zone": cfg["zones"][0]}
+elif study == "paper_points":
+    df = design.point_table(base, cfg["paper_points"], cfg["map"]["revolutions"],
+                            cfg["zones"], method=cfg["method"], dt_sample=cfg["dt_sample"],
+                            transient=cfg["transient"], **sm.params.solver)
+    extra = {"points": cfg["paper_points"], "zones": cfg["zones"]}
 else:
     c = cfg["gamma"]
     df = design.gamma_single(base, design.axis_values(c["gammas"]), c["t_single"])
