@@ -159,3 +159,12 @@ def test_best_design_satisfies_limits_and_beats_its_grid():
     a, b = (design.best_design(BASE, bounds, limits, **short) for _ in range(2))
     assert a["optimum"]["mean_power"] == b["optimum"]["mean_power"]  # seeded: deterministic
     assert a["nfev"] == b["nfev"]
+
+
+def test_point_table_equals_map_cells():
+    pts = design.point_table(BASE, [[0.05, 3.0], [0.17, 1.0]], revolutions=3,
+                             zones=("rising", "symmetric"))
+    assert pts["zone"].tolist() == ["rising", "rising", "symmetric", "symmetric"]
+    grid = design.pluck_map(BASE, [0.05], [3.0], revolutions=3, zone="symmetric")
+    row = pts[(pts["zone"] == "symmetric") & (pts["omega"] == 0.05)].reset_index(drop=True)
+    assert row[list(grid.columns)].equals(grid)
