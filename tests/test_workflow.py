@@ -64,8 +64,8 @@ def test_small_run_produces_every_figure_and_table(small_run):
         for ext in ("png", "pdf"):
             assert (work / f"results/figures/{fig}.{ext}").stat().st_size > 1000
     for path in sorted((work / "results/tables").rglob("*.parquet")):
-        if "error_study" in path.parts or "figA1" in path.parts:
-            continue
+        if "error_study" in path.parts or "figA1" in path.parts or "design" in path.parts:
+            continue  # not time series (design maps: tests/test_design.py)
         df, meta = read_table(path)
         assert list(df.columns) == SERIES_COLUMNS, path
         assert {"params", "method", "summary"} <= set(meta), path
@@ -135,7 +135,8 @@ def test_report_page_in_headless_chromium(small_run, tmp_path):
     body = re.search(r"<body([^>]*)>", out.stdout).group(1)
     attrs = dict(re.findall(r'data-([\w-]+)="(\d+)"', body))
     claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
-    assert int(attrs["images-total"]) == len(FIGURES)
+    design_figures = list((work / "results/figures").glob("design_*.png"))  # "Beyond the paper"
+    assert int(attrs["images-total"]) == len(FIGURES) + len(design_figures)
     assert attrs["images-loaded"] == attrs["images-total"]
     assert int(attrs["scorecard-rows"]) == len(claims)
 
