@@ -256,9 +256,10 @@ def _benchmark_section(bench_dir: Path) -> list[str]:
 
 def build(scorecard: pd.DataFrame, figures: dict[str, Path], captions: dict[str, str],
           errata: dict[str, tuple[str, pd.DataFrame]], parameters: dict[str, pd.DataFrame],
-          config: dict, provenance_table: pd.DataFrame, bench_dir: Path) -> str:
+          config: dict, provenance_table: pd.DataFrame, bench_dir: Path,
+          extra_html: str = "") -> str:
     """The page. Deterministic: nothing in it depends on when or how fast it was built (wall
-    times go to :func:`timings_page`)."""
+    times go to :func:`timings_page`). ``extra_html``: the "Beyond the paper" section."""
     text = [c for c in scorecard.columns if c != "error"]  # CSV reads empty cells as NaN
     scorecard = scorecard.astype({c: object for c in text}).fillna({c: "" for c in text})
     counts = scorecard["verdict"].value_counts()
@@ -305,6 +306,7 @@ def build(scorecard: pd.DataFrame, figures: dict[str, Path], captions: dict[str,
             nan_text = "never" if key.startswith("E8") else "–"
             parts.append(_table(df, nan_text=nan_text))
 
+    parts.append(extra_html)  # "Beyond the paper" (plectrum.design_report)
     solver = config.get("solver", {})
     parts.append("<h2>Method notes</h2><ul>"
                  "<li><b>Contact law.</b> δ = u − x, u = R sin(ωt + φ0). Contact starts only at "

@@ -77,6 +77,7 @@ rule report:
         horizons=expand("results/tables/error_study/{c}_horizon.csv",
                         c=list(config["error_study"]["cases"])),
         parameters=PARAMETER_TABLES,
+        design=DESIGN_SECTION,  # "Beyond the paper" (design.smk)
     output:
         page="results/report/index.html",
         # wall times apart from the page, so two runs' pages compare byte for byte

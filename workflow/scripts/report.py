@@ -22,7 +22,9 @@ provenance = report.provenance(sm.params.config, source, sm.params.overrides,
                                sm.params.configfiles)
 page = report.build(scorecard, figures, captions,
                     report.errata_items(root, sm.params.config, claims, scorecard), parameters,
-                    sm.params.config, provenance, root.parent / "benchmarks")
+                    sm.params.config, provenance, root.parent / "benchmarks",
+                    extra_html=Path(sm.input.design).read_text() if "design" in sm.input.keys()
+                    else "")
 Path(sm.output.page).parent.mkdir(parents=True, exist_ok=True)
 Path(sm.output.page).write_text(page)
 Path(sm.output.timings).write_text(report.timings_page(root.parent / "benchmarks"))
