@@ -33,6 +33,16 @@ from .batch import periodic_cells
 from .parameters import ParameterError, Parameters
 from .simulate import periodic_pluck, single_pluck
 
+__all__ = ["CELL_KEYS", "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "DESIGN_VARS", "DUMMY", "FIELDS",
+           "GRID_REL_TOL", "MAP_COLUMNS", "MAX_STEP", "PASS_KEYS", "SENSITIVITY_INPUTS",
+           "SENSITIVITY_OUTPUTS", "TRANSIENT", "axis_values", "best_design", "cells_table",
+           "chunk_slice", "classify_pattern", "design_table", "gamma_map", "gamma_single",
+           "gather", "grid_cells", "grid_check", "grid_map", "load_coupling_map",
+           "max_abs_displacement", "optimal_rho", "optimum_per_overlap", "ordinal",
+           "pattern_period", "pattern_search", "pluck_map", "point_table", "sensitivity_model",
+           "si_load_speed_map", "simulate_cells", "single_energy", "sobol_indices",
+           "sobol_problem", "write_gathered"]
+
 PASS_KEYS = ("plucked", "impulse", "harvested", "max_force")
 CELL_KEYS = ("work", "harvested_energy", "max_displacement", "t_end")
 MAP_COLUMNS = ("omega", "w_d", "zone", "revolutions", "plucked_passes", "n_plucked",

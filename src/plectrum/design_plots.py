@@ -13,6 +13,9 @@ from matplotlib.patches import Patch
 
 from .plotting import STYLE, plt
 
+__all__ = ["PATTERN_CLASSES", "PATTERN_COLORS", "gamma_study", "load_coupling", "optimum",
+           "optimum_omega", "pattern_class", "pattern_map", "power_map", "sensitivity"]
+
 PATTERN_CLASSES = ("every", "every 2nd", "every 3rd", "every 4th", "every 5th",
                    "every 6th or rarer", "other periodic", "irregular", "none")
 PATTERN_COLORS = ("#1a9850", "#91cf60", "#d9ef8b", "#fee08b", "#fdae61", "#f46d43",

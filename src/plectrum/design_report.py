@@ -11,6 +11,8 @@ import pandas as pd
 
 from .design import optimal_rho, optimum_per_overlap
 
+__all__ = ["findings", "section_html"]
+
 
 def _img(path: Path, alt: str) -> str:
     data = base64.b64encode(Path(path).read_bytes()).decode()
@@ -59,6 +61,13 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
              paper_points: pd.DataFrame | None = None, limits: dict | None = None
              ) -> list[str]:
     """The section's statements, one sentence each, numbers from the tables."""
+    return [*_optimum_findings(optimum, grid, limits),
+            *_map_findings(maps, points, paper_points),
+            *_load_findings(load, base), *_si_findings(si),
+            *_gamma_findings(gamma_single, gamma_map), *_sobol_findings(sobol)]
+
+
+def _optimum_findings(optimum, grid, limits) -> list[str]:
     out = []
     t = optimum.set_index("design")
     o, b = t.loc["optimum"], t.loc["baseline"]
@@ -87,6 +96,11 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
         f"<b>Grid check.</b> {len(grid)} points around the optimum, {n_feas} feasible; "
         f"{int(grid['better'].sum())} feasible points beat it by more than 1e-4 relative "
         f"(largest gain found {grid.loc[grid['feasible'], 'gain_over_optimum'].max():.2g}).")
+    return out
+
+
+def _map_findings(maps, points, paper_points) -> list[str]:
+    out = []
     for zone, df in maps.items():
         every = float((df["pluck_fraction"] == 1.0).mean())
         best = df.loc[df["mean_power"].idxmax()]
@@ -116,6 +130,11 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
             f"<b>Optimum ω per w_d ({zone}, every pass plucking).</b> From "
             f"{d['omega_opt'].min():.3g} to {d['omega_opt'].max():.3g} (median "
             f"{d['omega_opt'].median():.3g}).")
+    return out
+
+
+def _load_findings(load, base) -> list[str]:
+    out = []
     th0 = load["theta_e"].iloc[(load["theta_e"] - base["theta_e"]).abs().argmin()]
     r_e = optimal_rho(load, "single_pluck_energy")
     r_p = optimal_rho(load, "mean_power")
@@ -128,11 +147,21 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
         f"{base['rho']:g}. Over θ_e {load['theta_e'].min():.3g}–{load['theta_e'].max():.3g} "
         f"the optimal ρ for the energy runs from {r_e['rho_opt'].min():.3g} to "
         f"{r_e['rho_opt'].max():.3g}.")
+    return out
+
+
+def _si_findings(si) -> list[str]:
+    out = []
     s = si.loc[si["mean_power_uw"].idxmax()]
     out.append(
         f"<b>Table 1 harvester (SI).</b> With R = {s['radius_mm']:g} mm and overlap "
         f"{s['overlap_mm']:g} mm the mean power peaks at {s['mean_power_uw']:.4g} µW for a "
         f"{s['load_kohm']:.3g} kΩ load at {s['rpm']:.4g} rpm ({s['pattern']}).")
+    return out
+
+
+def _gamma_findings(gamma_single, gamma_map) -> list[str]:
+    out = []
     g0, g1 = gamma_single.iloc[0], gamma_single.iloc[-1]
     ref = gamma_map[gamma_map["gamma"] == gamma_map["gamma"].min()].set_index("omega")
     top = gamma_map[gamma_map["gamma"] == gamma_map["gamma"].max()].set_index("omega")
@@ -143,6 +172,11 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
         f"separation time from {g0['separation_time']:.4g} to {g1['separation_time']:.4g}; "
         f"the pluck pattern differs from γ = 0 at {changed:.0%} of the ω values at "
         f"γ = {g1['gamma']:g}.")
+    return out
+
+
+def _sobol_findings(sobol) -> list[str]:
+    out = []
     for q, d in sobol.groupby("output", sort=False):
         d = d.sort_values("ST", ascending=False)
         top = ", ".join(f"{r.input} (ST {r.ST:.2f} ± {r.ST_conf:.2f}, S1 {r.S1:.2f})"
