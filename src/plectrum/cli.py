@@ -199,20 +199,18 @@ def _si_options(sub):
                         "rho = 4.78, the paper's value)")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def _version() -> str:
     from importlib.metadata import PackageNotFoundError, version
 
     try:
-        ver = version("plectrum")
+        return version("plectrum")
     except PackageNotFoundError:  # pragma: no cover - running from a bare source tree
-        from . import __version__ as ver
-    base = baseline()
-    parser = _Parser(prog="plectrum", description=DESCRIPTION, epilog=EPILOG,
-                     formatter_class=_Formatter)
-    parser.add_argument("--version", action="version", version=f"plectrum {ver}")
-    subs = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
-                                 metavar="COMMAND")
+        from . import __version__
 
+        return __version__
+
+
+def _add_single(subs, base):
     single = subs.add_parser("single", help="one pluck of the beam at rest",
                              description=_wrap("One pluck of the beam at rest; time tau = 0 at "
                              "first contact (u = 0, rising). Prints separation_time, contact_end, "
@@ -230,6 +228,8 @@ def build_parser() -> argparse.ArgumentParser:
     _si_options(single)
     _output_options(single, series=True)
 
+
+def _add_periodic(subs, base):
     periodic = subs.add_parser("periodic", help="periodic plucking from rest",
                                description=_wrap("Beam at rest at t = 0, plectrum at phase phi0; "
                                "the passes through the contact zone are numbered 1, 2, ... "
@@ -251,6 +251,8 @@ def build_parser() -> argparse.ArgumentParser:
     _si_options(periodic)
     _output_options(periodic, series=True)
 
+
+def _add_sweep(subs, base):
     sweep = subs.add_parser("sweep", help="many single plucks (speed, overlap grids) or "
                             "periodic runs (omega grid), one row each",
                             description=_wrap("A grid of runs, one table row each. --speeds and/or "
@@ -280,6 +282,8 @@ def build_parser() -> argparse.ArgumentParser:
     _solver_options(sweep, SWEEP_METHODS)
     _output_options(sweep, series=False)
 
+
+def _add_params(subs):
     params = subs.add_parser("params", help="dimensional and dimensionless parameters of a "
                              "tabulated harvester", description=_wrap("The dimensional chain of a "
                              "harvester of the paper: natural frequency (determinant and "
@@ -292,6 +296,21 @@ def build_parser() -> argparse.ArgumentParser:
                         help="load resistance in ohm (default: the load that gives rho = 4.78, "
                         "the paper's value)")
     params.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    # the defaults shown in --help are the library's baseline, so the help cannot drift from it
+    base = baseline()
+    parser = _Parser(prog="plectrum", description=DESCRIPTION, epilog=EPILOG,
+                     formatter_class=_Formatter)
+    parser.add_argument("--version", action="version", version=f"plectrum {_version()}")
+    subs = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                 metavar="COMMAND")
+    # the order of the calls is the order of the commands in --help
+    _add_single(subs, base)
+    _add_periodic(subs, base)
+    _add_sweep(subs, base)
+    _add_params(subs)
     return parser
 
 
@@ -443,91 +462,119 @@ def _run(args):
     return 0
 
 
-def _sweep(args):
-    import numpy as np
-    import pandas as pd
-
-    from . import linear, validation
-    from .simulate import periodic_pluck, pluck_sweep
-    from .tables import write_table
-
-    out = check_output("--out", args.out, TABLE_SUFFIXES)
+def _check_grid_choice(args):
     if args.speeds is None and args.overlaps is None and args.omegas is None:
         raise CliError("--speeds/--overlaps/--omegas", "give at least one grid")
     if args.omegas is not None and (args.speeds is not None or args.overlaps is not None):
         raise CliError("--omegas", "cannot be combined with --speeds/--overlaps")
-    base = _params(args)
-    if args.speed is not None:
-        base = base.with_speed(args.speed)
+
+
+def _check_grids_positive(args):
+    import numpy as np
+
     for opt, grid in (("--speeds", args.speeds), ("--overlaps", args.overlaps),
                       ("--omegas", args.omegas)):
         if grid is not None and not np.all(grid > 0):
             raise CliError(opt, f"values must be > 0 (got {float(np.min(grid)):g})")
-    solver = {"rtol": args.rtol, "atol": args.atol}
-    progress = not args.no_progress
-    if args.omegas is not None:
-        validation.check_sweep(len(args.omegas), "runs")
-        for w in args.omegas:  # everything checked before the first run
+
+
+def _periodic_grid(args, base, solver, progress):
+    """--omegas: one periodic run from rest per omega, one row each."""
+    import pandas as pd
+    from tqdm import tqdm
+
+    from . import validation
+    from .simulate import periodic_pluck
+
+    validation.check_sweep(len(args.omegas), "runs")
+    for w in args.omegas:  # everything checked before the first run
+        try:
+            validation.check_periodic(base.replace(omega=float(w)), args.method,
+                                      args.revolutions, args.zone, None, 1e300,
+                                      args.rtol, args.atol)
+        except ParameterError as exc:
+            raise CliError(_option(exc.name, "sweep") if exc.name != "omega"
+                           else "--omegas", str(exc)) from None
+    rows = []
+    for w in tqdm(args.omegas, desc="periodic runs", unit="run", disable=not progress,
+                  file=sys.stderr):
+        res = periodic_pluck(base, omega=float(w), revolutions=args.revolutions,
+                             zone=args.zone, dt_sample=1e300, method=args.method,
+                             **solver)
+        s = res.summary()
+        rows.append({"omega": float(w), "zone": args.zone, "revolutions": s["revolutions"],
+                     "plucked_passes": ",".join(map(str, s["plucked_revolutions"])),
+                     "n_plucked": len(s["plucked_revolutions"]),
+                     "impulse": float(sum(s["impulses"])),
+                     "rms_voltage": s["rms_voltage"],
+                     "harvested_energy": s["harvested_energy"]})
+    return pd.DataFrame(rows), "omega"
+
+
+def _exact_grid(args, base):
+    """--method exact: the whole (speed, w_d) grid of single plucks in one parallel kernel."""
+    import numpy as np
+
+    from . import linear, validation
+
+    if base.gamma != 0.0:
+        raise CliError("--gamma", "--method exact needs gamma = 0")
+    speeds = args.speeds if args.speeds is not None else np.array([base.plucking_speed])
+    overlaps = args.overlaps if args.overlaps is not None else np.array([base.w_d])
+    validation.check_grid(len(speeds) * len(overlaps), "plucks")
+    validation.check_single(base, "exact", args.t_end, 2, args.rtol, args.atol)
+    return linear.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
+
+
+def _check_plucks(args, base, speeds, overlaps):
+    """Every pluck of the grid checked before the first one runs."""
+    from . import validation
+
+    for w in overlaps:
+        for s in speeds:
             try:
-                validation.check_periodic(base.replace(omega=float(w)), args.method,
-                                          args.revolutions, args.zone, None, 1e300,
-                                          args.rtol, args.atol)
+                validation.check_single(base.replace(w_d=float(w)).with_speed(float(s)),
+                                        args.method, args.t_end, 2, args.rtol, args.atol)
             except ParameterError as exc:
-                raise CliError(_option(exc.name, "sweep") if exc.name != "omega"
-                               else "--omegas", str(exc)) from None
-        from tqdm import tqdm
+                grid = {"w_d": "--overlaps", "omega": "--speeds", "speed": "--speeds"}
+                raise CliError(grid.get(exc.name) or _option(exc.name, "sweep")
+                               or exc.name, str(exc)) from None
 
-        rows = []
-        for w in tqdm(args.omegas, desc="periodic runs", unit="run", disable=not progress,
-                      file=sys.stderr):
-            res = periodic_pluck(base, omega=float(w), revolutions=args.revolutions,
-                                 zone=args.zone, dt_sample=1e300, method=args.method,
-                                 **solver)
-            s = res.summary()
-            rows.append({"omega": float(w), "zone": args.zone, "revolutions": s["revolutions"],
-                         "plucked_passes": ",".join(map(str, s["plucked_revolutions"])),
-                         "n_plucked": len(s["plucked_revolutions"]),
-                         "impulse": float(sum(s["impulses"])),
-                         "rms_voltage": s["rms_voltage"],
-                         "harvested_energy": s["harvested_energy"]})
-        table, axis = pd.DataFrame(rows), "omega"
-    elif args.method == "exact":
-        if base.gamma != 0.0:
-            raise CliError("--gamma", "--method exact needs gamma = 0")
-        speeds = args.speeds if args.speeds is not None else np.array([base.plucking_speed])
-        overlaps = args.overlaps if args.overlaps is not None else np.array([base.w_d])
-        validation.check_grid(len(speeds) * len(overlaps), "plucks")
-        validation.check_single(base, "exact", args.t_end, 2, args.rtol, args.atol)
-        table, axis = linear.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
-    else:
-        overlaps = args.overlaps if args.overlaps is not None else [base.w_d]
-        n = (len(args.speeds) if args.speeds is not None else 1) * len(overlaps)
-        validation.check_sweep(n, "plucks")
-        speeds = args.speeds if args.speeds is not None else [base.plucking_speed]
-        for w in overlaps:  # every pluck checked before the first runs
-            for s in speeds:
-                try:
-                    validation.check_single(base.replace(w_d=float(w)).with_speed(float(s)),
-                                            args.method, args.t_end, 2, args.rtol, args.atol)
-                except ParameterError as exc:
-                    grid = {"w_d": "--overlaps", "omega": "--speeds", "speed": "--speeds"}
-                    raise CliError(grid.get(exc.name) or _option(exc.name, "sweep")
-                                   or exc.name, str(exc)) from None
-        from tqdm import tqdm
 
-        parts = []
-        one_d = args.speeds is None or args.overlaps is None
-        if args.speeds is None:  # one sweep over the overlaps at the --speed
-            grids = [(base, {"overlaps": args.overlaps})]
-        else:  # one speed sweep per overlap
-            grids = [(base.replace(w_d=float(w)), {"speeds": args.speeds}) for w in overlaps]
-        for p, kw in tqdm(grids, desc="overlaps", unit="overlap", file=sys.stderr,
-                          disable=one_d or not progress):
-            parts.append(pluck_sweep(p, t_end=args.t_end, method=args.method,
-                                     progress=progress and one_d, **kw, **solver))
-        table = pd.concat(parts, ignore_index=True)
-        axis = ",".join(a for a, g in (("speed", args.speeds), ("w_d", args.overlaps))
-                        if g is not None)
+def _per_pluck_grid(args, base, solver, progress):
+    """--speeds and/or --overlaps with a stepper method: one pluck_sweep per overlap."""
+    import pandas as pd
+    from tqdm import tqdm
+
+    from . import validation
+    from .simulate import pluck_sweep
+
+    overlaps = args.overlaps if args.overlaps is not None else [base.w_d]
+    n = (len(args.speeds) if args.speeds is not None else 1) * len(overlaps)
+    validation.check_sweep(n, "plucks")
+    speeds = args.speeds if args.speeds is not None else [base.plucking_speed]
+    _check_plucks(args, base, speeds, overlaps)
+    parts = []
+    # a 1-D grid shows pluck_sweep's own bar; a 2-D grid one bar over the overlaps instead
+    one_d = args.speeds is None or args.overlaps is None
+    if args.speeds is None:  # one sweep over the overlaps at the --speed
+        grids = [(base, {"overlaps": args.overlaps})]
+    else:  # one speed sweep per overlap
+        grids = [(base.replace(w_d=float(w)), {"speeds": args.speeds}) for w in overlaps]
+    for p, kw in tqdm(grids, desc="overlaps", unit="overlap", file=sys.stderr,
+                      disable=one_d or not progress):
+        parts.append(pluck_sweep(p, t_end=args.t_end, method=args.method,
+                                 progress=progress and one_d, **kw, **solver))
+    table = pd.concat(parts, ignore_index=True)
+    axis = ",".join(a for a, g in (("speed", args.speeds), ("w_d", args.overlaps))
+                    if g is not None)
+    return table, axis
+
+
+def _emit_sweep(args, table, axis, out, base):
+    """The table to --out (with a one-line note), as JSON with --json, else as CSV on stdout."""
+    from .tables import write_table
+
     if out is not None:
         write_table(table, out, params=base, method=args.method, extra={"command": "sweep",
                                                                         "axis": axis})
@@ -538,6 +585,25 @@ def _sweep(args):
         sys.stdout.write(table.to_csv(index=False))
     else:
         print(f"{len(table)} rows written to {out}")
+
+
+def _sweep(args):
+    # the checks run in this order so the first bad option reported stays the same
+    out = check_output("--out", args.out, TABLE_SUFFIXES)
+    _check_grid_choice(args)
+    base = _params(args)
+    if args.speed is not None:
+        base = base.with_speed(args.speed)
+    _check_grids_positive(args)
+    solver = {"rtol": args.rtol, "atol": args.atol}
+    progress = not args.no_progress
+    if args.omegas is not None:
+        table, axis = _periodic_grid(args, base, solver, progress)
+    elif args.method == "exact":
+        table, axis = _exact_grid(args, base)
+    else:
+        table, axis = _per_pluck_grid(args, base, solver, progress)
+    _emit_sweep(args, table, axis, out, base)
     return 0
 
 
