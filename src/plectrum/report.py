@@ -355,19 +355,20 @@ def timings_page(bench_dir: Path) -> str:
             "(Snakemake benchmarks, the last run of each job)</h1>" + body + "</body></html>\n")
 
 
-def errata_items(root, config: dict, claims: list[dict], scorecard=None) -> dict:
-    """E1-E8: a sentence of evidence (numbers from the tables) and the table behind it."""
+# --- the errata: one function per item, each (root, config, claims, scorecard) -> ----------
+# --- (title, sentence of evidence, table behind it), or None when the run lacks its tables -
+
+
+def _read(root: Path, name: str) -> pd.DataFrame:
     from .tables import read_table
 
-    root = Path(root)
+    return read_table(root / name)[0]
 
-    def t(name):
-        return read_table(root / name)[0]
 
-    items = {}
-    # E1 RMS window
-    w_table, w_meta = read_table(root / "errata/rms_window.csv")
-    w = w_table
+def _e1_rms_window(root, config, claims, scorecard):
+    from .tables import read_table
+
+    w, w_meta = read_table(root / "errata/rms_window.csv")
     paper = w_meta.get("paper", {})  # table -> the paper's value, bound by the claims
     point_cols = [c for c in w.columns if c.endswith(".parquet")]
     full = w.iloc[-1]
@@ -383,28 +384,35 @@ def errata_items(root, config: dict, claims: list[dict], scorecard=None) -> dict
     else:
         shown = w.iloc[sorted({0, len(w) // 2, len(w) - 1})]
         text = "No claimed RMS scenario is in this run, so no window is fitted. "
+    text += _e1_figure_ratio(w, paper, scorecard)
+    return "E1 — the RMS window", text, shown[["window", *point_cols, "log_misfit", "best"]]
+
+
+def _e1_figure_ratio(w, paper, scorecard) -> str:
+    """Why no window fits Figs. 4 and 6 at once, from the tables the scorecard used."""
     used = {} if scorecard is None else {
         r.id: r.tables.split(", ")[0] for r in scorecard.itertuples()
         if isinstance(r.tables, str) and r.tables}
     a, b = used.get("fig4_rms_S1"), used.get("fig6_rms_S1")
-    if a in paper and b in paper and a in w and b in w:
-        ratio = w[b] / w[a]
-        text += (f"All plucks decay with the same envelope, so a window scales them alike: "
-                 f"the ratio Fig. 6 S1 / Fig. 4 S1 ({b} / {a}) is {ratio.mean():.4f} for "
-                 f"every window (spread {np.ptp(ratio):.1e}), against "
-                 f"{paper[b] / paper[a]:.4f} in the paper — no window reconciles both "
-                 "figures.")
-    items["E1 — the RMS window"] = (
-        text, shown[["window", *point_cols, "log_misfit", "best"]])
-    # E2 contact zone
-    z = t("errata/zone_comparison.csv")
+    if not (a in paper and b in paper and a in w and b in w):
+        return ""
+    ratio = w[b] / w[a]
+    return (f"All plucks decay with the same envelope, so a window scales them alike: "
+            f"the ratio Fig. 6 S1 / Fig. 4 S1 ({b} / {a}) is {ratio.mean():.4f} for "
+            f"every window (spread {np.ptp(ratio):.1e}), against "
+            f"{paper[b] / paper[a]:.4f} in the paper — no window reconciles both "
+            "figures.")
+
+
+def _zones_where(z, omega, test):
+    rows = z[(z["omega"] - omega).abs() < 1e-12]
+    return [r.zone for r in rows.itertuples() if test([int(v) for v in r.plucked.split()],
+                                                      int(r.revolutions))]
+
+
+def _e2_contact_zone(root, config, claims, scorecard):
+    z = _read(root, "errata/zone_comparison.csv")
     z["plucked"] = z["plucked"].fillna("").astype(str)
-
-    def zones_where(omega, test):
-        rows = z[(z["omega"] - omega).abs() < 1e-12]
-        return [r.zone for r in rows.itertuples() if test([int(v) for v in r.plucked.split()],
-                                                          int(r.revolutions))]
-
     findings = []
     for omega, what, need, test in (
             (0.05, "Fig. 7b (the second pass fails)", 2, lambda p, n: 2 not in p),
@@ -415,57 +423,67 @@ def errata_items(root, config: dict, claims: list[dict], scorecard=None) -> dict
             findings.append(f"{what} needs {need} passes, this run has "
                             f"{int(rows['revolutions'].max())}")
         elif len(rows):
-            zones = zones_where(omega, lambda p, n, t=test, k=need: n >= k and t(p, n))
+            zones = _zones_where(z, omega, lambda p, n, t=test, k=need: n >= k and t(p, n))
             findings.append(f"{what} is reproduced by "
                             + (" and ".join(f"the {zn} zone" for zn in zones) or "neither zone"))
-    items["E2 — the contact zone, eq. (24) against eq. (25)"] = (
-        "Eq. (24) bounds the zone by 0 < u ≤ w_d, eq. (25) by |u| ≤ w_d. The table lists the "
-        "passes each zone plucks. " + ("; ".join(findings) + "." if findings else ""), z)
-    # E3 phase
-    ph = t("errata/phase_comparison.csv")
+    return ("E2 — the contact zone, eq. (24) against eq. (25)",
+            "Eq. (24) bounds the zone by 0 < u ≤ w_d, eq. (25) by |u| ≤ w_d. The table lists the "
+            "passes each zone plucks. " + ("; ".join(findings) + "." if findings else ""), z)
+
+
+def _e3_phase(root, config, claims, scorecard):
+    ph = _read(root, "errata/phase_comparison.csv")
     d_sep = float(ph["separation_tau"].max() - ph["separation_tau"].min())
-    items["E3 — φ0 = 2π/3 (text) against φ0 = 0 (Fig. 2 caption); eq. (23)"] = (
-        f"From rest, the phase only shifts the time of first contact: separation time "
-        f"(spread {d_sep:.1e}) and impulse are identical in τ = t − t_p. First contact is at "
-        f"t_p = (2π − φ0)/ω as eq. (23) says, but there u = "
-        f"{float(ph['u_at_t_p'].abs().max()):.1e}, i.e. u = 0 (the trivial position), not "
-        f"u = w_d as eq. (23) prints. The caption's φ0 = 0 is used.", ph)
-    # E4 Laplace coefficients
-    lc = t("errata/laplace_coefficients.csv")
-    items["E4 — eq. (18): X(k)/k! and b0 = 0"] = (
-        f"L[t^k] = k!/s^(k+1), so the Laplace transform of Σ X(k) t^k has coefficients "
-        f"k!·X(k). With them the contact phase (γ = 0) is reproduced to "
-        f"{lc['max_error_contact_phase'].iloc[0]:.1e}; with eq. (18)'s X(k)/k! the error is "
-        f"{lc['max_error_contact_phase'].iloc[1]:.3g} (the size of the solution itself). "
-        "'b0 is set to be zero for normalization' cannot hold either: b0 = 0 puts a pole of "
-        "the Padé form at z = 1/s = 0; b0 = 1 is the usual normalisation and is used here.",
-        lc)
-    # E5 speed through R or omega
-    sp = t("errata/speed_parametrisation.csv")
+    return ("E3 — φ0 = 2π/3 (text) against φ0 = 0 (Fig. 2 caption); eq. (23)",
+            f"From rest, the phase only shifts the time of first contact: separation time "
+            f"(spread {d_sep:.1e}) and impulse are identical in τ = t − t_p. First contact is at "
+            f"t_p = (2π − φ0)/ω as eq. (23) says, but there u = "
+            f"{float(ph['u_at_t_p'].abs().max()):.1e}, i.e. u = 0 (the trivial position), not "
+            f"u = w_d as eq. (23) prints. The caption's φ0 = 0 is used.", ph)
+
+
+def _e4_laplace_coefficients(root, config, claims, scorecard):
+    lc = _read(root, "errata/laplace_coefficients.csv")
+    return ("E4 — eq. (18): X(k)/k! and b0 = 0",
+            f"L[t^k] = k!/s^(k+1), so the Laplace transform of Σ X(k) t^k has coefficients "
+            f"k!·X(k). With them the contact phase (γ = 0) is reproduced to "
+            f"{lc['max_error_contact_phase'].iloc[0]:.1e}; with eq. (18)'s X(k)/k! the error is "
+            f"{lc['max_error_contact_phase'].iloc[1]:.3g} (the size of the solution itself). "
+            "'b0 is set to be zero for normalization' cannot hold either: b0 = 0 puts a pole of "
+            "the Padé form at z = 1/s = 0; b0 = 1 is the usual normalisation and is used here.",
+            lc)
+
+
+def _e5_speed_parametrisation(root, config, claims, scorecard):
+    sp = _read(root, "errata/speed_parametrisation.csv")
     piv = sp.pivot(index="speed", columns="vary", values="impulse")
     rel = float((piv["radius"] / piv["omega"] - 1).abs().max())
-    items["E5 — plucking speed through ω or through R"] = (
-        f"v_p = Rω can be changed through either. The impulse differs by at most {rel:.1e} "
-        "relative between the two (the contact lasts ~0.1 time units, during which the "
-        "plectrum path is nearly straight either way); ω is varied at fixed R = 300.", sp)
-    # E6 critical overlap
-    co = t("errata/critical_overlap.csv")
+    return ("E5 — plucking speed through ω or through R",
+            f"v_p = Rω can be changed through either. The impulse differs by at most {rel:.1e} "
+            "relative between the two (the contact lasts ~0.1 time units, during which the "
+            "plectrum path is nearly straight either way); ω is varied at fixed R = 300.", sp)
+
+
+def _e6_critical_overlap(root, config, claims, scorecard):
+    co = _read(root, "errata/critical_overlap.csv")
     base_speed = config["baseline"]["R"] * config["baseline"]["omega"]
     at_base = float(co.loc[(co["speed"] - base_speed).abs().idxmin(), "critical_overlap"])
     s4 = [c["paper"] for c in claims if c["id"] == "fig5_critical_overlap"][0]
     by_overlap = co.sort_values("critical_overlap")
     v_s4 = float(np.interp(s4, by_overlap["critical_overlap"], by_overlap["speed"]))
-    items["E6 — Fig. 5's critical overlap S4 and Fig. 6's RMS values"] = (
-        f"Contact is lost at τ ≈ {co['t_loss'].mean():.3f} whatever the speed, so the critical "
-        f"overlap is R sin(ω τ_loss) ≈ v_p τ_loss: {at_base:.2f} at the baseline v_p = "
-        f"{base_speed:g}, not {s4:g}. An overlap of {s4:g} is critical near v_p = {v_s4:.1f}. "
-        "Fig. 5's S4 can therefore not be a saturation point at the baseline speed, and Fig. "
-        "6's S1 value is inconsistent with Fig. 4's under any RMS window (E1).", co)
-    # E7 theta_e and Appendix B
+    return ("E6 — Fig. 5's critical overlap S4 and Fig. 6's RMS values",
+            f"Contact is lost at τ ≈ {co['t_loss'].mean():.3f} whatever the speed, so the "
+            f"critical overlap is R sin(ω τ_loss) ≈ v_p τ_loss: {at_base:.2f} at the baseline "
+            f"v_p = {base_speed:g}, not {s4:g}. An overlap of {s4:g} is critical near v_p = "
+            f"{v_s4:.1f}. Fig. 5's S4 can therefore not be a saturation point at the baseline "
+            "speed, and Fig. 6's S1 value is inconsistent with Fig. 4's under any RMS window "
+            "(E1).", co)
+
+
+def _e7_coupling_and_period(root, config, claims, scorecard):
     rows = []
-    p1 = root / "parameters/table_1.csv"
-    if p1.exists():
-        pt = t("parameters/table_1.csv").iloc[0]
+    if (root / "parameters/table_1.csv").exists():
+        pt = _read(root, "parameters/table_1.csv").iloc[0]
         rows = [{"quantity": "theta_e (Table 1, no factor 2)", "value": pt["theta_e"]},
                 {"quantity": "theta_e (Table 1, eq. (5) factor 2)",
                  "value": pt["theta_e_with_factor_two"]},
@@ -478,38 +496,65 @@ def errata_items(root, config: dict, claims: list[dict], scorecard=None) -> dict
         rows += [{"quantity": "1 / plucking frequency [ms]", "value": 1e3 / f_hz},
                  {"quantity": "period printed in Appendix B [ms]",
                   "value": ab.get("paper_period_ms", float("nan"))}]
-    items["E7 — θ_e's factor 2 in eq. (5); Appendix B's 50.3 ms"] = (
-        "Eq. (5) prints θ_e = 2θ²/(C_p ω_n²). Dividing eq. (1) by the modal mass gives "
-        "θ_e = θ²/(M C_p ω_n²) with no factor 2; the Table 1 beam gives the values below, and "
-        "the paper's 0.035 sits much closer to the value without the factor. Appendix B gives "
-        "19.5 Hz and a 50.3 ms period, which do not match.", pd.DataFrame(rows))
-    # E8 the paper's method for gamma != 0
+    return ("E7 — θ_e's factor 2 in eq. (5); Appendix B's 50.3 ms",
+            "Eq. (5) prints θ_e = 2θ²/(C_p ω_n²). Dividing eq. (1) by the modal mass gives "
+            "θ_e = θ²/(M C_p ω_n²) with no factor 2; the Table 1 beam gives the values below, "
+            "and the paper's 0.035 sits much closer to the value without the factor. Appendix "
+            "B gives 19.5 Hz and a 50.3 ms period, which do not match.", pd.DataFrame(rows))
+
+
+def _e8_horizon_table(root, config) -> pd.DataFrame | None:
+    """MDTM (at the median M) against taylor, per error-study case and gamma."""
     cases = list(config.get("error_study", {}).get("cases", {}))
-    hz = [read_table(root / f"error_study/{c}_horizon.csv")[0].assign(case=c) for c in cases
+    hz = [_read(root, f"error_study/{c}_horizon.csv").assign(case=c) for c in cases
           if (root / f"error_study/{c}_horizon.csv").exists()]
-    if hz:
-        h = pd.concat(hz)
-        m5 = h[(h["method"] == "mdtm") & (h["M"] == h.loc[h["method"] == "mdtm", "M"].median())]
-        tay = h[h["method"] == "taylor"][["case", "gamma", "max_error"]]
-        h = m5[["case", "gamma", "M", "max_error", "horizon"]].merge(
-            tay, on=["case", "gamma"], suffixes=("_mdtm", "_taylor")).rename(columns={
-                "max_error_mdtm": "max |x − x_RK| mdtm", "max_error_taylor":
-                "max |x − x_RK| taylor", "horizon": "horizon (1 % of max |x|)"})
-        fig2 = h[(h["case"] == "fig2") & (h["gamma"] > 0)]
-        at = ""
-        if len(fig2):
-            r = fig2.iloc[(fig2["gamma"] - config.get("fig2", {}).get("gamma", 0.01)).abs()
-                          .argmin()]
-            hor = r["horizon (1 % of max |x|)"]
-            at = (f" For the Fig. 2 case at γ = {r['gamma']:g} the MDTM error first exceeds "
-                  f"1 % of max |x| at τ = {hor:g}" if not math.isnan(hor) else
-                  f" For the Fig. 2 case at γ = {r['gamma']:g} the MDTM error never exceeds "
-                  "1 % of max |x|") + f" (absolute error up to {r['max |x − x_RK| mdtm']:.3g})."
-        items["E8 — single-stage MDTM for γ ≠ 0 (Fig. 2)"] = (
+    if not hz:
+        return None
+    h = pd.concat(hz)
+    m5 = h[(h["method"] == "mdtm") & (h["M"] == h.loc[h["method"] == "mdtm", "M"].median())]
+    tay = h[h["method"] == "taylor"][["case", "gamma", "max_error"]]
+    return m5[["case", "gamma", "M", "max_error", "horizon"]].merge(
+        tay, on=["case", "gamma"], suffixes=("_mdtm", "_taylor")).rename(columns={
+            "max_error_mdtm": "max |x − x_RK| mdtm", "max_error_taylor":
+            "max |x − x_RK| taylor", "horizon": "horizon (1 % of max |x|)"})
+
+
+def _e8_mdtm_nonlinear(root, config, claims, scorecard):
+    h = _e8_horizon_table(root, config)
+    if h is None:  # no error study in this run
+        return None
+    fig2 = h[(h["case"] == "fig2") & (h["gamma"] > 0)]
+    at = ""
+    if len(fig2):
+        r = fig2.iloc[(fig2["gamma"] - config.get("fig2", {}).get("gamma", 0.01)).abs()
+                      .argmin()]
+        hor = r["horizon (1 % of max |x|)"]
+        at = (f" For the Fig. 2 case at γ = {r['gamma']:g} the MDTM error first exceeds "
+              f"1 % of max |x| at τ = {hor:g}" if not math.isnan(hor) else
+              f" For the Fig. 2 case at γ = {r['gamma']:g} the MDTM error never exceeds "
+              "1 % of max |x|") + f" (absolute error up to {r['max |x − x_RK| mdtm']:.3g})."
+    return ("E8 — single-stage MDTM for γ ≠ 0 (Fig. 2)",
             "The paper's closed form (one Laplace–Padé form per phase) is exact for γ = 0, "
             "but for γ ≠ 0 its release phase leaves RK. The table gives the absolute error "
             "max |x − x_RK| over the run and the horizon: the first time the error exceeds "
             "1 % of max |x| (never: it stays below)." + at + " The scorecard's Fig. 2 claim "
             "uses the relative measure max |x_MDTM − x_RK| / max |x_RK| over the Fig. 2 run. "
             "The multistage DTM (taylor) stays within 1e-9.", h)
+
+
+# the order here is the order on the page
+_ERRATA = (_e1_rms_window, _e2_contact_zone, _e3_phase, _e4_laplace_coefficients,
+           _e5_speed_parametrisation, _e6_critical_overlap, _e7_coupling_and_period,
+           _e8_mdtm_nonlinear)
+
+
+def errata_items(root, config: dict, claims: list[dict], scorecard=None) -> dict:
+    """E1-E8: a sentence of evidence (numbers from the tables) and the table behind it."""
+    root = Path(root)
+    items = {}
+    for erratum in _ERRATA:
+        found = erratum(root, config, claims, scorecard)
+        if found is not None:
+            title, text, table = found
+            items[title] = (text, table)
     return items
