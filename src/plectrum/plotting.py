@@ -140,80 +140,88 @@ def fig2(rk, mdtm, rk_contact, mdtm_contact):
 # --- Figs. 3 and 5 -------------------------------------------------------------------------
 
 
-def sweep(points, sweep):
-    """Figs. 3 and 5: (a) contact force vs tau at the named points, (b) separation time,
-    (c) impulse over the sweep, with the critical point and (speed) the optimum of
-    :mod:`plectrum.analysis`. The axis is the one the sweep table recorded."""
-    axis = sweep.attrs["meta"].get("axis", "speed")
-    name, sym, xlabel = AXIS_TEXT[axis]
-    crit = analysis.critical_point(sweep, axis)
-    opt = analysis.optimum_point(sweep, axis) if axis == "speed" else None
-    values = [float(df.attrs["meta"]["speed"]) if axis == "speed"
-              else float(df.attrs["meta"]["params"][axis]) for df in points]
-    with plt.rc_context(STYLE):
-        fig, (a, b, c) = plt.subplots(1, 3, figsize=(11, 3.5), layout="constrained")
-        n = len(points)
-        ends = []
-        # longest contact first and widest, so curves that coincide (Fig. 5a: the force does
-        # not depend on w_d until separation) stay visible under the shorter ones
-        order = sorted(range(n), key=lambda i: -float(points[i].attrs["separation_time"]))
-        for rank, i in enumerate(order):
-            df, color = points[i], COLORS[i % len(COLORS)]
-            t_s = float(df.attrs["separation_time"])
-            loss = df.attrs.get("contact_end") == "loss"
-            part = df[df["t"] <= t_s + 1e-9]
-            # nested widths where the curves coincide (the overlap does not change the force
-            # before separation): each stays visible as a sleeve around the shorter ones
-            width = 1.2 + 5.0 * (n - 1 - rank) / max(n - 1, 1) if axis != "speed" else 1.5
-            a.plot(part["t"], part["force"], color=color, lw=width, ls="--" if loss else "-",
-                   alpha=0.8, solid_capstyle="butt",
-                   label=f"{df.attrs['label']}: {sym} = {values[i]:g}", zorder=2 + rank)
-            # the separation point: where the curve ends (the force drops to 0 after it)
-            f_end = float(part["force"].iloc[-1]) if len(part) else 0.0
-            a.plot([t_s], [f_end], "s", mfc="white", mec=color, mew=1.4, ms=7, zorder=20,
-                   clip_on=False)
-            ends.append((t_s, f_end, df.attrs["label"], color))
-        for t_s, f_end, label, color in ends:
-            a.annotate(label, (t_s, f_end), textcoords="offset points", xytext=(0, 8),
-                       ha="center", fontsize=8, color=color, zorder=21)
-        handles, labels = a.get_legend_handles_labels()
-        order_back = sorted(range(len(labels)), key=lambda k: labels[k])
-        handles = [handles[k] for k in order_back]
-        labels = [labels[k] for k in order_back]
-        handles += [Line2D([], [], color="k", ls="--", lw=1.2),
-                    Line2D([], [], ls="none", marker="s", mfc="white", mec="k")]
-        labels += ["loss of contact", "separation point"]
-        a.legend(handles, labels, loc="upper left", fontsize=7)
-        a.set(xlabel=r"$\tau$ (ND)", ylabel=r"contact force $f$ (ND)",
-              title="(a) contact force")
-        a.set_xlim(0.0, 1.08 * max(e[0] for e in ends))
-        a.set_ylim(-0.04 * a.get_ylim()[1], 1.15 * a.get_ylim()[1])
-        s = sweep.sort_values(analysis.AXIS_COLUMNS[axis])
-        x = s[analysis.AXIS_COLUMNS[axis]].to_numpy()
-        is_loss = (s["contact_end"] == "loss").to_numpy()
-        b.plot(x, s["separation_time"], color="k", lw=1.0, label="geometric separation")
-        b.plot(np.where(is_loss, x, np.nan), np.where(is_loss, s["separation_time"], np.nan),
-               color=MISS_COLOR, lw=3.0, solid_capstyle="butt", label="loss of contact")
-        b.set(xlabel=xlabel, ylabel=r"separation time $\tau_s$ (ND)",
-              title="(b) separation time")
-        c.plot(x, s["impulse"], color="k", lw=1.0)
-        c.set(xlabel=xlabel, ylabel=r"linear impulse $\int f\,d\tau$ (ND)",
-              title="(c) linear impulse")
-        if crit is not None:
-            b.plot([crit.value], [crit.separation_time], "o", color="red", ms=7, zorder=5,
-                   label=f"critical {sym} = {crit.value:.3g}")
-            c.plot([crit.value], [crit.impulse], "o", color="red", ms=7, zorder=5,
-                   label=f"critical {sym} = {crit.value:.3g}")
-        if opt is not None:
-            c.plot([opt.value], [opt.impulse], "D", mfc="white", mec="red", ms=7, zorder=6,
-                   label=f"optimum {sym} = {opt.value:.3g}")
-        b.legend(loc="best", fontsize=7)
-        if crit is not None or opt is not None:
-            c.legend(loc="lower right", fontsize=7)
+def _force_curves(a, points, values, sym, axis):
+    """Panel (a)'s curves up to separation, each ended by a square; returns the ends."""
+    n = len(points)
+    ends = []
+    # longest contact first and widest, so curves that coincide (Fig. 5a: the force does
+    # not depend on w_d until separation) stay visible under the shorter ones
+    order = sorted(range(n), key=lambda i: -float(points[i].attrs["separation_time"]))
+    for rank, i in enumerate(order):
+        df, color = points[i], COLORS[i % len(COLORS)]
+        t_s = float(df.attrs["separation_time"])
+        loss = df.attrs.get("contact_end") == "loss"
+        part = df[df["t"] <= t_s + 1e-9]
+        # nested widths where the curves coincide (the overlap does not change the force
+        # before separation): each stays visible as a sleeve around the shorter ones
+        width = 1.2 + 5.0 * (n - 1 - rank) / max(n - 1, 1) if axis != "speed" else 1.5
+        a.plot(part["t"], part["force"], color=color, lw=width, ls="--" if loss else "-",
+               alpha=0.8, solid_capstyle="butt",
+               label=f"{df.attrs['label']}: {sym} = {values[i]:g}", zorder=2 + rank)
+        # the separation point: where the curve ends (the force drops to 0 after it)
+        f_end = float(part["force"].iloc[-1]) if len(part) else 0.0
+        a.plot([t_s], [f_end], "s", mfc="white", mec=color, mew=1.4, ms=7, zorder=20,
+               clip_on=False)
+        ends.append((t_s, f_end, df.attrs["label"], color))
+    return ends
+
+
+def _force_panel(a, points, values, sym, axis):
+    """(a) contact force against tau at the named points, labelled where they separate."""
+    ends = _force_curves(a, points, values, sym, axis)
+    for t_s, f_end, label, color in ends:
+        a.annotate(label, (t_s, f_end), textcoords="offset points", xytext=(0, 8),
+                   ha="center", fontsize=8, color=color, zorder=21)
+    # the curves are drawn longest first; the legend lists them by label instead
+    handles, labels = a.get_legend_handles_labels()
+    order_back = sorted(range(len(labels)), key=lambda k: labels[k])
+    handles = [handles[k] for k in order_back]
+    labels = [labels[k] for k in order_back]
+    handles += [Line2D([], [], color="k", ls="--", lw=1.2),
+                Line2D([], [], ls="none", marker="s", mfc="white", mec="k")]
+    labels += ["loss of contact", "separation point"]
+    a.legend(handles, labels, loc="upper left", fontsize=7)
+    a.set(xlabel=r"$\tau$ (ND)", ylabel=r"contact force $f$ (ND)",
+          title="(a) contact force")
+    a.set_xlim(0.0, 1.08 * max(e[0] for e in ends))
+    a.set_ylim(-0.04 * a.get_ylim()[1], 1.15 * a.get_ylim()[1])
+
+
+def _separation_panel(b, s, x, xlabel, crit, sym):
+    """(b) separation time over the sweep, the loss-of-contact stretch thick."""
+    is_loss = (s["contact_end"] == "loss").to_numpy()
+    b.plot(x, s["separation_time"], color="k", lw=1.0, label="geometric separation")
+    b.plot(np.where(is_loss, x, np.nan), np.where(is_loss, s["separation_time"], np.nan),
+           color=MISS_COLOR, lw=3.0, solid_capstyle="butt", label="loss of contact")
+    b.set(xlabel=xlabel, ylabel=r"separation time $\tau_s$ (ND)",
+          title="(b) separation time")
+    if crit is not None:
+        b.plot([crit.value], [crit.separation_time], "o", color="red", ms=7, zorder=5,
+               label=f"critical {sym} = {crit.value:.3g}")
+    b.legend(loc="best", fontsize=7)
+
+
+def _impulse_panel(c, s, x, xlabel, crit, opt, sym):
+    """(c) linear impulse over the sweep with the critical point and the optimum."""
+    c.plot(x, s["impulse"], color="k", lw=1.0)
+    c.set(xlabel=xlabel, ylabel=r"linear impulse $\int f\,d\tau$ (ND)",
+          title="(c) linear impulse")
+    if crit is not None:
+        c.plot([crit.value], [crit.impulse], "o", color="red", ms=7, zorder=5,
+               label=f"critical {sym} = {crit.value:.3g}")
+    if opt is not None:
+        c.plot([opt.value], [opt.impulse], "D", mfc="white", mec="red", ms=7, zorder=6,
+               label=f"optimum {sym} = {opt.value:.3g}")
+    if crit is not None or opt is not None:
+        c.legend(loc="lower right", fontsize=7)
+
+
+def _sweep_facts(points, sweep, axis, values, crit, opt, x) -> dict:
+    """The numbers the caption of Figs. 3 and 5 quotes."""
     fixed = (f"w_d = {_g(sweep.attrs['meta']['params']['w_d'])}" if axis == "speed"
              else f"v_p = {_g(sweep.attrs['meta'].get('speed', 0.0))}")
-    facts = {
-        "axis": name, "fixed": fixed,
+    return {
+        "axis": AXIS_TEXT[axis][0], "fixed": fixed,
         "points": _and(f"{v:g}" for v in values),
         "labels": f"{points[0].attrs['label']}-{points[-1].attrs['label']}" if points else "",
         "loss_clause": ("dashed: loss of contact, for " + _and(
@@ -224,7 +232,26 @@ def sweep(points, sweep):
         "optimum": f"{opt.value:.3g}" if opt else "none",
         "sweep_range": f"{x.min():g} to {x.max():g} ({len(x)} plucks)",
     }
-    return fig, facts
+
+
+def sweep(points, sweep):
+    """Figs. 3 and 5: (a) contact force vs tau at the named points, (b) separation time,
+    (c) impulse over the sweep, with the critical point and (speed) the optimum of
+    :mod:`plectrum.analysis`. The axis is the one the sweep table recorded."""
+    axis = sweep.attrs["meta"].get("axis", "speed")
+    _, sym, xlabel = AXIS_TEXT[axis]
+    crit = analysis.critical_point(sweep, axis)
+    opt = analysis.optimum_point(sweep, axis) if axis == "speed" else None
+    values = [float(df.attrs["meta"]["speed"]) if axis == "speed"
+              else float(df.attrs["meta"]["params"][axis]) for df in points]
+    s = sweep.sort_values(analysis.AXIS_COLUMNS[axis])
+    x = s[analysis.AXIS_COLUMNS[axis]].to_numpy()
+    with plt.rc_context(STYLE):
+        fig, (a, b, c) = plt.subplots(1, 3, figsize=(11, 3.5), layout="constrained")
+        _force_panel(a, points, values, sym, axis)
+        _separation_panel(b, s, x, xlabel, crit, sym)
+        _impulse_panel(c, s, x, xlabel, crit, opt, sym)
+    return fig, _sweep_facts(points, sweep, axis, values, crit, opt, x)
 
 
 # --- Figs. 4 and 6 -------------------------------------------------------------------------
