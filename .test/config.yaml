@@ -30,7 +30,7 @@ claims: config/paper_claims.yaml
 design:
   method: auto
   dt_sample: 0.1
-  chunks: 2
+  chunks: 4          # >= 4: the SLURM test runs every chunk as its own cluster job
   zones: [rising, symmetric]
   transient: 10
   map: {omega: {min: 0.05, max: 0.17, n: 3}, w_d: {min: 1.0, max: 3.0, n: 2}, revolutions: 6}

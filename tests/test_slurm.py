@@ -171,9 +171,14 @@ def test_every_job_ran_under_slurm(runs):
     assert _local_rule_jobs(log) == []
     assert _written_outside_slurm(work, submitted) == []
 
-    # small jobs are grouped: far fewer cluster jobs than rule jobs
+    # small jobs are grouped: far fewer cluster jobs than rule jobs, the design-map chunks
+    # aside (each is a cluster job of its own, so a cluster runs them in parallel)
     steps = int(re.search(r"(\d+) of \d+ steps \(100%\) done", log).group(1))
-    assert len(submitted) <= steps // 3, (len(submitted), steps)
+    chunks = [j for j, p in submitted.items() if "rule design_chunk:" in p.read_text()]
+    assert len(chunks) >= 4, "the test config's design maps run in >= 4 chunk jobs"
+    assert all(p.read_text().count("rule design_chunk:") == 1
+               for j, p in submitted.items() if j in chunks), "a chunk job bundled chunks"
+    assert len(submitted) - len(chunks) <= (steps - len(chunks)) // 3, (len(submitted), steps)
 
 
 def test_the_checks_see_a_job_that_ran_outside_slurm(runs):

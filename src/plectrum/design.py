@@ -103,7 +103,7 @@ def max_abs_displacement(t, x, event_x=()) -> float:
 def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
                    zone: str = "rising", *, method: str = DEFAULT_METHOD,
                    dt_sample: float = DEFAULT_DT_SAMPLE, rtol: float = 1e-10,
-                   atol: float = 1e-12, progress=False) -> dict:
+                   atol: float = 1e-12, progress=False, displacement: bool = True) -> dict:
     """Periodic plucking from rest for a batch of independent cells.
 
     Contract (what a batch kernel must reproduce):
@@ -131,7 +131,9 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     at dt_sample = 0.1 it is within 1e-5 relative of dt_sample = 0.01 over omega 0.005-0.3,
     w_d 0.5-7.5 (3e-6 measured; 7e-4 at 0.25; tests/test_design.py checks
     it). Sampling costs ~10 % of a cell's time at dt_sample = 0.1.
-    ``progress`` (True or a file) shows a tqdm bar.
+    ``progress`` (True or a file) shows a tqdm bar. ``displacement=False`` (a study that does
+    not read ``max_displacement``, e.g. the Sobol model) runs the taylor cells in the batch
+    kernel too, with ``max_displacement`` NaN there.
     """
     arrays, n = _cell_arrays(cells)
     revolutions = int(revolutions)
@@ -140,19 +142,22 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     out.update({k: np.zeros(n) for k in CELL_KEYS})
     gamma = arrays.get("gamma", np.full(n, base.gamma))
     fast = np.flatnonzero(gamma == 0.0) if method in ("auto", "exact") else np.zeros(0, int)
+    batch_method = "exact"
+    if not displacement and method in ("auto", "taylor"):
+        fast, batch_method = np.arange(n), method
     if fast.size:
         batch = periodic_cells(base, {k: a[fast] for k, a in arrays.items()}, revolutions,
-                               zone, method="exact")
-        if not batch["ok"].all():
-            raise RuntimeError("a design cell has more contacts per pass than the batch "
-                               "kernel's event log holds")
+                               zone, method=batch_method, rtol=rtol, atol=atol)
         for key, src in (("plucked", "plucked"), ("impulse", "impulse"),
                          ("harvested", "pass_harvested_energy"), ("max_force", "max_force")):
             out[key][fast] = batch[src]
         for key in CELL_KEYS:
             out[key][fast] = batch[key]
+        # a cell with more contacts per pass than the kernel's event log holds (a wildly
+        # chattering pluck) is not lost: it runs again below through periodic_pluck
+        fast = fast[batch["ok"]]
     slow = np.setdiff1d(np.arange(n), fast)
-    loop_method = "taylor" if method in ("auto", "exact") else method
+    loop_method = "taylor" if method == "auto" else method
     for i in _progress(slow, progress, slow.size, "cells"):
         p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
         res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=loop_method,
@@ -455,7 +460,7 @@ def sensitivity_model(base: Parameters, X: np.ndarray, names, revolutions: int, 
             cells["omega"] = X[:, j] / base.R
         else:
             cells[name] = X[:, j]
-    sim = simulate_cells(base, cells, revolutions, zone, **kw)
+    sim = simulate_cells(base, cells, revolutions, zone, displacement=False, **kw)
     return cells_table(sim, cells, zone)
 
 

@@ -37,6 +37,7 @@ DESIGN_GRID_SPECS = {
 
 rule design_chunk:
     """One chunk of a grid map: periodic plucking from rest, one row per cell."""
+    resources: **RESOURCES["design_chunk"]
     input:
         WARMUP,
     output:
@@ -63,6 +64,8 @@ rule design_chunk:
 
 rule design_gather:
     """All chunks of one map, in order, as one table with its provenance."""
+    resources: **RESOURCES["design_gather"]
+    group: "summary"
     input:
         lambda w: expand(f"{DESIGN_DIR}/chunks/{w.study}_{w.zone}/{{c}}.parquet",
                          c=range(DESIGN["chunks"])),
@@ -81,6 +84,8 @@ rule design_gather:
 
 rule design_studies:
     """The small studies: SI load x speed, single plucks against gamma, the paper's points."""
+    resources: **RESOURCES["design_studies"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -102,6 +107,8 @@ rule design_studies:
 
 rule design_sensitivity:
     """Sobol first- and total-order indices (SALib) with bootstrap confidence intervals."""
+    resources: **RESOURCES["design_sensitivity"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -122,6 +129,8 @@ rule design_sensitivity:
 
 rule design_optimum:
     """Best design under the limits (differential evolution + polish) and its grid check."""
+    resources: **RESOURCES["design_optimum"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -142,6 +151,8 @@ rule design_optimum:
 
 rule design_figures:
     """Every design figure from the tables (no simulation)."""
+    resources: **RESOURCES["design_figures"]
+    group: "summary"
     input:
         **DESIGN_TABLES,
     output:
@@ -160,6 +171,8 @@ rule design_figures:
 
 rule design_section:
     """The report's "Beyond the paper" section (HTML fragment, figures embedded)."""
+    resources: **RESOURCES["design_section"]
+    group: "summary"
     input:
         **DESIGN_TABLES,
         figures=expand("results/figures/{f}.png", f=DESIGN_FIGURES),
