@@ -73,9 +73,9 @@ def pattern_map(maps: dict[str, pd.DataFrame], points):
                 handles[h.get_label()] = h
             _mark_points(ax, points)
             ax.set(title=f"{zone} zone: pluck pattern after pass {_transient(df)}",
-                   xlabel="ω (plectrum frequency / ω_n)")
+                   xlabel=r"$\omega$ (plectrum frequency / $\omega_n$)")
             ax.grid(False)
-        axes[0][0].set_ylabel("w_d (overlap)")
+        axes[0][0].set_ylabel(r"overlap $w_d$")
         order = [handles[c] for c in PATTERN_CLASSES if c in handles]
         fig.legend(handles=order, loc="lower center", ncol=min(len(order), 9), fontsize=7,
                    bbox_to_anchor=(0.5, -0.06))
@@ -107,10 +107,10 @@ def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
             ax.plot(o["omega_opt"], o["w_d"], ".", color="white", ms=3,
                     label="optimum ω per w_d (every pass plucks)")
             _mark_points(ax, points)
-            ax.set(title=f"{zone} zone: mean power", xlabel="ω")
+            ax.set(title=f"{zone} zone: mean power", xlabel=r"$\omega$")
             ax.grid(False)
             ax.legend(loc="upper right", fontsize=7, labelcolor="white")
-        axes[0][0].set_ylabel("w_d (overlap)")
+        axes[0][0].set_ylabel(r"overlap $w_d$")
         fig.colorbar(mesh, ax=axes[0].tolist(), label="mean load power (ND)")
     return fig
 
@@ -126,8 +126,9 @@ def optimum_omega(optima_all: pd.DataFrame, optima_every: pd.DataFrame):
                 d = df[df["zone"] == zone]
                 a.plot(d["w_d"], d["omega_opt"], ls, color=c, label=f"{zone}, {what}")
                 b.plot(d["w_d"], d["mean_power"], ls, color=c, label=f"{zone}, {what}")
-        a.set(xlabel="w_d", ylabel="optimum ω", title="rotation rate of maximum mean power")
-        b.set(xlabel="w_d", ylabel="mean power at the optimum (ND)", yscale="log",
+        a.set(xlabel=r"$w_d$", ylabel=r"optimum $\omega$",
+              title="rotation rate of maximum mean power")
+        b.set(xlabel=r"$w_d$", ylabel="mean power at the optimum (ND)", yscale="log",
               title="maximum mean power")
         a.legend(fontsize=7)
         fig.tight_layout()
@@ -148,8 +149,8 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
             o = optimal_rho(load, q)
             ax.plot(o["rho_opt"], o["theta_e"], "c.-", ms=4, label="optimal ρ per θ_e")
             ax.plot(base["rho"], base["theta_e"], "w*", ms=10, label="baseline")
-            ax.set(xscale="log", yscale="log", xlabel="ρ = 1/(R_load C_p ω_n)",
-                   ylabel="θ_e", title=label)
+            ax.set(xscale="log", yscale="log", xlabel=r"$\rho = 1/(R_{load} C_p \omega_n)$",
+                   ylabel=r"$\theta_e$", title=label)
             ax.legend(fontsize=7, loc="lower left")
             ax.grid(False)
             fig.colorbar(m, ax=ax)
@@ -174,15 +175,17 @@ def gamma_study(single: pd.DataFrame, gmap: pd.DataFrame, points):
     with plt.rc_context(STYLE):
         fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.0), gridspec_kw={"width_ratios": [1, 1.4]})
         a.plot(single["gamma"], single["energy_per_pluck"], "C0.-")
-        a.set(xlabel="γ", ylabel="energy of one pluck (ND)", title="one pluck at the baseline")
+        a.set(xlabel=r"$\gamma$", ylabel="energy of one pluck (ND)",
+              title="one pluck at the baseline")
         a2 = a.twinx()
         a2.plot(single["gamma"], single["separation_time"], "C1.--")
-        a2.set_ylabel("separation time τ_s", color="C1")
+        a2.set_ylabel(r"separation time $\tau_s$", color="C1")
         a2.grid(False)
         handles = _pattern_panel(b, gmap, "omega", "gamma")
         for om, _ in points:
             b.axvline(om, color="crimson", lw=0.8, ls=":")
-        b.set(xlabel="ω", ylabel="γ", title="pluck pattern over ω × γ (w_d of the baseline)")
+        b.set(xlabel=r"$\omega$", ylabel=r"$\gamma$",
+              title=r"pluck pattern over $\omega \times \gamma$ ($w_d$ of the baseline)")
         b.grid(False)
         b.legend(handles=handles, fontsize=6, loc="upper right", ncol=2)
         fig.tight_layout()
@@ -200,12 +203,18 @@ def sensitivity(indices: pd.DataFrame):
             x = np.arange(len(d))
             ax.bar(x - 0.2, d["S1"], 0.4, yerr=d["S1_conf"], capsize=2, label="first order S1")
             ax.bar(x + 0.2, d["ST"], 0.4, yerr=d["ST_conf"], capsize=2, label="total ST")
-            ax.set_xticks(x, d["input"], rotation=30)
+            ax.set_xticks(x, [SYMBOLS.get(n, n) for n in d["input"]])
             ax.set(title=q.replace("_", " "), ylim=(min(0, d["S1"].min() - 0.05), None))
         axes[0][0].set_ylabel("Sobol index")
         axes[0][0].legend(fontsize=7)
         fig.tight_layout()
     return fig
+
+
+# the paper's symbols for the parameter names of the tables
+SYMBOLS = {"omega": r"$\omega$", "w_d": r"$w_d$", "rho": r"$\rho$", "eta": r"$\eta$",
+           "kappa": r"$\kappa$", "theta_e": r"$\theta_e$", "gamma": r"$\gamma$",
+           "v_p": r"$v_p$", "dummy": "dummy"}
 
 
 def optimum(table: pd.DataFrame, grid: pd.DataFrame):
@@ -230,7 +239,7 @@ def optimum(table: pd.DataFrame, grid: pd.DataFrame):
             ax.plot(nf[v], nf["mean_power"], "o", mfc="none", color="C3", label="infeasible")
             ax.plot(opt[v], opt["mean_power"], "*", color="gold", mec="k", ms=12,
                     label="optimum")
-            ax.set(xlabel=v, title=f"{v} through the optimum")
+            ax.set(xlabel=SYMBOLS[v], title=f"{SYMBOLS[v]} through the optimum")
         axes[0].set_ylabel("mean power (ND)")
         axes[0].legend(fontsize=7)
         fig.tight_layout()
