@@ -1,17 +1,26 @@
-"""Side-by-side benchmarks, one process, one run (issue 7).
+"""Side-by-side benchmarks, one process, one run (issue 11: the fair benchmark).
 
     python benchmarks/bench_all.py [--quick] [--no-workflow] [--out results/benchmarks]
 
-B1 single pluck: v_p = 24, w_d = 3, contact + 450 time units, 4501 samples, gamma = 0, 0.01;
-   work-precision sweep rtol 1e-4 ... 1e-12 for plectrum rk/taylor, scipy RK45/DOP853 and
-   heyoka (if installed: pip install -e ".[bench]"), plus plectrum mdtm and the exact linear
-   path (gamma = 0). Error = max |x - x_ref| on the samples, x_ref = plectrum rk at rtol 1e-13.
-B2 periodic: omega = 0.05, 20 revolutions, both zones.
-B3 sweep: 10 000 single plucks over a (speed, overlap) grid: plucks per second.
-B4 workflow: cold snakemake run (fresh results and NUMBA cache), warm (fresh results), no-op.
+B1 single pluck: v_p = 24, w_d = 3, t in [0, contact + 450] from first contact, 4501 samples,
+   gamma = 0 and 0.01. Work-precision sweep over the tolerances TOLS for plectrum rk/taylor,
+   heyoka (``pars`` and constant-folded, see heyoka_pluck.py) and scipy DOP853/RK45
+   (scipy_pluck.py); single points for plectrum exact and mdtm (gamma = 0). Error =
+   max |x - x_ref| on the samples, x_ref = plectrum rk at rtol 1e-14, atol 1e-16 (REF_TOL).
+   Summary-only plucks (no samples): plectrum taylor n_samples=2, exact (linear.sweep of one
+   cell, single_pluck), heyoka propagate_until with impulse and load-energy quadratures.
+   Equal-error table: each contender's time interpolated (log-log) to error 1e-10.
+B2 periodic: omega = 0.05, 20 revolutions, both zones, plectrum vs heyoka with events vs scipy;
+   and 30 revolutions (rising) with no samples but the two ends (the issue's target case).
+B3 sweep: plucks per second, linear.sweep vs per-pluck drivers and heyoka per pluck.
+B5 periodic batch: cells x revolutions per second per core, if the library has the batch API.
+B4 workflow: cold snakemake run (fresh results and numba cache), warm (fresh results), no-op.
 
-Times are medians of repeated warm runs; JIT compile/build times are reported separately.
-Writes b1.csv ... b4.csv and work_precision.png/pdf under --out.
+Times (``median_s``) are medians of the CPU time of warm runs, contenders interleaved round
+by round (timing.py; ``wall_s`` = the wall-clock medians, inflated on a loaded machine); JIT
+compile/build times are separate columns. Ratios (``*_ratio`` = contender time / other time)
+are computed from times of the same run. Writes b1.csv, b1_summary.csv, b1_equal_error.csv,
+b2.csv, b3.csv, b4.csv, b5.csv, reference.csv and work_precision.png/pdf under --out.
 """
 
 from __future__ import annotations
@@ -19,8 +28,8 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import platform
 import shutil
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -31,258 +40,323 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")  # per-pluck figures are single-
 
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from scipy.integrate import solve_ivp  # noqa: E402
 
 import plectrum  # noqa: E402
 from plectrum import linear  # noqa: E402
 from plectrum.contact import geometric_separation_time, zone_passes  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import scipy_pluck  # noqa: E402
+from heyoka_pluck import HeyokaPeriodic, HeyokaPluck  # noqa: E402
+from timing import interleaved, once, rounds_for  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 SPEED, W_D, T_FREE, N_SAMPLES = 24.0, 3.0, 450.0, 4501
-TOLS = (1e-4, 1e-6, 1e-8, 1e-10, 1e-12)
+TOLS = (1e-6, 1e-8, 1e-10, 1e-12, 1e-14)
+HEYOKA_TOLS = (*TOLS, 1e-15)
+REF_TOL = 1e-14  # rk at 1e-13 is 1.9e-10 off at gamma = 0.01 (reference.csv)
+EQUAL_ERROR = 1e-10
+ATOL_RATIO = 1e-2  # atol = rtol * ATOL_RATIO for plectrum and scipy
 
 
-def median_time(fn, repeat):
-    fn()
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
+def b1_params(gamma):
+    base = plectrum.baseline(w_d=W_D, gamma=gamma).with_speed(SPEED).replace(phi0=0.0)
+    t_end = geometric_separation_time(base) + T_FREE
+    return base, t_end, np.linspace(0.0, t_end, N_SAMPLES)
 
 
-def repeats(seconds_per_call, budget=0.5, lo=3, hi=51):
-    return int(min(hi, max(lo, budget / max(seconds_per_call, 1e-9))))
+def _plectrum(base, t_end, method, tol, n=N_SAMPLES):
+    def run():
+        return plectrum.single_pluck(base, t_end=t_end, n_samples=n, method=method, rtol=tol,
+                                     atol=tol * ATOL_RATIO)
+    return run
 
 
-# --- contenders ------------------------------------------------------------------------
+def _x(res):
+    return res.series["x"].to_numpy()
 
 
-def scipy_pluck(p, t_end, t_eval, rtol, atol, method):
-    """What a user writes: contact with a terminal loss event, then free vibration."""
-    def rhs(t, s, contact):
-        x, v, y = s
-        f = p.kappa * (p.R * math.sin(p.omega * t) - x) if contact else 0.0
-        return [v, -p.eta * v - x - p.gamma * x**3 + y + f, -p.rho * y - p.theta_e * v]
-
-    def loss(t, s, contact):
-        return p.R * math.sin(p.omega * t) - s[0]
-    loss.terminal, loss.direction = True, -1
-    a = solve_ivp(rhs, (0.0, geometric_separation_time(p)), [0, 0, 0], method=method,
-                  rtol=rtol, atol=atol, events=loss, args=(True,), dense_output=True)
-    t_s = a.t[-1]
-    b = solve_ivp(rhs, (t_s, t_end), a.y[:, -1], method=method, rtol=rtol, atol=atol,
-                  args=(False,), dense_output=True)
-    return np.where(t_eval <= t_s, a.sol(np.minimum(t_eval, t_s))[0],
-                    b.sol(np.maximum(t_eval, t_s))[0])
+def _summary_of(res):
+    return res.release_state[0], res.release_state[1], float(res.series["x"].iloc[-1])
 
 
-class Heyoka:
-    """heyoka taylor_adaptive: contact integrator with a terminal event on delta, then the
-    free integrator on the sample grid. Built once per tolerance (JIT), reused per pluck."""
-
-    def __init__(self, tol):
-        import heyoka as hy
-
-        self.hy = hy
-        x, v, y = hy.make_vars("x", "v", "y")
-        R, om, eta, kap, rho, th, gam = (hy.par[i] for i in range(7))
-        u = R * hy.sin(om * hy.time)
-        common = [(y, -rho * y - th * v)]
-        contact = [(x, v), (v, -eta * v - x - gam * x * x * x + y + kap * (u - x)), *common]
-        free = [(x, v), (v, -eta * v - x - gam * x * x * x + y), *common]
-        ev = hy.t_event(u - x, direction=hy.event_direction.negative)
-        pars = [0.0] * 7
-        t0 = time.perf_counter()
-        self.ta_c = hy.taylor_adaptive(contact, [0.0, 0.0, 0.0], tol=tol, pars=pars,
-                                       t_events=[ev])
-        self.ta_f = hy.taylor_adaptive(free, [0.0, 0.0, 0.0], tol=tol, pars=pars)
-        self.build_s = time.perf_counter() - t0
-
-    def pluck(self, p, t_end, t_eval):
-        pars = [p.R, p.omega, p.eta, p.kappa, p.rho, p.theta_e, p.gamma]
-        ta_c, ta_f = self.ta_c, self.ta_f
-        ta_c.time = 0.0
-        ta_c.state[:] = 0.0
-        ta_c.pars[:] = pars
-        ta_c.reset_cooldowns()
-        out = ta_c.propagate_until(geometric_separation_time(p), c_output=True)
-        t_s, c_out = ta_c.time, out[4]
-        x = np.empty(len(t_eval))
-        m = t_eval <= t_s
-        x[m] = c_out(t_eval[m])[:, 0] if m.sum() > 1 else c_out(t_eval[m][0])[0]
-        ta_f.time = t_s
-        ta_f.state[:] = ta_c.state
-        ta_f.pars[:] = pars
-        grid = np.concatenate([[t_s], t_eval[~m]])
-        x[~m] = ta_f.propagate_grid(grid)[5][1:, 0]
-        return x
+# --- B1 ----------------------------------------------------------------------------------------
 
 
 def b1(quick):
-    rows, hy_builds = [], {}
+    sampled, summary, refs = [], [], []
     for gamma in (0.0, 0.01):
-        rows += b1_problem(gamma, quick, hy_builds)
-    return add_ratios(pd.DataFrame(rows))
+        a, b, r = b1_problem(gamma, quick)
+        sampled += a
+        summary += b
+        refs += r
+    return pd.DataFrame(sampled), pd.DataFrame(summary), pd.DataFrame(refs)
 
 
-def b1_problem(gamma, quick, hy_builds):
-    base = plectrum.baseline(w_d=W_D, gamma=gamma).with_speed(SPEED)
-    t_end = geometric_separation_time(base) + T_FREE
-    t_eval = np.linspace(0.0, t_end, N_SAMPLES)
-    ref = plectrum.single_pluck(base, t_end=t_end, n_samples=N_SAMPLES, rtol=1e-13,
-                                atol=1e-15).series["x"].to_numpy()
+def b1_problem(gamma, quick):
+    base, t_end, t_eval = b1_params(gamma)
     problem = f"B1 gamma={gamma:g}"
-    rows = []
+    ref_res = _plectrum(base, t_end, "rk", REF_TOL)()
+    ref = _x(ref_res)
+    ref_sum = np.array(_summary_of(ref_res))
+    rows, srows = [], []
+    builds = {}
 
-    def record(method, tol, run, x_of, repeat=None, compile_s=float("nan")):
-        one = time.perf_counter()
-        x = x_of(run())
-        one = time.perf_counter() - one
-        t = median_time(run, repeat or repeats(one))
-        rows.append({"problem": problem, "method": method, "tolerance": tol,
-                     "error": float(np.max(np.abs(x - ref))), "median_s": t,
-                     "compile_s": compile_s})
+    def heyoka(tol, variant, quad=False):
+        key = (tol, variant, quad)
+        if key not in builds:
+            builds[key] = HeyokaPluck(base, tol, variant, quadratures=quad)
+        return builds[key]
 
-    def series_x(res):
-        return res.series["x"].to_numpy()
+    def err(x):
+        return float(np.max(np.abs(np.asarray(x) - ref)))
 
-    def plectrum_run(method, tol):
-        return lambda: plectrum.single_pluck(base, t_end=t_end, n_samples=N_SAMPLES,
-                                             method=method, rtol=tol, atol=tol * 1e-2)
+    def serr(vals):  # release x, v and x(t_end), or the first of them given
+        vals = np.asarray(vals, dtype=float)
+        return float(np.max(np.abs(vals - ref_sum[:len(vals)])))
 
-    def scipy_run(method, tol):
-        return lambda: scipy_pluck(base, t_end, t_eval, tol, tol * 1e-2, method)
-
-    for tol in TOLS:
-        for method in ("rk", "taylor"):
-            record(f"plectrum {method}", tol, plectrum_run(method, tol), series_x)
-        for method in ("RK45", "DOP853"):
-            if (method == "RK45" and tol < 1e-8) or (quick and tol < 1e-8):
-                continue  # seconds per pluck; the trend is clear
-            record(f"scipy {method}", tol, scipy_run(method, tol), lambda x: x, repeat=3)
-        try:
-            if tol not in hy_builds:
-                hy_builds[tol] = Heyoka(tol)
-        except ImportError:
-            continue
-        h = hy_builds[tol]
-        record("heyoka", tol, lambda h=h: h.pluck(base, t_end, t_eval), lambda x: x,
-               compile_s=h.build_s)
-    record("plectrum mdtm", float("nan"), plectrum_run("mdtm", 1.0), series_x)
+    for tol in HEYOKA_TOLS:
+        fns, errs, build = {}, {}, {}
+        if tol in TOLS:
+            for m in ("taylor", "rk"):
+                if m == "rk" and tol < 1e-12:
+                    continue  # rk at 1e-14 is the reference
+                fns[f"plectrum {m}"] = _plectrum(base, t_end, m, tol)
+                errs[f"plectrum {m}"] = err(_x(fns[f"plectrum {m}"]()))
+        for variant in ("pars", "const"):
+            name = f"heyoka {variant}"
+            h = heyoka(tol, variant)
+            fns[name] = lambda h=h: h.series(base, t_eval)
+            errs[name] = err(fns[name]()[0])
+            build[name] = h.build_s
+        wall = {}
+        med = interleaved(fns, 5 if quick else 21, wall)
+        for name, t in med.items():
+            rows.append({"problem": problem, "method": name, "tolerance": tol,
+                         "error": errs[name], "median_s": t, "wall_s": wall[name],
+                         "build_s": build.get(name, np.nan),
+                         "heyoka_pars_ratio": t / med["heyoka pars"],
+                         "heyoka_const_ratio": t / med["heyoka const"]})
+        # summary only: no samples but the two ends (plectrum) / propagate_until (heyoka)
+        sfns, serrs, sbuild = {}, {}, {}
+        if tol in TOLS:
+            sfns["plectrum taylor"] = _plectrum(base, t_end, "taylor", tol, n=2)
+            serrs["plectrum taylor"] = serr(_summary_of(sfns["plectrum taylor"]()))
+        for variant in ("pars", "const"):
+            name = f"heyoka {variant}"
+            h = heyoka(tol, variant, quad=True)
+            sfns[name] = lambda h=h: h.summary(base, t_end)
+            _, rel, fin = sfns[name]()
+            serrs[name] = serr((rel[0], rel[1], fin[0]))
+            sbuild[name] = h.build_s
+        wall = {}
+        med = interleaved(sfns, 5 if quick else 31, wall)
+        for name, t in med.items():
+            srows.append({"problem": problem + " summary", "method": name, "tolerance": tol,
+                          "error": serrs[name], "median_s": t, "wall_s": wall[name],
+                          "build_s": sbuild.get(name, np.nan),
+                          "heyoka_pars_ratio": t / med["heyoka pars"],
+                          "heyoka_const_ratio": t / med["heyoka const"]})
+    rows += _b1_singles(base, t_end, t_eval, problem, err, heyoka, quick)
+    srows += _b1_summary_singles(base, t_end, problem, serr, heyoka, quick)
+    rows += _b1_scipy(base, t_eval, problem, err, quick)
+    check = {"problem": problem, "reference": f"plectrum rk rtol {REF_TOL:g} atol "
+             f"{REF_TOL * ATOL_RATIO:g}"}
+    h = heyoka(1e-15, "const")
+    check["max|ref - heyoka const 1e-15|"] = err(h.series(base, t_eval)[0])
+    check["max|ref - plectrum taylor 1e-14|"] = err(_x(_plectrum(base, t_end, "taylor",
+                                                                  1e-14)()))
+    check["max|ref - plectrum rk 1e-13|"] = err(_x(_plectrum(base, t_end, "rk", 1e-13)()))
     if gamma == 0.0:
-        exact = linear.ExactPluck(plectrum.baseline(w_d=W_D))
-        record("plectrum linear (exact)", float("nan"),
-               lambda: exact.series(SPEED, W_D, t_eval), lambda out: out[0])
+        check["max|ref - exact|"] = err(_x(_plectrum(base, t_end, "exact", 1.0)()))
+    return rows, srows, [check]
+
+
+def _b1_singles(base, t_end, t_eval, problem, err, heyoka, quick):
+    """Methods without a tolerance (exact, mdtm), timed against heyoka at tol 1e-15."""
+    hp, hc = heyoka(1e-15, "pars"), heyoka(1e-15, "const")
+    fns = {"heyoka pars": lambda: hp.series(base, t_eval),
+           "heyoka const": lambda: hc.series(base, t_eval)}
+    xs = {}
+    if base.gamma == 0.0:
+        ex = linear.ExactPluck(base)
+        fns["plectrum exact ExactPluck.series"] = lambda: ex.series(SPEED, W_D, t_eval)
+        xs["plectrum exact ExactPluck.series"] = fns["plectrum exact ExactPluck.series"]()[0]
+        fns["plectrum exact single_pluck"] = _plectrum(base, t_end, "exact", 1.0)
+        fns["plectrum mdtm single_pluck"] = _plectrum(base, t_end, "mdtm", 1.0)
+    else:
+        return []
+    for name in ("plectrum exact single_pluck", "plectrum mdtm single_pluck"):
+        xs[name] = _x(fns[name]())
+    wall = {}
+    med = interleaved(fns, 7 if quick else 41, wall)
+    return [{"problem": problem, "method": name, "tolerance": np.nan, "error": err(x),
+             "median_s": med[name], "wall_s": wall[name], "build_s": np.nan,
+             "heyoka_pars_ratio": med[name] / med["heyoka pars"],
+             "heyoka_const_ratio": med[name] / med["heyoka const"]} for name, x in xs.items()]
+
+
+def _b1_summary_singles(base, t_end, problem, serr, heyoka, quick):
+    if base.gamma != 0.0:
+        return []
+    speeds, overlaps = np.array([SPEED]), np.array([W_D])
+
+    def sweep_one():
+        return linear.sweep(base, speeds, overlaps, t_end=t_end)
+
+    hp, hc = heyoka(1e-15, "pars", True), heyoka(1e-15, "const", True)
+    cases = {"heyoka pars": lambda: hp.summary(base, t_end),
+             "heyoka const": lambda: hc.summary(base, t_end),
+             "plectrum exact linear.sweep (1 cell)": sweep_one,
+             "plectrum exact single_pluck": _plectrum(base, t_end, "exact", 1.0, n=2),
+             "plectrum mdtm single_pluck": _plectrum(base, t_end, "mdtm", 1.0, n=2)}
+    row = sweep_one().iloc[0]
+    errs = {"plectrum exact linear.sweep (1 cell)": serr(
+        (row["release_x"], row["release_v"]))}
+    for name in ("plectrum exact single_pluck", "plectrum mdtm single_pluck"):
+        errs[name] = serr(_summary_of(cases[name]()))
+    wall = {}
+    med = interleaved(cases, 7 if quick else 41, wall)
+    # the sweep kernel alone, many plucks per call: per-pluck cost without Python overhead
+    many = np.full(1000, SPEED)
+    t_many = interleaved({"k": lambda: linear.sweep(base, many, overlaps, t_end=t_end)},
+                         3 if quick else 11)["k"] / len(many)
+    rows = [{"problem": problem + " summary", "method": name, "tolerance": np.nan,
+             "error": e, "median_s": med[name], "wall_s": wall[name], "build_s": np.nan,
+             "heyoka_pars_ratio": med[name] / med["heyoka pars"],
+             "heyoka_const_ratio": med[name] / med["heyoka const"]} for name, e in errs.items()]
+    rows.append({"problem": problem + " summary",
+                 "method": "plectrum exact linear.sweep (per pluck of 1000)",
+                 "tolerance": np.nan, "error": errs["plectrum exact linear.sweep (1 cell)"],
+                 "median_s": t_many, "build_s": np.nan,
+                 "heyoka_pars_ratio": t_many / med["heyoka pars"],
+                 "heyoka_const_ratio": t_many / med["heyoka const"]})
     return rows
 
 
-def add_ratios(df):
-    for other, col in (("scipy DOP853", "ratio_dop853"), ("heyoka", "ratio_heyoka")):
-        ref = df[df["method"] == other].set_index(["problem", "tolerance"])["median_s"]
-        df[col] = [ref.get((p, t), np.nan) / s for p, t, s in
-                   zip(df["problem"], df["tolerance"], df["median_s"], strict=True)]
+def _b1_scipy(base, t_eval, problem, err, quick):
+    rows = []
+    for method, tols in (("DOP853", (1e-6, 1e-8, 1e-10, 1e-12)), ("RK45", (1e-6, 1e-8))):
+        for tol in tols:
+            if quick and tol < 1e-8:
+                continue
+
+            def run(method=method, tol=tol):
+                return scipy_pluck.single(base, t_eval, tol, tol * ATOL_RATIO, method)
+            wall = {}
+            t = interleaved({"s": run}, 3, wall)["s"]
+            rows.append({"problem": problem, "method": f"scipy {method}", "tolerance": tol,
+                         "error": err(run()), "median_s": t, "wall_s": wall["s"],
+                         "build_s": np.nan})
+    return rows
+
+
+def add_scipy_ratio(df):
+    """time / scipy DOP853's time at the same problem and tolerance (NaN where absent)."""
+    dop = df[df["method"] == "scipy DOP853"].set_index(["problem", "tolerance"])["median_s"]
+    df["dop853_ratio"] = [t / dop.get((p, tol), np.nan) for p, tol, t in
+                          zip(df["problem"], df["tolerance"], df["median_s"], strict=True)]
     return df
 
 
-def b1_summary_only():
-    """The pluck summary without a sampled series (what a sweep needs), gamma = 0."""
-    base = plectrum.baseline(w_d=W_D).with_speed(SPEED)
-    t_end = geometric_separation_time(base) + T_FREE
-    rows = []
-    for method, tol in (("rk", 1e-10), ("taylor", 1e-12), ("mdtm", 1.0)):
-        def run(method=method, tol=tol):
-            return plectrum.single_pluck(base, t_end=t_end, n_samples=2, method=method,
-                                         rtol=tol, atol=tol * 1e-2)
-        rows.append({"problem": "B1 summary gamma=0", "method": f"plectrum {method}",
-                     "tolerance": tol if method != "mdtm" else np.nan,
-                     "median_s": median_time(run, 41)})
+def time_at_error(g, target=EQUAL_ERROR):
+    """log-log interpolation of time at error ``target`` along a work-precision curve; when
+    every point is below the target, the fastest such point (an upper bound)."""
+    g = g.dropna(subset=["error"]).sort_values("error")
+    e, t = g["error"].to_numpy(), g["median_s"].to_numpy()
+    if len(e) == 0 or e.min() > target:
+        return np.nan, "not reached"
+    if e.max() <= target:
+        return float(t.min()), "all points below"
+    i = int(np.searchsorted(e, target))  # e[i-1] <= target < e[i]
+    if i == 0:
+        return float(t[0]), "first point"
+    le, lt = np.log(e[i - 1:i + 1]), np.log(t[i - 1:i + 1])
+    w = (math.log(target) - le[0]) / (le[1] - le[0])
+    # never credit a curve with less time than its cheapest point reaching the target
+    return float(min(math.exp(lt[0] + w * (lt[1] - lt[0])), t[:i].min())), "interpolated"
 
-    def run_linear():
-        return linear.sweep(base, [SPEED], [W_D], t_end=t_end)
-    rows.append({"problem": "B1 summary gamma=0", "method": "plectrum linear (exact)",
-                 "tolerance": np.nan, "median_s": median_time(run_linear, 201)})
+
+def equal_error(df):
+    rows = []
+    for problem, d in df.groupby("problem", sort=False):
+        for method, g in d.groupby("method", sort=False):
+            t, how = time_at_error(g)
+            rows.append({"problem": problem, "method": method, "error_target": EQUAL_ERROR,
+                         "time_s": t, "how": how})
+    out = pd.DataFrame(rows)
+    for other, col in (("heyoka pars", "heyoka_pars_ratio"),
+                       ("heyoka const", "heyoka_const_ratio"),
+                       ("scipy DOP853", "dop853_ratio")):
+        ref = out[out["method"] == other].set_index("problem")["time_s"]
+        out[col] = [t / ref.get(p, np.nan) for p, t in
+                    zip(out["problem"], out["time_s"], strict=True)]
+    return out
+
+
+# --- B2 periodic -------------------------------------------------------------------------------
+
+
+def b2(quick):
+    rows = []
+    for zone in ("rising", "symmetric"):
+        rows += b2_zone(zone, 20, quick, sampled=True)
+    rows += b2_zone("rising", 30, quick, sampled=False)
     return pd.DataFrame(rows)
 
 
-# --- B2 periodic ---------------------------------------------------------------------------
-
-
-def scipy_periodic(p, zone, revs, t_end, t_eval, rtol, atol):
-    """Event-driven scipy loop over the zone passes (the contact law of DESIGN.md)."""
-    entries, exits = zone_passes(p, zone, 0.0, revs)
-
-    def rhs(t, s, contact):
-        x, v, y = s
-        f = p.kappa * (p.R * math.sin(p.omega * t + p.phi0) - x) if contact else 0.0
-        return [v, -p.eta * v - x - p.gamma * x**3 + y + f, -p.rho * y - p.theta_e * v]
-
-    def delta(t, s, contact):
-        return p.R * math.sin(p.omega * t + p.phi0) - s[0]
-    delta.terminal = True
-    segs, t, s = [], 0.0, np.zeros(3)
-
-    def go(t, s, stop, contact, watch):
-        delta.direction = -1.0 if contact else 1.0
-        sol = solve_ivp(rhs, (t, stop), s, rtol=rtol, atol=atol, method="DOP853",
-                        args=(contact,), events=delta if watch else None, dense_output=True)
-        segs.append((t, sol.t[-1], sol.sol))
-        hit = watch and sol.t_events[0].size > 0
-        return (sol.t_events[0][0], sol.y_events[0][0], True) if hit else (sol.t[-1],
-                                                                           sol.y[:, -1], False)
-
-    for a, b in zip(entries, exits, strict=True):
-        t, s, _ = go(t, s, a, False, False) if a > t else (t, s, False)
-        d = p.R * math.sin(p.omega * t + p.phi0) - s[0]
-        contact = abs(d) < 1e-12 and p.R * p.omega * math.cos(p.omega * t + p.phi0) > s[1]
-        while t < b:
-            t, s, hit = go(t, s, b, contact, True)
-            if not hit:
-                break
-            contact = not contact
-    go(t, s, t_end, False, False)
-    x = np.empty(len(t_eval))
-    for a, b, sol in segs:
-        m = (t_eval >= a) & (t_eval <= b)
-        if m.any() and b > a:
-            x[m] = sol(t_eval[m])[0]
-    return x
-
-
-def b2():
-    return pd.DataFrame([row for zone in ("rising", "symmetric") for row in b2_zone(zone)])
-
-
-def b2_zone(zone):
+def b2_zone(zone, revs, quick, sampled):
     base = plectrum.baseline()
-    ref = plectrum.periodic_pluck(base, omega=0.05, revolutions=20, zone=zone, rtol=1e-13,
-                                  atol=1e-15)
-    t_eval = ref.series["t"].to_numpy()
-    x_ref = ref.series["x"].to_numpy()
-    t_end = ref.stats["t_end"]
     p = base.replace(omega=0.05)
+    ref = plectrum.periodic_pluck(base, omega=0.05, revolutions=revs, zone=zone, rtol=REF_TOL,
+                                  atol=REF_TOL * ATOL_RATIO)
+    t_end = ref.stats["t_end"]
+    dt = 0.1 if sampled else t_end  # no samples but t = 0 and t_end
+    ref = plectrum.periodic_pluck(base, omega=0.05, revolutions=revs, zone=zone, rtol=REF_TOL,
+                                  atol=REF_TOL * ATOL_RATIO, dt_sample=dt)
+    t_eval, x_ref = ref.series["t"].to_numpy(), ref.series["x"].to_numpy()
+    entries, exits = zone_passes(p, zone, 0.0, revs)
+    problem = (f"B2 periodic {zone} {revs} rev" + ("" if sampled else " (2 samples)"))
 
     def run(method, tol):
-        return lambda: plectrum.periodic_pluck(
-            base, omega=0.05, revolutions=20, zone=zone, method=method, rtol=tol,
-            atol=tol * 1e-2).series["x"].to_numpy()
+        return lambda: plectrum.periodic_pluck(base, omega=0.05, revolutions=revs, zone=zone,
+                                               method=method, rtol=tol, atol=tol * ATOL_RATIO,
+                                               dt_sample=dt).series["x"].to_numpy()
 
-    cases = [(f"plectrum {m}", tol, run(m, tol)) for m in ("rk", "taylor")
-             for tol in (1e-8, 1e-10, 1e-12)]
-    cases.append(("plectrum mdtm", np.nan, run("mdtm", 1.0)))
-    cases.append(("scipy DOP853", 1e-10,
-                  lambda: scipy_periodic(p, zone, 20, t_end, t_eval, 1e-10, 1e-12)))
-    rows = []
-    for name, tol, fn in cases:
-        x = fn()
-        rows.append({"problem": f"B2 periodic {zone}", "method": name, "tolerance": tol,
-                     "error": float(np.max(np.abs(x - x_ref))),
-                     "median_s": median_time(fn, 3 if "scipy" in name else 11)})
-    return rows
+    fns, tols, build = {}, {}, {}
+    for m, ts in (("taylor", (1e-10, 1e-12, 1e-14)), ("rk", (1e-10, 1e-12)),
+                  ("exact", (np.nan,)), ("mdtm", (np.nan,))):
+        for tol in ts:
+            name = f"plectrum {m}" + ("" if math.isnan(tol) else f" {tol:g}")
+            fns[name], tols[name] = run(m, 1.0 if math.isnan(tol) else tol), tol
+    for tol in (1e-10, 1e-12, 1e-15):
+        for variant in ("pars", "const"):
+            h = HeyokaPeriodic(p, tol, variant)
+            name = f"heyoka {variant} {tol:g}"
+            fns[name] = lambda h=h: h.run(entries, exits, t_end, t_eval)[0]
+            tols[name], build[name] = tol, h.build_s
+    errs = {name: float(np.max(np.abs(fn() - x_ref))) for name, fn in fns.items()}
+    per_round = sum(once(fn) for fn in fns.values())
+    wall = {}
+    med = interleaved(fns, rounds_for(per_round, 2.0 if quick else 8.0, hi=25), wall)
+    if sampled:
+        def run_scipy():
+            return scipy_pluck.periodic(p, zone, revs, t_end, t_eval, 1e-10, 1e-12)
+        errs["scipy DOP853 1e-10"] = float(np.max(np.abs(run_scipy() - x_ref)))
+        w = {}
+        med["scipy DOP853 1e-10"] = interleaved({"s": run_scipy}, 1 if quick else 3, w)["s"]
+        wall["scipy DOP853 1e-10"] = w["s"]
+        tols["scipy DOP853 1e-10"] = 1e-10
+    h15 = med["heyoka pars 1e-15"], med["heyoka const 1e-15"]
+    return [{"problem": problem, "method": name.rsplit(" ", 1)[0] if name[-1].isdigit()
+             else name, "tolerance": tols[name], "error": errs[name], "median_s": t,
+             "wall_s": wall[name],
+             "build_s": build.get(name, np.nan),
+             "heyoka_pars_1e-15_ratio": t / h15[0], "heyoka_const_1e-15_ratio": t / h15[1],
+             "revolutions": revs, "n_samples": len(t_eval)} for name, t in med.items()]
 
 
-# --- B3 sweep ------------------------------------------------------------------------------
+# --- B3 sweep, B5 batch ------------------------------------------------------------------------
 
 
 def b3(quick):
@@ -290,25 +364,49 @@ def b3(quick):
     speeds = np.linspace(5.0, 60.0, 100)
     overlaps = np.linspace(0.1, 6.0, 100)
     rows = []
-    linear.sweep(base, speeds[:2], overlaps[:2])
-    t = median_time(lambda: linear.sweep(base, speeds, overlaps), 5)
-    rows.append({"problem": "B3 sweep 10000 plucks gamma=0", "method": "plectrum linear",
-                 "plucks": 10000, "median_s": t, "plucks_per_s": 10000 / t})
-    sub_s, sub_w = speeds[::10], overlaps[::20]  # 50 plucks for the slower paths
-    for method, tol in (("mdtm", 1.0), ("taylor", 1e-10), ("rk", 1e-8)):
+    w = {}
+    t = interleaved({"s": lambda: linear.sweep(base, speeds, overlaps)}, 3 if quick else 7,
+                    w)["s"]
+    rows.append({"problem": "B3 sweep gamma=0", "method": "plectrum exact linear.sweep",
+                 "plucks": 10000, "median_s": t, "wall_s": w["s"], "plucks_per_s": 10000 / t})
+    sub_s, sub_w = speeds[::10], overlaps[::20]  # 50 plucks for the per-pluck paths
+    cases = [(v, w) for v in sub_s for w in sub_w]
+    fns = {}
+    for method, tol in (("exact", 1.0), ("mdtm", 1.0), ("taylor", 1e-10), ("rk", 1e-10)):
         def run(method=method, tol=tol):
-            for v in sub_s:
-                for w in sub_w:
-                    plectrum.single_pluck(base.replace(w_d=w), v, n_samples=2, method=method,
-                                          rtol=tol, atol=tol * 1e-2)
-        n = len(sub_s) * len(sub_w)
-        t = median_time(run, 3)
-        rows.append({"problem": "B3 sweep gamma=0", "method": f"plectrum {method}",
-                     "plucks": n, "median_s": t, "plucks_per_s": n / t})
-    return pd.DataFrame(rows)
+            for v, w in cases:
+                plectrum.single_pluck(base.replace(w_d=w), v, n_samples=2, method=method,
+                                      rtol=tol, atol=tol * ATOL_RATIO)
+        fns[f"plectrum {method} single_pluck"] = run
+    h = HeyokaPluck(base, 1e-10, "pars", quadratures=True)
+
+    def run_heyoka():
+        for v, w in cases:
+            q = base.replace(w_d=w).with_speed(v).replace(phi0=0.0)
+            h.summary(q, 500.0)
+    fns["heyoka pars 1e-10 summary"] = run_heyoka
+    wall = {}
+    med = interleaved(fns, 3 if quick else 7, wall)
+    for name, t in med.items():
+        rows.append({"problem": "B3 sweep gamma=0", "method": name, "plucks": len(cases),
+                     "median_s": t, "wall_s": wall[name], "plucks_per_s": len(cases) / t})
+    df = pd.DataFrame(rows)
+    df["heyoka_ratio"] = df["plucks_per_s"] / df.loc[df["method"].str.startswith("heyoka"),
+                                                     "plucks_per_s"].iloc[0]
+    return df
 
 
-# --- B4 workflow ---------------------------------------------------------------------------
+def b5(quick):
+    """The batch periodic API, if this library version has it."""
+    batch = getattr(linear, "periodic_batch", None)
+    if batch is None:
+        return pd.DataFrame([{"problem": "B5 periodic batch", "method": "n/a",
+                              "note": "plectrum.linear.periodic_batch not in this version"}])
+    return pd.DataFrame([{"problem": "B5 periodic batch", "method": "see code",
+                          "note": "periodic_batch found; harness not written yet"}])
+
+
+# --- B4 workflow -------------------------------------------------------------------------------
 
 
 def b4():
@@ -332,21 +430,27 @@ def b4():
     return pd.DataFrame(rows)
 
 
+# --- figure ------------------------------------------------------------------------------------
+
+
 def work_precision_figure(df, out):
     from plectrum import plotting
 
     plt = plotting.plt
     with plt.rc_context(plotting.STYLE):
-        fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+        colors = dict(zip(sorted(df["method"].unique()), plt.cm.tab10.colors * 2, strict=False))
         for ax, problem in zip(axes, ["B1 gamma=0", "B1 gamma=0.01"], strict=True):
             d = df[df["problem"] == problem]
-            colors = plt.cm.tab10.colors
-            single = iter(["*", "D", "s"])
-            for i, (m, g) in enumerate(d.groupby("method", sort=False)):
-                style = "o-" if len(g) > 1 else next(single)
+            markers = iter(["*", "D", "s", "P", "X"])
+            for m, g in d.groupby("method", sort=False):
+                g = g.sort_values("tolerance", ascending=False)
+                style = "o-" if len(g) > 1 else next(markers)
                 ax.loglog(np.maximum(g["error"], 1e-16), g["median_s"] * 1e3, style, ms=6,
-                          color=colors[i % 10], label=m)
-            ax.set(xlabel=r"error $\max|x - x_{\mathrm{ref}}|$", title=problem)
+                          color=colors[m], label=m)
+            ax.axvline(EQUAL_ERROR, color="0.6", lw=0.8, ls="--")
+            ax.set(xlabel=r"error $\max_k |x(t_k) - x_{\mathrm{ref}}(t_k)|$ (4501 samples)",
+                   title=problem.replace("gamma", r"$\gamma$"))
             ax.invert_xaxis()
             ax.legend(fontsize=7, loc="upper left")
         axes[0].set_ylabel("median time per pluck (ms)")
@@ -354,10 +458,23 @@ def work_precision_figure(df, out):
     plotting.save(fig, out / "work_precision")
 
 
+# --- main --------------------------------------------------------------------------------------
+
+
+def machine():
+    try:
+        lines = subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines()
+        model = next((ln.split(":", 1)[1].strip() for ln in lines if ln.startswith("Model name")),
+                     platform.processor())
+    except OSError:
+        model = platform.processor()
+    return f"{model}, {os.cpu_count()} logical CPUs, {platform.system()} {platform.release()}"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "results/benchmarks"))
-    ap.add_argument("--quick", action="store_true", help="skip scipy at tight tolerances")
+    ap.add_argument("--quick", action="store_true", help="few rounds, scipy at 1e-8 and up")
     ap.add_argument("--no-workflow", action="store_true", help="skip B4")
     ap.add_argument("--plot-only", action="store_true", help="redraw the figure from b1.csv")
     args = ap.parse_args(argv)
@@ -366,15 +483,28 @@ def main(argv=None):
     if args.plot_only:
         work_precision_figure(pd.read_csv(out / "b1.csv"), out)
         return
-    t0 = time.perf_counter()
+    import heyoka
+
+    print(f"machine: {machine()}")
+    print(f"numpy {np.__version__}, numba {__import__('numba').__version__}, heyoka "
+          f"{heyoka.__version__}, scipy {__import__('scipy').__version__}, "
+          f"NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']}")
     base = plectrum.baseline()
-    for method in ("rk", "taylor", "mdtm"):
-        plectrum.single_pluck(base, speed=24.0, t_end=5.0, method=method)
-    linear.sweep(base, [24.0], [3.0])
-    print(f"numba first calls (compile or cache load): {time.perf_counter() - t0:.2f} s")
-    pd.set_option("display.width", 200)
-    results = {"b1": b1(args.quick), "b1_summary": b1_summary_only(), "b2": b2(),
-               "b3": b3(args.quick)}
+    jit = {}
+    for method in ("rk", "taylor", "mdtm", "exact"):
+        jit[method] = once(lambda m=method: plectrum.single_pluck(base, speed=24.0, t_end=5.0,
+                                                                  method=m))
+    jit["linear.sweep"] = once(lambda: linear.sweep(base, [24.0], [3.0]))
+    print("plectrum first calls (numba compile or cache load), s: "
+          + ", ".join(f"{k} {v:.2f}" for k, v in jit.items()))
+    pd.set_option("display.width", 250)
+    pd.set_option("display.max_columns", 20)
+    sampled, summary, refs = b1(args.quick)
+    results = {"b1": add_scipy_ratio(sampled), "b1_summary": summary, "reference": refs}
+    results["b1_equal_error"] = equal_error(pd.concat([sampled, summary]))
+    results["b2"] = b2(args.quick)
+    results["b3"] = b3(args.quick)
+    results["b5"] = b5(args.quick)
     if not args.no_workflow:
         results["b4"] = b4()
     for name, df in results.items():

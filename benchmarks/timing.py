@@ -1,0 +1,47 @@
+"""Timing helpers for a shared, loaded machine.
+
+Contenders run interleaved in rounds so that load from other processes falls on all of them
+alike, and each call is timed by the CPU time of this process (``time.process_time``) as well
+as the wall clock. On a machine with more runnable processes than cores the wall time of a
+call is inflated by the time it waits descheduled, and more so the longer the call (a 2 ms
+call is preempted more often than a 0.5 ms one), so the CPU time is the figure reported and
+compared; every contender is single-threaded, so CPU time = the time an idle core would take.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+
+def once(fn):
+    """Wall seconds of one call (the first call of a path: JIT compile or cache load)."""
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
+
+
+def interleaved(fns, rounds, wall=None):
+    """Median CPU seconds per call of each callable in ``fns`` (name -> fn), after one
+    warm-up call each; round r calls every contender once, in a rotated order. Wall-clock
+    medians are written to the dict ``wall`` if given."""
+    names = list(fns)
+    for name in names:
+        fns[name]()
+    cpu = {name: [] for name in names}
+    clock = {name: [] for name in names}
+    for r in range(rounds):
+        k = r % len(names)
+        for name in names[k:] + names[:k]:
+            w0, c0 = time.perf_counter(), time.process_time()
+            fns[name]()
+            c1, w1 = time.process_time(), time.perf_counter()
+            cpu[name].append(c1 - c0)
+            clock[name].append(w1 - w0)
+    if wall is not None:
+        wall.update({name: statistics.median(ts) for name, ts in clock.items()})
+    return {name: statistics.median(ts) for name, ts in cpu.items()}
+
+
+def rounds_for(seconds_per_round, budget, lo=3, hi=41):
+    return int(min(hi, max(lo, budget / max(seconds_per_round, 1e-9))))
