@@ -453,7 +453,7 @@ def work_precision_figure(df, out):
                    title=problem.replace("gamma", r"$\gamma$"))
             ax.invert_xaxis()
             ax.legend(fontsize=7, loc="upper left")
-        axes[0].set_ylabel("median time per pluck (ms)")
+        axes[0].set_ylabel("median CPU time per pluck (ms)")
         fig.tight_layout()
     plotting.save(fig, out / "work_precision")
 
