@@ -42,6 +42,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 import plectrum  # noqa: E402
+import plectrum.batch  # noqa: E402
 from plectrum import linear  # noqa: E402
 from plectrum.contact import geometric_separation_time, zone_passes  # noqa: E402
 
@@ -300,23 +301,25 @@ def equal_error(df):
 def b2(quick):
     rows = []
     for zone in ("rising", "symmetric"):
-        rows += b2_zone(zone, 20, quick, sampled=True)
-    rows += b2_zone("rising", 30, quick, sampled=False)
+        rows += b2_zone(zone, 20, 0.0, quick, sampled=True)
+    for gamma in (0.0, 0.01):  # the issue's target case: 30 revolutions, no series
+        rows += b2_zone("rising", 30, gamma, quick, sampled=False)
     return pd.DataFrame(rows)
 
 
-def b2_zone(zone, revs, quick, sampled):
-    base = plectrum.baseline()
+def b2_zone(zone, revs, gamma, quick, sampled):
+    base = plectrum.baseline(gamma=gamma)
     p = base.replace(omega=0.05)
     ref = plectrum.periodic_pluck(base, omega=0.05, revolutions=revs, zone=zone, rtol=REF_TOL,
-                                  atol=REF_TOL * ATOL_RATIO)
+                                  atol=REF_TOL * ATOL_RATIO, dt_sample=1e9)
     t_end = ref.stats["t_end"]
     dt = 0.1 if sampled else t_end  # no samples but t = 0 and t_end
     ref = plectrum.periodic_pluck(base, omega=0.05, revolutions=revs, zone=zone, rtol=REF_TOL,
                                   atol=REF_TOL * ATOL_RATIO, dt_sample=dt)
     t_eval, x_ref = ref.series["t"].to_numpy(), ref.series["x"].to_numpy()
     entries, exits = zone_passes(p, zone, 0.0, revs)
-    problem = (f"B2 periodic {zone} {revs} rev" + ("" if sampled else " (2 samples)"))
+    problem = (f"B2 periodic {zone} {revs} rev gamma={gamma:g}"
+               + ("" if sampled else " (2 samples)"))
 
     def run(method, tol):
         return lambda: plectrum.periodic_pluck(base, omega=0.05, revolutions=revs, zone=zone,
@@ -324,8 +327,10 @@ def b2_zone(zone, revs, quick, sampled):
                                                dt_sample=dt).series["x"].to_numpy()
 
     fns, tols, build = {}, {}, {}
-    for m, ts in (("taylor", (1e-10, 1e-12, 1e-14)), ("rk", (1e-10, 1e-12)),
-                  ("exact", (np.nan,)), ("mdtm", (np.nan,))):
+    methods = [("taylor", (1e-10, 1e-12, 1e-14)), ("rk", (1e-10, 1e-12))]
+    if gamma == 0.0:
+        methods += [("exact", (np.nan,)), ("mdtm", (np.nan,))]
+    for m, ts in methods:
         for tol in ts:
             name = f"plectrum {m}" + ("" if math.isnan(tol) else f" {tol:g}")
             fns[name], tols[name] = run(m, 1.0 if math.isnan(tol) else tol), tol
@@ -335,23 +340,35 @@ def b2_zone(zone, revs, quick, sampled):
             name = f"heyoka {variant} {tol:g}"
             fns[name] = lambda h=h: h.run(entries, exits, t_end, t_eval)[0]
             tols[name], build[name] = tol, h.build_s
-    errs = {name: float(np.max(np.abs(fn() - x_ref))) for name, fn in fns.items()}
+    xs = {name: fn() for name, fn in fns.items()}
+    errs = {name: float(np.max(np.abs(x - x_ref))) for name, x in xs.items()}
+    x_hy = xs["heyoka const 1e-15"]  # a second opinion on the reference
+    diffs = {name: float(np.max(np.abs(x - x_hy))) for name, x in xs.items()}
+    if not sampled:  # the batch API (summaries only: no x to compare; tests pin it to
+        for m, tol in ((("exact", np.nan),) if gamma == 0.0 else ()) + (("taylor", 1e-10),):
+            name = f"plectrum periodic_batch {m} 1 cell" + ("" if math.isnan(tol)
+                                                            else f" {tol:g}")
+            fns[name] = (lambda m=m: plectrum.batch.periodic_batch(
+                base, [0.05], base.w_d, revolutions=revs, zone=zone, method=m))
+            tols[name], errs[name] = tol, np.nan  # periodic_pluck bit for bit)
     per_round = sum(once(fn) for fn in fns.values())
     wall = {}
-    med = interleaved(fns, rounds_for(per_round, 2.0 if quick else 8.0, hi=25), wall)
+    med = interleaved(fns, rounds_for(per_round, 2.0 if quick else 8.0, hi=41), wall)
     if sampled:
         def run_scipy():
             return scipy_pluck.periodic(p, zone, revs, t_end, t_eval, 1e-10, 1e-12)
-        errs["scipy DOP853 1e-10"] = float(np.max(np.abs(run_scipy() - x_ref)))
+        x_sp = run_scipy()
+        errs["scipy DOP853 1e-10"] = float(np.max(np.abs(x_sp - x_ref)))
+        diffs["scipy DOP853 1e-10"] = float(np.max(np.abs(x_sp - x_hy)))
         w = {}
         med["scipy DOP853 1e-10"] = interleaved({"s": run_scipy}, 1 if quick else 3, w)["s"]
         wall["scipy DOP853 1e-10"] = w["s"]
         tols["scipy DOP853 1e-10"] = 1e-10
     h15 = med["heyoka pars 1e-15"], med["heyoka const 1e-15"]
     return [{"problem": problem, "method": name.rsplit(" ", 1)[0] if name[-1].isdigit()
-             else name, "tolerance": tols[name], "error": errs[name], "median_s": t,
-             "wall_s": wall[name],
-             "build_s": build.get(name, np.nan),
+             else name, "tolerance": tols[name], "error": errs[name],
+             "diff_heyoka_const_1e-15": diffs.get(name, np.nan), "median_s": t,
+             "wall_s": wall[name], "build_s": build.get(name, np.nan),
              "heyoka_pars_1e-15_ratio": t / h15[0], "heyoka_const_1e-15_ratio": t / h15[1],
              "revolutions": revs, "n_samples": len(t_eval)} for name, t in med.items()]
 
@@ -397,13 +414,48 @@ def b3(quick):
 
 
 def b5(quick):
-    """The batch periodic API, if this library version has it."""
-    batch = getattr(linear, "periodic_batch", None)
-    if batch is None:
-        return pd.DataFrame([{"problem": "B5 periodic batch", "method": "n/a",
-                              "note": "plectrum.linear.periodic_batch not in this version"}])
-    return pd.DataFrame([{"problem": "B5 periodic batch", "method": "see code",
-                          "note": "periodic_batch found; harness not written yet"}])
+    """plectrum.batch.periodic_batch: a grid of (omega, w_d) cells, 30 revolutions each, from
+    rest; cells x revolutions per second on one core (NUMBA_NUM_THREADS=1), against heyoka
+    running the same cells one by one (HeyokaPeriodic, pars variant: one build for all)."""
+    revs = 30
+    omega_grid = np.linspace(0.02, 0.2, 10 if quick else 20)
+    w_grid = np.linspace(0.5, 5.0, 10 if quick else 20)
+    om, wd = (a.ravel() for a in np.meshgrid(omega_grid, w_grid, indexing="ij"))
+    sub = slice(None, None, max(1, len(om) // 20))  # heyoka: every k-th cell (~20 cells)
+    rows = []
+    for gamma, method in ((0.0, "exact"), (0.01, "taylor")):
+        base = plectrum.baseline(gamma=gamma)
+        fns = {f"plectrum periodic_batch {method}": lambda base=base, method=method:
+               plectrum.batch.periodic_batch(base, om, wd, revolutions=revs, method=method)}
+        cells = {f"plectrum periodic_batch {method}": len(om)}
+        hs = {}
+        for o, w in zip(om[sub], wd[sub], strict=True):
+            q = base.replace(omega=float(o), w_d=float(w))
+            hs[(o, w)] = q
+        h = HeyokaPeriodic(base.replace(omega=0.05), 1e-10, "pars")
+
+        def run_heyoka(base=base, hs=hs, h=h):
+            from heyoka_pluck import _pars
+            for q in hs.values():
+                h.ta_out.pars[:] = h.ta_in.pars[:] = h.ta_c.pars[:] = _pars(q)
+                h.p = q
+                en, ex = zone_passes(q, "rising", 0.0, revs)
+                t_end = ex[-1] + 0.5 * q.period
+                h.run(en, ex, t_end, np.array([0.0, t_end]))
+        fns["heyoka pars 1e-10 (cell by cell)"] = run_heyoka
+        cells["heyoka pars 1e-10 (cell by cell)"] = len(hs)
+        wall = {}
+        med = interleaved(fns, 3 if quick else 5, wall)
+        for name, t in med.items():
+            rows.append({"problem": f"B5 periodic batch gamma={gamma:g}", "method": name,
+                         "cells": cells[name], "revolutions": revs, "median_s": t,
+                         "wall_s": wall[name],
+                         "cell_revs_per_s": cells[name] * revs / t})
+    df = pd.DataFrame(rows)
+    hy_rate = df[df["method"].str.startswith("heyoka")].set_index("problem")["cell_revs_per_s"]
+    df["heyoka_ratio"] = [r / hy_rate[p] for p, r in
+                          zip(df["problem"], df["cell_revs_per_s"], strict=True)]
+    return df
 
 
 # --- B4 workflow -------------------------------------------------------------------------------
