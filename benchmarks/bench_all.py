@@ -489,7 +489,7 @@ def work_precision_figure(df, out):
     from plectrum import plotting
 
     plt = plotting.plt
-    with plt.rc_context(plotting.STYLE):
+    with plt.rc_context({**plotting.STYLE, "savefig.dpi": 220}):
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
         colors = dict(zip(sorted(df["method"].unique()), plt.cm.tab10.colors * 2, strict=False))
         for ax, problem in zip(axes, ["B1 gamma=0", "B1 gamma=0.01"], strict=True):

@@ -1,0 +1,132 @@
+"""Where the time of the slow paths goes (CPU time, medians): sampling vs stepping vs Python.
+
+    python benchmarks/profile_paths.py
+
+Reaches into library kernels (``linear._series``, ``linear._pluck_summary``, ``linear._run``,
+``dtm.taylor_stepper_step``, ``dtm.taylor_poly``, ``dtm.dtm_series``) to split the public
+calls of bench_all.py into their parts; a library refactor may rename them (update here).
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import time
+
+os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+from numba import njit  # noqa: E402
+
+import plectrum  # noqa: E402
+import plectrum.batch  # noqa: E402
+from plectrum import dtm, linear  # noqa: E402
+from plectrum.columns import N_EVENT_COLS, N_SAMPLE_COLS  # noqa: E402
+from plectrum.contact import geometric_separation_time, zone_passes  # noqa: E402
+from plectrum.workspace import new_workspace  # noqa: E402
+
+
+def cpu(fn, n=21):
+    fn()
+    ts = []
+    for _ in range(n):
+        t0 = time.process_time()
+        fn()
+        ts.append(time.process_time() - t0)
+    return statistics.median(ts)
+
+
+@njit
+def _bare_taylor(p, s0, t0, t_end, rtol):
+    """The Taylor stepper alone over a free phase (no event loop, no samples)."""
+    ws = new_workspace()
+    s = s0.copy()
+    t, n = t0, 0
+    while t < t_end:
+        _, _, h, _ = dtm.taylor_stepper_step(t, s, t_end - t, False, p, ws, rtol, rtol * 1e-2)
+        s[:] = ws.s_new
+        t += h
+        n += 1
+    return n
+
+
+@njit
+def _poly_loop(p, n, order, full):
+    ws = new_workspace()
+    s = np.zeros(7)
+    s[0], s[1] = 20.0, 5.0
+    for _ in range(n):
+        if full:
+            dtm.taylor_poly(0.0, s, 1.0, order, False, p, ws.X, ws.Y, ws.poly)
+        else:
+            dtm.dtm_series(0.0, s[0], s[1], 0.0, 1.0, order, False, p, ws.X, ws.Y)
+    return ws.X[3]
+
+
+def us(seconds):
+    return f"{seconds * 1e6:.1f} us"
+
+
+def exact_paths():
+    base = plectrum.baseline(w_d=3.0).with_speed(24.0).replace(phi0=0.0)
+    t_end = geometric_separation_time(base) + 450.0
+    t = np.linspace(0.0, t_end, 4501)
+    sys_, p = linear.system(base), base.kernel_array()
+    x, y = np.empty(4501), np.empty(4501)
+    out = np.empty(len(linear.SUMMARY_COLUMNS))
+    full = cpu(lambda: linear._series(p, sys_, 3.0, t, x, y), 51)
+    ends = cpu(lambda: linear._series(p, sys_, 3.0, t[[0, -1]], x[:2], y[:2]), 51)
+    print("exact B1: _series kernel 4501 samples", us(full), "| 2 samples", us(ends),
+          f"| sampling {(full - ends) / 4499 * 1e9:.0f} ns/sample (all 6 sample columns)")
+    print("exact B1: ExactPluck.series", us(cpu(lambda: linear.ExactPluck(base).series(
+        24.0, 3.0, t), 51)), "(incl. system())", "| system()",
+        us(cpu(lambda: linear.system(base), 51)))
+    print("exact summary: _pluck_summary kernel", us(cpu(lambda: linear._pluck_summary(
+        p, sys_, 3.0, t_end, out), 201)), "| linear.sweep 1 cell (public)",
+        us(cpu(lambda: linear.sweep(base, [24.0], [3.0], t_end=t_end), 51)))
+    b0 = plectrum.baseline()
+    q = b0.replace(omega=0.05)
+    en, ex = zone_passes(q, "rising", 0.0, 30)
+    te = ex[-1] + 0.5 * q.period
+    ev = np.zeros((16 * 31, N_EVENT_COLS))
+    k = cpu(lambda: linear._run(q.kernel_array(), sys_, en, ex, te, np.zeros(0),
+                                np.zeros((0, N_SAMPLE_COLS)), ev, True), 51)
+    print("exact periodic 30 rev: _run kernel", us(k), f"({us(k / 30)} per pass)",
+          "| periodic_batch 1 cell", us(cpu(lambda: plectrum.batch.periodic_batch(
+              b0, [0.05], b0.w_d, revolutions=30, method="exact"), 51)),
+          "| periodic_pluck exact 2 samples", us(cpu(lambda: plectrum.periodic_pluck(
+              b0, omega=0.05, revolutions=30, method="exact", dt_sample=1e9), 11)))
+
+
+def taylor_path(gamma, rtol=1e-10):
+    base = plectrum.baseline(w_d=3.0, gamma=gamma).with_speed(24.0).replace(phi0=0.0)
+    p = base.kernel_array()
+    t_end = geometric_separation_time(base) + 450.0
+    order = dtm.taylor_order(rtol)
+
+    def pluck():
+        return plectrum.single_pluck(base, t_end=t_end, n_samples=2, method="taylor",
+                                     rtol=rtol, atol=rtol * 1e-2)
+    r = pluck()
+    s0 = np.zeros(7)
+    s0[:3] = r.release_state
+    n_bare = _bare_taylor(p, s0, r.separation_time, t_end, rtol)
+    bare = cpu(lambda: _bare_taylor(p, s0, r.separation_time, t_end, rtol))
+    total = cpu(pluck)
+    n = r.stats["n_steps"]
+    m = 20000
+    poly = cpu(lambda: _poly_loop(p, m, order, True), 7) / m
+    series = cpu(lambda: _poly_loop(p, m, order, False), 7) / m
+    short = cpu(lambda: plectrum.single_pluck(base, t_end=1.0, n_samples=2, method="taylor"),
+                21)
+    print(f"taylor gamma={gamma:g} rtol {rtol:g} order {order}: single_pluck summary "
+          f"{total * 1e3:.2f} ms over {n} steps = {us(total / n)}/step; bare stepper "
+          f"{us(bare / n_bare)}/step; taylor_poly {us(poly)} of which x,y recurrences "
+          f"{us(series)} (the rest: impulse/work/dissipation/load series); "
+          f"single_pluck t_end=1 (fixed cost) {us(short)}")
+
+
+if __name__ == "__main__":
+    exact_paths()
+    for g in (0.0, 0.01):
+        taylor_path(g)
