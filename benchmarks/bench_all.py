@@ -421,7 +421,8 @@ def b5(quick):
     omega_grid = np.linspace(0.02, 0.2, 10 if quick else 20)
     w_grid = np.linspace(0.5, 5.0, 10 if quick else 20)
     om, wd = (a.ravel() for a in np.meshgrid(omega_grid, w_grid, indexing="ij"))
-    sub = slice(None, None, max(1, len(om) // 20))  # heyoka: every k-th cell (~20 cells)
+    sub = np.sort(np.random.default_rng(0).choice(len(om), 20, replace=False))  # heyoka:
+    # 20 cells drawn from the grid (a fixed stride of n_w would fix w_d)
     rows = []
     for gamma, method in ((0.0, "exact"), (0.01, "taylor")):
         base = plectrum.baseline(gamma=gamma)
@@ -477,8 +478,10 @@ def b4():
             t0 = time.perf_counter()
             out = subprocess.run(cmd, env=env, capture_output=True, text=True)
             dt = time.perf_counter() - t0
+            err = "" if out.returncode == 0 else " | ".join(
+                ln.strip() for ln in (out.stderr or out.stdout).splitlines()[-4:])
             rows.append({"problem": "B4 workflow", "run": label, "seconds": dt,
-                         "ok": out.returncode == 0})
+                         "ok": out.returncode == 0, "error": err})
     return pd.DataFrame(rows)
 
 
