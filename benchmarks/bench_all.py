@@ -468,9 +468,10 @@ def b4():
     with tempfile.TemporaryDirectory() as tmp:
         env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba"))
         work = Path(tmp) / "work"
-        cmd = [exe, "--cores", "2", "--directory", str(work), "--snakefile",
+        # the target first: --configfile takes several values and would swallow it
+        cmd = [exe, "all", "--cores", "2", "--directory", str(work), "--snakefile",
                str(ROOT / "Snakefile"), "--configfile", str(ROOT / "config/config.yaml"),
-               "--quiet", "all"]
+               "--quiet"]
         for label, prep in (("cold (fresh results + NUMBA cache)", None),
                             ("warm (fresh results)", "results"), ("no-op rerun", "none")):
             if prep == "results":
