@@ -23,9 +23,11 @@ test: setup
 replicate: setup
 	$(BIN)/snakemake --cores 2
 
+# bench: its own numba cache (numba cannot always add an overload of engine.run, which takes
+# the stepper functions as arguments, to an index another process wrote: ReferenceError)
 bench: setup
 	$(BIN)/pip install --quiet -e ".[bench]"
-	$(BIN)/python benchmarks/bench_all.py
+	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/bench_all.py
 
 clean:
 	rm -rf results .snakemake .numba_cache
