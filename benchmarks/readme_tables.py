@@ -40,6 +40,8 @@ def b1(d, problem):
 
 def main(argv):
     out = Path(argv[0] if argv else "results/benchmarks")
+    print("#### targets\n")
+    print(targets(out))
     b = pd.read_csv(out / "b1.csv")
     s = pd.read_csv(out / "b1_summary.csv")
     for problem in b["problem"].unique():
@@ -71,6 +73,49 @@ def main(argv):
             print(table(d.astype(object).where(d.notna(), "–").map(
                 lambda v: f"{v:.3g}" if isinstance(v, float) else v).values.tolist(),
                 list(d.columns)))
+
+
+def targets(out):
+    """The issue-11 targets, measured, from the CSVs."""
+    eq = pd.read_csv(out / "b1_equal_error.csv").set_index(["problem", "method"])["time_s"]
+    b2 = pd.read_csv(out / "b2.csv")
+
+    def hy(problem):
+        return min(eq[(problem, "heyoka pars")], eq[(problem, "heyoka const")])
+
+    def b2t(problem, method):
+        return b2[(b2["problem"] == problem) & (b2["method"] == method)]["median_s"].min()
+
+    rows = []
+    ex = eq[("B1 gamma=0", "plectrum exact ExactPluck.series")]
+    rows.append(("exact B1, 4501 samples <= 0.1 x heyoka", f"{ms(ex)} = "
+                 f"{ex / hy('B1 gamma=0'):.2f} x heyoka ({ms(hy('B1 gamma=0'))})",
+                 "met" if ex <= 0.1 * hy("B1 gamma=0") else "missed"))
+    s1 = eq[("B1 gamma=0 summary", "plectrum exact linear.sweep (per pluck of 1000)")]
+    s0 = eq[("B1 gamma=0 summary", "plectrum exact linear.sweep (1 cell)")]
+    rows.append(("exact summary only <= 5 µs per pluck", f"{ms(s1)} per pluck in a sweep "
+                 f"of 1000, {ms(s0)} for a one-cell linear.sweep",
+                 "met" if s1 <= 5e-6 else "missed"))
+    for problem, label in (("B1 gamma=0.01", "taylor gamma = 0.01, 4501 samples"),
+                           ("B1 gamma=0.01 summary", "taylor gamma = 0.01, summary only")):
+        t = eq[(problem, "plectrum taylor")]
+        r = t / hy(problem)
+        rows.append((f"{label} <= 1.0 x heyoka at error 1e-10 (stretch 0.5)",
+                     f"{ms(t)} = {r:.2f} x heyoka ({ms(hy(problem))})",
+                     "met" if r <= 1.0 else "missed"))
+    p0 = "B2 periodic rising 30 rev gamma=0 (2 samples)"
+    p1 = "B2 periodic rising 30 rev gamma=0.01 (2 samples)"
+    tb = b2t(p0, "plectrum periodic_batch exact 1 cell")
+    rows.append(("periodic 30 rev at omega = 0.05, exact <= 100 µs",
+                 f"periodic_batch {ms(tb)}, periodic_pluck {ms(b2t(p0, 'plectrum exact'))}",
+                 "met" if tb <= 1e-4 else "missed"))
+    hy1 = b2t(p1, "heyoka const")
+    tt = min(b2t(p1, "plectrum periodic_batch taylor 1 cell"), b2t(p1, "plectrum taylor"))
+    rows.append(("periodic 30 rev, taylor (gamma = 0.01) <= heyoka",
+                 f"periodic_batch {ms(b2t(p1, 'plectrum periodic_batch taylor 1 cell'))}, "
+                 f"periodic_pluck {ms(b2t(p1, 'plectrum taylor'))} vs heyoka {ms(hy1)} "
+                 f"= {tt / hy1:.1f} x", "met" if tt <= hy1 else "missed"))
+    return table(rows, ["target (issue 11)", "measured", ""])
 
 
 if __name__ == "__main__":
