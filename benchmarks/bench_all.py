@@ -494,7 +494,7 @@ def work_precision_figure(df, out):
 
     plt = plotting.plt
     with plt.rc_context({**plotting.STYLE, "savefig.dpi": 220}):
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(11, 5.4), sharey=True)
         colors = dict(zip(sorted(df["method"].unique()), plt.cm.tab10.colors * 2, strict=False))
         for ax, problem in zip(axes, ["B1 gamma=0", "B1 gamma=0.01"], strict=True):
             d = df[df["problem"] == problem]
@@ -508,10 +508,10 @@ def work_precision_figure(df, out):
             ax.set(xlabel=r"error $\max_k |x(t_k) - x_{\mathrm{ref}}(t_k)|$ (4501 samples)",
                    title=problem.replace("gamma", r"$\gamma$"))
             ax.invert_xaxis()
-            ax.legend(fontsize=7, loc="upper left")
+            ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3)
         axes[0].set_ylabel("median CPU time per pluck (ms)")
         fig.tight_layout()
-    plotting.save(fig, out / "work_precision")
+        plotting.save(fig, out / "work_precision")
 
 
 # --- main --------------------------------------------------------------------------------------
