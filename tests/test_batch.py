@@ -9,7 +9,8 @@ from plectrum.batch import periodic_batch
 
 @pytest.mark.parametrize("zone", ["rising", "symmetric"])
 def test_exact_batch_equals_periodic_pluck(zone):
-    """Same kernels, same pass times: per-pass rows are bit-identical to periodic_pluck's."""
+    """Same kernels, same pass times: per-pass rows equal periodic_pluck's to round-off (the
+    batch kernel is compiled without sampling, so LLVM may contract a product differently)."""
     base = plectrum.baseline()
     omegas = [0.01, 0.05, 0.17]
     batch = periodic_batch(base, omegas, 3.0, 5, zone=zone)
@@ -18,11 +19,11 @@ def test_exact_batch_equals_periodic_pluck(zone):
         run = plectrum.periodic_pluck(base, om, 5, zone=zone, method="exact")
         rev = run.revolutions
         np.testing.assert_array_equal(batch["plucked"][i], rev["plucked"].to_numpy())
-        np.testing.assert_array_equal(batch["impulse"][i], rev["impulse"].to_numpy())
-        np.testing.assert_array_equal(batch["max_force"][i], rev["max_force"].to_numpy())
-        np.testing.assert_array_equal(batch["pass_harvested_energy"][i],
-                                      rev["harvested_energy"].to_numpy())
-        assert batch["harvested_energy"][i] == run.harvested_energy
+        np.testing.assert_allclose(batch["impulse"][i], rev["impulse"].to_numpy(), rtol=1e-14)
+        np.testing.assert_allclose(batch["max_force"][i], rev["max_force"].to_numpy(), rtol=1e-14)
+        np.testing.assert_allclose(batch["pass_harvested_energy"][i],
+                                   rev["harvested_energy"].to_numpy(), rtol=1e-13, atol=1e-13)
+        assert batch["harvested_energy"][i] == pytest.approx(run.harvested_energy, rel=1e-14)
         assert batch["t_end"][i] == run.stats["t_end"]
         # max |x| by closed-form search >= every sample, and within the sampling error of a
         # unit-frequency oscillation sampled every dt: 1 - cos(dt/2) <= dt^2/8
@@ -71,3 +72,22 @@ def test_six_episode_recontact_through_all_four_methods():
 def test_exact_method_refuses_nonlinear_stiffness():
     with pytest.raises(plectrum.ParameterError, match="gamma"):
         plectrum.single_pluck(plectrum.baseline(gamma=0.01), 24.0, method="exact")
+
+
+@pytest.mark.parametrize(("speed", "w_d"), [(0.01, 3.0), (0.1, 3.0), (24.0, 299.9)])
+def test_slow_chatter_is_followed_by_every_method(speed, w_d):
+    """A slow pluck chatters: the beam is lost and caught again within a fraction of a step
+    or scan cell (58-74 episodes). The slope test finds every re-contact in the Taylor loop
+    and in the exact closed form alike (rk, with its short steps, is the reference)."""
+    base = plectrum.baseline(w_d=w_d)
+    t_end = 3000.0 if speed < 0.05 else 500.0
+    kw = {"t_end": t_end, "n_samples": 2, "rtol": 1e-12, "atol": 1e-14}
+    ref = plectrum.single_pluck(base, speed, method="rk", **kw)
+    assert len(ref.episodes) > 20
+    for m in ("taylor", "exact"):
+        r = plectrum.single_pluck(base, speed, method=m, **kw)
+        assert len(r.episodes) == len(ref.episodes), m
+        assert r.separation_time == pytest.approx(ref.separation_time, abs=1e-8), m
+        # grazing episodes make the totals sensitive: 1e-4 relative
+        assert r.impulse == pytest.approx(ref.impulse, rel=1e-4), m
+        assert r.harvested_energy == pytest.approx(ref.harvested_energy, rel=1e-4), m

@@ -7,11 +7,39 @@ Quick use::
     res.separation_time, res.impulse, res.rms_voltage
 """
 
+import hashlib as _hashlib
+import os as _os
 from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path as _Path
 
-from .parameters import ParameterError, Parameters, baseline
-from .results import PeriodicPluck, SinglePluck
-from .simulate import SimulationError, periodic_pluck, single_pluck
+
+def _numba_cache_dir() -> str:
+    """One numba cache per checkout, one subfolder per version of the library's source.
+
+    numba's cache notices edits to a kernel's own file but not to the kernels it calls in other
+    modules, so a folder keyed by a hash of every module keeps a stale kernel from loading.
+    The base is NUMBA_CACHE_DIR if set (make and Snakemake set <checkout>/.numba_cache), else
+    <checkout>/.numba_cache for a source checkout, else numba's default next to the package.
+    """
+    here = _Path(__file__).resolve().parent
+    digest = _hashlib.sha256()
+    for f in sorted(here.glob("*.py")):
+        digest.update(f.read_bytes())
+    base = _os.environ.get("NUMBA_CACHE_DIR")
+    if base is None:
+        checkout = here.parents[1]
+        base = str(checkout / ".numba_cache") if (checkout / "pyproject.toml").exists() \
+            else str(here / "__pycache__")
+    return _os.path.join(base, "plectrum-" + digest.hexdigest()[:12])
+
+
+if not _os.environ.get("PLECTRUM_NUMBA_CACHE_SET"):  # children inherit the folder as it is
+    _os.environ["NUMBA_CACHE_DIR"] = _numba_cache_dir()
+    _os.environ["PLECTRUM_NUMBA_CACHE_SET"] = "1"
+
+from .parameters import ParameterError, Parameters, baseline  # noqa: E402 - after the cache
+from .results import PeriodicPluck, SinglePluck  # noqa: E402
+from .simulate import SimulationError, periodic_pluck, single_pluck  # noqa: E402
 
 try:
     __version__ = version("plectrum")

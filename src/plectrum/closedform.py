@@ -29,7 +29,8 @@ from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 
 __all__ = [
     "ClosedForm", "REANCHOR", "cf_value", "exp_integral", "exp_sum_integrals", "first_switch",
-    "gauss_legendre", "grid_cells", "max_abs", "max_indentation", "sample_simple",
+    "gauss_legendre", "grid_cells", "max_abs", "max_indentation", "sample_rows", "sample_simple",
+    "square_integral", "square_kernel",
 ]
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
@@ -69,7 +70,7 @@ def eval_closed_form(t0, poles, residues, powers, t, out, deriv):
 
 
 @njit(cache=True)
-def _square_kernel(poles, residues):
+def square_kernel(poles, residues):
     """x^2 = Re sum_ij [r_i r_j e^{(p_i+p_j) tau} + r_i conj(r_j) e^{(p_i+conj p_j) tau}] / 2:
     the pair coefficients K = c / q, the constant sum K, and the coefficient of tau from the
     pairs with q = 0 (undamped forcing poles +-i omega)."""
@@ -97,6 +98,18 @@ def _square_kernel(poles, residues):
 
 
 @njit(cache=True)
+def square_integral(K1, K2, k_sum, lin, z, tau):
+    """int_0^tau x^2 given the pair kernel of :func:`square_kernel` and z_i = e^{p_i tau}."""
+    q = 0.0
+    for i in range(z.shape[0]):
+        acc = 0.0 + 0.0j
+        for j in range(z.shape[0]):
+            acc += K1[i, j] * z[j] + K2[i, j] * np.conj(z[j])
+        q += (z[i] * acc).real
+    return q - k_sum + lin * tau
+
+
+@njit(cache=True)
 def _is_uniform(t):
     if t.shape[0] < 3:
         return False
@@ -115,7 +128,7 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     if nt == 0:
         return
     if want_sq:
-        K1, K2, k_sum, lin = _square_kernel(poles, residues)
+        K1, K2, k_sum, lin = square_kernel(poles, residues)
     else:
         K1 = K2 = np.zeros((0, 0), np.complex128)
         k_sum = lin = 0.0
@@ -134,22 +147,43 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
                 z[i] *= step[i]
         v = 0.0
         d = 0.0
-        q = 0.0
         for i in range(n):
             w = residues[i] * z[i]
             v += w.real
             if want_der:
                 d += (w * poles[i]).real
-            if want_sq:
-                acc = 0.0 + 0.0j
-                for j in range(n):
-                    acc += K1[i, j] * z[j] + K2[i, j] * np.conj(z[j])
-                q += (z[i] * acc).real
         val[k] = v
         if want_der:
             der[k] = d
         if want_sq:
-            sq[k] = q - k_sum + lin * (t[k] - t0)
+            sq[k] = square_integral(K1, K2, k_sum, lin, z, t[k] - t0)
+
+
+@njit(cache=True)
+def sample_rows(t0, poles, rows, t, out):
+    """out[k, r] = Re sum_i rows[r, i] e^{p_i (t_k - t0)} for several residue rows that share
+    the poles (x, v, y of one phase): one recurrence of the exponentials serves every row."""
+    n, nt = poles.shape[0], t.shape[0]
+    if nt == 0:
+        return
+    uniform = _is_uniform(t)
+    step = np.empty(n, np.complex128)
+    if uniform:
+        for i in range(n):
+            step[i] = np.exp(poles[i] * (t[1] - t[0]))
+    z = np.empty(n, np.complex128)
+    for k in range(nt):
+        if not uniform or k % REANCHOR == 0:
+            for i in range(n):
+                z[i] = _exp(poles[i] * (t[k] - t0))
+        else:
+            for i in range(n):
+                z[i] *= step[i]
+        for r in range(rows.shape[0]):
+            acc = 0.0
+            for i in range(n):
+                acc += rows[r, i].real * z[i].real - rows[r, i].imag * z[i].imag
+            out[k, r] = acc
 
 
 @njit(cache=True)
@@ -268,21 +302,56 @@ def grid_cells(poles, a, b):
 
 
 @njit(cache=True)
+def _extremum(t0, poles, residues, powers, p, a, fa, b, fb):
+    """Where d delta/dt vanishes in [a, b], given its values fa, fb of opposite sign."""
+    side = 0
+    for _ in range(MAX_ITER):
+        c = secant_point(a, fa, b, fb)
+        fc = _ddelta(c, t0, poles, residues, powers, p)
+        if fc == 0.0:
+            return c
+        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
+        if bracket_small(a, b, 4e-16):
+            break
+    return secant_point(a, fa, b, fb)
+
+
+@njit(cache=True)
 def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
     """First crossing of delta on (a, b] that switches the contact state (downward if
-    ``in_contact``, upward otherwise); NaN if none. Sign scan, then Illinois."""
+    ``in_contact``, upward otherwise); NaN if none.
+
+    A sign scan on cells, then Illinois. A pair of crossings inside one cell leaves the cell's
+    end signs equal; it is caught by the slope of delta changing sign there (a dip below zero
+    between two non-negative ends, or a hump above zero between two negative ends): the
+    extremum is located and, where it lies on the other side, the crossing is bracketed by it.
+    This is what finds the re-contact that follows a loss of contact within a fraction of a
+    cell when the plectrum moves slowly."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
     ta = a
     da = _delta(ta, t0, poles, residues, powers, p)
+    sa = _ddelta(ta, t0, poles, residues, powers, p)
     for i in range(1, n_grid + 1):
         tb = a + i * h if i < n_grid else b
         db = _delta(tb, t0, poles, residues, powers, p)
+        sb = _ddelta(tb, t0, poles, residues, powers, p)
         if is_switch(da, db, in_contact):
             if db == 0.0:
                 return tb
             return _root(t0, poles, residues, powers, p, ta, da, tb, db)
-        ta, da = tb, db
+        dip = da >= 0.0 and db >= 0.0 and sa < 0.0 < sb
+        hump = not in_contact and da < 0.0 and db < 0.0 and sa > 0.0 > sb
+        if dip or hump:
+            tm = _extremum(t0, poles, residues, powers, p, ta, sa, tb, sb)
+            dm = _delta(tm, t0, poles, residues, powers, p)
+            if dip and dm < 0.0:  # down through zero before tm, up again after it
+                if in_contact:
+                    return _root(t0, poles, residues, powers, p, ta, max(da, 1e-300), tm, dm)
+                return _root(t0, poles, residues, powers, p, tm, dm, tb, db)
+            if hump and dm >= 0.0:
+                return _root(t0, poles, residues, powers, p, ta, da, tm, dm)
+        ta, da, sa = tb, db, sb
     return np.nan
 
 

@@ -25,6 +25,10 @@ from numba import njit
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
 from .parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA
 
+__all__ = ["INV", "MAX_ORDER", "MIN_ORDER", "cauchy", "cauchy_square", "dtm_series",
+           "natural_step", "plectrum_coefficients", "taylor_order", "taylor_poly",
+           "taylor_prepare", "taylor_stepper_step"]
+
 # 1/k for k = 1.. (a division costs ~20 multiplies; the recurrences need many per step)
 INV = 1.0 / np.arange(1, 64, dtype=np.float64)
 
@@ -179,6 +183,9 @@ def taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
     poly = ws.poly
     n_coef = taylor_poly(t, s, 1.0, n, in_contact, p, ws.X, ws.Y, poly)  # unscaled first
     h_nat = natural_step(s, poly, n, rtol, atol)
+    if not h_nat > 0.0 or not math.isfinite(poly[IX, n]):
+        return 2.0, n_coef, h, 0.0  # the series blew up (an escaping softening spring): the
+        # loop sees a rejected step with no size left and stops with "step size underflow"
     h_done = min(h, h_nat)
     scale = 1.0
     for k in range(n_coef):

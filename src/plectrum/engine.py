@@ -1,9 +1,9 @@
 """The event-driven integration loop, entirely in numba.
 
-A stepper is a pair of jitted functions (``prepare``, ``step``) passed in as arguments
-(:mod:`plectrum.rk`: Dormand-Prince; :mod:`plectrum.dtm`: Taylor); each owns its step-size
-control and leaves the step's dense output in the workspace as a polynomial in
-theta = (t' - t)/h. The loop never asks which stepper it runs. It
+A stepper is a pair of jitted functions (``prepare``, ``step``) reached through the registry
+:mod:`plectrum.steppers` by its number (:mod:`plectrum.rk`: Dormand-Prince; :mod:`plectrum.dtm`:
+Taylor); each owns its step-size control and leaves the step's dense output in the workspace as
+a polynomial in theta = (t' - t)/h. The loop never asks which stepper it runs. It
 
 * lands exactly on the closed-form zone entry and exit times (never detects them) and applies
   the contact law of :mod:`plectrum.contact` there (:func:`_cross_boundaries`);
@@ -24,6 +24,7 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
+from . import steppers
 from .columns import (
     EV_KIND,
     EV_MAX_FORCE,
@@ -93,12 +94,20 @@ def _poly_delta(theta, poly, n_coef, t, h, p):
 
 
 @njit(cache=True)
-def _root_on_poly(poly, n_coef, t, h, p, a, fa, b, fb):
-    """theta of the zero of delta in [a, b] (fa, fb of opposite sign), by Illinois."""
+def _poly_slope(theta, poly, n_coef, t, h, p):
+    """d delta/dt = u' - v at theta on the step's dense output."""
+    return plectrum_du(t + theta * h, p) - _poly_eval(poly, n_coef, IV, theta)
+
+
+@njit(cache=True)
+def _root_on_poly(poly, n_coef, t, h, p, a, fa, b, fb, slope=False):
+    """theta of the zero of delta (or of its slope) in [a, b] (fa, fb of opposite sign), by
+    Illinois."""
     side = 0
     for _ in range(MAX_ITER):
         c = secant_point(a, fa, b, fb)
-        fc = _poly_delta(c, poly, n_coef, t, h, p)
+        fc = (_poly_slope(c, poly, n_coef, t, h, p) if slope
+              else _poly_delta(c, poly, n_coef, t, h, p))
         if fc == 0.0:
             return c
         a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
@@ -188,7 +197,7 @@ def _next_boundary(zone, entries, exits, t_end):
 
 
 @njit(cache=True)
-def _attempt(step, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
+def _attempt(stepper, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
     """Steps from (t, s) towards t_b until one is accepted. Returns (status, h_done, h_next,
     landing, n_coef, n_accepted, n_rejected)."""
     n_rej = 0
@@ -201,7 +210,8 @@ def _attempt(step, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
             h_try = t_b - t
         elif h_try <= MIN_STEP * max(1.0, abs(t)):
             return STATUS_STEP_TOO_SMALL, 0.0, h, False, 0, 0, n_rej
-        err, n_coef, h_done, h_next = step(t, s, h_try, in_contact, p, ws, opts.rtol, opts.atol)
+        err, n_coef, h_done, h_next = steppers.step(stepper, t, s, h_try, in_contact, p, ws,
+                                                    opts.rtol, opts.atol)
         if err <= 1.0:
             landing = landing and h_done == h_try
             return STATUS_OK, h_done, max(h_next, h) if landing else h_next, landing, n_coef, \
@@ -213,20 +223,40 @@ def _attempt(step, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
 @njit(cache=True)
 def _scan_step(poly, n_coef, t, h, d_end, in_contact, p, n_check):
     """Sign of delta at n_check points of the step: (switched, theta of the first switching
-    crossing, index of the largest delta among the points)."""
+    crossing, index of the largest delta among the points).
+
+    Two crossings between neighbouring points leave their signs equal; the slope of delta
+    (u' - v, also on the dense output) changing sign there flags them: a dip below zero
+    between non-negative points or, out of contact, a hump above zero between negative ones.
+    A long Taylor step over a slow pluck's chatter would otherwise miss re-contacts."""
     d_prev = indentation(t, poly[IX, 0], p)
+    s_prev = _poly_slope(0.0, poly, n_coef, t, h, p)
     th_prev = 0.0
     d_best, i_best = d_prev, 0
     for i in range(1, n_check + 1):
         th = i / n_check
         d = d_end if i == n_check else _poly_delta(th, poly, n_coef, t, h, p)
+        sl = _poly_slope(th, poly, n_coef, t, h, p)
         if in_contact and d > d_best:
             d_best, i_best = d, i
         if is_switch(d_prev, d, in_contact):
             if d == 0.0:
                 return True, th, i_best
             return True, _root_on_poly(poly, n_coef, t, h, p, th_prev, d_prev, th, d), i_best
-        d_prev, th_prev = d, th
+        dip = d_prev >= 0.0 and d >= 0.0 and s_prev < 0.0 < sl
+        hump = not in_contact and d_prev < 0.0 and d < 0.0 and s_prev > 0.0 > sl
+        if dip or hump:
+            tm = _root_on_poly(poly, n_coef, t, h, p, th_prev, s_prev, th, sl, True)
+            dm = _poly_delta(tm, poly, n_coef, t, h, p)
+            if dip and dm < 0.0:
+                if in_contact:
+                    return True, _root_on_poly(poly, n_coef, t, h, p, th_prev,
+                                               max(d_prev, 1e-300), tm, dm), i_best
+                return True, _root_on_poly(poly, n_coef, t, h, p, tm, dm, th, d), i_best
+            if hump and dm >= 0.0:
+                return True, _root_on_poly(poly, n_coef, t, h, p, th_prev, d_prev, tm, dm), \
+                    i_best
+        d_prev, s_prev, th_prev = d, sl, th
     return False, 1.0, i_best
 
 
@@ -243,13 +273,14 @@ def _peak_delta(poly, n_coef, t, h, p, n_check, i_best, theta_end):
 
 
 @njit(cache=True)
-def _polish_event(step, t, s, h, theta, in_contact, p, ws, opts):
+def _polish_event(stepper, t, s, h, theta, in_contact, p, ws, opts):
     """Newton on real steps from (t, s): delta(t + h_ev) -> 0 to the integrator's accuracy.
     Leaves the step to the event in the workspace; returns (h_ev, n_coef)."""
     h_ev = theta * h
     n_coef = 0
     for it in range(NEWTON_ITERS):
-        _, n_coef, h_ev, _ = step(t, s, h_ev, in_contact, p, ws, opts.rtol, opts.atol)
+        _, n_coef, h_ev, _ = steppers.step(stepper, t, s, h_ev, in_contact, p, ws, opts.rtol,
+                                           opts.atol)
         if it == NEWTON_ITERS - 1:
             break
         d_ev = indentation(t + h_ev, ws.s_new[IX], p)
@@ -264,11 +295,11 @@ def _polish_event(step, t, s, h, theta, in_contact, p, ws, opts):
 
 
 @njit(cache=True)
-def run(prepare, step, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events,
-        s_out):
+def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
     """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]] with
-    the stepper (prepare, step). Returns (status, n_events, n_steps, n_rejected); the final
-    state is written to s_out, samples beyond the last reached time stay as they were."""
+    the stepper number ``stepper`` (:mod:`plectrum.steppers`). Returns (status, n_events,
+    n_steps, n_rejected); the final state is written to s_out, samples beyond the last
+    reached time stay as they were."""
     ws = new_workspace()
     s = s0.copy()
     t = t0
@@ -292,9 +323,10 @@ def run(prepare, step, opts, p, s0, t0, t_end, entries, exits, t_samples, sample
             break
         in_contact = zone[1] == 1
         t_b = _next_boundary(zone, entries, exits, t_end)
-        h = prepare(t, s, h, in_contact, p, ws, opts.rtol, opts.atol, t_end - t0)
+        h = steppers.prepare(stepper, t, s, h, in_contact, p, ws, opts.rtol, opts.atol,
+                             t_end - t0)
         status, h_used, h, landing, n_coef, n_acc, n_rej = _attempt(
-            step, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
+            stepper, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
         n_steps += n_acc
         n_rejected += n_rej
         if status != STATUS_OK:
@@ -310,8 +342,8 @@ def run(prepare, step, opts, p, s0, t0, t_end, entries, exits, t_samples, sample
                                    theta if switched else 1.0)
                 max_force = max(max_force, p[P_KAPPA] * peak)
             if switched:
-                h_used, n_coef = _polish_event(step, t, s, h_used, theta, in_contact, p, ws,
-                                               opts)
+                h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
+                                               ws, opts)
                 t_new = t + h_used
         isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, ws.poly, n_coef, in_contact,
                               p, samples)

@@ -11,6 +11,8 @@ from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
+__all__ = ["KERNEL_FIELDS", "ParameterError", "Parameters", "SimulationError", "baseline"]
+
 
 class ParameterError(ValueError):
     """A parameter has a value outside its domain. ``name`` and ``value`` say which."""
@@ -19,6 +21,10 @@ class ParameterError(ValueError):
         self.name = name
         self.value = value
         super().__init__(f"invalid {name}={value!r}: {reason}")
+
+
+class SimulationError(RuntimeError):
+    """A run could not finish (step limit, step underflow, a method outside its domain)."""
 
 
 @dataclass(frozen=True)
@@ -30,7 +36,8 @@ class Parameters:
     kappa    linear contact stiffness                           (> 0)
     R        plectrum radius of the circular motion             (> 0)
     omega    plectrum angular frequency                         (> 0)
-    phi0     plectrum phase at t = 0                            (finite)
+    phi0     plectrum phase at t = 0                            (finite; reduced mod 2 pi
+                                                                 when |phi0| >= 2 pi)
     w_d      overlap length (contact zone half-height)          (0 < w_d < R)
     rho      circuit time constant ratio 1/(R_load C_p omega_n) (> 0)
     theta_e  electromechanical coupling                         (> 0)
@@ -49,6 +56,8 @@ class Parameters:
     def __post_init__(self):
         for f in fields(self):
             value = getattr(self, f.name)
+            if isinstance(value, bool | str | bytes):  # float() would accept True and "3"
+                raise ParameterError(f.name, value, "must be a real number")
             try:
                 as_float = float(value)
             except (TypeError, ValueError):
@@ -56,6 +65,10 @@ class Parameters:
             if not math.isfinite(as_float):
                 raise ParameterError(f.name, value, "must be finite")
             object.__setattr__(self, f.name, as_float)
+        if abs(self.phi0) >= 2.0 * math.pi:
+            # u(t) is the same for phi0 and phi0 mod 2 pi; reducing once keeps every phase
+            # omega t + phi0 resolvable (phi0 = 1e300 would leave omega t below its ulp)
+            object.__setattr__(self, "phi0", math.fmod(self.phi0, 2.0 * math.pi))
         for name in ("kappa", "R", "omega", "rho", "theta_e"):
             if getattr(self, name) <= 0.0:
                 raise ParameterError(name, getattr(self, name), "must be > 0")

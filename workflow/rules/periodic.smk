@@ -1,5 +1,7 @@
 rule periodic:
     """Figs. 7a, 7b and 8: periodic plucking from rest."""
+    resources: **RESOURCES["periodic"]
+    group: "simulations"
     input:
         WARMUP,
     output:
@@ -12,11 +14,11 @@ rule periodic:
     params:
         code=NUMERICS,
         base=baseline(),
-        case=periodic_case,
+        case=lambda w: PERIODIC_CASES[w.case],
         zone=config["periodic"]["zone"],
         dt_sample=config["periodic"]["dt_sample"],
         solver=solver(),
     wildcard_constraints:
-        case="a|b|fig8",
+        case="|".join(PERIODIC_CASES),
     script:
         "../scripts/periodic.py"

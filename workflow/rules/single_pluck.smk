@@ -1,10 +1,12 @@
 rule fig2_pluck:
     """Fig. 2: single pluck with w_d = 0.6, gamma = 0.01 by one method (rk or mdtm)."""
+    resources: **RESOURCES["fig2_pluck"]
+    group: "simulations"
     input:
         WARMUP,
     output:
         "results/tables/fig2/{method}.parquet",
-        contact="results/tables/fig2/{method}_contact.parquet",
+        contact="results/tables/fig2/contact/{method}.parquet",
     log:
         f"{LOGS}/fig2_pluck_{{method}}.log",
     benchmark:
@@ -24,29 +26,29 @@ rule fig2_pluck:
 
 
 rule pluck_point:
-    """One pluck of a sweep's named points: S{i} of fig3 (speeds) or fig5 (overlaps)."""
+    """One pluck of a sweep's named points S{i} (fig3: the speeds, fig5: the overlaps)."""
+    resources: **RESOURCES["pluck_point"]
+    group: "simulations"
     input:
         WARMUP,
     output:
         "results/tables/{fig}/S{i}.parquet",
-        contact="results/tables/{fig}/S{i}_contact.parquet",
+        contact="results/tables/{fig}/contact/S{i}.parquet",
     log:
         f"{LOGS}/pluck_point_{{fig}}_S{{i}}.log",
     benchmark:
         "results/benchmarks/pluck_point/{fig}_S{i}.tsv"
     params:
         code=NUMERICS,
-        base=lambda w: baseline() if w.fig == "fig3" else baseline(
-            w_d=config["fig5"]["overlaps"][int(w.i) - 1]),
-        speed=lambda w: config["fig3"]["speeds"][int(w.i) - 1] if w.fig == "fig3" else
-        config["baseline"]["R"] * config["baseline"]["omega"],
+        base=lambda w: point_scenario(w.fig, w.i)[0],
+        speed=lambda w: point_scenario(w.fig, w.i)[1],
         t_end=config["single"]["t_end"],
         n_samples=config["single"]["n_samples"],
         vary=config["single"]["vary"],
         solver=solver(),
         method="rk",
     wildcard_constraints:
-        fig="fig3|fig5",
+        fig="|".join(SWEEP_FIGURES),
         i=r"\d+",
     script:
         "../scripts/single_pluck.py"
@@ -54,6 +56,7 @@ rule pluck_point:
 
 rule sweep:
     """Figs. 3b-c (plucking speed) and 5b-c (overlap length): one row per pluck."""
+    resources: **RESOURCES["sweep"]
     input:
         WARMUP,
     output:
@@ -65,13 +68,13 @@ rule sweep:
     params:
         code=NUMERICS,
         base=baseline(),
-        axis=lambda w: "speed" if w.fig == "fig3" else "w_d",
+        axis=lambda w: config[w.fig]["axis"],
         grid=lambda w: config[w.fig]["sweep"],
         t_end=config["single"]["t_end"],
         vary=config["single"]["vary"],
         solver=solver(),
     wildcard_constraints:
-        fig="fig3|fig5",
+        fig="|".join(SWEEP_FIGURES),
     group:
         "sweeps"
     script:
