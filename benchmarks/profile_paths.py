@@ -2,9 +2,10 @@
 
     python benchmarks/profile_paths.py
 
-Reaches into library kernels (``linear._series``, ``linear._pluck_summary``, ``linear._run``,
-``dtm.taylor_stepper_step``, ``dtm.taylor_poly``, ``dtm.dtm_series``) to split the public
-calls of bench_all.py into their parts; a library refactor may rename them (update here).
+Reaches into library kernels (``linear._series``, ``linear._pluck_summary``,
+``linear._run`` with its track_x/lean flags, ``dtm.taylor_stepper_step``, ``dtm.taylor_poly``,
+``dtm.dtm_series``) to split the public calls of bench_all.py into their parts; a library
+refactor may rename them (update here).
 """
 
 from __future__ import annotations
@@ -77,7 +78,7 @@ def exact_paths():
     full = cpu(lambda: linear._series(p, sys_, 3.0, t, x, y), 51)
     ends = cpu(lambda: linear._series(p, sys_, 3.0, t[[0, -1]], x[:2], y[:2]), 51)
     print("exact B1: _series kernel 4501 samples", us(full), "| 2 samples", us(ends),
-          f"| sampling {(full - ends) / 4499 * 1e9:.0f} ns/sample (all 6 sample columns)")
+          f"| sampling {(full - ends) / 4499 * 1e9:.0f} ns/sample (x and y)")
     print("exact B1: ExactPluck.series", us(cpu(lambda: linear.ExactPluck(base).series(
         24.0, 3.0, t), 51)), "(incl. system())", "| system()",
         us(cpu(lambda: linear.system(base), 51)))
@@ -90,7 +91,7 @@ def exact_paths():
     te = ex[-1] + 0.5 * q.period
     ev = np.zeros((16 * 31, N_EVENT_COLS))
     k = cpu(lambda: linear._run(q.kernel_array(), sys_, en, ex, te, np.zeros(0),
-                                np.zeros((0, N_SAMPLE_COLS)), ev, True), 51)
+                                np.zeros((0, N_SAMPLE_COLS)), ev, True, True), 51)
     print("exact periodic 30 rev: _run kernel", us(k), f"({us(k / 30)} per pass)",
           "| periodic_batch 1 cell", us(cpu(lambda: plectrum.batch.periodic_batch(
               b0, [0.05], b0.w_d, revolutions=30, method="exact"), 51)),
