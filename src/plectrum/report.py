@@ -235,18 +235,24 @@ def _benchmark_section(bench_dir: Path) -> list[str]:
     bench_dir = Path(bench_dir)
     if not (bench_dir / "b1.csv").exists():
         return []
+    ref = bench_dir / "reference.csv"
+    ref_text = ("; x_ref = " + ", ".join(sorted(set(pd.read_csv(ref)["reference"])))
+                if ref.exists() else "")
     out = ["<h2 id='performance'>Performance</h2>",
-           "<p>From <code>make bench</code> (benchmarks/bench_all.py), one process, medians of "
-           "warm runs, single thread; error = max |x − x_ref| on 4501 samples, x_ref = "
-           "plectrum rk at rtol 1e-13. Ratios: the contender's time over this row's.</p>"]
+           "<p>From <code>make bench</code> (benchmarks/bench_all.py): one process, medians of "
+           "the CPU time of warm calls, single thread, contenders interleaved; error = "
+           f"max |x − x_ref| on the samples{html.escape(ref_text)}. A ratio column is the "
+           "contender's time over the named peer's in the same run.</p>"]
     png = bench_dir / "work_precision.png"
     if png.exists():
         out.append(f"<figure>{_img(png, 'work-precision')}<figcaption>Work-precision, B1 "
                    "single pluck (v_p = 24, w_d = 3, contact + 450, 4501 samples)."
                    "</figcaption></figure>")
     for name, title in (("b1", "B1 single pluck"), ("b1_summary", "B1 without a series"),
+                        ("b1_equal_error", "B1 at equal error"),
                         ("b2", "B2 periodic, omega = 0.05, 20 revolutions"),
-                        ("b3", "B3 sweeps"), ("b4", "B4 workflow")):
+                        ("b3", "B3 sweeps"), ("b5", "B5 periodic batch"),
+                        ("b4", "B4 workflow"), ("reference", "The reference")):
         f = bench_dir / f"{name}.csv"
         if f.exists():
             out.append(f"<h3>{title}</h3>")
