@@ -236,12 +236,13 @@ def _delta(t, t0, poles, residues, powers, p):
 
 
 @njit(cache=True)
-def _root(t0, poles, residues, powers, p, a, fa, b, fb):
-    """The zero of delta in [a, b] (fa, fb of opposite sign), by Illinois."""
+def _root(t0, poles, residues, powers, p, a, fa, b, fb, slope=False):
+    """The zero of delta (or of its slope) in [a, b] (fa, fb of opposite sign), by Illinois."""
     side = 0
     for _ in range(MAX_ITER):
         c = secant_point(a, fa, b, fb)
-        fc = _delta(c, t0, poles, residues, powers, p)
+        fc = (_ddelta(c, t0, poles, residues, powers, p) if slope
+              else _delta(c, t0, poles, residues, powers, p))
         if fc == 0.0:
             return c
         a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
@@ -302,21 +303,6 @@ def grid_cells(poles, a, b):
 
 
 @njit(cache=True)
-def _extremum(t0, poles, residues, powers, p, a, fa, b, fb):
-    """Where d delta/dt vanishes in [a, b], given its values fa, fb of opposite sign."""
-    side = 0
-    for _ in range(MAX_ITER):
-        c = secant_point(a, fa, b, fb)
-        fc = _ddelta(c, t0, poles, residues, powers, p)
-        if fc == 0.0:
-            return c
-        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
-        if bracket_small(a, b, 4e-16):
-            break
-    return secant_point(a, fa, b, fb)
-
-
-@njit(cache=True)
 def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
     """First crossing of delta on (a, b] that switches the contact state (downward if
     ``in_contact``, upward otherwise); NaN if none.
@@ -343,7 +329,7 @@ def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
         dip = da >= 0.0 and db >= 0.0 and sa < 0.0 < sb
         hump = not in_contact and da < 0.0 and db < 0.0 and sa > 0.0 > sb
         if dip or hump:
-            tm = _extremum(t0, poles, residues, powers, p, ta, sa, tb, sb)
+            tm = _root(t0, poles, residues, powers, p, ta, sa, tb, sb, True)
             dm = _delta(tm, t0, poles, residues, powers, p)
             if dip and dm < 0.0:  # down through zero before tm, up again after it
                 if in_contact:

@@ -7,8 +7,10 @@ load energy Q = int (rho/theta_e) y^2 dt (DESIGN.md "Power and energy"), never t
 
 from __future__ import annotations
 
+from numba import njit
+
 __all__ = [
-    "EVENT_COLUMNS", "N_EVENT_COLS", "N_SAMPLE_COLS", "SAMPLE_COLUMNS",
+    "EVENT_COLUMNS", "N_EVENT_COLS", "log_event", "N_SAMPLE_COLS", "SAMPLE_COLUMNS",
     "EV_KIND", "EV_T", "EV_PASS", "EV_X", "EV_V", "EV_Y", "EV_IMPULSE", "EV_WORK",
     "EV_DISSIPATED", "EV_HARVESTED", "EV_MAX_FORCE",
     "S_X", "S_V", "S_Y", "S_FORCE", "S_IMPULSE", "S_HARVESTED",
@@ -26,3 +28,17 @@ EVENT_COLUMNS = ("kind", "t", "pass_index", "x", "v", "y", "impulse", "work", "d
 (EV_KIND, EV_T, EV_PASS, EV_X, EV_V, EV_Y, EV_IMPULSE, EV_WORK, EV_DISSIPATED, EV_HARVESTED,
  EV_MAX_FORCE) = range(len(EVENT_COLUMNS))
 N_EVENT_COLS = len(EVENT_COLUMNS)
+
+
+@njit(cache=True)
+def log_event(events, n_events, kind, t, pass_index, s, max_force):
+    """Write one event row (the state s and its quadratures at t); returns the new count.
+    Counts past the log's capacity, so a caller can retry with more room."""
+    if n_events < events.shape[0]:
+        events[n_events, EV_KIND] = kind
+        events[n_events, EV_T] = t
+        events[n_events, EV_PASS] = pass_index
+        for j in range(s.shape[0]):
+            events[n_events, EV_X + j] = s[j]
+        events[n_events, EV_MAX_FORCE] = max_force
+    return n_events + 1

@@ -26,17 +26,13 @@ from numba import njit
 
 from . import steppers
 from .columns import (
-    EV_KIND,
-    EV_MAX_FORCE,
-    EV_PASS,
-    EV_T,
-    EV_X,
     S_FORCE,
     S_HARVESTED,
     S_IMPULSE,
     S_V,
     S_X,
     S_Y,
+    log_event,
 )
 from .contact import (
     CONTACT_GEOMETRIC,
@@ -50,7 +46,7 @@ from .contact import (
     plectrum_du,
     starts_at_entry,
 )
-from .model import I_IMPULSE, I_LOAD, IV, IX, IY, N_STATE
+from .model import I_IMPULSE, I_LOAD, IV, IX, IY
 from .parameters import P_KAPPA
 from .roots import (
     MAX_ITER,
@@ -134,18 +130,6 @@ def _max_on_poly(poly, n_coef, t, h, p, a, b):
 
 
 @njit(cache=True)
-def _log_event(events, n_events, kind, t, pass_index, s, max_force):
-    if n_events < events.shape[0]:
-        events[n_events, EV_KIND] = kind
-        events[n_events, EV_T] = t
-        events[n_events, EV_PASS] = pass_index
-        for j in range(N_STATE):
-            events[n_events, EV_X + j] = s[j]
-        events[n_events, EV_MAX_FORCE] = max_force
-    return n_events + 1  # counts past the capacity, so the caller can retry with more room
-
-
-@njit(cache=True)
 def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, samples):
     n = t_samples.shape[0]
     while isamp < n and t_samples[isamp] <= t_new:
@@ -169,21 +153,21 @@ def _cross_boundaries(t, s, p, t_end, entries, exits, zone, events, n_events, ma
     changed = False
     if zone[0] and t >= exits[zone[2]]:
         if zone[1]:
-            n_events = _log_event(events, n_events, CONTACT_GEOMETRIC, t, zone[2], s, max_force)
+            n_events = log_event(events, n_events, CONTACT_GEOMETRIC, t, zone[2], s, max_force)
             zone[1] = 0
             changed = True
-        n_events = _log_event(events, n_events, ZONE_EXIT, t, zone[2], s, 0.0)
+        n_events = log_event(events, n_events, ZONE_EXIT, t, zone[2], s, 0.0)
         zone[0] = 0
     nxt = zone[3]
     if not zone[0] and nxt < entries.shape[0] and t >= entries[nxt] and entries[nxt] < t_end:
         zone[2] = nxt
         zone[3] = nxt + 1
         zone[0] = 1
-        n_events = _log_event(events, n_events, ZONE_ENTRY, t, nxt, s, 0.0)
+        n_events = log_event(events, n_events, ZONE_ENTRY, t, nxt, s, 0.0)
         if starts_at_entry(t, s[IX], s[IV], p):
             zone[1] = 1
             changed = True
-            n_events = _log_event(events, n_events, CONTACT_START, t, nxt, s, 0.0)
+            n_events = log_event(events, n_events, CONTACT_START, t, nxt, s, 0.0)
     return n_events, changed
 
 
@@ -353,7 +337,7 @@ def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, eve
         if switched:
             ws.flags[CARRY] = CARRY_NONE
             kind = CONTACT_LOSS if in_contact else CONTACT_START
-            n_events = _log_event(events, n_events, kind, t, zone[2], s,
+            n_events = log_event(events, n_events, kind, t, zone[2], s,
                                   max_force if in_contact else 0.0)
             zone[1] = 0 if in_contact else 1
             max_force = 0.0

@@ -40,8 +40,6 @@ from .closedform import (
 )
 from .columns import (
     EV_KIND,
-    EV_MAX_FORCE,
-    EV_PASS,
     EV_T,
     EV_X,
     N_EVENT_COLS,
@@ -52,6 +50,7 @@ from .columns import (
     S_V,
     S_X,
     S_Y,
+    log_event,
 )
 from .contact import (
     CONTACT_GEOMETRIC,
@@ -215,18 +214,6 @@ def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean):
 
 
 @njit(cache=True)
-def _log(events, n, kind, t, k, s, max_force):
-    if n < events.shape[0]:
-        events[n, EV_KIND] = kind
-        events[n, EV_T] = t
-        events[n, EV_PASS] = k
-        for j in range(N_STATE):
-            events[n, EV_X + j] = s[j]
-        events[n, EV_MAX_FORCE] = max_force
-    return n + 1
-
-
-@njit(cache=True)
 def _advance(p, ph_t0, q, Rz, contact, s_start, t1, t_samples, isamp, samples, lean):
     """Sample the phase up to t1 and return (state at t1 with quadratures, next sample)."""
     hi = isamp
@@ -278,7 +265,7 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lea
             break
         t_out = min(exits[k], t_end)
         s_in, isamp = _advance(p, t0, q, Rz, False, s, t_in, t_samples, isamp, samples, lean)
-        n_ev = _log(events, n_ev, ZONE_ENTRY, t_in, k, s_in, 0.0)
+        n_ev = log_event(events, n_ev, ZONE_ENTRY, t_in, k, s_in, 0.0)
         if starts_at_entry(t_in, s_in[0], s_in[1], p):
             start = t_in
         else:
@@ -288,7 +275,7 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lea
             if track_x:
                 x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, start))
             s, isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples, lean)
-            n_ev = _log(events, n_ev, CONTACT_START, start, k, s, 0.0)
+            n_ev = log_event(events, n_ev, CONTACT_START, start, k, s, 0.0)
             t0 = start
             q, Rz = _contact_phase(p, sys, t0, s[:3].copy())
             powers = np.zeros(q.shape[0], np.int64)
@@ -299,14 +286,14 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lea
             if track_x:
                 x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, True, end))
             s, isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples, lean)
-            n_ev = _log(events, n_ev, kind, end, k, s, peak)
+            n_ev = log_event(events, n_ev, kind, end, k, s, peak)
             t0 = end
             q, Rz = _release_phase(sys, s[:3].copy())
             if kind == CONTACT_GEOMETRIC:
                 break
             start = first_switch(t0, q, Rz[0], np.zeros(3, np.int64), p, t0, t_out, False)
         s_out, isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples, lean)
-        n_ev = _log(events, n_ev, ZONE_EXIT, t_out, k, s_out, 0.0)
+        n_ev = log_event(events, n_ev, ZONE_EXIT, t_out, k, s_out, 0.0)
     if track_x:
         x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, t_end))
     s_fin, isamp = _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples, lean)
