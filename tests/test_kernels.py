@@ -103,3 +103,22 @@ def test_illinois_finds_the_root_superlinearly():
 
 def test_golden_section_finds_the_peak():
     assert _golden_peak(-1.0, 4.0, 0.7321) == pytest.approx(0.7321, abs=1e-9)
+
+
+def test_recurrence_samples_equal_an_exponential_per_sample():
+    """On a uniform grid the samples come from z_{k+1} = z_k e^{p dt} (re-anchored every
+    REANCHOR samples); they equal an exact exponential per sample to 1e-12 over 4501 samples
+    of a pluck-sized release (amplitude ~30, 450 time units)."""
+    from plectrum import closedform
+
+    poles = np.array([-0.0073 + 0.9999j, -0.0073 - 0.9999j, -4.7795 + 0j])
+    residues = np.array([15.0 - 3.0j, 15.0 + 3.0j, -0.4 + 0j])
+    t = np.linspace(0.125, 450.125, 4501)
+    rows = np.ascontiguousarray(np.stack([residues, residues * poles]))
+    out = np.empty((t.size, 2))
+    closedform.sample_rows(0.125, poles, rows, t, out)
+    powers = np.zeros(3, np.int64)
+    exact_x = np.array([closedform.cf_value(0.125, poles, residues, powers, tk, 0) for tk in t])
+    exact_v = np.array([closedform.cf_value(0.125, poles, residues, powers, tk, 1) for tk in t])
+    np.testing.assert_allclose(out[:, 0], exact_x, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(out[:, 1], exact_v, rtol=0, atol=1e-12)

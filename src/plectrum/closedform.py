@@ -121,6 +121,29 @@ def _is_uniform(t):
 
 
 @njit(cache=True)
+def _grid_steps(poles, t):
+    """Is t a uniform grid, and the per-step factors e^{p_i dt} if so."""
+    uniform = _is_uniform(t)
+    step = np.empty(poles.shape[0], np.complex128)
+    if uniform:
+        for i in range(poles.shape[0]):
+            step[i] = np.exp(poles[i] * (t[1] - t[0]))
+    return uniform, step
+
+
+@njit(cache=True)
+def _next_exponentials(z, step, poles, t, k, t0, uniform):
+    """z_i = e^{p_i (t_k - t0)}: one complex multiply from sample k - 1 on a uniform grid,
+    an exact exponential every REANCHOR samples (and everywhere off a uniform grid)."""
+    if not uniform or k % REANCHOR == 0:
+        for i in range(poles.shape[0]):
+            z[i] = _exp(poles[i] * (t[k] - t0))
+    else:
+        for i in range(poles.shape[0]):
+            z[i] *= step[i]
+
+
+@njit(cache=True)
 def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     """x, x' and int_{t0}^t x^2 at every sorted t (simple poles only); ``der``/``sq`` are
     written only when asked. Recurrence on a uniform grid, an exponential per sample else."""
@@ -132,19 +155,10 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     else:
         K1 = K2 = np.zeros((0, 0), np.complex128)
         k_sum = lin = 0.0
-    uniform = _is_uniform(t)
-    step = np.empty(n, np.complex128)
-    if uniform:
-        for i in range(n):
-            step[i] = np.exp(poles[i] * (t[1] - t[0]))
+    uniform, step = _grid_steps(poles, t)
     z = np.empty(n, np.complex128)  # z_i = e^{p_i (t_k - t0)}
     for k in range(nt):
-        if not uniform or k % REANCHOR == 0:
-            for i in range(n):
-                z[i] = _exp(poles[i] * (t[k] - t0))
-        else:
-            for i in range(n):
-                z[i] *= step[i]
+        _next_exponentials(z, step, poles, t, k, t0, uniform)
         v = 0.0
         d = 0.0
         for i in range(n):
@@ -166,19 +180,10 @@ def sample_rows(t0, poles, rows, t, out):
     n, nt = poles.shape[0], t.shape[0]
     if nt == 0:
         return
-    uniform = _is_uniform(t)
-    step = np.empty(n, np.complex128)
-    if uniform:
-        for i in range(n):
-            step[i] = np.exp(poles[i] * (t[1] - t[0]))
-    z = np.empty(n, np.complex128)
+    uniform, step = _grid_steps(poles, t)
+    z = np.empty(n, np.complex128)  # z_i = e^{p_i (t_k - t0)}
     for k in range(nt):
-        if not uniform or k % REANCHOR == 0:
-            for i in range(n):
-                z[i] = _exp(poles[i] * (t[k] - t0))
-        else:
-            for i in range(n):
-                z[i] *= step[i]
+        _next_exponentials(z, step, poles, t, k, t0, uniform)
         for r in range(rows.shape[0]):
             acc = 0.0
             for i in range(n):
