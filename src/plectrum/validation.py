@@ -390,6 +390,11 @@ def _resolve(root, ref: str):
 
 
 def _schema_error(err) -> ConfigError:
+    if err.validator in ("anyOf", "oneOf") and err.context:
+        # "valid under none of the alternatives": name the deepest failure, i.e. inside the
+        # alternative the value's shape matched (design.map.omega.min, not design.map.omega)
+        deepest = max(len(e.absolute_path) for e in err.context)
+        err = next(e for e in err.context if len(e.absolute_path) == deepest)
     parts = list(err.absolute_path)
     if err.validator == "required":
         missing = err.message.split("'")[1] if "'" in err.message else err.message
