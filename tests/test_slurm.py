@@ -106,9 +106,12 @@ def runs(tmp_path_factory):
                        dict(os.environ), logs / "local.txt")
 
     cluster = tmp_path_factory.mktemp("slurm")
-    # no NUMBA_CACHE_DIR: the workflow's default, <workdir>/.numba_cache on the shared file
-    # system, which the warm-up job fills and every other job loads
-    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    # a cache on the shared file system (here the run's own directory, so this test sees
+    # exactly what its jobs wrote): the submitting Snakemake's `import plectrum` picks the
+    # source-hash folder below it, every job inherits that, the warm-up job fills it
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("NUMBA_CACHE_DIR", "PLECTRUM_NUMBA_CACHE_SET")}
+    env["NUMBA_CACHE_DIR"] = str(cluster / ".numba_cache")
     t0 = time.monotonic()
     cluster_run = _start(
         [*common, "--directory", str(cluster), "--profile", str(ROOT / "profiles/slurm"),
@@ -174,10 +177,13 @@ def test_every_job_ran_under_slurm(runs):
     # small jobs are grouped: far fewer cluster jobs than rule jobs, the design-map chunks
     # aside (each is a cluster job of its own, so a cluster runs them in parallel)
     steps = int(re.search(r"(\d+) of \d+ steps \(100%\) done", log).group(1))
-    chunks = [j for j, p in submitted.items() if "rule design_chunk:" in p.read_text()]
+    def chunk_rules(text):  # "rule design_chunk:" blocks, not the job's own "localrule" echo
+        return len(re.findall(r"^rule design_chunk:", text, re.M))
+
+    chunks = [j for j, p in submitted.items() if chunk_rules(p.read_text())]
     assert len(chunks) >= 4, "the test config's design maps run in >= 4 chunk jobs"
-    assert all(p.read_text().count("rule design_chunk:") == 1
-               for j, p in submitted.items() if j in chunks), "a chunk job bundled chunks"
+    assert all(chunk_rules(submitted[j].read_text()) == 1 for j in chunks), \
+        "a chunk job bundled chunks"
     assert len(submitted) - len(chunks) <= (steps - len(chunks)) // 3, (len(submitted), steps)
 
 

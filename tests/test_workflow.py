@@ -95,11 +95,13 @@ def test_small_run_produces_every_figure_and_table(small_run):
         assert list(df.columns) == REVOLUTION_COLUMNS
 
 
-# "Not applicable" cells, by definition, not numerics: the contact times and ending of a pass
-# that did not pluck, and the usable horizon of a method that never leaves the 1 % band.
+# "Not applicable" cells, by definition, not numerics: the contact times of a pass that did
+# not pluck, the usable horizon of a method that never leaves the 1 % band, and the numeric
+# error of a claim that is a statement (its verdict is true/false) or was not evaluated.
 NOT_APPLICABLE = [("*_revolutions.csv", "contact_start"), ("*_revolutions.csv", "contact_end"),
                   ("figA1/revolutions.csv", "contact_start"),
-                  ("figA1/revolutions.csv", "contact_end"), ("*_horizon.csv", "horizon")]
+                  ("figA1/revolutions.csv", "contact_end"), ("*_horizon.csv", "horizon"),
+                  ("scorecard.csv", "error")]
 
 
 def test_no_table_holds_nan_or_inf(small_run, nonfinite_cells):
