@@ -312,7 +312,7 @@ def _zone_inset(ax, df, rev, zone, w_d, t="t", x="x", u="u", unit="ND"):
     t1 = t0 + span
     pad = 1.5 * span
     win = df[(df[t] >= t0 - pad) & (df[t] <= t1 + pad)]
-    ins = ax.inset_axes([0.70, 0.15, 0.28, 0.36])
+    ins = ax.inset_axes([0.66, 0.15, 0.28, 0.36])  # room on its right for the band labels
     lo = 0.0 if zone == "rising" else -w_d
     ins.axhspan(lo, w_d, color=ZONE_COLOR, alpha=0.35, lw=0)
     ins.plot(win[t], win[u], color="tab:gray", lw=1.0)
@@ -327,7 +327,7 @@ def _zone_inset(ax, df, rev, zone, w_d, t="t", x="x", u="u", unit="ND"):
     ins.set_title(f"pass {int(row['revolution'])}: beam x (blue), plectrum u (gray)",
                   fontsize=6, pad=2)
     ins.grid(False)
-    for level, text in ((w_d, "w_d"), (lo, "0" if zone == "rising" else "-w_d")):
+    for level, text in ((w_d, "$w_d$"), (lo, "0" if zone == "rising" else "$-w_d$")):
         ins.axhline(level, color=ZONE_COLOR, lw=0.7, ls="--")
         ins.text(1.01, level, text, transform=ins.get_yaxis_transform(), fontsize=6,
                  va="center", color="k")
