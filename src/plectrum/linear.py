@@ -13,10 +13,11 @@ eigendecompositions directly):
 :mod:`plectrum.contact` (contact starts, losses, re-contacts, geometric ends), all in one numba
 call: crossings by :func:`plectrum.closedform.first_switch`, impulse, work, dissipation and
 load energy as closed-form integrals, samples by the per-sample recurrence of
-:func:`plectrum.closedform.sample_simple`. It writes the event log and samples of the event
+:func:`plectrum.closedform.sample_rows`. It writes the event log and samples of the event
 loop (:mod:`plectrum.columns`), so every driver and table builder reads it alike.
-:func:`sweep` and :func:`periodic_batch` run many parameter sets in one numba call (``prange``
-over cells; each cell is computed alone, so results do not depend on the thread count).
+:func:`sweep` runs many single plucks in one numba call, and :mod:`plectrum.batch` many
+periodic runs (``prange`` over cells; each cell is computed alone, so results do not depend
+on the thread count).
 """
 
 from __future__ import annotations

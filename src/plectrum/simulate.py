@@ -1,8 +1,9 @@
 """Drivers: a single pluck from rest, periodic plucking, and sweeps of single plucks.
 
 The rk and taylor methods call the numba event loop of :mod:`plectrum.engine` once with their
-stepper; mdtm chains the paper's closed forms (:mod:`plectrum.mdtm`). Results are the small
-dataclasses of :mod:`plectrum.results`.
+stepper; mdtm chains the paper's closed forms (:mod:`plectrum.mdtm`); exact (gamma = 0) runs
+the closed-form kernel of :mod:`plectrum.linear`. Every driver checks its input first
+(:mod:`plectrum.validation`). Results are the small dataclasses of :mod:`plectrum.results`.
 """
 
 from __future__ import annotations
