@@ -122,3 +122,49 @@ def test_recurrence_samples_equal_an_exponential_per_sample():
     exact_v = np.array([closedform.cf_value(0.125, poles, residues, powers, tk, 1) for tk in t])
     np.testing.assert_allclose(out[:, 0], exact_x, rtol=0, atol=1e-12)
     np.testing.assert_allclose(out[:, 1], exact_v, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("n_poles, n_rows, uniform", [
+    (3, 2, True), (4, 3, True), (4, 4, True), (5, 3, True), (4, 3, False)])
+def test_every_sampler_path_equals_an_exponential_per_sample(n_poles, n_rows, uniform):
+    """The unrolled sampler (<= 4 poles and rows on a uniform grid), the array loop (more
+    poles) and a non-uniform grid (an exponential per sample) agree with direct evaluation to
+    1e-12, with a fast-decaying mode (rho-like, -4.78) whose exponential underflows mid-run:
+    decayed modes are zeroed at an anchor and blocks are shortened so none turns subnormal."""
+    from plectrum import closedform
+
+    rng = np.random.default_rng(n_poles * 10 + n_rows)
+    poles = np.concatenate([[-0.0073 + 0.9999j, -0.0073 - 0.9999j, -4.7795 + 0j],
+                            1j * rng.uniform(0.1, 2.0, n_poles - 3)])[:n_poles]
+    rows = rng.normal(size=(n_rows, n_poles)) + 1j * rng.normal(size=(n_rows, n_poles))
+    t = np.linspace(0.125, 450.125, 4501)
+    if not uniform:
+        t = np.sort(rng.uniform(0.125, 450.125, 4501))
+    out = np.empty((t.size, n_rows))
+    closedform.sample_rows(0.125, poles, rows, t, out)
+    exact = (rows[None, :, :] * np.exp(poles[None, None, :] * (t[:, None, None] - 0.125)))
+    np.testing.assert_allclose(out, exact.real.sum(axis=2), rtol=0, atol=1e-12)
+
+
+def test_decayed_modes_shorten_the_recurrence_blocks():
+    """A mode falling faster than e^-MAX_DECAY per REANCHOR samples gets shorter blocks."""
+    from plectrum import closedform
+
+    slow = np.array([-0.01 + 1j])
+    fast = np.array([-4.7795 + 0j])
+    assert closedform._block(slow, 0.1, True) == closedform.REANCHOR
+    assert closedform._block(fast, 1.0, True) == int(closedform.MAX_DECAY / 4.7795)
+    assert closedform._block(fast, 1.0, False) == 1
+
+
+def test_forced_amplitude_solves_the_forced_system():
+    """Cramer's rule for (i omega I - A_c) w = (0, kappa R, 0) equals LAPACK's solve (1e-13)."""
+    import plectrum
+    from plectrum import linear
+
+    sys_ = linear.system(plectrum.baseline())
+    for om in (0.01, 0.17, 1.3):
+        A = sys_.A_c
+        ref = np.linalg.solve(1j * om * np.eye(3) - A, np.array([0, 2.5, 0], complex))
+        got = linear._forced_amplitude(A, om, 2.5)
+        np.testing.assert_allclose(got, ref, rtol=1e-13, atol=0)

@@ -88,7 +88,7 @@ def _exact_batch(P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, symmet
         sys = System(A_c[k], lam[k], Vc[k], Vc_inv[k], mu[k], Vf[k], Vf_inv[k])
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
-        events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
+        events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, no_t, no_samples,
                                           events, True, False)
         _finish_cell(events, n_ev, final, x_max, t_end, per_pass[c], per_cell[c])
@@ -101,7 +101,7 @@ def _taylor_batch(P, w_d, symmetric, revolutions, opts, per_pass, per_cell):
     for c in prange(P.shape[0]):
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
-        events = np.zeros((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
+        events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
         status, n_ev, _, _ = engine.run(steppers.TAYLOR, opts, p, np.zeros(N_STATE), 0.0,
                                         t_end, entries, exits, no_t, no_samples, events, final)

@@ -25,16 +25,20 @@ import numpy as np
 from numba import njit
 
 from .contact import is_switch, plectrum_du, plectrum_u
+from .parameters import P_OMEGA, P_PHI0, P_R
 from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 
 __all__ = [
-    "ClosedForm", "REANCHOR", "cf_value", "exp_integral", "exp_sum_integrals", "first_switch",
-    "gauss_legendre", "grid_cells", "max_abs", "max_indentation", "sample_rows", "sample_simple",
-    "square_integral", "square_kernel",
+    "ClosedForm", "REANCHOR", "cf_value", "e_integral", "exp_integral",
+    "exp_sum_integrals", "first_switch", "gauss_legendre", "grid_cells", "integral_at", "max_abs",
+    "max_indentation", "sample_rows", "sample_simple", "square_integral",
+    "square_integrals_at", "square_kernel",
 ]
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
+DEAD, MAX_DECAY = 1e-100, 460.0  # a decayed mode; the largest fall e^-x within one block
 EXP_CLIP = 700.0  # exponent clip: the result never overflows (a last guard)
+PEAK_TOL = 1e-12  # a maximum's location, relative: its value is then exact to ~1e-24
 CELLS_PER_PERIOD = 16  # sign-scan cells per period of the fastest mode
 
 
@@ -121,26 +125,38 @@ def _is_uniform(t):
 
 
 @njit(cache=True)
-def _grid_steps(poles, t):
-    """Is t a uniform grid, and the per-step factors e^{p_i dt} if so."""
-    uniform = _is_uniform(t)
+def _steps(poles, dt):
+    """The per-sample factors e^{p_i dt} of a uniform grid."""
     step = np.empty(poles.shape[0], np.complex128)
-    if uniform:
-        for i in range(poles.shape[0]):
-            step[i] = np.exp(poles[i] * (t[1] - t[0]))
-    return uniform, step
+    for i in range(poles.shape[0]):
+        step[i] = np.exp(poles[i] * dt)
+    return step
 
 
 @njit(cache=True)
-def _next_exponentials(z, step, poles, t, k, t0, uniform):
-    """z_i = e^{p_i (t_k - t0)}: one complex multiply from sample k - 1 on a uniform grid,
-    an exact exponential every REANCHOR samples (and everywhere off a uniform grid)."""
-    if not uniform or k % REANCHOR == 0:
-        for i in range(poles.shape[0]):
-            z[i] = _exp(poles[i] * (t[k] - t0))
-    else:
-        for i in range(poles.shape[0]):
-            z[i] *= step[i]
+def _anchor(z, poles, tau):
+    """z_i = e^{p_i tau}, exactly (the start of a block of the recurrence); below DEAD it is
+    set to 0 (a decayed mode: its term is lost in the rounding of any other)."""
+    for i in range(poles.shape[0]):
+        z[i] = _exp(poles[i] * tau)
+        if abs(z[i]) < DEAD:
+            z[i] = 0.0
+
+
+@njit(cache=True)
+def _block(poles, dt, uniform):
+    """Samples per block of the recurrence: REANCHOR, fewer where a fast-decaying mode would
+    fall by more than e^-MAX_DECAY within a block (so a live mode, >= DEAD at the anchor,
+    never reaches the subnormal numbers, whose arithmetic is ~100x slower, before the next
+    anchor); 1 (an exponential per sample) off a uniform grid."""
+    if not uniform:
+        return 1
+    fastest = 0.0
+    for i in range(poles.shape[0]):
+        fastest = max(fastest, -poles[i].real * abs(dt))
+    if fastest * REANCHOR <= MAX_DECAY:
+        return REANCHOR
+    return max(1, int(MAX_DECAY / fastest))
 
 
 @njit(cache=True)
@@ -155,44 +171,116 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     else:
         K1 = K2 = np.zeros((0, 0), np.complex128)
         k_sum = lin = 0.0
-    uniform, step = _grid_steps(poles, t)
+    dt = t[1] - t[0] if nt > 1 else 0.0
+    block = _block(poles, dt, _is_uniform(t))
+    step = _steps(poles, dt)
     z = np.empty(n, np.complex128)  # z_i = e^{p_i (t_k - t0)}
-    for k in range(nt):
-        _next_exponentials(z, step, poles, t, k, t0, uniform)
-        v = 0.0
-        d = 0.0
-        for i in range(n):
-            w = residues[i] * z[i]
-            v += w.real
+    for k0 in range(0, nt, block):
+        _anchor(z, poles, t[k0] - t0)
+        for k in range(k0, min(k0 + block, nt)):
+            if k > k0:
+                for i in range(n):
+                    z[i] *= step[i]
+            v = 0.0
+            d = 0.0
+            for i in range(n):
+                w = residues[i] * z[i]
+                v += w.real
+                if want_der:
+                    d += (w * poles[i]).real
+            val[k] = v
             if want_der:
-                d += (w * poles[i]).real
-        val[k] = v
-        if want_der:
-            der[k] = d
-        if want_sq:
-            sq[k] = square_integral(K1, K2, k_sum, lin, z, t[k] - t0)
+                der[k] = d
+            if want_sq:
+                sq[k] = square_integral(K1, K2, k_sum, lin, z, t[k] - t0)
+
+
+SMALL_POLES, SMALL_ROWS = 4, 4  # the fast sampler's sizes (the exact method: 3-4 poles)
 
 
 @njit(cache=True)
 def sample_rows(t0, poles, rows, t, out):
     """out[k, r] = Re sum_i rows[r, i] e^{p_i (t_k - t0)} for several residue rows that share
-    the poles (x, v, y of one phase): one recurrence of the exponentials serves every row."""
-    n, nt = poles.shape[0], t.shape[0]
-    if nt == 0:
+    the poles (x, v, y of one phase): one recurrence of the exponentials serves every row.
+
+    Up to SMALL_POLES poles and SMALL_ROWS rows on a uniform grid take
+    :func:`_sample_small` (everything in registers, ~5 ns per sample); the rest the
+    array loop below."""
+    n, nt, nr = poles.shape[0], t.shape[0], rows.shape[0]
+    if nt == 0 or nr == 0:
         return
-    uniform, step = _grid_steps(poles, t)
+    uniform = _is_uniform(t)
+    if uniform and n <= SMALL_POLES and nr <= SMALL_ROWS:
+        _sample_small(t0, poles, rows, t, out)
+        return
+    dt = t[1] - t[0] if nt > 1 else 0.0
+    block = _block(poles, dt, uniform)
+    step = _steps(poles, dt)
     z = np.empty(n, np.complex128)  # z_i = e^{p_i (t_k - t0)}
-    for k in range(nt):
-        _next_exponentials(z, step, poles, t, k, t0, uniform)
-        for r in range(rows.shape[0]):
-            acc = 0.0
-            for i in range(n):
-                acc += rows[r, i].real * z[i].real - rows[r, i].imag * z[i].imag
-            out[k, r] = acc
+    for k0 in range(0, nt, block):
+        _anchor(z, poles, t[k0] - t0)
+        for k in range(k0, min(k0 + block, nt)):
+            if k > k0:
+                for i in range(n):
+                    z[i] *= step[i]
+            for r in range(nr):
+                acc = 0.0
+                for i in range(n):
+                    acc += rows[r, i].real * z[i].real - rows[r, i].imag * z[i].imag
+                out[k, r] = acc
 
 
 @njit(cache=True)
-def _e_int(q, tau, e):
+def _sample_small(t0, poles, rows, t, out):
+    """:func:`sample_rows` for <= 4 poles and <= 4 rows on a uniform grid, unrolled: the
+    poles and residues padded with zeros sit in scalars, so the loop keeps them in registers
+    (an array loop of this size runs ~4x slower: its trip counts are too short to vectorise
+    and every store to ``out`` may alias the state)."""
+    n, nt, nr = poles.shape[0], t.shape[0], rows.shape[0]
+    P = np.zeros(SMALL_POLES, np.complex128)
+    A = np.zeros((SMALL_ROWS, SMALL_POLES), np.complex128)
+    P[:n] = poles
+    A[:nr, :n] = rows
+    dt = t[1] - t[0]
+    block = _block(P, dt, True)
+    step = _steps(P, dt)
+    s0, s1, s2, s3 = step[0], step[1], step[2], step[3]
+    a0, a1, a2, a3 = A[0, 0], A[0, 1], A[0, 2], A[0, 3]
+    b0, b1, b2, b3 = A[1, 0], A[1, 1], A[1, 2], A[1, 3]
+    c0, c1, c2, c3 = A[2, 0], A[2, 1], A[2, 2], A[2, 3]
+    d0, d1, d2, d3 = A[3, 0], A[3, 1], A[3, 2], A[3, 3]
+    four = n == 4
+    z = np.empty(SMALL_POLES, np.complex128)
+    for k0 in range(0, nt, block):
+        _anchor(z, P, t[k0] - t0)
+        z0, z1, z2, z3 = z[0], z[1], z[2], z[3]
+        for k in range(k0, min(k0 + block, nt)):
+            r0 = (a0 * z0).real + (a1 * z1).real + (a2 * z2).real
+            r1 = (b0 * z0).real + (b1 * z1).real + (b2 * z2).real
+            if four:
+                r0 += (a3 * z3).real
+                r1 += (b3 * z3).real
+            out[k, 0] = r0
+            if nr > 1:
+                out[k, 1] = r1
+            if nr > 2:
+                r2 = (c0 * z0).real + (c1 * z1).real + (c2 * z2).real
+                if four:
+                    r2 += (c3 * z3).real
+                out[k, 2] = r2
+            if nr > 3:
+                r3 = (d0 * z0).real + (d1 * z1).real + (d2 * z2).real
+                if four:
+                    r3 += (d3 * z3).real
+                out[k, 3] = r3
+            z0 *= s0
+            z1 *= s1
+            z2 *= s2
+            z3 *= s3
+
+
+@njit(cache=True)
+def e_integral(q, tau, e):
     """int_0^tau e^{q t} dt given e = e^{q tau}."""
     if abs(q) * tau < 1e-8:
         return tau * (1.0 + 0.5 * q * tau)
@@ -212,16 +300,43 @@ def exp_integral(t0, poles, residues, t, square):
     acc = 0.0
     if not square:
         for i in range(n):
-            acc += (residues[i] * _e_int(poles[i], tau, e[i])).real
+            acc += (residues[i] * e_integral(poles[i], tau, e[i])).real
         return acc
     for i in range(n):
         for j in range(n):
             rr = residues[i] * residues[j]
             rc = residues[i] * np.conj(residues[j])
-            acc += 0.5 * (rr * _e_int(poles[i] + poles[j], tau, e[i] * e[j])).real
-            acc += 0.5 * (rc * _e_int(poles[i] + np.conj(poles[j]), tau,
+            acc += 0.5 * (rr * e_integral(poles[i] + poles[j], tau, e[i] * e[j])).real
+            acc += 0.5 * (rc * e_integral(poles[i] + np.conj(poles[j]), tau,
                                       e[i] * np.conj(e[j]))).real
     return acc
+
+
+@njit(cache=True)
+def integral_at(poles, residues, z, tau):
+    """int_0^tau Re sum_i r_i e^{p_i t} dt from the exponentials z_i = e^{p_i tau} a caller
+    already has (:func:`exp_integral` computes them itself)."""
+    acc = 0.0
+    for i in range(poles.shape[0]):
+        acc += (residues[i] * e_integral(poles[i], tau, z[i])).real
+    return acc
+
+
+@njit(cache=True)
+def square_integrals_at(poles, rows, z, tau, out):
+    """out[r] = int_0^tau (Re sum_i rows[r, i] e^{p_i t})^2 dt for every row, from the
+    exponentials z_i = e^{p_i tau}: each pair integral once for all rows
+    (they share the poles: v and y of one phase)."""
+    n = poles.shape[0]
+    out[:] = 0.0
+    for i in range(n):
+        for j in range(i, n):
+            w = 0.5 if i == j else 1.0
+            e1 = e_integral(poles[i] + poles[j], tau, z[i] * z[j])
+            e2 = e_integral(poles[i] + np.conj(poles[j]), tau, z[i] * np.conj(z[j]))
+            for r in range(rows.shape[0]):
+                ri, rj = rows[r, i], rows[r, j]
+                out[r] += w * ((ri * rj * e1).real + (ri * np.conj(rj) * e2).real)
 
 
 @njit(cache=True)
@@ -242,7 +357,10 @@ def _delta(t, t0, poles, residues, powers, p):
 
 @njit(cache=True)
 def _root(t0, poles, residues, powers, p, a, fa, b, fb, slope=False):
-    """The zero of delta (or of its slope) in [a, b] (fa, fb of opposite sign), by Illinois."""
+    """The zero of delta (or of its slope) in [a, b] (fa, fb of opposite sign), by Illinois.
+    (Newton on delta, delta' converges in fewer evaluations but lands on the other side of
+    the root as often as not; in a grazing chatter that ulp decides whether the next scan
+    sees a re-contact at once, so the bracket-keeping Illinois stays.)"""
     side = 0
     for _ in range(MAX_ITER):
         c = secant_point(a, fa, b, fb)
@@ -288,7 +406,7 @@ def _peak(t0, poles, residues, powers, p, lo, hi, row_abs):
         if fc == 0.0:
             break
         a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
-        if bracket_small(a, b, 4e-16):
+        if bracket_small(a, b, PEAK_TOL):
             break
     c = secant_point(a, fa, b, fb)
     if row_abs:
@@ -307,26 +425,81 @@ def grid_cells(poles, a, b):
                int(math.ceil((b - a) * fastest / (2 * math.pi) * CELLS_PER_PERIOD)))
 
 
+SCAN_DELTA, SCAN_DELTA_SLOPE, SCAN_ABS = 0, 1, 2  # what _scan_points evaluates
+
+
+@njit(cache=True)
+def _scan_points(t0, poles, residues, powers, p, a, b, n_grid, mode):
+    """The scan of [a, b] at a + i (b - a)/n_grid, i = 0..n_grid (the last exactly b): rows
+    (delta, delta') for SCAN_DELTA_SLOPE, delta for SCAN_DELTA, |x| for SCAN_ABS.
+
+    The points are a uniform grid, so the exponentials follow the recurrence of
+    :func:`sample_rows` and the plectrum u = R Im e^{i(omega t + phi0)} a rotation (~30x
+    cheaper than an exponential per pole and point); repeated poles are evaluated point by
+    point. The end point is evaluated exactly."""
+    out = np.empty((2, n_grid + 1))
+    n = poles.shape[0]
+    h = (b - a) / n_grid
+    simple = True
+    for i in range(n):
+        simple = simple and powers[i] == 0
+    if simple:
+        block = _block(poles, h, True)
+        step = _steps(poles, h)
+        z = np.empty(n, np.complex128)
+        R, om, ph = 0.0, 0.0, 0.0
+        if mode != SCAN_ABS:
+            R, om, ph = p[P_R], p[P_OMEGA], p[P_PHI0]
+        rot = complex(math.cos(om * h), math.sin(om * h))
+        for k0 in range(0, n_grid, block):
+            ta = a + k0 * h
+            _anchor(z, poles, ta - t0)
+            w = complex(math.cos(om * ta + ph), math.sin(om * ta + ph))
+            for k in range(k0, min(k0 + block, n_grid)):
+                if k > k0:
+                    w *= rot
+                    for i in range(n):
+                        z[i] *= step[i]
+                x = 0.0
+                dx = 0.0
+                for i in range(n):
+                    e = residues[i] * z[i]
+                    x += e.real
+                    if mode == SCAN_DELTA_SLOPE:
+                        dx += (e * poles[i]).real
+                if mode == SCAN_ABS:
+                    out[0, k] = abs(x)
+                else:
+                    out[0, k] = R * w.imag - x
+                    out[1, k] = R * om * w.real - dx
+    for k in range(0 if not simple else n_grid, n_grid + 1):
+        t = a + k * h if k < n_grid else b
+        if mode == SCAN_ABS:
+            out[0, k] = _abs_value(t, t0, poles, residues, powers)
+        else:
+            out[0, k] = _delta(t, t0, poles, residues, powers, p)
+            if mode == SCAN_DELTA_SLOPE:
+                out[1, k] = _ddelta(t, t0, poles, residues, powers, p)
+    return out, h
+
+
 @njit(cache=True)
 def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
     """First crossing of delta on (a, b] that switches the contact state (downward if
     ``in_contact``, upward otherwise); NaN if none.
 
-    A sign scan on cells, then Illinois. A pair of crossings inside one cell leaves the cell's
-    end signs equal; it is caught by the slope of delta changing sign there (a dip below zero
-    between two non-negative ends, or a hump above zero between two negative ends): the
-    extremum is located and, where it lies on the other side, the crossing is bracketed by it.
-    This is what finds the re-contact that follows a loss of contact within a fraction of a
-    cell when the plectrum moves slowly."""
+    A sign scan on cells (:func:`_scan_points`), then Illinois. A pair of crossings inside one
+    cell leaves the cell's end signs equal; it is caught by the slope of delta changing sign
+    there (a dip below zero between two non-negative ends, or a hump above zero between two
+    negative ends): the extremum is located and, where it lies on the other side, the
+    crossing is bracketed by it. This is what finds the re-contact that follows a loss of
+    contact within a fraction of a cell when the plectrum moves slowly."""
     n_grid = grid_cells(poles, a, b)
-    h = (b - a) / n_grid
-    ta = a
-    da = _delta(ta, t0, poles, residues, powers, p)
-    sa = _ddelta(ta, t0, poles, residues, powers, p)
+    scan, h = _scan_points(t0, poles, residues, powers, p, a, b, n_grid, SCAN_DELTA_SLOPE)
     for i in range(1, n_grid + 1):
+        ta = a + (i - 1) * h
         tb = a + i * h if i < n_grid else b
-        db = _delta(tb, t0, poles, residues, powers, p)
-        sb = _ddelta(tb, t0, poles, residues, powers, p)
+        da, db, sa, sb = scan[0, i - 1], scan[0, i], scan[1, i - 1], scan[1, i]
         if is_switch(da, db, in_contact):
             if db == 0.0:
                 return tb
@@ -342,20 +515,25 @@ def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
                 return _root(t0, poles, residues, powers, p, tm, dm, tb, db)
             if hump and dm >= 0.0:
                 return _root(t0, poles, residues, powers, p, ta, da, tm, dm)
-        ta, da, sa = tb, db, sb
     return np.nan
 
 
 @njit(cache=True)
-def max_indentation(t0, poles, residues, powers, p, a, b):
-    """max of delta on [a, b]: grid scan, then golden section around the best cell."""
-    n_grid = grid_cells(poles, a, b)
-    h = (b - a) / n_grid
+def _best_cell(row):
+    """Index of the largest value of a scan row (the first of equals)."""
     best, i_best = -np.inf, 0
-    for i in range(n_grid + 1):
-        d = _delta(a + i * h, t0, poles, residues, powers, p)
-        if d > best:
-            best, i_best = d, i
+    for i in range(row.shape[0]):
+        if row[i] > best:
+            best, i_best = row[i], i
+    return best, i_best
+
+
+@njit(cache=True)
+def max_indentation(t0, poles, residues, powers, p, a, b):
+    """max of delta on [a, b]: grid scan, then the root of delta' around the best cell."""
+    n_grid = grid_cells(poles, a, b)
+    scan, h = _scan_points(t0, poles, residues, powers, p, a, b, n_grid, SCAN_DELTA)
+    best, i_best = _best_cell(scan[0])
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
     return max(best, _peak(t0, poles, residues, powers, p, lo, hi, False))
@@ -368,14 +546,10 @@ def _abs_value(t, t0, poles, residues, powers):
 
 @njit(cache=True)
 def max_abs(t0, poles, residues, powers, a, b):
-    """max |x| on [a, b]: grid scan, then golden section around the best cell."""
+    """max |x| on [a, b]: grid scan, then the root of x' around the best cell."""
     n_grid = grid_cells(poles, a, b)
-    h = (b - a) / n_grid
-    best, i_best = -1.0, 0
-    for i in range(n_grid + 1):
-        d = _abs_value(a + i * h, t0, poles, residues, powers)
-        if d > best:
-            best, i_best = d, i
+    scan, h = _scan_points(t0, poles, residues, powers, np.zeros(0), a, b, n_grid, SCAN_ABS)
+    best, i_best = _best_cell(scan[0])
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
     return max(best, _peak(t0, poles, residues, powers, np.zeros(0), lo, hi, True))

@@ -30,14 +30,15 @@ import pandas as pd
 from numba import njit, prange
 
 from .closedform import (
+    e_integral,
     exp_integral,
     first_switch,
+    integral_at,
     max_abs,
     max_indentation,
     sample_rows,
     sample_simple,
-    square_integral,
-    square_kernel,
+    square_integrals_at,
 )
 from .columns import (
     EV_KIND,
@@ -93,16 +94,27 @@ def system(p) -> System:
 # --- one phase --------------------------------------------------------------------------------
 
 
+@njit(cache=True, inline="always")
+def _forced_amplitude(A, om, f):
+    """w solving (i omega I - A) w = (0, f, 0), by Cramer's rule (a 3 x 3 system: LAPACK's
+    call overhead is ~20x the arithmetic)."""
+    m00, m01, m02 = 1j * om - A[0, 0], -A[0, 1], -A[0, 2]
+    m10, m11, m12 = -A[1, 0], 1j * om - A[1, 1], -A[1, 2]
+    m20, m21, m22 = -A[2, 0], -A[2, 1], 1j * om - A[2, 2]
+    det = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
+           + m02 * (m10 * m21 - m11 * m20))
+    w = np.empty(3, np.complex128)
+    w[0] = -f * (m01 * m22 - m02 * m21) / det
+    w[1] = f * (m00 * m22 - m02 * m20) / det
+    w[2] = -f * (m00 * m21 - m01 * m20) / det
+    return w
+
+
 @njit(cache=True)
 def _contact_phase(p, sys, t_c, z_c):
     """Poles (3 modes + i omega) and residue rows of x, v, y of a contact from (t_c, z_c)."""
     om = p[P_OMEGA]
-    M = -sys.A_c.copy()
-    for k in range(3):
-        M[k, k] += 1j * om
-    rhs = np.zeros(3, np.complex128)
-    rhs[1] = p[P_KAPPA] * p[P_R]
-    w = np.linalg.solve(M, rhs) * np.exp(1j * (om * t_c + p[P_PHI0]))
+    w = _forced_amplitude(sys.A_c, om, p[P_KAPPA] * p[P_R]) * np.exp(1j * (om * t_c + p[P_PHI0]))
     c = sys.Vc_inv @ ((z_c - w.imag) + 0j)  # the homogeneous part takes what forcing misses
     q = np.empty(4, np.complex128)
     Rz = np.empty((3, 4), np.complex128)
@@ -136,27 +148,29 @@ def _state_at(t0, q, Rz, t, z):
 
 
 @njit(cache=True)
-def _plectrum_work(p, t0, q, Rz, t1, x0, x1):
+def _plectrum_work(p, t0, q, Rz, z, tau, x0, x1):
     """int f v dt over a contact phase: kappa int u v dt - kappa (x1^2 - x0^2)/2, with
-    u = Re(U e^{i omega tau}) and v = Re sum r_v e^{q tau}: Re(a) Re(b) = Re(ab + a conj b)/2."""
+    u = Re(U e^{i omega tau}) and v = Re sum r_v e^{q tau}: Re(a) Re(b) = Re(ab + a conj b)/2;
+    z_k = e^{q_k tau}, so e^{(i omega + q_k) tau} = e^{i omega tau} z_k."""
     om = p[P_OMEGA]
     U = -1j * p[P_R] * np.exp(1j * (om * t0 + p[P_PHI0]))
-    tau = t1 - t0
+    spin = np.exp(1j * om * tau)
     acc = 0.0
     for k in range(q.shape[0]):
-        for qq, rr in ((1j * om + q[k], U * Rz[1, k]), (1j * om + np.conj(q[k]),
-                                                         U * np.conj(Rz[1, k]))):
-            e = np.exp(qq * tau)
-            integ = tau * (1.0 + 0.5 * qq * tau) if abs(qq) * tau < 1e-8 else (e - 1.0) / qq
-            acc += 0.5 * (rr * integ).real
+        acc += 0.5 * (U * Rz[1, k] * e_integral(1j * om + q[k], tau, spin * z[k])).real
+        acc += 0.5 * (U * np.conj(Rz[1, k]) * e_integral(1j * om + np.conj(q[k]), tau,
+                                                     spin * np.conj(z[k]))).real
     return p[P_KAPPA] * (acc - 0.5 * (x1 * x1 - x0 * x0))
 
 
 @njit(cache=True)
 def _close_phase(p, t0, q, Rz, t1, s, contact):
     """Add one phase's quadratures (impulse, work, dissipation, load energy) to s, whose
-    x, v, y are the state at t0; then set x, v, y to the state at t1."""
+    x, v, y are the state at t0; then set x, v, y to the state at t1. One exponential per
+    pole serves every integral."""
     tau = t1 - t0
+    if tau == 0.0:  # an empty phase (a contact from the zone entry): nothing to add
+        return
     z = np.empty(q.shape[0], np.complex128)
     for i in range(q.shape[0]):
         z[i] = np.exp(q[i] * tau)
@@ -165,12 +179,13 @@ def _close_phase(p, t0, q, Rz, t1, s, contact):
         for i in range(q.shape[0]):
             z1[row] += (Rz[row, i] * z[i]).real
     if contact:
-        s[I_IMPULSE] += closed_form_impulse(p, t0, t1, exp_integral(t0, q, Rz[0], t1, False))
-        s[I_WORK] += _plectrum_work(p, t0, q, Rz, t1, s[0], z1[0])
-    K1, K2, k_sum, lin = square_kernel(q, Rz[1])
-    s[I_DISS] += p[P_ETA] * square_integral(K1, K2, k_sum, lin, z, tau)
-    K1, K2, k_sum, lin = square_kernel(q, Rz[2])
-    s[I_LOAD] += p[P_RHO] / p[P_THETA] * square_integral(K1, K2, k_sum, lin, z, tau)
+        ix = integral_at(q, Rz[0], z, tau)
+        s[I_IMPULSE] += closed_form_impulse(p, t0, t1, ix)
+        s[I_WORK] += _plectrum_work(p, t0, q, Rz, z, tau, s[0], z1[0])
+    sq = np.empty(2)
+    square_integrals_at(q, Rz[1:], z, tau, sq)  # int v^2, int y^2
+    s[I_DISS] += p[P_ETA] * sq[0]
+    s[I_LOAD] += p[P_RHO] / p[P_THETA] * sq[1]
     s[:3] = z1
 
 
@@ -180,17 +195,13 @@ def _close_phase(p, t0, q, Rz, t1, s, contact):
 @njit(cache=True)
 def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean):
     """Fill the samples of one phase (rows lo..hi-1); s0 = the state and quadratures at t0.
-    ``lean``: x and y only (the rest of the row is left as it is)."""
+    ``lean``: ``out`` has two columns, x and y, written in place."""
     t = t_samples[lo:hi]
     n = t.shape[0]
     if n == 0:
         return
     if lean:
-        xy = np.empty((n, 2))
-        sample_rows(t0, q, Rz[::2], t, xy)
-        for k in range(n):
-            out[lo + k, S_X] = xy[k, 0]
-            out[lo + k, S_Y] = xy[k, 1]
+        sample_rows(t0, q, Rz[::2], t, out[lo:hi])
         return
     xvy = np.empty((n, 3))
     sample_rows(t0, q, Rz, t, xvy)
@@ -252,7 +263,8 @@ def _phase_max_abs_x(p, t0, q, Rz, contact, t1):
 @njit(cache=True)
 def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean):
     """From rest at t = 0 through the passes to t_end. Returns (n_events, final state,
-    max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only. Callers pass
+    max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only, into the
+    two columns of ``samples`` (else it has N_SAMPLE_COLS). Callers pass
     both flags as plain booleans, so every caller runs the same compiled code (bit for bit)."""
     s = np.zeros(N_STATE)  # state and quadratures at the start of the current phase
     t0 = 0.0
@@ -310,7 +322,7 @@ def exact_run(params, entries, exits, t_end, t_samples):
     samples = np.full((len(t_samples), N_SAMPLE_COLS), np.nan)
     capacity = 8 * (len(entries) + 1)
     while True:
-        events = np.zeros((capacity, N_EVENT_COLS))
+        events = np.empty((capacity, N_EVENT_COLS))
         n_ev, final, _ = _run(params.kernel_array(), sys, entries, exits, float(t_end),
                               t_samples, samples, events, False, False)
         if n_ev <= capacity:
@@ -331,7 +343,7 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     with SUMMARY_COLUMNS (RMS voltage over (0, t_end)). NaN row if the event log overflows."""
     entries = np.zeros(1)
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
-    events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
+    events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
     n_ev, final, _ = _run(p, sys, entries, exits, t_end, _NO_SAMPLES,
                           np.zeros((0, N_SAMPLE_COLS)), events, False, False)
     out[:] = np.nan
@@ -381,15 +393,13 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
 
 
 @njit(cache=True)
-def _series(p, sys, w_d, t, x_out, y_out):
-    """x and y of an exact pluck on the sorted sample times t (from tau = 0)."""
+def _series(p, sys, w_d, t, xy):
+    """x and y (the columns of xy) of an exact pluck on the sorted sample times t (from
+    tau = 0)."""
     entries = np.zeros(1)
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
-    samples = np.empty((t.shape[0], N_SAMPLE_COLS))
-    events = np.zeros((SWEEP_EVENTS, N_EVENT_COLS))
-    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, samples, events, False, True)
-    x_out[:] = samples[:, S_X]
-    y_out[:] = samples[:, S_Y]
+    events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
+    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, xy, events, False, True)
     for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):
         kind = int(events[r, EV_KIND])
         if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
@@ -404,11 +414,16 @@ class ExactPluck:
     def __init__(self, base):
         self.base = base.replace(phi0=0.0)
         self._sys = system(base)
+        self._p = self.base.kernel_array()
 
     def series(self, speed: float, w_d: float, t):
         """(x, y) on the sample times t (tau = 0 at first contact) and the separation time."""
-        p = self.base.with_speed(speed).kernel_array()
+        speed = float(speed)
+        if not (math.isfinite(speed) and speed > 0.0):
+            raise ParameterError("speed", speed, "must be finite and > 0")
+        p = self._p.copy()  # as base.with_speed(speed), without a Parameters per call
+        p[P_OMEGA] = speed / self.base.R
         t = np.ascontiguousarray(t, dtype=np.float64)
-        x, y = np.empty(len(t)), np.empty(len(t))
-        t_s = _series(p, self._sys, float(w_d), t, x, y)
-        return x, y, t_s
+        xy = np.empty((len(t), 2))
+        t_s = _series(p, self._sys, float(w_d), t, xy)
+        return xy[:, 0], xy[:, 1], t_s
