@@ -33,7 +33,7 @@ __all__ = ["INV", "MAX_ORDER", "MIN_ORDER", "cauchy", "cauchy_square", "dtm_seri
 INV = 1.0 / np.arange(1, 64, dtype=np.float64)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def plectrum_coefficients(t0, h, n, p, out):
     """U~(k), k = 0..n-1, of u = R sin(omega t + phi0) about t0 in the scaled time."""
     wh = p[P_OMEGA] * h
@@ -100,39 +100,71 @@ def cauchy_square(a, k):
     return acc
 
 
-@njit(cache=True)
-def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly):
+@njit(cache=True, inline="always")
+def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
     """Taylor polynomials of all seven state components in theta = (t - t0)/h, degree n.
 
     poly[j, k] is the coefficient of theta^k. The quadratures (impulse, work, dissipation,
-    load energy) follow from Cauchy products of the same series.
+    load energy) follow from Cauchy products of the same series. ``scratch`` (3 x >= n + 2) holds
+    the plectrum series U~, X~*X~ and the contact force series: this runs once per Taylor step,
+    so it allocates nothing and writes its Cauchy products out (a call per product costs more
+    than the product at these orders).
     """
-    U = np.zeros(n + 2)
+    eta, gam, kap, rho, th = p[P_ETA], p[P_GAMMA], p[P_KAPPA], p[P_RHO], p[P_THETA]
+    U, Q, F = scratch[0], scratch[1], scratch[2]
     if in_contact:  # the plectrum acts only in contact
         plectrum_coefficients(t0, h, n + 2, p, U)
-    _series_with_forcing(s[IX], s[IV], s[IY], h, n, in_contact, p, U, X, Y)
-    V = np.empty(n + 1)
-    F = np.zeros(n + 1)
+    X[0] = s[IX]
+    X[1] = s[IV] * h
+    Y[0] = s[IY]
+    for k in range(n):  # eqs. (14)-(15), as in _series_with_forcing
+        c3 = 0.0
+        if gam != 0.0:
+            q = 0.0
+            for r in range((k + 1) // 2):
+                q += X[r] * X[k - r]
+            q *= 2.0
+            if k % 2 == 0:
+                q += X[k // 2] * X[k // 2]
+            Q[k] = q
+            for r in range(k + 1):
+                c3 += Q[r] * X[k - r]
+        f = kap * (U[k] - X[k]) if in_contact else 0.0
+        X[k + 2] = (-eta * h * (k + 1) * X[k + 1]
+                    + h * h * (-X[k] + Y[k] - gam * c3 + f)) * INV[k] * INV[k + 1]
+        Y[k + 1] = (-rho * h * Y[k] - th * (k + 1) * X[k + 1]) * INV[k]
     inv_h = 1.0 / h
-    for k in range(n + 1):
-        V[k] = (k + 1) * X[k + 1] * inv_h
-        if in_contact:
-            F[k] = p[P_KAPPA] * (U[k] - X[k])
+    V = poly[IV]
     for k in range(n + 1):
         poly[IX, k] = X[k]
-        poly[IV, k] = V[k]
+        V[k] = (k + 1) * X[k + 1] * inv_h
         poly[IY, k] = Y[k]
+        F[k] = kap * (U[k] - X[k]) if in_contact else 0.0
     poly[I_IMPULSE, 0] = s[I_IMPULSE]
     poly[I_WORK, 0] = s[I_WORK]
     poly[I_DISS, 0] = s[I_DISS]
     poly[I_LOAD, 0] = s[I_LOAD]
-    ratio = p[P_RHO] / p[P_THETA]
+    ratio = rho / th
     for k in range(n):
         hk = h * INV[k]
+        vv = 0.0
+        yy = 0.0
+        for r in range((k + 1) // 2):
+            vv += V[r] * V[k - r]
+            yy += Y[r] * Y[k - r]
+        vv *= 2.0
+        yy *= 2.0
+        if k % 2 == 0:
+            vv += V[k // 2] * V[k // 2]
+            yy += Y[k // 2] * Y[k // 2]
+        fv = 0.0
+        if in_contact:
+            for r in range(k + 1):
+                fv += F[r] * V[k - r]
         poly[I_IMPULSE, k + 1] = hk * F[k]
-        poly[I_WORK, k + 1] = hk * cauchy(F, V, k) if in_contact else 0.0
-        poly[I_DISS, k + 1] = hk * p[P_ETA] * cauchy_square(V, k)
-        poly[I_LOAD, k + 1] = hk * ratio * cauchy_square(Y, k)
+        poly[I_WORK, k + 1] = hk * fv
+        poly[I_DISS, k + 1] = hk * eta * vv
+        poly[I_LOAD, k + 1] = hk * ratio * yy
     return n + 1
 
 
@@ -141,13 +173,13 @@ MIN_ORDER, MAX_ORDER = 8, 30
 STEP_SAFETY = math.exp(-2.0)  # h = rho e^-2 e^{-0.7/(p-1)}: truncation error ~ tolerance
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def taylor_order(rtol):
     """Order p = ceil(-ln(tol)/2 + 1), kept within MIN_ORDER..MAX_ORDER."""
     return min(MAX_ORDER, max(MIN_ORDER, int(math.ceil(-math.log(rtol) / 2.0 + 1.0))))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def natural_step(s, poly, n, rtol, atol):
     """Jorba-Zou step from the unscaled Taylor coefficients of x, v, y (poly with h = 1):
     rho = min over k in {n-1, n} of (M / ||c_k||_inf)^(1/k), M = max(||s||_inf, atol/rtol)
@@ -174,14 +206,15 @@ def taylor_prepare(t, s, h, in_contact, p, ws, rtol, atol, h_max):
     return h_max
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
     """One multistage-DTM (Taylor) step of at most h from (t, s). Returns (err, n_coef,
     h_done, h_next) like every stepper: h_done = min(h, natural step), always accepted (err 0);
     the dense output is the step's own Taylor polynomial in theta = (t' - t)/h_done."""
     n = taylor_order(rtol)
-    poly = ws.poly
-    n_coef = taylor_poly(t, s, 1.0, n, in_contact, p, ws.X, ws.Y, poly)  # unscaled first
+    poly, s_new = ws.poly, ws.s_new  # one reference each (a tuple field read costs a refcount)
+    n_coef = taylor_poly(t, s, 1.0, n, in_contact, p, ws.X, ws.Y, poly, ws.series)
+    # (unscaled first)
     h_nat = natural_step(s, poly, n, rtol, atol)
     if not h_nat > 0.0 or not math.isfinite(poly[IX, n]):
         return 2.0, n_coef, h, 0.0  # the series blew up (an escaping softening spring): the
@@ -196,5 +229,5 @@ def taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
         acc = 0.0
         for k in range(n_coef - 1, -1, -1):
             acc += poly[j, k]
-        ws.s_new[j] = acc
+        s_new[j] = acc
     return 0.0, n_coef, h_done, h_nat

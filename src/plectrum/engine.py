@@ -129,7 +129,7 @@ def _max_on_poly(poly, n_coef, t, h, p, a, b):
     return max(fc, fd)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, samples):
     n = t_samples.shape[0]
     while isamp < n and t_samples[isamp] <= t_new:
@@ -146,7 +146,7 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
     return isamp
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _cross_boundaries(t, s, p, t_end, entries, exits, zone, events, n_events, max_force):
     """Apply the zone boundaries that sit at t. ``zone`` = [in_zone, in_contact, cur, nxt]
     (updated in place). Returns (n_events, contact state changed)."""
@@ -171,7 +171,7 @@ def _cross_boundaries(t, s, p, t_end, entries, exits, zone, events, n_events, ma
     return n_events, changed
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _next_boundary(zone, entries, exits, t_end):
     if zone[0]:
         return min(exits[zone[2]], t_end)
@@ -180,7 +180,7 @@ def _next_boundary(zone, entries, exits, t_end):
     return t_end
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _attempt(stepper, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
     """Steps from (t, s) towards t_b until one is accepted. Returns (status, h_done, h_next,
     landing, n_coef, n_accepted, n_rejected)."""
@@ -285,20 +285,21 @@ def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, eve
     n_steps, n_rejected); the final state is written to s_out, samples beyond the last
     reached time stay as they were."""
     ws = new_workspace()
+    poly, s_new, flags = ws.poly, ws.s_new, ws.flags  # one reference each, not one per use
     s = s0.copy()
     t = t0
     zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
     n_events = n_steps = n_rejected = 0
     max_force = h = 0.0
     status = STATUS_OK
-    ws.poly[:, 0] = s
-    isamp = _fill_samples(t_samples, 0, t, 0.0, t, ws.poly, 1, False, p, samples)
-    ws.flags[CARRY] = CARRY_NONE
+    poly[:, 0] = s
+    isamp = _fill_samples(t_samples, 0, t, 0.0, t, poly, 1, False, p, samples)
+    flags[CARRY] = CARRY_NONE
     while True:
         n_events, changed = _cross_boundaries(t, s, p, t_end, entries, exits, zone, events,
                                               n_events, max_force)
         if changed:
-            ws.flags[CARRY] = CARRY_NONE
+            flags[CARRY] = CARRY_NONE
             max_force = 0.0
         if n_events > events.shape[0]:
             status = STATUS_EVENT_CAPACITY
@@ -318,24 +319,24 @@ def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, eve
         t_new = t_b if landing else t + h_used
         switched = False
         if zone[0]:
-            d_end = indentation(t_new, ws.s_new[IX], p)
-            switched, theta, i_best = _scan_step(ws.poly, n_coef, t, h_used, d_end, in_contact,
+            d_end = indentation(t_new, s_new[IX], p)
+            switched, theta, i_best = _scan_step(poly, n_coef, t, h_used, d_end, in_contact,
                                                  p, opts.n_check)
             if in_contact:
-                peak = _peak_delta(ws.poly, n_coef, t, h_used, p, opts.n_check, i_best,
+                peak = _peak_delta(poly, n_coef, t, h_used, p, opts.n_check, i_best,
                                    theta if switched else 1.0)
                 max_force = max(max_force, p[P_KAPPA] * peak)
             if switched:
                 h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
                                                ws, opts)
                 t_new = t + h_used
-        isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, ws.poly, n_coef, in_contact,
+        isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
                               p, samples)
         t = t_new
-        s[:] = ws.s_new
-        ws.flags[CARRY] = CARRY_PENDING
+        s[:] = s_new
+        flags[CARRY] = CARRY_PENDING
         if switched:
-            ws.flags[CARRY] = CARRY_NONE
+            flags[CARRY] = CARRY_NONE
             kind = CONTACT_LOSS if in_contact else CONTACT_START
             n_events = log_event(events, n_events, kind, t, zone[2], s,
                                   max_force if in_contact else 0.0)

@@ -21,14 +21,14 @@ DP5, TAYLOR = 0, 1
 NAMES = {"rk": DP5, "taylor": TAYLOR}
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def prepare(stepper, t, s, h, in_contact, p, ws, rtol, atol, h_max):
     if stepper == TAYLOR:
         return dtm.taylor_prepare(t, s, h, in_contact, p, ws, rtol, atol, h_max)
     return rk.dp_prepare(t, s, h, in_contact, p, ws, rtol, atol, h_max)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def step(stepper, t, s, h, in_contact, p, ws, rtol, atol):
     if stepper == TAYLOR:
         return dtm.taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol)

@@ -2,8 +2,10 @@
 
 A stepper (:mod:`plectrum.rk`, :mod:`plectrum.dtm`) writes its new state to ``s_new`` and the
 step's dense output to ``poly`` (a polynomial in theta = (t' - t)/h per state component); the
-event loop (:mod:`plectrum.engine`) reads them. ``flags`` carries the little state a stepper
-keeps between steps (whether its first stage can be reused, whether the last try failed).
+event loop (:mod:`plectrum.engine`) reads them. ``X``, ``Y`` and ``series`` are the Taylor
+stepper's series (x, y; the plectrum, x^2 and the contact force). ``flags`` carries the little
+state a stepper keeps between steps (whether its first stage can be reused, whether the last
+try failed).
 """
 
 from __future__ import annotations
@@ -27,11 +29,13 @@ CARRY_NONE = 0  # no: the right-hand side changed (start, contact switch) -> res
 CARRY_VALID = 1  # yes: stage 0 holds rhs(t, s)
 CARRY_PENDING = 2  # the last accepted step's final stage is rhs at the new point (FSAL)
 
-Workspace = namedtuple("Workspace", ["s_new", "tmp", "f1", "K", "poly", "X", "Y", "flags"])
+Workspace = namedtuple("Workspace", ["s_new", "tmp", "f1", "K", "poly", "X", "Y", "series",
+                                     "flags"])
 
 
 @njit(cache=True)
 def new_workspace():
     return Workspace(np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE),
                      np.empty((N_STAGES, N_STATE)), np.zeros((N_STATE, MAX_POLY)),
-                     np.zeros(MAX_POLY + 2), np.zeros(MAX_POLY + 2), np.zeros(2, np.int64))
+                     np.zeros(MAX_POLY + 2), np.zeros(MAX_POLY + 2),
+                     np.zeros((3, MAX_POLY + 2)), np.zeros(2, np.int64))
