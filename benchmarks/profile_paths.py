@@ -58,7 +58,7 @@ def _poly_loop(p, n, order, full):
     s[0], s[1] = 20.0, 5.0
     for _ in range(n):
         if full:
-            dtm.taylor_poly(0.0, s, 1.0, order, False, p, ws.X, ws.Y, ws.poly)
+            dtm.taylor_poly(0.0, s, 1.0, order, False, p, ws.X, ws.Y, ws.poly, ws.series)
         else:
             dtm.dtm_series(0.0, s[0], s[1], 0.0, 1.0, order, False, p, ws.X, ws.Y)
     return ws.X[3]
@@ -73,10 +73,10 @@ def exact_paths():
     t_end = geometric_separation_time(base) + 450.0
     t = np.linspace(0.0, t_end, 4501)
     sys_, p = linear.system(base), base.kernel_array()
-    x, y = np.empty(4501), np.empty(4501)
+    xy = np.empty((4501, 2))
     out = np.empty(len(linear.SUMMARY_COLUMNS))
-    full = cpu(lambda: linear._series(p, sys_, 3.0, t, x, y), 51)
-    ends = cpu(lambda: linear._series(p, sys_, 3.0, t[[0, -1]], x[:2], y[:2]), 51)
+    full = cpu(lambda: linear._series(p, sys_, 3.0, t, xy), 51)
+    ends = cpu(lambda: linear._series(p, sys_, 3.0, t[[0, -1]], xy[:2]), 51)
     print("exact B1: _series kernel 4501 samples", us(full), "| 2 samples", us(ends),
           f"| sampling {(full - ends) / 4499 * 1e9:.0f} ns/sample (x and y)")
     print("exact B1: ExactPluck.series", us(cpu(lambda: linear.ExactPluck(base).series(
@@ -122,8 +122,8 @@ def taylor_path(gamma, rtol=1e-10):
                 21)
     print(f"taylor gamma={gamma:g} rtol {rtol:g} order {order}: single_pluck summary "
           f"{total * 1e3:.2f} ms over {n} steps = {us(total / n)}/step; bare stepper "
-          f"{us(bare / n_bare)}/step; taylor_poly {us(poly)} of which x,y recurrences "
-          f"{us(series)} (the rest: impulse/work/dissipation/load series); "
+          f"{us(bare / n_bare)}/step; taylor_poly (all 7 series, allocation-free) {us(poly)}; "
+          f"dtm_series (x, y only, allocating: the MDTM's series) {us(series)}; "
           f"single_pluck t_end=1 (fixed cost) {us(short)}")
 
 
