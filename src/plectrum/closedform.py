@@ -159,6 +159,27 @@ def _block(poles, dt, uniform):
     return max(1, int(MAX_DECAY / fastest))
 
 
+@njit(cache=True, inline="always")
+def _next(z, step, advance):
+    """One step of the recurrence, z_i <- z_i e^{p_i dt} (if ``advance``: not at an anchor)."""
+    if advance:
+        for i in range(z.shape[0]):
+            z[i] *= step[i]
+
+
+@njit(cache=True, inline="always")
+def _terms(residues, poles, z, want_slope):
+    """(Re sum r_i z_i, Re sum r_i p_i z_i): value and slope from the exponentials z."""
+    v = 0.0
+    d = 0.0
+    for i in range(poles.shape[0]):
+        w = residues[i] * z[i]
+        v += w.real
+        if want_slope:
+            d += (w * poles[i]).real
+    return v, d
+
+
 @njit(cache=True)
 def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     """x, x' and int_{t0}^t x^2 at every sorted t (simple poles only); ``der``/``sq`` are
@@ -178,16 +199,8 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     for k0 in range(0, nt, block):
         _anchor(z, poles, t[k0] - t0)
         for k in range(k0, min(k0 + block, nt)):
-            if k > k0:
-                for i in range(n):
-                    z[i] *= step[i]
-            v = 0.0
-            d = 0.0
-            for i in range(n):
-                w = residues[i] * z[i]
-                v += w.real
-                if want_der:
-                    d += (w * poles[i]).real
+            _next(z, step, k > k0)
+            v, d = _terms(residues, poles, z, want_der)
             val[k] = v
             if want_der:
                 der[k] = d
@@ -220,9 +233,7 @@ def sample_rows(t0, poles, rows, t, out):
     for k0 in range(0, nt, block):
         _anchor(z, poles, t[k0] - t0)
         for k in range(k0, min(k0 + block, nt)):
-            if k > k0:
-                for i in range(n):
-                    z[i] *= step[i]
+            _next(z, step, k > k0)
             for r in range(nr):
                 acc = 0.0
                 for i in range(n):
@@ -251,6 +262,18 @@ def _sample_small(t0, poles, rows, t, out):
     d0, d1, d2, d3 = A[3, 0], A[3, 1], A[3, 2], A[3, 3]
     four = n == 4
     z = np.empty(SMALL_POLES, np.complex128)
+    if n <= 3 and nr <= 2:  # a free phase sampled lean (x, y): the bulk of a long run
+        for k0 in range(0, nt, block):
+            _anchor(z, P, t[k0] - t0)
+            z0, z1, z2 = z[0], z[1], z[2]
+            for k in range(k0, min(k0 + block, nt)):
+                out[k, 0] = (a0 * z0).real + (a1 * z1).real + (a2 * z2).real
+                if nr > 1:
+                    out[k, 1] = (b0 * z0).real + (b1 * z1).real + (b2 * z2).real
+                z0 *= s0
+                z1 *= s1
+                z2 *= s2
+        return
     for k0 in range(0, nt, block):
         _anchor(z, P, t[k0] - t0)
         z0, z1, z2, z3 = z[0], z[1], z[2], z[3]
@@ -458,15 +481,8 @@ def _scan_points(t0, poles, residues, powers, p, a, b, n_grid, mode):
             for k in range(k0, min(k0 + block, n_grid)):
                 if k > k0:
                     w *= rot
-                    for i in range(n):
-                        z[i] *= step[i]
-                x = 0.0
-                dx = 0.0
-                for i in range(n):
-                    e = residues[i] * z[i]
-                    x += e.real
-                    if mode == SCAN_DELTA_SLOPE:
-                        dx += (e * poles[i]).real
+                _next(z, step, k > k0)
+                x, dx = _terms(residues, poles, z, mode == SCAN_DELTA_SLOPE)
                 if mode == SCAN_ABS:
                     out[0, k] = abs(x)
                 else:
