@@ -16,10 +16,13 @@ import time
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
+# isort: off
+# plectrum first: it points numba at the source-hashed cache, and numba reads that once (with
+# numba imported first, kernels compiled from an older source could load and be timed)
+import plectrum  # noqa: E402
 import numpy as np  # noqa: E402
 from numba import njit  # noqa: E402
-
-import plectrum  # noqa: E402
+# isort: on
 import plectrum.batch  # noqa: E402
 from plectrum import dtm, linear  # noqa: E402
 from plectrum.columns import N_EVENT_COLS, N_SAMPLE_COLS  # noqa: E402

@@ -53,13 +53,15 @@ def dtm_series(t0, x0, v0, y0, h, n, in_contact, p, X, Y):
     velocity series V~(k) = (k+1) X~(k+1) / h exists up to n). Eqs. (13)-(16)."""
     U = np.empty(n + 2)
     plectrum_coefficients(t0, h, n + 2, p, U)
-    _series_with_forcing(x0, v0, y0, h, n, in_contact, p, U, X, Y, np.zeros(n + 2))
+    _series_with_forcing(x0, v0, y0, h, n, in_contact, p, U, X, Y)
 
 
-@njit(cache=True, inline="always")
-def _series_with_forcing(x0, v0, y0, h, n, in_contact, p, U, X, Y, Q):
+@njit(cache=True)
+def _series_with_forcing(x0, v0, y0, h, n, in_contact, p, U, X, Y):
     """The recurrences given the plectrum coefficients U~ (so callers that need U~ too
-    compute it once); Q (>= n + 2) receives X~ * X~ (scratch: nothing is allocated here)."""
+    compute it once)."""
+    m = n + 2
+    Q = np.zeros(m)  # X~ * X~
     eta, gam, kap, rho, th = p[P_ETA], p[P_GAMMA], p[P_KAPPA], p[P_RHO], p[P_THETA]
     X[0] = x0
     X[1] = v0 * h
@@ -105,13 +107,34 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
     poly[j, k] is the coefficient of theta^k. The quadratures (impulse, work, dissipation,
     load energy) follow from Cauchy products of the same series. ``scratch`` (3 x >= n + 2) holds
     the plectrum series U~, X~*X~ and the contact force series: this runs once per Taylor step,
-    so it allocates nothing (with four allocations per step it was ~2x slower).
+    so it allocates nothing and writes its recurrences and Cauchy products out. (Measured:
+    calling _series_with_forcing and cauchy / cauchy_square here, inlined or not, made a
+    Taylor pluck 1.8-2x slower; the recurrences are the same as _series_with_forcing's, which
+    tests/test_kernels.py checks through the Taylor step against expm.)
     """
-    eta, kap, rho, th = p[P_ETA], p[P_KAPPA], p[P_RHO], p[P_THETA]
+    eta, gam, kap, rho, th = p[P_ETA], p[P_GAMMA], p[P_KAPPA], p[P_RHO], p[P_THETA]
     U, Q, F = scratch[0], scratch[1], scratch[2]
     if in_contact:  # the plectrum acts only in contact
         plectrum_coefficients(t0, h, n + 2, p, U)
-    _series_with_forcing(s[IX], s[IV], s[IY], h, n, in_contact, p, U, X, Y, Q)
+    X[0] = s[IX]
+    X[1] = s[IV] * h
+    Y[0] = s[IY]
+    for k in range(n):  # eqs. (14)-(15), as in _series_with_forcing
+        c3 = 0.0
+        if gam != 0.0:
+            q = 0.0
+            for r in range((k + 1) // 2):
+                q += X[r] * X[k - r]
+            q *= 2.0
+            if k % 2 == 0:
+                q += X[k // 2] * X[k // 2]
+            Q[k] = q
+            for r in range(k + 1):
+                c3 += Q[r] * X[k - r]
+        f = kap * (U[k] - X[k]) if in_contact else 0.0
+        X[k + 2] = (-eta * h * (k + 1) * X[k + 1]
+                    + h * h * (-X[k] + Y[k] - gam * c3 + f)) * INV[k] * INV[k + 1]
+        Y[k + 1] = (-rho * h * Y[k] - th * (k + 1) * X[k + 1]) * INV[k]
     inv_h = 1.0 / h
     V = poly[IV]
     for k in range(n + 1):
@@ -126,9 +149,20 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
     ratio = rho / th
     for k in range(n):
         hk = h * INV[k]
-        fv = cauchy(F, V, k) if in_contact else 0.0
-        vv = cauchy_square(V, k)
-        yy = cauchy_square(Y, k)
+        vv = 0.0
+        yy = 0.0
+        for r in range((k + 1) // 2):
+            vv += V[r] * V[k - r]
+            yy += Y[r] * Y[k - r]
+        vv *= 2.0
+        yy *= 2.0
+        if k % 2 == 0:
+            vv += V[k // 2] * V[k // 2]
+            yy += Y[k // 2] * Y[k // 2]
+        fv = 0.0
+        if in_contact:
+            for r in range(k + 1):
+                fv += F[r] * V[k - r]
         poly[I_IMPULSE, k + 1] = hk * F[k]
         poly[I_WORK, k + 1] = hk * fv
         poly[I_DISS, k + 1] = hk * eta * vv
