@@ -159,6 +159,14 @@ def _block(poles, dt, uniform):
     return max(1, int(MAX_DECAY / fastest))
 
 
+@njit(cache=True)
+def _recurrence(poles, t, uniform):
+    """(samples per block, per-sample factors e^{p_i dt}, room for z_i = e^{p_i (t_k - t0)})
+    of the recurrence on the sorted grid t."""
+    dt = t[1] - t[0] if t.shape[0] > 1 else 0.0
+    return _block(poles, dt, uniform), _steps(poles, dt), np.empty(poles.shape[0], np.complex128)
+
+
 @njit(cache=True, inline="always")
 def _next(z, step, advance):
     """One step of the recurrence, z_i <- z_i e^{p_i dt} (if ``advance``: not at an anchor)."""
@@ -184,7 +192,7 @@ def _terms(residues, poles, z, want_slope):
 def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     """x, x' and int_{t0}^t x^2 at every sorted t (simple poles only); ``der``/``sq`` are
     written only when asked. Recurrence on a uniform grid, an exponential per sample else."""
-    n, nt = poles.shape[0], t.shape[0]
+    nt = t.shape[0]
     if nt == 0:
         return
     if want_sq:
@@ -192,10 +200,7 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     else:
         K1 = K2 = np.zeros((0, 0), np.complex128)
         k_sum = lin = 0.0
-    dt = t[1] - t[0] if nt > 1 else 0.0
-    block = _block(poles, dt, _is_uniform(t))
-    step = _steps(poles, dt)
-    z = np.empty(n, np.complex128)  # z_i = e^{p_i (t_k - t0)}
+    block, step, z = _recurrence(poles, t, _is_uniform(t))
     for k0 in range(0, nt, block):
         _anchor(z, poles, t[k0] - t0)
         for k in range(k0, min(k0 + block, nt)):
@@ -226,10 +231,7 @@ def sample_rows(t0, poles, rows, t, out):
     if uniform and n <= SMALL_POLES and nr <= SMALL_ROWS:
         _sample_small(t0, poles, rows, t, out)
         return
-    dt = t[1] - t[0] if nt > 1 else 0.0
-    block = _block(poles, dt, uniform)
-    step = _steps(poles, dt)
-    z = np.empty(n, np.complex128)  # z_i = e^{p_i (t_k - t0)}
+    block, step, z = _recurrence(poles, t, uniform)
     for k0 in range(0, nt, block):
         _anchor(z, poles, t[k0] - t0)
         for k in range(k0, min(k0 + block, nt)):
