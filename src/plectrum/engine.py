@@ -56,7 +56,7 @@ from .roots import (
     illinois_update,
     secant_point,
 )
-from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, new_workspace
+from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, KERNEL, new_workspace
 
 __all__ = ["MAX_STEPS", "N_CHECK", "STATUS_EVENT_CAPACITY", "STATUS_MESSAGES", "STATUS_OK",
            "Options", "run"]
@@ -284,15 +284,22 @@ def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, eve
     the stepper number ``stepper`` (:mod:`plectrum.steppers`). Returns (status, n_events,
     n_steps, n_rejected); the final state is written to s_out, samples beyond the last
     reached time stay as they were."""
-    ws = new_workspace()
-    poly, s_new, flags = ws.poly, ws.s_new, ws.flags  # one reference each, not one per use
-    s = s0.copy()
-    t = t0
     zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
+    return _loop(stepper, opts, p, s0.copy(), t0, t_end, entries, exits, t_samples, samples,
+                 events, s_out, new_workspace(), zone)
+
+
+@njit(**KERNEL)
+def _loop(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events, s_out,
+          ws, zone):
+    """run()'s loop, on arrays allocated by run() (no reference counts: workspace.KERNEL)."""
+    poly, s_new, flags = ws.poly, ws.s_new, ws.flags
+    t = t0
     n_events = n_steps = n_rejected = 0
     max_force = h = 0.0
     status = STATUS_OK
-    poly[:, 0] = s
+    for j in range(s.shape[0]):  # (a slice assignment would need the runtime)
+        poly[j, 0] = s[j]
     isamp = _fill_samples(t_samples, 0, t, 0.0, t, poly, 1, False, p, samples)
     flags[CARRY] = CARRY_NONE
     while True:
@@ -333,7 +340,8 @@ def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, eve
         isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
                               p, samples)
         t = t_new
-        s[:] = s_new
+        for j in range(s.shape[0]):
+            s[j] = s_new[j]
         flags[CARRY] = CARRY_PENDING
         if switched:
             flags[CARRY] = CARRY_NONE
@@ -342,5 +350,6 @@ def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, eve
                                   max_force if in_contact else 0.0)
             zone[1] = 0 if in_contact else 1
             max_force = 0.0
-    s_out[:] = s
+    for j in range(s.shape[0]):
+        s_out[j] = s[j]
     return status, min(n_events, events.shape[0]), n_steps, n_rejected

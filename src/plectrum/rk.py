@@ -146,7 +146,9 @@ def _accept_factor(err):
 def dp_prepare(t, s, h, in_contact, p, ws, rtol, atol, h_max):
     """Before a step from (t, s): make stage 0 valid; on a restart pick the initial step."""
     if ws.flags[CARRY] == CARRY_PENDING:  # FSAL: the last step's stage 6 is rhs(t, s)
-        ws.K[0, :] = ws.K[6, :]
+        K = ws.K
+        for j in range(K.shape[1]):  # (a slice assignment would need numba's runtime)
+            K[0, j] = K[6, j]
     elif ws.flags[CARRY] == CARRY_NONE:
         rhs(t, s, in_contact, p, ws.K[0])
         h = dp_initial_step(t, s, in_contact, p, ws.K[0], ws.tmp, ws.f1, rtol, atol, h_max)

@@ -17,8 +17,15 @@ from numba import njit
 
 from .model import N_STATE
 
-__all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "MAX_POLY", "N_STAGES",
+__all__ = ["CARRY", "KERNEL", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "MAX_POLY", "N_STAGES",
            "REJECTED", "Workspace", "new_workspace"]
+
+# Options of the kernels that allocate nothing: numba's runtime (NRT) off, so no reference
+# counts. Each count is an atomic operation, and in the event loop they were more than half of
+# a Taylor step (docs/architecture.md, "Speed rules"). Such a kernel gets its arrays from an
+# allocating wrapper (``engine.run`` -> ``engine._loop``); numba refuses, at compile time, any
+# operation in it that would need the runtime ("NRT required but not enabled").
+KERNEL = {"cache": True, "_nrt": False}
 
 MAX_POLY = 40  # largest number of dense-output coefficients of any stepper
 N_STAGES = 7  # Dormand-Prince stages (the largest stage count of any stepper)
