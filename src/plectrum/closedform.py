@@ -19,6 +19,7 @@ This module knows nothing about where the poles came from.
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,12 +28,13 @@ from numba import njit
 from .contact import is_switch, plectrum_du, plectrum_u
 from .parameters import P_OMEGA, P_PHI0, P_R
 from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
+from .workspace import KERNEL
 
 __all__ = [
-    "ClosedForm", "REANCHOR", "cf_value", "e_integral", "exp_integral",
+    "ClosedForm", "REANCHOR", "SCAN_CHUNK", "Scratch", "cf_value", "e_integral", "exp_integral",
     "exp_sum_integrals", "first_switch", "gauss_legendre", "grid_cells", "integral_at", "max_abs",
     "max_indentation", "sample_rows", "sample_simple", "square_integral",
-    "square_integrals_at", "square_kernel",
+    "square_integrals_at", "square_kernel", "new_scratch",
 ]
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
@@ -40,16 +42,36 @@ DEAD, MAX_DECAY = 1e-100, 460.0  # a decayed mode; the largest fall e^-x within 
 EXP_CLIP = 700.0  # exponent clip: the result never overflows (a last guard)
 PEAK_TOL = 1e-12  # a maximum's location, relative: its value is then exact to ~1e-24
 CELLS_PER_PERIOD = 16  # sign-scan cells per period of the fastest mode
+SCAN_CHUNK = 2 * 256  # scan points per pass over the scratch row (a multiple of REANCHOR)
+SMALL_POLES, SMALL_ROWS = 4, 4  # the fast sampler's sizes (the exact method: 3-4 poles)
+
+# The scratch arrays of the searches and samplers, so that they allocate nothing and compile
+# without numba's runtime (workspace.KERNEL): per-sample factors and exponentials of n poles,
+# the padded poles and rows of _sample_small, the pair kernel of square_kernel, and one chunk
+# of a sign scan. The public functions below allocate one and call the ``_`` kernel;
+# plectrum.linear keeps one per run.
+Scratch = namedtuple("Scratch", ["step", "z", "P", "A", "K1", "K2", "scan"])
 
 
 @njit(cache=True)
+def new_scratch(n):
+    """Scratch for closed forms of up to n poles."""
+    m = max(n, SMALL_POLES)
+    return Scratch(np.empty(m, np.complex128), np.empty(m, np.complex128),
+                   np.zeros(SMALL_POLES, np.complex128),
+                   np.zeros((SMALL_ROWS, SMALL_POLES), np.complex128),
+                   np.zeros((m, m), np.complex128), np.zeros((m, m), np.complex128),
+                   np.empty((2, SCAN_CHUNK + 1)))
+
+
+@njit(**KERNEL)
 def _exp(z):
     if z.real > EXP_CLIP:
         z = complex(EXP_CLIP, z.imag)
     return np.exp(z)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def cf_value(t0, poles, residues, powers, t, deriv):
     """Re sum r (t-t0)^m e^{p (t-t0)} (deriv = 0) or its time derivative (deriv = 1)."""
     tau = t - t0
@@ -67,7 +89,7 @@ def cf_value(t0, poles, residues, powers, t, deriv):
     return acc
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def eval_closed_form(t0, poles, residues, powers, t, out, deriv):
     for k in range(t.shape[0]):
         out[k] = cf_value(t0, poles, residues, powers, t[k], deriv)
@@ -81,6 +103,14 @@ def square_kernel(poles, residues):
     n = poles.shape[0]
     K1 = np.zeros((n, n), np.complex128)
     K2 = np.zeros((n, n), np.complex128)
+    k_sum, lin = _square_kernel(poles, residues, K1, K2)
+    return K1, K2, k_sum, lin
+
+
+@njit(**KERNEL)
+def _square_kernel(poles, residues, K1, K2):
+    """:func:`square_kernel` into K1, K2 (n x n at least); returns (k_sum, lin)."""
+    n = poles.shape[0]
     lin = 0.0
     k_sum = 0.0
     for i in range(n):
@@ -89,6 +119,8 @@ def square_kernel(poles, residues):
             q2 = poles[i] + np.conj(poles[j])
             c1 = 0.5 * residues[i] * residues[j]
             c2 = 0.5 * residues[i] * np.conj(residues[j])
+            K1[i, j] = 0.0
+            K2[i, j] = 0.0
             if abs(q1) > 1e-13:
                 K1[i, j] = c1 / q1
             else:
@@ -98,10 +130,10 @@ def square_kernel(poles, residues):
             else:
                 lin += c2.real
             k_sum += (K1[i, j] + K2[i, j]).real
-    return K1, K2, k_sum, lin
+    return k_sum, lin
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def square_integral(K1, K2, k_sum, lin, z, tau):
     """int_0^tau x^2 given the pair kernel of :func:`square_kernel` and z_i = e^{p_i tau}."""
     q = 0.0
@@ -113,7 +145,7 @@ def square_integral(K1, K2, k_sum, lin, z, tau):
     return q - k_sum + lin * tau
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _is_uniform(t):
     if t.shape[0] < 3:
         return False
@@ -124,26 +156,24 @@ def _is_uniform(t):
     return True
 
 
-@njit(cache=True)
-def _steps(poles, dt):
-    """The per-sample factors e^{p_i dt} of a uniform grid."""
-    step = np.empty(poles.shape[0], np.complex128)
+@njit(**KERNEL)
+def _steps(poles, dt, step):
+    """The per-sample factors e^{p_i dt} of a uniform grid, into step."""
     for i in range(poles.shape[0]):
         step[i] = np.exp(poles[i] * dt)
-    return step
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _anchor(z, poles, tau):
     """z_i = e^{p_i tau}, exactly (the start of a block of the recurrence); below DEAD it is
     set to 0 (a decayed mode: its term is lost in the rounding of any other)."""
     for i in range(poles.shape[0]):
         z[i] = _exp(poles[i] * tau)
-        if abs(z[i]) < DEAD:
+        if z[i].real * z[i].real + z[i].imag * z[i].imag < DEAD * DEAD:  # (abs: a hypot)
             z[i] = 0.0
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _block(poles, dt, uniform):
     """Samples per block of the recurrence: REANCHOR, fewer where a fast-decaying mode would
     fall by more than e^-MAX_DECAY within a block (so a live mode, >= DEAD at the anchor,
@@ -159,15 +189,16 @@ def _block(poles, dt, uniform):
     return max(1, int(MAX_DECAY / fastest))
 
 
-@njit(cache=True)
-def _recurrence(poles, t, uniform):
-    """(samples per block, per-sample factors e^{p_i dt}, room for z_i = e^{p_i (t_k - t0)})
-    of the recurrence on the sorted grid t."""
+@njit(**KERNEL)
+def _recurrence(poles, t, uniform, step):
+    """Samples per block of the recurrence on the sorted grid t; the per-sample factors
+    e^{p_i dt} into step."""
     dt = t[1] - t[0] if t.shape[0] > 1 else 0.0
-    return _block(poles, dt, uniform), _steps(poles, dt), np.empty(poles.shape[0], np.complex128)
+    _steps(poles, dt, step)
+    return _block(poles, dt, uniform)
 
 
-@njit(cache=True, inline="always")
+@njit(**KERNEL, inline="always")
 def _next(z, step, advance):
     """One step of the recurrence, z_i <- z_i e^{p_i dt} (if ``advance``: not at an anchor)."""
     if advance:
@@ -175,7 +206,7 @@ def _next(z, step, advance):
             z[i] *= step[i]
 
 
-@njit(cache=True, inline="always")
+@njit(**KERNEL, inline="always")
 def _terms(residues, poles, z, want_slope):
     """(Re sum r_i z_i, Re sum r_i p_i z_i): value and slope from the exponentials z."""
     v = 0.0
@@ -192,15 +223,22 @@ def _terms(residues, poles, z, want_slope):
 def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     """x, x' and int_{t0}^t x^2 at every sorted t (simple poles only); ``der``/``sq`` are
     written only when asked. Recurrence on a uniform grid, an exponential per sample else."""
+    _sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq,
+                   new_scratch(poles.shape[0]))
+
+
+@njit(**KERNEL)
+def _sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq, cw):
+    """:func:`sample_simple` with the scratch cw."""
     nt = t.shape[0]
     if nt == 0:
         return
+    n = poles.shape[0]
+    K1, K2, step, z = cw.K1, cw.K2, cw.step[:n], cw.z[:n]
+    k_sum = lin = 0.0
     if want_sq:
-        K1, K2, k_sum, lin = square_kernel(poles, residues)
-    else:
-        K1 = K2 = np.zeros((0, 0), np.complex128)
-        k_sum = lin = 0.0
-    block, step, z = _recurrence(poles, t, _is_uniform(t))
+        k_sum, lin = _square_kernel(poles, residues, K1, K2)
+    block = _recurrence(poles, t, _is_uniform(t), step)
     for k0 in range(0, nt, block):
         _anchor(z, poles, t[k0] - t0)
         for k in range(k0, min(k0 + block, nt)):
@@ -213,9 +251,6 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
                 sq[k] = square_integral(K1, K2, k_sum, lin, z, t[k] - t0)
 
 
-SMALL_POLES, SMALL_ROWS = 4, 4  # the fast sampler's sizes (the exact method: 3-4 poles)
-
-
 @njit(cache=True)
 def sample_rows(t0, poles, rows, t, out):
     """out[k, r] = Re sum_i rows[r, i] e^{p_i (t_k - t0)} for several residue rows that share
@@ -224,14 +259,21 @@ def sample_rows(t0, poles, rows, t, out):
     Up to SMALL_POLES poles and SMALL_ROWS rows on a uniform grid take
     :func:`_sample_small` (everything in registers, ~5 ns per sample); the rest the
     array loop below."""
+    _sample_rows(t0, poles, rows, t, out, new_scratch(poles.shape[0]))
+
+
+@njit(**KERNEL)
+def _sample_rows(t0, poles, rows, t, out, cw):
+    """:func:`sample_rows` with the scratch cw."""
     n, nt, nr = poles.shape[0], t.shape[0], rows.shape[0]
     if nt == 0 or nr == 0:
         return
     uniform = _is_uniform(t)
     if uniform and n <= SMALL_POLES and nr <= SMALL_ROWS:
-        _sample_small(t0, poles, rows, t, out)
+        _sample_small(t0, poles, rows, t, out, cw)
         return
-    block, step, z = _recurrence(poles, t, uniform)
+    step, z = cw.step[:n], cw.z[:n]
+    block = _recurrence(poles, t, uniform, step)
     for k0 in range(0, nt, block):
         _anchor(z, poles, t[k0] - t0)
         for k in range(k0, min(k0 + block, nt)):
@@ -243,27 +285,27 @@ def sample_rows(t0, poles, rows, t, out):
                 out[k, r] = acc
 
 
-@njit(cache=True)
-def _sample_small(t0, poles, rows, t, out):
+@njit(**KERNEL)
+def _sample_small(t0, poles, rows, t, out, cw):
     """:func:`sample_rows` for <= 4 poles and <= 4 rows on a uniform grid, unrolled: the
     poles and residues padded with zeros sit in scalars, so the loop keeps them in registers
     (an array loop of this size runs ~4x slower: its trip counts are too short to vectorise
     and every store to ``out`` may alias the state)."""
     n, nt, nr = poles.shape[0], t.shape[0], rows.shape[0]
-    P = np.zeros(SMALL_POLES, np.complex128)
-    A = np.zeros((SMALL_ROWS, SMALL_POLES), np.complex128)
-    P[:n] = poles
-    A[:nr, :n] = rows
+    P, A, step, z = cw.P, cw.A, cw.step[:SMALL_POLES], cw.z[:SMALL_POLES]
+    for i in range(SMALL_POLES):
+        P[i] = poles[i] if i < n else 0.0
+        for r in range(SMALL_ROWS):
+            A[r, i] = rows[r, i] if i < n and r < nr else 0.0
     dt = t[1] - t[0]
     block = _block(P, dt, True)
-    step = _steps(P, dt)
+    _steps(P, dt, step)
     s0, s1, s2, s3 = step[0], step[1], step[2], step[3]
     a0, a1, a2, a3 = A[0, 0], A[0, 1], A[0, 2], A[0, 3]
     b0, b1, b2, b3 = A[1, 0], A[1, 1], A[1, 2], A[1, 3]
     c0, c1, c2, c3 = A[2, 0], A[2, 1], A[2, 2], A[2, 3]
     d0, d1, d2, d3 = A[3, 0], A[3, 1], A[3, 2], A[3, 3]
     four = n == 4
-    z = np.empty(SMALL_POLES, np.complex128)
     if n <= 3 and nr <= 2:  # a free phase sampled lean (x, y): the bulk of a long run
         for k0 in range(0, nt, block):
             _anchor(z, P, t[k0] - t0)
@@ -304,40 +346,38 @@ def _sample_small(t0, poles, rows, t, out):
             z3 *= s3
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def e_integral(q, tau, e):
     """int_0^tau e^{q t} dt given e = e^{q tau}."""
-    if abs(q) * tau < 1e-8:
+    if (q.real * q.real + q.imag * q.imag) * tau * tau < 1e-16:  # |q| tau < 1e-8, no hypot
         return tau * (1.0 + 0.5 * q * tau)
     return (e - 1.0) / q
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def exp_integral(t0, poles, residues, t, square):
     """int_{t0}^{t} x (square = False) or x^2 (square = True), x = Re sum r e^{p (t - t0)}.
 
     Re(a) Re(b) = Re(a b + a conj(b)) / 2 turns x^2 into pairs of exponentials."""
     n = poles.shape[0]
     tau = t - t0
-    e = np.empty(n, dtype=np.complex128)
-    for i in range(n):
-        e[i] = np.exp(poles[i] * tau)
     acc = 0.0
-    if not square:
-        for i in range(n):
-            acc += (residues[i] * e_integral(poles[i], tau, e[i])).real
-        return acc
     for i in range(n):
+        ei = np.exp(poles[i] * tau)
+        if not square:
+            acc += (residues[i] * e_integral(poles[i], tau, ei)).real
+            continue
         for j in range(n):
+            ej = np.exp(poles[j] * tau)
             rr = residues[i] * residues[j]
             rc = residues[i] * np.conj(residues[j])
-            acc += 0.5 * (rr * e_integral(poles[i] + poles[j], tau, e[i] * e[j])).real
+            acc += 0.5 * (rr * e_integral(poles[i] + poles[j], tau, ei * ej)).real
             acc += 0.5 * (rc * e_integral(poles[i] + np.conj(poles[j]), tau,
-                                      e[i] * np.conj(e[j]))).real
+                                      ei * np.conj(ej))).real
     return acc
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def integral_at(poles, residues, z, tau):
     """int_0^tau Re sum_i r_i e^{p_i t} dt from the exponentials z_i = e^{p_i tau} a caller
     already has (:func:`exp_integral` computes them itself)."""
@@ -347,13 +387,14 @@ def integral_at(poles, residues, z, tau):
     return acc
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def square_integrals_at(poles, rows, z, tau, out):
     """out[r] = int_0^tau (Re sum_i rows[r, i] e^{p_i t})^2 dt for every row, from the
     exponentials z_i = e^{p_i tau}: each pair integral once for all rows
     (they share the poles: v and y of one phase)."""
     n = poles.shape[0]
-    out[:] = 0.0
+    for r in range(rows.shape[0]):
+        out[r] = 0.0
     for i in range(n):
         for j in range(i, n):
             w = 0.5 if i == j else 1.0
@@ -364,7 +405,7 @@ def square_integrals_at(poles, rows, z, tau, out):
                 out[r] += w * ((ri * rj * e1).real + (ri * np.conj(rj) * e2).real)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def exp_sum_integrals(t0, poles, residues, t, out, square):
     """:func:`exp_integral` at every t."""
     for k in range(t.shape[0]):
@@ -374,13 +415,13 @@ def exp_sum_integrals(t0, poles, residues, t, out, square):
 # --- the contact law on a closed form -------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _delta(t, t0, poles, residues, powers, p):
     """delta = u - x at t, x the closed form."""
     return plectrum_u(t, p) - cf_value(t0, poles, residues, powers, t, 0)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _root(t0, poles, residues, powers, p, a, fa, b, fb, slope=False):
     """The zero of delta (or of its slope) in [a, b] (fa, fb of opposite sign), by Illinois.
     (Newton on delta, delta' converges in fewer evaluations but lands on the other side of
@@ -399,13 +440,13 @@ def _root(t0, poles, residues, powers, p, a, fa, b, fb, slope=False):
     return secant_point(a, fa, b, fb)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _ddelta(t, t0, poles, residues, powers, p):
     """d delta / dt = u' - x'."""
     return plectrum_du(t, p) - cf_value(t0, poles, residues, powers, t, 1)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _peak(t0, poles, residues, powers, p, lo, hi, row_abs):
     """The largest delta (or |x| if ``row_abs``) on [lo, hi], a bracket around the best grid
     point: where the derivative changes sign inside it, its root (Illinois), else an end."""
@@ -439,7 +480,7 @@ def _peak(t0, poles, residues, powers, p, lo, hi, row_abs):
     return _delta(c, t0, poles, residues, powers, p)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def grid_cells(poles, a, b):
     """Sign-scan cells on [a, b]: CELLS_PER_PERIOD per period of the fastest mode (or of the
     unit natural period), at least CELLS_PER_PERIOD."""
@@ -450,55 +491,68 @@ def grid_cells(poles, a, b):
                int(math.ceil((b - a) * fastest / (2 * math.pi) * CELLS_PER_PERIOD)))
 
 
-SCAN_DELTA, SCAN_DELTA_SLOPE, SCAN_ABS = 0, 1, 2  # what _scan_points evaluates
+SCAN_DELTA, SCAN_DELTA_SLOPE, SCAN_ABS = 0, 1, 2  # what _scan_chunk evaluates
 
 
-@njit(cache=True)
-def _scan_points(t0, poles, residues, powers, p, a, b, n_grid, mode):
-    """The scan of [a, b] at a + i (b - a)/n_grid, i = 0..n_grid (the last exactly b): rows
-    (delta, delta') for SCAN_DELTA_SLOPE, delta for SCAN_DELTA, |x| for SCAN_ABS.
+@njit(**KERNEL)
+def _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw):
+    """Points c0..c1 of the scan of [a, b] at a + i (b - a)/n_grid, i = 0..n_grid (the last
+    exactly b), into columns 0..c1-c0 of cw.scan: rows (delta, delta') for SCAN_DELTA_SLOPE,
+    delta for SCAN_DELTA, |x| for SCAN_ABS. c0 and, below n_grid, c1 are multiples of the
+    block of the recurrence, so a chunked scan computes the same points as one pass.
 
     The points are a uniform grid, so the exponentials follow the recurrence of
     :func:`sample_rows` and the plectrum u = R Im e^{i(omega t + phi0)} a rotation (~30x
     cheaper than an exponential per pole and point); repeated poles are evaluated point by
     point. The end point is evaluated exactly."""
-    out = np.empty((2, n_grid + 1))
+    out = cw.scan
     n = poles.shape[0]
     h = (b - a) / n_grid
     simple = True
     for i in range(n):
         simple = simple and powers[i] == 0
+    last = c1 if c1 < n_grid else n_grid - 1  # the points of the recurrence
     if simple:
         block = _block(poles, h, True)
-        step = _steps(poles, h)
-        z = np.empty(n, np.complex128)
+        step, z = cw.step[:n], cw.z[:n]
+        _steps(poles, h, step)
         R, om, ph = 0.0, 0.0, 0.0
         if mode != SCAN_ABS:
             R, om, ph = p[P_R], p[P_OMEGA], p[P_PHI0]
         rot = complex(math.cos(om * h), math.sin(om * h))
-        for k0 in range(0, n_grid, block):
+        for k0 in range(c0, last + 1, block):
             ta = a + k0 * h
             _anchor(z, poles, ta - t0)
             w = complex(math.cos(om * ta + ph), math.sin(om * ta + ph))
-            for k in range(k0, min(k0 + block, n_grid)):
+            for k in range(k0, min(k0 + block, last + 1)):
                 if k > k0:
                     w *= rot
                 _next(z, step, k > k0)
                 x, dx = _terms(residues, poles, z, mode == SCAN_DELTA_SLOPE)
                 if mode == SCAN_ABS:
-                    out[0, k] = abs(x)
+                    out[0, k - c0] = abs(x)
                 else:
-                    out[0, k] = R * w.imag - x
-                    out[1, k] = R * om * w.real - dx
-    for k in range(0 if not simple else n_grid, n_grid + 1):
+                    out[0, k - c0] = R * w.imag - x
+                    out[1, k - c0] = R * om * w.real - dx
+    for k in range(c0 if not simple else last + 1, c1 + 1):
         t = a + k * h if k < n_grid else b
         if mode == SCAN_ABS:
-            out[0, k] = _abs_value(t, t0, poles, residues, powers)
+            out[0, k - c0] = _abs_value(t, t0, poles, residues, powers)
         else:
-            out[0, k] = _delta(t, t0, poles, residues, powers, p)
+            out[0, k - c0] = _delta(t, t0, poles, residues, powers, p)
             if mode == SCAN_DELTA_SLOPE:
-                out[1, k] = _ddelta(t, t0, poles, residues, powers, p)
-    return out, h
+                out[1, k - c0] = _ddelta(t, t0, poles, residues, powers, p)
+    return h
+
+
+@njit(**KERNEL)
+def _chunk(poles, h, n_grid, powers):
+    """Scan points per chunk: a multiple of the recurrence's block, at most SCAN_CHUNK."""
+    for i in range(poles.shape[0]):
+        if powers[i] != 0:
+            return SCAN_CHUNK
+    block = _block(poles, h, True)
+    return block * max(1, SCAN_CHUNK // block)
 
 
 @njit(cache=True)
@@ -506,58 +560,82 @@ def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
     """First crossing of delta on (a, b] that switches the contact state (downward if
     ``in_contact``, upward otherwise); NaN if none.
 
-    A sign scan on cells (:func:`_scan_points`), then Illinois. A pair of crossings inside one
+    A sign scan on cells (:func:`_scan_chunk`), then Illinois. A pair of crossings inside one
     cell leaves the cell's end signs equal; it is caught by the slope of delta changing sign
     there (a dip below zero between two non-negative ends, or a hump above zero between two
     negative ends): the extremum is located and, where it lies on the other side, the
     crossing is bracketed by it. This is what finds the re-contact that follows a loss of
     contact within a fraction of a cell when the plectrum moves slowly."""
+    return _first_switch(t0, poles, residues, powers, p, a, b, in_contact,
+                         new_scratch(poles.shape[0]))
+
+
+@njit(**KERNEL)
+def _first_switch(t0, poles, residues, powers, p, a, b, in_contact, cw):
+    """:func:`first_switch` with the scratch cw."""
     n_grid = grid_cells(poles, a, b)
-    scan, h = _scan_points(t0, poles, residues, powers, p, a, b, n_grid, SCAN_DELTA_SLOPE)
-    for i in range(1, n_grid + 1):
-        ta = a + (i - 1) * h
-        tb = a + i * h if i < n_grid else b
-        da, db, sa, sb = scan[0, i - 1], scan[0, i], scan[1, i - 1], scan[1, i]
-        if is_switch(da, db, in_contact):
-            if db == 0.0:
-                return tb
-            return _root(t0, poles, residues, powers, p, ta, da, tb, db)
-        dip = da >= 0.0 and db >= 0.0 and sa < 0.0 < sb
-        hump = not in_contact and da < 0.0 and db < 0.0 and sa > 0.0 > sb
-        if dip or hump:
-            tm = _root(t0, poles, residues, powers, p, ta, sa, tb, sb, True)
-            dm = _delta(tm, t0, poles, residues, powers, p)
-            if dip and dm < 0.0:  # down through zero before tm, up again after it
-                if in_contact:
-                    return _root(t0, poles, residues, powers, p, ta, max(da, 1e-300), tm, dm)
-                return _root(t0, poles, residues, powers, p, tm, dm, tb, db)
-            if hump and dm >= 0.0:
-                return _root(t0, poles, residues, powers, p, ta, da, tm, dm)
+    h = (b - a) / n_grid
+    chunk = _chunk(poles, h, n_grid, powers)
+    scan = cw.scan
+    for c0 in range(0, n_grid, chunk):
+        c1 = min(c0 + chunk, n_grid)
+        _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, SCAN_DELTA_SLOPE, cw)
+        for i in range(c0 + 1, c1 + 1):
+            ta = a + (i - 1) * h
+            tb = a + i * h if i < n_grid else b
+            da, db = scan[0, i - 1 - c0], scan[0, i - c0]
+            sa, sb = scan[1, i - 1 - c0], scan[1, i - c0]
+            if is_switch(da, db, in_contact):
+                if db == 0.0:
+                    return tb
+                return _root(t0, poles, residues, powers, p, ta, da, tb, db)
+            dip = da >= 0.0 and db >= 0.0 and sa < 0.0 < sb
+            hump = not in_contact and da < 0.0 and db < 0.0 and sa > 0.0 > sb
+            if dip or hump:
+                tm = _root(t0, poles, residues, powers, p, ta, sa, tb, sb, True)
+                dm = _delta(tm, t0, poles, residues, powers, p)
+                if dip and dm < 0.0:  # down through zero before tm, up again after it
+                    if in_contact:
+                        return _root(t0, poles, residues, powers, p, ta, max(da, 1e-300), tm,
+                                     dm)
+                    return _root(t0, poles, residues, powers, p, tm, dm, tb, db)
+                if hump and dm >= 0.0:
+                    return _root(t0, poles, residues, powers, p, ta, da, tm, dm)
     return np.nan
 
 
-@njit(cache=True)
-def _best_cell(row):
-    """Index of the largest value of a scan row (the first of equals)."""
+@njit(**KERNEL)
+def _best_point(t0, poles, residues, powers, p, a, b, mode, cw):
+    """(largest scan value on [a, b], its index, n_grid, h): the first of equals."""
+    n_grid = grid_cells(poles, a, b)
+    h = (b - a) / n_grid
+    chunk = _chunk(poles, h, n_grid, powers)
     best, i_best = -np.inf, 0
-    for i in range(row.shape[0]):
-        if row[i] > best:
-            best, i_best = row[i], i
-    return best, i_best
+    for c0 in range(0, n_grid, chunk):
+        c1 = min(c0 + chunk, n_grid)
+        _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw)
+        for i in range(c0 if c0 == 0 else c0 + 1, c1 + 1):
+            if cw.scan[0, i - c0] > best:
+                best, i_best = cw.scan[0, i - c0], i
+    return best, i_best, n_grid, h
 
 
 @njit(cache=True)
 def max_indentation(t0, poles, residues, powers, p, a, b):
     """max of delta on [a, b]: grid scan, then the root of delta' around the best cell."""
-    n_grid = grid_cells(poles, a, b)
-    scan, h = _scan_points(t0, poles, residues, powers, p, a, b, n_grid, SCAN_DELTA)
-    best, i_best = _best_cell(scan[0])
+    return _max_indentation(t0, poles, residues, powers, p, a, b, new_scratch(poles.shape[0]))
+
+
+@njit(**KERNEL)
+def _max_indentation(t0, poles, residues, powers, p, a, b, cw):
+    """:func:`max_indentation` with the scratch cw."""
+    best, i_best, n_grid, h = _best_point(t0, poles, residues, powers, p, a, b, SCAN_DELTA, cw)
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
     return max(best, _peak(t0, poles, residues, powers, p, lo, hi, False))
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _abs_value(t, t0, poles, residues, powers):
     return abs(cf_value(t0, poles, residues, powers, t, 0))
 
@@ -565,12 +643,19 @@ def _abs_value(t, t0, poles, residues, powers):
 @njit(cache=True)
 def max_abs(t0, poles, residues, powers, a, b):
     """max |x| on [a, b]: grid scan, then the root of x' around the best cell."""
-    n_grid = grid_cells(poles, a, b)
-    scan, h = _scan_points(t0, poles, residues, powers, np.zeros(0), a, b, n_grid, SCAN_ABS)
-    best, i_best = _best_cell(scan[0])
+    return _max_abs(t0, poles, residues, powers, a, b, new_scratch(poles.shape[0]))
+
+
+@njit(**KERNEL)
+def _max_abs(t0, poles, residues, powers, a, b, cw):
+    """:func:`max_abs` with the scratch cw (its searches take no plectrum: any row serves as
+    the unused parameter array)."""
+    no_p = cw.scan[1]
+    best, i_best, n_grid, h = _best_point(t0, poles, residues, powers, no_p, a, b, SCAN_ABS,
+                                          cw)
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
-    return max(best, _peak(t0, poles, residues, powers, np.zeros(0), lo, hi, True))
+    return max(best, _peak(t0, poles, residues, powers, no_p, lo, hi, True))
 
 
 # --- the Python-side object -------------------------------------------------------------------

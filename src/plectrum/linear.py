@@ -30,14 +30,16 @@ import pandas as pd
 from numba import njit, prange
 
 from .closedform import (
+    SMALL_POLES,
+    _first_switch,
+    _max_abs,
+    _max_indentation,
+    _sample_rows,
+    _sample_simple,
     e_integral,
     exp_integral,
-    first_switch,
     integral_at,
-    max_abs,
-    max_indentation,
-    sample_rows,
-    sample_simple,
+    new_scratch,
     square_integrals_at,
 )
 from .columns import (
@@ -49,7 +51,6 @@ from .columns import (
     S_FORCE,
     S_HARVESTED,
     S_IMPULSE,
-    S_V,
     S_X,
     S_Y,
     log_event,
@@ -67,6 +68,7 @@ from .metrics import closed_form_impulse
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, N_STATE
 from .parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, ParameterError
 from .results import Trajectory
+from .workspace import KERNEL
 
 __all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_run", "sweep",
            "system"]
@@ -76,6 +78,22 @@ SUMMARY_COLUMNS = ("separation_time", "loss", "impulse", "release_x", "release_v
 
 # The eigensystems of both phases; they depend only on eta, kappa, rho and theta_e.
 System = namedtuple("System", ["A_c", "lam", "Vc", "Vc_inv", "mu", "Vf", "Vf_inv"])
+
+# The arrays of one run (:func:`_run` allocates them, its kernel allocates nothing): poles and
+# residue rows of a release (3 modes) and of a contact (+ i omega), zero multiplicities,
+# exponentials, the two square integrals, two states with quadratures, and the closed forms'
+# scratch.
+ExactWork = namedtuple("ExactWork", ["q_free", "R_free", "q_contact", "R_contact", "powers",
+                                     "z", "sq", "s", "s_tmp", "z3", "cw"])
+
+
+@njit(cache=True)
+def new_exact_work():
+    return ExactWork(np.empty(3, np.complex128), np.empty((3, 3), np.complex128),
+                     np.empty(4, np.complex128), np.empty((3, 4), np.complex128),
+                     np.zeros(SMALL_POLES, np.int64), np.empty(SMALL_POLES, np.complex128),
+                     np.empty(2), np.zeros(N_STATE), np.zeros(N_STATE), np.empty(3),
+                     new_scratch(SMALL_POLES))
 
 
 def system(p) -> System:
@@ -94,51 +112,60 @@ def system(p) -> System:
 # --- one phase --------------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@njit(**KERNEL, inline="always")
 def _forced_amplitude(A, om, f):
     """w solving (i omega I - A) w = (0, f, 0), by Cramer's rule (a 3 x 3 system: LAPACK's
-    call overhead is ~20x the arithmetic)."""
+    call overhead is ~20x the arithmetic); its three entries."""
     m00, m01, m02 = 1j * om - A[0, 0], -A[0, 1], -A[0, 2]
     m10, m11, m12 = -A[1, 0], 1j * om - A[1, 1], -A[1, 2]
     m20, m21, m22 = -A[2, 0], -A[2, 1], 1j * om - A[2, 2]
     det = (m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20)
            + m02 * (m10 * m21 - m11 * m20))
-    w = np.empty(3, np.complex128)
-    w[0] = -f * (m01 * m22 - m02 * m21) / det
-    w[1] = f * (m00 * m22 - m02 * m20) / det
-    w[2] = -f * (m00 * m21 - m01 * m20) / det
-    return w
+    return (-f * (m01 * m22 - m02 * m21) / det, f * (m00 * m22 - m02 * m20) / det,
+            -f * (m00 * m21 - m01 * m20) / det)
 
 
-@njit(cache=True)
-def _contact_phase(p, sys, t_c, z_c):
-    """Poles (3 modes + i omega) and residue rows of x, v, y of a contact from (t_c, z_c)."""
+@njit(**KERNEL, inline="always")
+def _mat_vec(M, a0, a1, a2, j):
+    """(M @ a)[j] for a 3 x 3 M."""
+    return M[j, 0] * a0 + M[j, 1] * a1 + M[j, 2] * a2
+
+
+@njit(**KERNEL)
+def _contact_phase(p, sys, t_c, z_c, q, Rz):
+    """Poles (3 modes + i omega) and residue rows of x, v, y of a contact from (t_c, z_c[:3]),
+    into q (4) and Rz (3 x 4)."""
     om = p[P_OMEGA]
-    w = _forced_amplitude(sys.A_c, om, p[P_KAPPA] * p[P_R]) * np.exp(1j * (om * t_c + p[P_PHI0]))
-    c = sys.Vc_inv @ ((z_c - w.imag) + 0j)  # the homogeneous part takes what forcing misses
-    q = np.empty(4, np.complex128)
-    Rz = np.empty((3, 4), np.complex128)
-    q[:3] = sys.lam
+    rot = np.exp(1j * (om * t_c + p[P_PHI0]))
+    w0, w1, w2 = _forced_amplitude(sys.A_c, om, p[P_KAPPA] * p[P_R])
+    w0, w1, w2 = w0 * rot, w1 * rot, w2 * rot
+    # the homogeneous part takes what forcing misses: c = Vc^-1 (z_c - Im w)
+    a0, a1, a2 = z_c[0] - w0.imag + 0j, z_c[1] - w1.imag + 0j, z_c[2] - w2.imag + 0j
+    for j in range(3):
+        q[j] = sys.lam[j]
     q[3] = 1j * om
-    for row in range(3):
-        for j in range(3):
-            Rz[row, j] = sys.Vc[row, j] * c[j]
-        Rz[row, 3] = -1j * w[row]  # Im(a e^{i om tau}) = Re(-i a e^{i om tau})
-    return q, Rz
+    for j in range(3):
+        c = _mat_vec(sys.Vc_inv, a0, a1, a2, j)
+        for row in range(3):
+            Rz[row, j] = sys.Vc[row, j] * c
+    Rz[0, 3] = -1j * w0  # Im(a e^{i om tau}) = Re(-i a e^{i om tau})
+    Rz[1, 3] = -1j * w1
+    Rz[2, 3] = -1j * w2
 
 
-@njit(cache=True)
-def _release_phase(sys, z_s):
-    """Poles and residue rows of x, v, y of a free vibration from the state z_s."""
-    cf = sys.Vf_inv @ (z_s + 0j)
-    Rf = np.empty((3, 3), np.complex128)
-    for row in range(3):
-        for j in range(3):
-            Rf[row, j] = sys.Vf[row, j] * cf[j]
-    return sys.mu.copy(), Rf
+@njit(**KERNEL)
+def _release_phase(sys, z_s, q, Rf):
+    """Poles and residue rows of x, v, y of a free vibration from the state z_s[:3], into
+    q (3) and Rf (3 x 3)."""
+    a0, a1, a2 = z_s[0] + 0j, z_s[1] + 0j, z_s[2] + 0j
+    for j in range(3):
+        q[j] = sys.mu[j]
+        c = _mat_vec(sys.Vf_inv, a0, a1, a2, j)
+        for row in range(3):
+            Rf[row, j] = sys.Vf[row, j] * c
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _state_at(t0, q, Rz, t, z):
     for row in range(3):
         acc = 0.0
@@ -147,7 +174,7 @@ def _state_at(t0, q, Rz, t, z):
         z[row] = acc
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _plectrum_work(p, t0, q, Rz, z, tau, x0, x1):
     """int f v dt over a contact phase: kappa int u v dt - kappa (x1^2 - x0^2)/2, with
     u = Re(U e^{i omega tau}) and v = Re sum r_v e^{q tau}: Re(a) Re(b) = Re(ab + a conj b)/2;
@@ -163,58 +190,59 @@ def _plectrum_work(p, t0, q, Rz, z, tau, x0, x1):
     return p[P_KAPPA] * (acc - 0.5 * (x1 * x1 - x0 * x0))
 
 
-@njit(cache=True)
-def _close_phase(p, t0, q, Rz, t1, s, contact):
+@njit(**KERNEL)
+def _close_phase(p, t0, q, Rz, t1, s, contact, ws):
     """Add one phase's quadratures (impulse, work, dissipation, load energy) to s, whose
     x, v, y are the state at t0; then set x, v, y to the state at t1. One exponential per
     pole serves every integral."""
     tau = t1 - t0
     if tau == 0.0:  # an empty phase (a contact from the zone entry): nothing to add
         return
-    z = np.empty(q.shape[0], np.complex128)
-    for i in range(q.shape[0]):
+    n = q.shape[0]
+    z, z1, sq = ws.z[:n], ws.z3, ws.sq
+    for i in range(n):
         z[i] = np.exp(q[i] * tau)
-    z1 = np.zeros(3)
     for row in range(3):
-        for i in range(q.shape[0]):
+        z1[row] = 0.0
+        for i in range(n):
             z1[row] += (Rz[row, i] * z[i]).real
     if contact:
         ix = integral_at(q, Rz[0], z, tau)
         s[I_IMPULSE] += closed_form_impulse(p, t0, t1, ix)
         s[I_WORK] += _plectrum_work(p, t0, q, Rz, z, tau, s[0], z1[0])
-    sq = np.empty(2)
     square_integrals_at(q, Rz[1:], z, tau, sq)  # int v^2, int y^2
     s[I_DISS] += p[P_ETA] * sq[0]
     s[I_LOAD] += p[P_RHO] / p[P_THETA] * sq[1]
-    s[:3] = z1
+    for row in range(3):
+        s[row] = z1[row]
 
 
 # --- samples ------------------------------------------------------------------------------
 
 
-@njit(cache=True)
-def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean):
+@njit(**KERNEL)
+def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean, cw):
     """Fill the samples of one phase (rows lo..hi-1); s0 = the state and quadratures at t0.
-    ``lean``: ``out`` has two columns, x and y, written in place."""
+    ``lean``: ``out`` has two columns, x and y, written in place. Else the columns are
+    filled in place too: int y^2 first into S_HARVESTED (y into S_Y, overwritten next),
+    then x, v, y."""
     t = t_samples[lo:hi]
     n = t.shape[0]
     if n == 0:
         return
+    rows = out[lo:hi]
     if lean:
-        sample_rows(t0, q, Rz[::2], t, out[lo:hi])
+        _sample_rows(t0, q, Rz[::2], t, rows, cw)
         return
-    xvy = np.empty((n, 3))
-    sample_rows(t0, q, Rz, t, xvy)
-    scratch = np.empty(n)
-    sq = np.empty(n)
-    sample_simple(t0, q, Rz[2], t, scratch, scratch, sq, False, True)
+    _sample_simple(t0, q, Rz[2], t, rows[:, S_Y], rows[:, S_Y], rows[:, S_HARVESTED], False,
+                   True, cw)
+    _sample_rows(t0, q, Rz, t, rows[:, S_X:S_Y + 1], cw)
     ratio = p[P_RHO] / p[P_THETA]
     for k in range(n):
         r = lo + k
-        out[r, S_X], out[r, S_V], out[r, S_Y] = xvy[k, 0], xvy[k, 1], xvy[k, 2]
-        out[r, S_HARVESTED] = s0[I_LOAD] + ratio * sq[k]
+        out[r, S_HARVESTED] = s0[I_LOAD] + ratio * out[r, S_HARVESTED]
         if contact:
-            out[r, S_FORCE] = p[P_KAPPA] * (plectrum_u(t[k], p) - xvy[k, 0])
+            out[r, S_FORCE] = p[P_KAPPA] * (plectrum_u(t[k], p) - out[r, S_X])
             ix = exp_integral(t0, q, Rz[0], t[k], False)
             out[r, S_IMPULSE] = s0[I_IMPULSE] + closed_form_impulse(p, t0, t[k], ix)
         else:
@@ -225,34 +253,37 @@ def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean):
 # --- the event-driven run -----------------------------------------------------------------
 
 
-@njit(cache=True)
-def _advance(p, ph_t0, q, Rz, contact, s_start, t1, t_samples, isamp, samples, lean):
-    """Sample the phase up to t1 and return (state at t1 with quadratures, next sample)."""
+@njit(**KERNEL)
+def _advance(p, ph_t0, q, Rz, contact, s_start, t1, t_samples, isamp, samples, lean, out, ws):
+    """Sample the phase up to t1; write the state at t1 with quadratures to ``out`` (which
+    may be s_start itself). Returns the next sample."""
     hi = isamp
     while hi < t_samples.shape[0] and t_samples[hi] <= t1:
         hi += 1
-    _sample_phase(p, ph_t0, q, Rz, contact, s_start, t_samples, isamp, hi, samples, lean)
-    s = s_start.copy()
-    _close_phase(p, ph_t0, q, Rz, t1, s, contact)
-    return s, hi
+    _sample_phase(p, ph_t0, q, Rz, contact, s_start, t_samples, isamp, hi, samples, lean,
+                  ws.cw)
+    for j in range(s_start.shape[0]):
+        out[j] = s_start[j]
+    _close_phase(p, ph_t0, q, Rz, t1, out, contact, ws)
+    return hi
 
 
 FREE_WINDOW = 2.0 * math.pi  # release phases: max |x| searched one natural period at a time
 
 
-@njit(cache=True)
-def _phase_max_abs_x(p, t0, q, Rz, contact, t1):
+@njit(**KERNEL)
+def _phase_max_abs_x(p, t0, q, Rz, contact, t1, ws):
     """max |x| over the phase [t0, t1]. A release only loses energy, and |x| <= sqrt(2 E)
     (gamma = 0), so its search stops once that bound falls below the maximum found."""
-    powers = np.zeros(q.shape[0], np.int64)
+    powers = ws.powers[:q.shape[0]]
     if contact:
-        return max_abs(t0, q, Rz[0], powers, t0, t1)
+        return _max_abs(t0, q, Rz[0], powers, t0, t1, ws.cw)
     best = 0.0
     a = t0
-    z = np.empty(3)
+    z = ws.z3
     while a < t1:
         b = min(a + FREE_WINDOW, t1)
-        best = max(best, max_abs(t0, q, Rz[0], powers, a, b))
+        best = max(best, _max_abs(t0, q, Rz[0], powers, a, b, ws.cw))
         _state_at(t0, q, Rz, b, z)
         if 2.0 * (0.5 * z[0] ** 2 + 0.5 * z[1] ** 2 + 0.5 * z[2] ** 2 / p[P_THETA]) <= best**2:
             break
@@ -266,9 +297,24 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lea
     max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only, into the
     two columns of ``samples`` (else it has N_SAMPLE_COLS). Callers pass
     both flags as plain booleans, so every caller runs the same compiled code (bit for bit)."""
-    s = np.zeros(N_STATE)  # state and quadratures at the start of the current phase
+    s_fin = np.empty(N_STATE)
+    n_ev, x_max = _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events,
+                              track_x, lean, new_exact_work(), s_fin)
+    return n_ev, s_fin, x_max
+
+
+@njit(**KERNEL)
+def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean, ws,
+                s_fin):
+    """:func:`_run` on the arrays of ``ws`` (no reference counts: workspace.KERNEL); the final
+    state into s_fin. Returns (n_events, max |x|)."""
+    s, s_tmp = ws.s, ws.s_tmp  # s: state and quadratures at the start of the current phase
+    for j in range(s.shape[0]):
+        s[j] = 0.0
+    powers3, powers4 = ws.powers[:3], ws.powers[:4]
     t0 = 0.0
-    q, Rz = _release_phase(sys, s[:3].copy())
+    q, Rz = ws.q_free, ws.R_free
+    _release_phase(sys, s, q, Rz)
     isamp = 0
     n_ev = 0
     x_max = 0.0 if track_x else np.nan
@@ -277,40 +323,43 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lea
         if t_in >= t_end:
             break
         t_out = min(exits[k], t_end)
-        s_in, isamp = _advance(p, t0, q, Rz, False, s, t_in, t_samples, isamp, samples, lean)
-        n_ev = log_event(events, n_ev, ZONE_ENTRY, t_in, k, s_in, 0.0)
-        if starts_at_entry(t_in, s_in[0], s_in[1], p):
+        isamp = _advance(p, t0, q, Rz, False, s, t_in, t_samples, isamp, samples, lean, s_tmp,
+                         ws)
+        n_ev = log_event(events, n_ev, ZONE_ENTRY, t_in, k, s_tmp, 0.0)
+        if starts_at_entry(t_in, s_tmp[0], s_tmp[1], p):
             start = t_in
         else:
-            start = first_switch(t0, q, Rz[0], np.zeros(q.shape[0], np.int64), p, t_in, t_out,
-                                 False)
+            start = _first_switch(t0, q, Rz[0], powers3, p, t_in, t_out, False, ws.cw)
         while not math.isnan(start):
             if track_x:
-                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, start))
-            s, isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples, lean)
+                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, start, ws))
+            isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples, lean, s,
+                             ws)
             n_ev = log_event(events, n_ev, CONTACT_START, start, k, s, 0.0)
             t0 = start
-            q, Rz = _contact_phase(p, sys, t0, s[:3].copy())
-            powers = np.zeros(q.shape[0], np.int64)
-            end = first_switch(t0, q, Rz[0], powers, p, t0, t_out, True)
+            q, Rz = ws.q_contact, ws.R_contact
+            _contact_phase(p, sys, t0, s, q, Rz)
+            end = _first_switch(t0, q, Rz[0], powers4, p, t0, t_out, True, ws.cw)
             kind = CONTACT_GEOMETRIC if math.isnan(end) else CONTACT_LOSS
             end = t_out if math.isnan(end) else end
-            peak = p[P_KAPPA] * max_indentation(t0, q, Rz[0], powers, p, t0, end)
+            peak = p[P_KAPPA] * _max_indentation(t0, q, Rz[0], powers4, p, t0, end, ws.cw)
             if track_x:
-                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, True, end))
-            s, isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples, lean)
+                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, True, end, ws))
+            isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples, lean, s, ws)
             n_ev = log_event(events, n_ev, kind, end, k, s, peak)
             t0 = end
-            q, Rz = _release_phase(sys, s[:3].copy())
+            q, Rz = ws.q_free, ws.R_free
+            _release_phase(sys, s, q, Rz)
             if kind == CONTACT_GEOMETRIC:
                 break
-            start = first_switch(t0, q, Rz[0], np.zeros(3, np.int64), p, t0, t_out, False)
-        s_out, isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples, lean)
-        n_ev = log_event(events, n_ev, ZONE_EXIT, t_out, k, s_out, 0.0)
+            start = _first_switch(t0, q, Rz[0], powers3, p, t0, t_out, False, ws.cw)
+        isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples, lean, s_tmp,
+                         ws)
+        n_ev = log_event(events, n_ev, ZONE_EXIT, t_out, k, s_tmp, 0.0)
     if track_x:
-        x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, t_end))
-    s_fin, isamp = _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples, lean)
-    return n_ev, s_fin, x_max
+        x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, t_end, ws))
+    _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples, lean, s_fin, ws)
+    return n_ev, x_max
 
 
 def exact_run(params, entries, exits, t_end, t_samples):
