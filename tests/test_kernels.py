@@ -168,3 +168,43 @@ def test_forced_amplitude_solves_the_forced_system():
         ref = np.linalg.solve(1j * om * np.eye(3) - A, np.array([0, 2.5, 0], complex))
         got = linear._forced_amplitude(A, om, 2.5)
         np.testing.assert_allclose(got, ref, rtol=1e-13, atol=0)
+
+
+def test_folded_pair_sampler_equals_an_exponential_per_sample():
+    """A lean release after folding (one term for the conjugate pair, one real mode) takes
+    the sampler's fast path, whose real mode is a real multiply per sample: 1e-12 against an
+    exponential per sample, through the decaying mode's underflow."""
+    from plectrum import closedform
+
+    poles = np.array([-0.0073 + 0.9999j, -4.7795 + 0j])
+    rows = np.array([[30.0 - 6.0j, -0.8 + 0.0j], [0.2 + 1.5j, 0.05 + 0.0j]])
+    t = np.linspace(0.125, 450.125, 4501)
+    out = np.empty((t.size, 2))
+    closedform.sample_rows(0.125, poles, rows, t, out)
+    exact = (rows[None, :, :] * np.exp(poles[None, None, :] * (t[:, None, None] - 0.125)))
+    np.testing.assert_allclose(out, exact.real.sum(axis=2), rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("eta", [0.0146, 3.5])  # an underdamped and an overdamped release
+def test_folded_modes_reproduce_the_matrix_exponential(eta):
+    """linear.mode_weights folds each conjugate pair into one term of weight 2 (pairs first,
+    real modes next, partners last, real eigenvalues exactly real); the folded closed form
+    equals expm(A t) z0 to 1e-12 relative."""
+    from scipy.linalg import expm
+
+    import plectrum
+    from plectrum import linear
+
+    p = plectrum.baseline(eta=eta)
+    sys_ = linear.system(p)
+    w = sys_.w_f
+    assert list(w) == sorted(w, reverse=True)  # 2s, 1s, 0s
+    assert np.all(sys_.mu[w == 1.0].imag == 0.0)
+    assert (w == 2.0).sum() == (w == 0.0).sum() == (1 if eta < 2 else 0)
+    A = np.array([[0, 1, 0], [-1, -eta, 1], [0, -p.theta_e, -p.rho]], float)
+    z0 = np.array([1.5, -0.7, 0.3])
+    c = sys_.Vf_inv @ z0 * w
+    for t in (0.0, 0.37, 5.0, 40.0):
+        folded = (sys_.Vf * (c * np.exp(sys_.mu * t))[None, :]).sum(axis=1).real
+        ref = expm(A * t) @ z0
+        np.testing.assert_allclose(folded, ref, rtol=1e-12, atol=1e-14)

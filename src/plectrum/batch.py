@@ -79,13 +79,13 @@ def _cell_passes(p, w_d, symmetric, revolutions):
 
 
 @njit(cache=True, parallel=True)
-def _exact_batch(P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, symmetric,
+def _exact_batch(P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, w_c, w_f, symmetric,
                  revolutions, per_pass, per_cell):
     no_t = np.zeros(0)
     no_samples = np.zeros((0, N_SAMPLE_COLS))
     for c in prange(P.shape[0]):
         k = sys_index[c]
-        sys = System(A_c[k], lam[k], Vc[k], Vc_inv[k], mu[k], Vf[k], Vf_inv[k])
+        sys = System(A_c[k], lam[k], Vc[k], Vc_inv[k], mu[k], Vf[k], Vf_inv[k], w_c[k], w_f[k])
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))

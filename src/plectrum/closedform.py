@@ -66,6 +66,9 @@ def new_scratch(n):
 
 @njit(**KERNEL)
 def _exp(z):
+    """e^z, its real part clipped at EXP_CLIP; a real z (a real pole) costs no sin/cos."""
+    if z.imag == 0.0:
+        return complex(math.exp(min(z.real, EXP_CLIP)), 0.0)
     if z.real > EXP_CLIP:
         z = complex(EXP_CLIP, z.imag)
     return np.exp(z)
@@ -306,7 +309,22 @@ def _sample_small(t0, poles, rows, t, out, cw):
     c0, c1, c2, c3 = A[2, 0], A[2, 1], A[2, 2], A[2, 3]
     d0, d1, d2, d3 = A[3, 0], A[3, 1], A[3, 2], A[3, 3]
     four = n == 4
-    if n <= 3 and nr <= 2:  # a free phase sampled lean (x, y): the bulk of a long run
+    if n == 2 and nr <= 2 and P[1].imag == 0.0 and step[1].imag == 0.0:
+        # a free phase sampled lean (x, y), one conjugate pair (folded) and one real mode:
+        # the bulk of a long run; the real mode's recurrence is a real multiply
+        s1r = step[1].real
+        a1r, b1r = a1.real, b1.real
+        for k0 in range(0, nt, block):
+            _anchor(z, P, t[k0] - t0)
+            z0, z1r = z[0], z[1].real
+            for k in range(k0, min(k0 + block, nt)):
+                out[k, 0] = (a0 * z0).real + a1r * z1r
+                if nr > 1:
+                    out[k, 1] = (b0 * z0).real + b1r * z1r
+                z0 *= s0
+                z1r *= s1r
+        return
+    if n <= 3 and nr <= 2:  # a lean free phase of other modes
         for k0 in range(0, nt, block):
             _anchor(z, P, t[k0] - t0)
             z0, z1, z2 = z[0], z[1], z[2]

@@ -31,6 +31,7 @@ from numba import njit, prange
 
 from .closedform import (
     SMALL_POLES,
+    _exp,
     _first_switch,
     _max_abs,
     _max_indentation,
@@ -77,23 +78,48 @@ SUMMARY_COLUMNS = ("separation_time", "loss", "impulse", "release_x", "release_v
                    "release_y", "rms_voltage", "harvested_energy")
 
 # The eigensystems of both phases; they depend only on eta, kappa, rho and theta_e.
-System = namedtuple("System", ["A_c", "lam", "Vc", "Vc_inv", "mu", "Vf", "Vf_inv"])
+# w_c, w_f: the weight of each mode's term (:func:`mode_weights`).
+System = namedtuple("System", ["A_c", "lam", "Vc", "Vc_inv", "mu", "Vf", "Vf_inv", "w_c",
+                               "w_f"])
 
 # The arrays of one run (:func:`_run` allocates them, its kernel allocates nothing): poles and
-# residue rows of a release (3 modes) and of a contact (+ i omega), zero multiplicities,
-# exponentials, the two square integrals, two states with quadratures, and the closed forms'
-# scratch.
+# residue rows of a release (its terms: 2 or 3) and of a contact (+ i omega), zero
+# multiplicities, exponentials, the two square integrals, two states with quadratures, and the
+# closed forms' scratch.
 ExactWork = namedtuple("ExactWork", ["q_free", "R_free", "q_contact", "R_contact", "powers",
                                      "z", "sq", "s", "s_tmp", "z3", "cw"])
 
 
 @njit(cache=True)
-def new_exact_work():
-    return ExactWork(np.empty(3, np.complex128), np.empty((3, 3), np.complex128),
-                     np.empty(4, np.complex128), np.empty((3, 4), np.complex128),
+def new_exact_work(n_free, n_contact):
+    return ExactWork(np.empty(n_free, np.complex128), np.empty((3, n_free), np.complex128),
+                     np.empty(n_contact, np.complex128),
+                     np.empty((3, n_contact), np.complex128),
                      np.zeros(SMALL_POLES, np.int64), np.empty(SMALL_POLES, np.complex128),
                      np.empty(2), np.zeros(N_STATE), np.zeros(N_STATE), np.empty(3),
                      new_scratch(SMALL_POLES))
+
+
+def mode_weights(ev, V):
+    """(eigenvalues, eigenvectors, weights) that fold each conjugate pair into one term: for a
+    real solution the pair's residues are conjugate too, and
+    Re(r e^{l t} + conj(r) e^{conj(l) t}) = Re(2 r e^{l t}). Weight 2 for the member with
+    Im l > 0, 0 for its partner, 1 for a real eigenvalue, whose imaginary part (LAPACK's
+    rounding) is set to exactly 0 so that its exponential is a real one. Every closed-form
+    evaluation then costs one complex exponential per pair instead of two. The modes are
+    reordered: pairs first, then real ones (the samplers' fast path), then the partners."""
+    ev = np.array(ev, dtype=np.complex128)
+    w = np.ones(len(ev))
+    tol = 1e-12 * max(1.0, float(np.abs(ev).max()))
+    for i in range(len(ev)):
+        for j in range(i + 1, len(ev)):
+            if (w[i] == 1.0 and w[j] == 1.0 and abs(ev[i].imag) > tol
+                    and abs(ev[i] - np.conj(ev[j])) <= tol):
+                hi, lo = (i, j) if ev[i].imag > 0 else (j, i)
+                w[hi], w[lo] = 2.0, 0.0
+    ev[w == 1.0] = ev[w == 1.0].real
+    order = np.argsort(-np.where(w == 0.0, -1.0, w), kind="stable")  # 2s, 1s, then 0s
+    return ev[order], np.ascontiguousarray(V[:, order]), w[order]
 
 
 def system(p) -> System:
@@ -104,9 +130,9 @@ def system(p) -> System:
                        dtype=np.complex128)
     free = np.array([[0, 1, 0], [-1, -p.eta, 1], [0, -p.theta_e, -p.rho]],
                     dtype=np.complex128)
-    lam, Vc = np.linalg.eig(contact)
-    mu, Vf = np.linalg.eig(free)
-    return System(contact, lam, Vc, np.linalg.inv(Vc), mu, Vf, np.linalg.inv(Vf))
+    lam, Vc, w_c = mode_weights(*np.linalg.eig(contact))
+    mu, Vf, w_f = mode_weights(*np.linalg.eig(free))
+    return System(contact, lam, Vc, np.linalg.inv(Vc), mu, Vf, np.linalg.inv(Vf), w_c, w_f)
 
 
 # --- one phase --------------------------------------------------------------------------------
@@ -133,36 +159,43 @@ def _mat_vec(M, a0, a1, a2, j):
 
 @njit(**KERNEL)
 def _contact_phase(p, sys, t_c, z_c, q, Rz):
-    """Poles (3 modes + i omega) and residue rows of x, v, y of a contact from (t_c, z_c[:3]),
-    into q (4) and Rz (3 x 4)."""
+    """Poles (the modes' terms, then i omega) and residue rows of x, v, y of a contact from
+    (t_c, z_c[:3]), into q and Rz (3 x len(q))."""
     om = p[P_OMEGA]
     rot = np.exp(1j * (om * t_c + p[P_PHI0]))
     w0, w1, w2 = _forced_amplitude(sys.A_c, om, p[P_KAPPA] * p[P_R])
     w0, w1, w2 = w0 * rot, w1 * rot, w2 * rot
     # the homogeneous part takes what forcing misses: c = Vc^-1 (z_c - Im w)
     a0, a1, a2 = z_c[0] - w0.imag + 0j, z_c[1] - w1.imag + 0j, z_c[2] - w2.imag + 0j
+    m = 0
     for j in range(3):
-        q[j] = sys.lam[j]
-    q[3] = 1j * om
-    for j in range(3):
-        c = _mat_vec(sys.Vc_inv, a0, a1, a2, j)
+        if sys.w_c[j] == 0.0:  # the partner of a pair: folded into its twin
+            continue
+        q[m] = sys.lam[j]
+        c = _mat_vec(sys.Vc_inv, a0, a1, a2, j) * sys.w_c[j]
         for row in range(3):
-            Rz[row, j] = sys.Vc[row, j] * c
-    Rz[0, 3] = -1j * w0  # Im(a e^{i om tau}) = Re(-i a e^{i om tau})
-    Rz[1, 3] = -1j * w1
-    Rz[2, 3] = -1j * w2
+            Rz[row, m] = sys.Vc[row, j] * c
+        m += 1
+    q[m] = 1j * om
+    Rz[0, m] = -1j * w0  # Im(a e^{i om tau}) = Re(-i a e^{i om tau})
+    Rz[1, m] = -1j * w1
+    Rz[2, m] = -1j * w2
 
 
 @njit(**KERNEL)
 def _release_phase(sys, z_s, q, Rf):
     """Poles and residue rows of x, v, y of a free vibration from the state z_s[:3], into
-    q (3) and Rf (3 x 3)."""
+    q and Rf (3 x len(q)): one term per real mode and per conjugate pair."""
     a0, a1, a2 = z_s[0] + 0j, z_s[1] + 0j, z_s[2] + 0j
+    m = 0
     for j in range(3):
-        q[j] = sys.mu[j]
-        c = _mat_vec(sys.Vf_inv, a0, a1, a2, j)
+        if sys.w_f[j] == 0.0:
+            continue
+        q[m] = sys.mu[j]
+        c = _mat_vec(sys.Vf_inv, a0, a1, a2, j) * sys.w_f[j]
         for row in range(3):
-            Rf[row, j] = sys.Vf[row, j] * c
+            Rf[row, m] = sys.Vf[row, j] * c
+        m += 1
 
 
 @njit(**KERNEL)
@@ -201,7 +234,7 @@ def _close_phase(p, t0, q, Rz, t1, s, contact, ws):
     n = q.shape[0]
     z, z1, sq = ws.z[:n], ws.z3, ws.sq
     for i in range(n):
-        z[i] = np.exp(q[i] * tau)
+        z[i] = _exp(q[i] * tau)
     for row in range(3):
         z1[row] = 0.0
         for i in range(n):
@@ -298,8 +331,12 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lea
     two columns of ``samples`` (else it has N_SAMPLE_COLS). Callers pass
     both flags as plain booleans, so every caller runs the same compiled code (bit for bit)."""
     s_fin = np.empty(N_STATE)
+    n_free, n_contact = 0, 1
+    for j in range(3):
+        n_free += sys.w_f[j] != 0.0
+        n_contact += sys.w_c[j] != 0.0
     n_ev, x_max = _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events,
-                              track_x, lean, new_exact_work(), s_fin)
+                              track_x, lean, new_exact_work(n_free, n_contact), s_fin)
     return n_ev, s_fin, x_max
 
 
@@ -311,7 +348,7 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
     s, s_tmp = ws.s, ws.s_tmp  # s: state and quadratures at the start of the current phase
     for j in range(s.shape[0]):
         s[j] = 0.0
-    powers3, powers4 = ws.powers[:3], ws.powers[:4]
+    powers3, powers4 = ws.powers[:ws.q_free.shape[0]], ws.powers[:ws.q_contact.shape[0]]
     t0 = 0.0
     q, Rz = ws.q_free, ws.R_free
     _release_phase(sys, s, q, Rz)
