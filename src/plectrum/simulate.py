@@ -93,7 +93,8 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     """
     _check_method(method)
     p = params.with_speed(speed, vary) if speed is not None else params
-    p = p.replace(phi0=0.0)  # u(0) = 0 rising: first contact at tau = 0
+    if p.phi0 != 0.0:
+        p = p.replace(phi0=0.0)  # u(0) = 0 rising: first contact at tau = 0
     validation.check_single(p, method, t_end, n_samples, rtol, atol)
     t_end = _check_positive("t_end", t_end)
     t_geo = geometric_separation_time(p)
@@ -165,29 +166,31 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     else:
         traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol,
                          atol=atol)
-    episodes = pd.DataFrame(contact_episodes(traj.events), columns=list(EPISODE_COLUMNS))
+    eps = contact_episodes(traj.events)
+    episodes = pd.DataFrame(eps, columns=list(EPISODE_COLUMNS))
     ev = traj.events
     entry_rows = ev[ev[:, EV_KIND] == ZONE_ENTRY]
     entry_energy = dict(zip(entry_rows[:, EV_PASS].astype(int), entry_rows[:, EV_HARVESTED],
                             strict=True))
     rows = []
-    for i in range(revolutions):
+    for i in range(revolutions):  # on the numpy columns (a pandas filter per pass: ~0.3 ms)
         if entries[i] >= t_end:
             break
-        eps = episodes[episodes["revolution"] == i + 1]
+        sel = np.flatnonzero(eps["revolution"] == i + 1)
+        n_c = len(sel)
         e0 = float(entry_energy.get(i, np.nan))
         e1 = float(entry_energy.get(i + 1, traj.final_state[I_LOAD]))
         rows.append({
             "revolution": i + 1,
             "zone_entry": float(entries[i]),
             "zone_exit": float(exits[i]),
-            "plucked": bool(len(eps)),
-            "n_contacts": int(len(eps)),
-            "contact_start": float(eps["start"].iloc[0]) if len(eps) else np.nan,
-            "contact_end": float(eps["end"].iloc[-1]) if len(eps) else np.nan,
-            "ending": str(eps["ending"].iloc[-1]) if len(eps) else "",
-            "impulse": float(eps["impulse"].sum()),
-            "max_force": float(eps["max_force"].max()) if len(eps) else 0.0,
+            "plucked": bool(n_c),
+            "n_contacts": int(n_c),
+            "contact_start": float(eps["start"][sel[0]]) if n_c else np.nan,
+            "contact_end": float(eps["end"][sel[-1]]) if n_c else np.nan,
+            "ending": str(eps["ending"][sel[-1]]) if n_c else "",
+            "impulse": float(eps["impulse"][sel].sum()),
+            "max_force": float(eps["max_force"][sel].max()) if n_c else 0.0,
             "harvested_energy": e1 - e0,
         })
     table = pd.DataFrame(rows)
