@@ -22,6 +22,7 @@ on the thread count).
 
 from __future__ import annotations
 
+import functools
 import math
 from collections import namedtuple
 
@@ -123,13 +124,20 @@ def mode_weights(ev, V):
 
 
 def system(p) -> System:
-    """Eigendecompositions of the contact and release matrices of ``p`` (gamma must be 0)."""
+    """Eigendecompositions of the contact and release matrices of ``p`` (gamma must be 0).
+    Kept for the last 1024 (eta, kappa, rho, theta_e): maps and sweeps ask for few distinct
+    ones many times. The arrays are shared: no kernel writes to them, and neither may a
+    caller (flagging them read-only would make numba compile every kernel a second time)."""
     if p.gamma != 0.0:
         raise ParameterError("gamma", p.gamma, "the exact method needs gamma = 0")
-    contact = np.array([[0, 1, 0], [-1 - p.kappa, -p.eta, 1], [0, -p.theta_e, -p.rho]],
+    return _system(float(p.eta), float(p.kappa), float(p.rho), float(p.theta_e))
+
+
+@functools.lru_cache(maxsize=1024)
+def _system(eta, kappa, rho, theta_e) -> System:
+    contact = np.array([[0, 1, 0], [-1 - kappa, -eta, 1], [0, -theta_e, -rho]],
                        dtype=np.complex128)
-    free = np.array([[0, 1, 0], [-1, -p.eta, 1], [0, -p.theta_e, -p.rho]],
-                    dtype=np.complex128)
+    free = np.array([[0, 1, 0], [-1, -eta, 1], [0, -theta_e, -rho]], dtype=np.complex128)
     lam, Vc, w_c = mode_weights(*np.linalg.eig(contact))
     mu, Vf, w_f = mode_weights(*np.linalg.eig(free))
     return System(contact, lam, Vc, np.linalg.inv(Vc), mu, Vf, np.linalg.inv(Vf), w_c, w_f)
