@@ -10,6 +10,7 @@ compared; every contender is single-threaded, so CPU time = the time an idle cor
 
 from __future__ import annotations
 
+import math
 import statistics
 import time
 
@@ -21,23 +22,36 @@ def once(fn):
     return time.perf_counter() - t0
 
 
-def interleaved(fns, rounds, wall=None):
+BLOCK_S = 1e-3  # a timed block of back-to-back calls lasts at least this long
+
+
+def interleaved(fns, rounds, wall=None, block_s=BLOCK_S):
     """Median CPU seconds per call of each callable in ``fns`` (name -> fn), after one
-    warm-up call each; round r calls every contender once, in a rotated order. Wall-clock
-    medians are written to the dict ``wall`` if given."""
+    warm-up call each; round r times every contender once, in a rotated order. A contender's
+    timing is a block of k back-to-back calls divided by k, k the smallest count whose block
+    lasts >= ``block_s`` (from a second warm-up call; the same rule for every contender): a
+    single 30 us call right after another contender's 3 ms runs with cold caches and branch
+    predictors (measured: up to 2.7x its warm time), a cost that says more about the order of
+    the rounds than about the code. Wall-clock medians are written to ``wall`` if given."""
     names = list(fns)
+    reps = {}
     for name in names:
         fns[name]()
+        c0 = time.process_time()
+        fns[name]()
+        reps[name] = max(1, math.ceil(block_s / max(time.process_time() - c0, 1e-7)))
     cpu = {name: [] for name in names}
     clock = {name: [] for name in names}
     for r in range(rounds):
         k = r % len(names)
         for name in names[k:] + names[:k]:
+            fn, n = fns[name], reps[name]
             w0, c0 = time.perf_counter(), time.process_time()
-            fns[name]()
+            for _ in range(n):
+                fn()
             c1, w1 = time.process_time(), time.perf_counter()
-            cpu[name].append(c1 - c0)
-            clock[name].append(w1 - w0)
+            cpu[name].append((c1 - c0) / n)
+            clock[name].append((w1 - w0) / n)
     if wall is not None:
         wall.update({name: statistics.median(ts) for name, ts in clock.items()})
     return {name: statistics.median(ts) for name, ts in cpu.items()}

@@ -208,3 +208,22 @@ def test_folded_modes_reproduce_the_matrix_exponential(eta):
         folded = (sys_.Vf * (c * np.exp(sys_.mu * t))[None, :]).sum(axis=1).real
         ref = expm(A * t) @ z0
         np.testing.assert_allclose(folded, ref, rtol=1e-12, atol=1e-14)
+
+
+def test_hot_kernels_run_without_numba_runtime():
+    """The event loop, the exact run and the closed-form searches and samplers are compiled
+    with workspace.KERNEL (no reference counts; docs/architecture.md, speed rules); their
+    allocating wrappers are not (they must allocate)."""
+    from plectrum import closedform, engine, linear
+    from plectrum.workspace import KERNEL
+
+    assert KERNEL == {"cache": True, "_nrt": False}
+    kernels = [engine._loop, linear._run_kernel, linear._advance, linear._contact_phase,
+               linear._release_phase, linear._close_phase, linear._sample_phase,
+               closedform._first_switch, closedform._max_indentation, closedform._max_abs,
+               closedform._sample_rows, closedform._sample_simple, closedform._sample_small,
+               closedform._scan_chunk, closedform._root, closedform.cf_value]
+    wrappers = [engine.run, linear._run, closedform.first_switch, closedform.sample_rows,
+                closedform.new_scratch, linear.new_exact_work]
+    assert all(k.targetoptions.get("_nrt") is False for k in kernels)
+    assert all(w.targetoptions.get("_nrt", True) is not False for w in wrappers)
