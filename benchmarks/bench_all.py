@@ -504,7 +504,8 @@ def work_precision_figure(df, out):
                 style = "o-" if len(g) > 1 else next(markers)
                 ax.loglog(np.maximum(g["error"], 1e-16), g["median_s"] * 1e3, style, ms=6,
                           color=colors[m], label=m)
-            ax.axvline(EQUAL_ERROR, color="0.6", lw=0.8, ls="--")
+            ax.axvline(EQUAL_ERROR, color="0.6", lw=0.8, ls="--",
+                       label=f"equal-error target {EQUAL_ERROR:g}")
             ax.set(xlabel=r"error $\max_k |x(t_k) - x_{\mathrm{ref}}(t_k)|$ (4501 samples)",
                    title=problem.replace("gamma", r"$\gamma$"))
             ax.invert_xaxis()
