@@ -175,15 +175,7 @@ def _contact_phase(p, sys, t_c, z_c, q, Rz):
     w0, w1, w2 = w0 * rot, w1 * rot, w2 * rot
     # the homogeneous part takes what forcing misses: c = Vc^-1 (z_c - Im w)
     a0, a1, a2 = z_c[0] - w0.imag + 0j, z_c[1] - w1.imag + 0j, z_c[2] - w2.imag + 0j
-    m = 0
-    for j in range(3):
-        if sys.w_c[j] == 0.0:  # the partner of a pair: folded into its twin
-            continue
-        q[m] = sys.lam[j]
-        c = _mat_vec(sys.Vc_inv, a0, a1, a2, j) * sys.w_c[j]
-        for row in range(3):
-            Rz[row, m] = sys.Vc[row, j] * c
-        m += 1
+    m = _modal_terms(sys.lam, sys.Vc, sys.Vc_inv, sys.w_c, a0, a1, a2, q, Rz)
     q[m] = 1j * om
     Rz[0, m] = -1j * w0  # Im(a e^{i om tau}) = Re(-i a e^{i om tau})
     Rz[1, m] = -1j * w1
@@ -194,16 +186,25 @@ def _contact_phase(p, sys, t_c, z_c, q, Rz):
 def _release_phase(sys, z_s, q, Rf):
     """Poles and residue rows of x, v, y of a free vibration from the state z_s[:3], into
     q and Rf (3 x len(q)): one term per real mode and per conjugate pair."""
-    a0, a1, a2 = z_s[0] + 0j, z_s[1] + 0j, z_s[2] + 0j
+    _modal_terms(sys.mu, sys.Vf, sys.Vf_inv, sys.w_f, z_s[0] + 0j, z_s[1] + 0j, z_s[2] + 0j,
+                 q, Rf)
+
+
+@njit(**KERNEL, inline="always")
+def _modal_terms(lam, V, V_inv, w, a0, a1, a2, q, R):
+    """The modes' terms of z = V e^{Lambda tau} V^-1 a into q and the first columns of R: one
+    per real mode and per conjugate pair (weights w, :func:`mode_weights`). Returns their
+    number."""
     m = 0
     for j in range(3):
-        if sys.w_f[j] == 0.0:
+        if w[j] == 0.0:  # the partner of a pair: folded into its twin
             continue
-        q[m] = sys.mu[j]
-        c = _mat_vec(sys.Vf_inv, a0, a1, a2, j) * sys.w_f[j]
+        q[m] = lam[j]
+        c = _mat_vec(V_inv, a0, a1, a2, j) * w[j]
         for row in range(3):
-            Rf[row, m] = sys.Vf[row, j] * c
+            R[row, m] = V[row, j] * c
         m += 1
+    return m
 
 
 @njit(**KERNEL)
