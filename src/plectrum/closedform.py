@@ -14,6 +14,10 @@ This module knows nothing about where the poles came from.
   delta = u - x that switches the contact state (:func:`plectrum.contact.is_switch`), the
   largest delta (peak force) and the largest |x| on an interval: a sign scan, then Illinois
   (:mod:`plectrum.roots`) on the function or on its derivative, both in closed form.
+
+Each of these public functions allocates a :class:`Scratch` and calls its ``_`` kernel, which
+allocates nothing and runs without numba's runtime (``workspace.KERNEL``, no reference
+counts); :mod:`plectrum.linear` calls the kernels directly with one scratch per run.
 """
 
 from __future__ import annotations

@@ -17,8 +17,8 @@ from numba import njit
 
 from .model import N_STATE
 
-__all__ = ["CARRY", "KERNEL", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "MAX_POLY", "N_STAGES",
-           "REJECTED", "Workspace", "new_workspace"]
+__all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "KERNEL", "MAX_POLY",
+           "N_STAGES", "REJECTED", "Workspace", "new_workspace"]
 
 # Options of the kernels that allocate nothing: numba's runtime (NRT) off, so no reference
 # counts. Each count is an atomic operation, and in the event loop they were more than half of
