@@ -227,3 +227,15 @@ def test_hot_kernels_run_without_numba_runtime():
                 closedform.new_scratch, linear.new_exact_work]
     assert all(k.targetoptions.get("_nrt") is False for k in kernels)
     assert all(w.targetoptions.get("_nrt", True) is not False for w in wrappers)
+
+
+def test_mode_weights_refuse_an_eigenvalue_without_its_conjugate():
+    from plectrum import linear
+
+    ev = np.array([-1.0 + 2.0j, -3.0 + 0j, -0.5 + 1.0j])
+    with pytest.raises(RuntimeError, match="conjugate"):
+        linear.mode_weights(ev, np.eye(3, dtype=complex))
+    ev, V, w = linear.mode_weights(np.array([-3.0 + 1e-17j, -1 - 2j, -1 + 2j]),
+                                   np.eye(3, dtype=complex))
+    assert list(w) == [2.0, 1.0, 0.0] and ev[0] == -1 + 2j and ev[1] == -3.0
+    np.testing.assert_array_equal(V[:, 0], np.eye(3)[:, 2])  # the columns follow the modes

@@ -118,6 +118,8 @@ def mode_weights(ev, V):
                     and abs(ev[i] - np.conj(ev[j])) <= tol):
                 hi, lo = (i, j) if ev[i].imag > 0 else (j, i)
                 w[hi], w[lo] = 2.0, 0.0
+    if np.any(np.abs(ev[w == 1.0].imag) > tol):  # a real matrix has none: fail loudly
+        raise RuntimeError(f"an eigenvalue without its conjugate: {ev}")
     ev[w == 1.0] = ev[w == 1.0].real
     order = np.argsort(-np.where(w == 0.0, -1.0, w), kind="stable")  # 2s, 1s, then 0s
     return ev[order], np.ascontiguousarray(V[:, order]), w[order]
