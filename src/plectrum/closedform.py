@@ -313,7 +313,7 @@ def _sample_small(t0, poles, rows, t, out, cw):
     c0, c1, c2, c3 = A[2, 0], A[2, 1], A[2, 2], A[2, 3]
     d0, d1, d2, d3 = A[3, 0], A[3, 1], A[3, 2], A[3, 3]
     four = n == 4
-    if n == 2 and nr <= 2 and P[1].imag == 0.0 and step[1].imag == 0.0:
+    if n == 2 and nr <= 2 and P[1].imag == 0.0:  # (then e^{P[1] dt} is real too)
         # a free phase sampled lean (x, y), one conjugate pair (folded) and one real mode:
         # the bulk of a long run; the real mode's recurrence is a real multiply
         s1r = step[1].real
@@ -564,11 +564,10 @@ def _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw):
             out[0, k - c0] = _delta(t, t0, poles, residues, powers, p)
             if mode == SCAN_DELTA_SLOPE:
                 out[1, k - c0] = _ddelta(t, t0, poles, residues, powers, p)
-    return h
 
 
 @njit(**KERNEL)
-def _chunk(poles, h, n_grid, powers):
+def _chunk(poles, h, powers):
     """Scan points per chunk: a multiple of the recurrence's block, at most SCAN_CHUNK."""
     for i in range(poles.shape[0]):
         if powers[i] != 0:
@@ -597,7 +596,7 @@ def _first_switch(t0, poles, residues, powers, p, a, b, in_contact, cw):
     """:func:`first_switch` with the scratch cw."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
-    chunk = _chunk(poles, h, n_grid, powers)
+    chunk = _chunk(poles, h, powers)
     scan = cw.scan
     for c0 in range(0, n_grid, chunk):
         c1 = min(c0 + chunk, n_grid)
@@ -631,7 +630,7 @@ def _best_point(t0, poles, residues, powers, p, a, b, mode, cw):
     """(largest scan value on [a, b], its index, n_grid, h): the first of equals."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
-    chunk = _chunk(poles, h, n_grid, powers)
+    chunk = _chunk(poles, h, powers)
     best, i_best = -np.inf, 0
     for c0 in range(0, n_grid, chunk):
         c1 = min(c0 + chunk, n_grid)
