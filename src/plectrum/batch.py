@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from . import engine, steppers
+from . import engine
 from .columns import (
     EV_HARVESTED,
     EV_IMPULSE,
@@ -36,6 +36,7 @@ from .linear import System, system
 from .linear import _run as exact_kernel
 from .model import I_LOAD, I_WORK, N_STATE
 from .parameters import P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+from .steppers import TAYLOR
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
 
@@ -90,7 +91,7 @@ def _exact_batch(P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, w_c, w
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, no_t, no_samples,
-                                          events, True, False)
+                                          events, True, False)  # not literals
         _finish_cell(events, n_ev, final, x_max, t_end, per_pass[c], per_cell[c])
 
 
@@ -103,8 +104,9 @@ def _taylor_batch(P, w_d, symmetric, revolutions, opts, per_pass, per_cell):
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
-        status, n_ev, _, _ = engine.run(steppers.TAYLOR, opts, p, np.zeros(N_STATE), 0.0,
-                                        t_end, entries, exits, no_t, no_samples, events, final)
+        status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, np.zeros(N_STATE),
+                                             0.0, t_end, entries, exits, no_t, no_samples,
+                                             events, final)
         if status != engine.STATUS_OK:
             n_ev = events.shape[0] + 1  # flags the cell
         _finish_cell(events, n_ev, final, np.nan, t_end, per_pass[c], per_cell[c])

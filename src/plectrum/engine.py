@@ -56,10 +56,11 @@ from .roots import (
     illinois_update,
     secant_point,
 )
+from .steppers import DP5, TAYLOR
 from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, KERNEL, new_workspace
 
-__all__ = ["MAX_STEPS", "N_CHECK", "STATUS_EVENT_CAPACITY", "STATUS_MESSAGES", "STATUS_OK",
-           "Options", "run"]
+__all__ = ["MAX_STEPS", "N_CHECK", "RUNNERS", "STATUS_EVENT_CAPACITY", "STATUS_MESSAGES",
+           "STATUS_OK", "Options", "run", "run_with"]
 
 STATUS_OK, STATUS_MAX_STEPS, STATUS_EVENT_CAPACITY, STATUS_STEP_TOO_SMALL = range(4)
 STATUS_MESSAGES = ("ok", "maximum number of steps reached", "event log full",
@@ -263,8 +264,8 @@ def _polish_event(stepper, t, s, h, theta, in_contact, p, ws, opts):
     h_ev = theta * h
     n_coef = 0
     for it in range(NEWTON_ITERS):
-        _, n_coef, h_ev, _ = steppers.step(stepper, t, s, h_ev, in_contact, p, ws, opts.rtol,
-                                           opts.atol)
+        _, n_coef, h_ev, _ = steppers.step_call(stepper, t, s, h_ev, in_contact, p, ws,
+                                                opts.rtol, opts.atol)
         if it == NEWTON_ITERS - 1:
             break
         d_ev = indentation(t + h_ev, ws.s_new[IX], p)
@@ -279,20 +280,45 @@ def _polish_event(stepper, t, s, h, theta, in_contact, p, ws, opts):
 
 
 @njit(cache=True)
-def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
+def run_with(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
     """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]] with
-    the stepper number ``stepper`` (:mod:`plectrum.steppers`). Returns (status, n_events,
-    n_steps, n_rejected); the final state is written to s_out, samples beyond the last
-    reached time stay as they were."""
+    the stepper number ``stepper`` (:mod:`plectrum.steppers`), a compile-time constant: jitted
+    callers pass a name imported from it (``from .steppers import TAYLOR``; an attribute
+    read, ``steppers.TAYLOR``, is not a compile-time constant to numba). Returns (status,
+    n_events, n_steps, n_rejected); the final state is written to s_out, samples beyond the
+    last reached time stay as they were."""
     zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
     return _loop(stepper, opts, p, s0.copy(), t0, t_end, entries, exits, t_samples, samples,
                  events, s_out, new_workspace(), zone)
 
 
+@njit(cache=True)
+def _run_dp5(opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
+    return run_with(DP5, opts, p, s0, t0, t_end, entries, exits, t_samples, samples,
+                    events, s_out)
+
+
+@njit(cache=True)
+def _run_taylor(opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
+    return run_with(TAYLOR, opts, p, s0, t0, t_end, entries, exits, t_samples,
+                    samples, events, s_out)
+
+
+# stepper number -> its compiled entry point (one loop per stepper, compiled on first use)
+RUNNERS = {DP5: _run_dp5, TAYLOR: _run_taylor}
+
+
+def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
+    """:func:`run_with` from Python, with the stepper number given at run time (a key of
+    :data:`RUNNERS`): only the loop of that stepper is compiled."""
+    return RUNNERS[stepper](opts, p, s0, t0, t_end, entries, exits, t_samples, samples,
+                            events, s_out)
+
+
 @njit(**KERNEL)
 def _loop(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events, s_out,
           ws, zone):
-    """run()'s loop, on arrays allocated by run() (no reference counts: workspace.KERNEL)."""
+    """run_with()'s loop, on arrays it allocated (no reference counts: workspace.KERNEL)."""
     poly, s_new, flags = ws.poly, ws.s_new, ws.flags
     t = t0
     n_events = n_steps = n_rejected = 0

@@ -339,8 +339,10 @@ def _phase_max_abs_x(p, t0, q, Rz, contact, t1, ws):
 def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean):
     """From rest at t = 0 through the passes to t_end. Returns (n_events, final state,
     max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only, into the
-    two columns of ``samples`` (else it has N_SAMPLE_COLS). Callers pass
-    both flags as plain booleans, so every caller runs the same compiled code (bit for bit)."""
+    two columns of ``samples`` (else it has N_SAMPLE_COLS). Jitted callers pass both flags
+    through ``bool()``: a literal ``True``/``False`` argument makes numba compile a separate
+    specialisation of this kernel and all it calls for each combination (~10 s each), while
+    ``bool(...)`` is a plain boolean, so every caller runs the same compiled code."""
     s_fin = np.empty(N_STATE)
     n_free, n_contact = 0, 1
     for j in range(3):
@@ -357,13 +359,15 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
     """:func:`_run` on the arrays of ``ws`` (no reference counts: workspace.KERNEL); the final
     state into s_fin. Returns (n_events, max |x|)."""
     s, s_tmp = ws.s, ws.s_tmp  # s: state and quadratures at the start of the current phase
+    # the phase kind as a plain boolean (a literal would compile _advance once per value)
+    free, contact = bool(False), bool(True)  # noqa: UP018 - not literals (see _run)
     for j in range(s.shape[0]):
         s[j] = 0.0
     powers3, powers4 = ws.powers[:ws.q_free.shape[0]], ws.powers[:ws.q_contact.shape[0]]
     t0 = 0.0
     q, Rz = ws.q_free, ws.R_free
     _release_phase(sys, s, q, Rz)
-    isamp = 0
+    isamp = int(0)  # noqa: UP018 - not a literal 0: one compiled _advance for every call
     n_ev = 0
     x_max = 0.0 if track_x else np.nan
     for k in range(entries.shape[0]):
@@ -371,42 +375,42 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
         if t_in >= t_end:
             break
         t_out = min(exits[k], t_end)
-        isamp = _advance(p, t0, q, Rz, False, s, t_in, t_samples, isamp, samples, lean, s_tmp,
+        isamp = _advance(p, t0, q, Rz, free, s, t_in, t_samples, isamp, samples, lean, s_tmp,
                          ws)
         n_ev = log_event(events, n_ev, ZONE_ENTRY, t_in, k, s_tmp, 0.0)
         if starts_at_entry(t_in, s_tmp[0], s_tmp[1], p):
             start = t_in
         else:
-            start = _first_switch(t0, q, Rz[0], powers3, p, t_in, t_out, False, ws.cw)
+            start = _first_switch(t0, q, Rz[0], powers3, p, t_in, t_out, free, ws.cw)
         while not math.isnan(start):
             if track_x:
-                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, start, ws))
-            isamp = _advance(p, t0, q, Rz, False, s, start, t_samples, isamp, samples, lean, s,
+                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, free, start, ws))
+            isamp = _advance(p, t0, q, Rz, free, s, start, t_samples, isamp, samples, lean, s,
                              ws)
             n_ev = log_event(events, n_ev, CONTACT_START, start, k, s, 0.0)
             t0 = start
             q, Rz = ws.q_contact, ws.R_contact
             _contact_phase(p, sys, t0, s, q, Rz)
-            end = _first_switch(t0, q, Rz[0], powers4, p, t0, t_out, True, ws.cw)
+            end = _first_switch(t0, q, Rz[0], powers4, p, t0, t_out, contact, ws.cw)
             kind = CONTACT_GEOMETRIC if math.isnan(end) else CONTACT_LOSS
             end = t_out if math.isnan(end) else end
             peak = p[P_KAPPA] * _max_indentation(t0, q, Rz[0], powers4, p, t0, end, ws.cw)
             if track_x:
-                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, True, end, ws))
-            isamp = _advance(p, t0, q, Rz, True, s, end, t_samples, isamp, samples, lean, s, ws)
+                x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, contact, end, ws))
+            isamp = _advance(p, t0, q, Rz, contact, s, end, t_samples, isamp, samples, lean, s, ws)
             n_ev = log_event(events, n_ev, kind, end, k, s, peak)
             t0 = end
             q, Rz = ws.q_free, ws.R_free
             _release_phase(sys, s, q, Rz)
             if kind == CONTACT_GEOMETRIC:
                 break
-            start = _first_switch(t0, q, Rz[0], powers3, p, t0, t_out, False, ws.cw)
-        isamp = _advance(p, t0, q, Rz, False, s, t_out, t_samples, isamp, samples, lean, s_tmp,
+            start = _first_switch(t0, q, Rz[0], powers3, p, t0, t_out, free, ws.cw)
+        isamp = _advance(p, t0, q, Rz, free, s, t_out, t_samples, isamp, samples, lean, s_tmp,
                          ws)
         n_ev = log_event(events, n_ev, ZONE_EXIT, t_out, k, s_tmp, 0.0)
     if track_x:
-        x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, False, t_end, ws))
-    _advance(p, t0, q, Rz, False, s, t_end, t_samples, isamp, samples, lean, s_fin, ws)
+        x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, free, t_end, ws))
+    _advance(p, t0, q, Rz, free, s, t_end, t_samples, isamp, samples, lean, s_fin, ws)
     return n_ev, x_max
 
 
@@ -442,7 +446,7 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
     events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
     n_ev, final, _ = _run(p, sys, entries, exits, t_end, _NO_SAMPLES,
-                          np.zeros((0, N_SAMPLE_COLS)), events, False, False)
+                          np.zeros((0, N_SAMPLE_COLS)), events, bool(False), bool(False))  # noqa: UP018
     out[:] = np.nan
     if n_ev > SWEEP_EVENTS:
         return
@@ -496,7 +500,8 @@ def _series(p, sys, w_d, t, xy):
     entries = np.zeros(1)
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
     events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
-    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, xy, events, False, True)
+    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, xy, events, bool(False),  # noqa: UP018
+                      bool(True))  # noqa: UP018 - plain booleans, see _run
     for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):
         kind = int(events[r, EV_KIND])
         if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
