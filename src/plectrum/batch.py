@@ -3,8 +3,9 @@
 :func:`periodic_batch` runs cells (omega_c, w_d_c) from rest for ``revolutions`` passes,
 exactly as :func:`plectrum.periodic_pluck` does for one (same pass times, same end time, the
 same kernels), and returns per-pass and per-cell summaries, no series. gamma = 0 uses the exact
-method (:mod:`plectrum.linear`), any other gamma the Taylor stepper. Cells run under ``prange``;
-each is computed alone, so results do not depend on the number of threads.
+method (:mod:`plectrum.linear`), any other gamma the Taylor stepper. Cells run on numba's
+threads (:func:`plectrum.workspace.over_cells`); each is computed alone, so results do not
+depend on the number of threads.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from . import engine
 from .columns import (
@@ -37,6 +38,7 @@ from .linear import _run as exact_kernel
 from .model import I_LOAD, I_WORK, N_STATE
 from .parameters import P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
 from .steppers import TAYLOR
+from .workspace import CELLS, over_cells
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
 
@@ -79,34 +81,33 @@ def _cell_passes(p, w_d, symmetric, revolutions):
     return entries, exits, t_end
 
 
-@njit(cache=True, parallel=True)
-def _exact_batch(P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, w_c, w_f, symmetric,
-                 revolutions, per_pass, per_cell):
-    no_t = np.zeros(0)
-    no_samples = np.zeros((0, N_SAMPLE_COLS))
-    for c in prange(P.shape[0]):
+@njit(**CELLS)
+def _exact_cells(start, step, P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, Vf_inv, w_c,
+                 w_f, symmetric, revolutions, per_pass, per_cell):
+    """Cells start, start + step, ... by the exact method (workspace.over_cells)."""
+    for c in range(start, P.shape[0], step):
         k = sys_index[c]
         sys = System(A_c[k], lam[k], Vc[k], Vc_inv[k], mu[k], Vf[k], Vf_inv[k], w_c[k], w_f[k])
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
-        n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, no_t, no_samples,
-                                          events, True, False)  # not literals
+        n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, np.zeros(0),
+                                          np.zeros((0, N_SAMPLE_COLS)), events,
+                                          bool(True), bool(False))  # noqa: UP018 - not literals
         _finish_cell(events, n_ev, final, x_max, t_end, per_pass[c], per_cell[c])
 
 
-@njit(cache=True, parallel=True)
-def _taylor_batch(P, w_d, symmetric, revolutions, opts, per_pass, per_cell):
-    no_t = np.zeros(0)
-    no_samples = np.zeros((0, N_SAMPLE_COLS))
-    for c in prange(P.shape[0]):
+@njit(**CELLS)
+def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, per_pass, per_cell):
+    """Cells start, start + step, ... by the Taylor stepper (workspace.over_cells)."""
+    for c in range(start, P.shape[0], step):
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
-        status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, np.zeros(N_STATE),
-                                             0.0, t_end, entries, exits, no_t, no_samples,
-                                             events, final)
+        status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, np.zeros(N_STATE), 0.0, t_end,
+                                             entries, exits, np.zeros(0),
+                                             np.zeros((0, N_SAMPLE_COLS)), events, final)
         if status != engine.STATUS_OK:
             n_ev = events.shape[0] + 1  # flags the cell
         _finish_cell(events, n_ev, final, np.nan, t_end, per_pass[c], per_cell[c])
@@ -200,10 +201,12 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         pc = np.zeros((sel.size, len(PER_CELL)))
         if use_exact:
             index, stacked = _systems([rows[i] for i in sel])
-            _exact_batch(P[sel], w_d[sel], index, *stacked, symmetric, revolutions, pp, pc)
+            over_cells(_exact_cells, sel.size, P[sel], w_d[sel], index, *stacked, symmetric,
+                       revolutions, pp, pc)
         else:
             opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, engine.MAX_STEPS)
-            _taylor_batch(P[sel], w_d[sel], symmetric, revolutions, opts, pp, pc)
+            over_cells(_taylor_cells, sel.size, P[sel], w_d[sel], symmetric, revolutions,
+                       opts, pp, pc)
         per_pass[sel], per_cell[sel] = pp, pc
     out = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
     out["plucked"] = out["plucked"] == 1.0

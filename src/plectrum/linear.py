@@ -16,8 +16,8 @@ load energy as closed-form integrals, samples by the per-sample recurrence of
 :func:`plectrum.closedform.sample_rows`. It writes the event log and samples of the event
 loop (:mod:`plectrum.columns`), so every driver and table builder reads it alike.
 :func:`sweep` runs many single plucks in one numba call, and :mod:`plectrum.batch` many
-periodic runs (``prange`` over cells; each cell is computed alone, so results do not depend
-on the thread count).
+periodic runs (cells on numba's threads, :func:`plectrum.workspace.over_cells`; each cell is
+computed alone, so results do not depend on the thread count).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from collections import namedtuple
 
 import numpy as np
 import pandas as pd
-from numba import njit, prange
+from numba import njit
 
 from .closedform import (
     SMALL_POLES,
@@ -70,7 +70,7 @@ from .metrics import closed_form_impulse
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, N_STATE
 from .parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, ParameterError
 from .results import Trajectory
-from .workspace import KERNEL
+from .workspace import CELLS, KERNEL, over_cells
 
 __all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_run", "sweep",
            "system"]
@@ -434,7 +434,6 @@ def exact_run(params, entries, exits, t_end, t_samples):
 
 # --- many runs in one call --------------------------------------------------------------------
 
-_NO_SAMPLES = np.zeros(0)
 SWEEP_EVENTS = 256  # event rows per single pluck (a pluck with > ~120 re-contacts is flagged)
 
 
@@ -445,7 +444,9 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     entries = np.zeros(1)
     exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
     events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
-    n_ev, final, _ = _run(p, sys, entries, exits, t_end, _NO_SAMPLES,
+    # fresh arrays and plain booleans: a global array is a readonly type to numba, and either
+    # would compile _run (and all under it) once more
+    n_ev, final, _ = _run(p, sys, entries, exits, t_end, np.zeros(0),
                           np.zeros((0, N_SAMPLE_COLS)), events, bool(False), bool(False))  # noqa: UP018
     out[:] = np.nan
     if n_ev > SWEEP_EVENTS:
@@ -462,10 +463,11 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     out[7] = final[I_LOAD]
 
 
-@njit(cache=True, parallel=True)
-def _sweep(p_base, sys, speeds, overlaps, t_end, out):
+@njit(**CELLS)
+def _sweep(start, step, p_base, sys, speeds, overlaps, t_end, out):
+    """Cells start, start + step, ... of the grid speeds x overlaps (workspace.over_cells)."""
     n_o = overlaps.shape[0]
-    for c in prange(speeds.shape[0] * n_o):
+    for c in range(start, speeds.shape[0] * n_o, step):
         p = p_base.copy()
         p[P_OMEGA] = speeds[c // n_o] / p[P_R]
         _pluck_summary(p, sys, overlaps[c % n_o], t_end, out[c])
@@ -482,8 +484,8 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
     if np.any(~np.isfinite(overlaps)) or np.any(overlaps <= 0) or np.any(overlaps >= base.R):
         raise ParameterError("overlaps", overlaps, f"need 0 < w_d < R = {base.R}")
     out = np.empty((len(speeds) * len(overlaps), len(SUMMARY_COLUMNS)))
-    _sweep(base.replace(phi0=0.0).kernel_array(), system(base), speeds, overlaps,
-           float(t_end), out)
+    over_cells(_sweep, out.shape[0], base.replace(phi0=0.0).kernel_array(), system(base),
+               speeds, overlaps, float(t_end), out)
     if np.isnan(out[:, 0]).any():
         raise RuntimeError(f"a pluck has more than {SWEEP_EVENTS // 2} contact episodes")
     df = pd.DataFrame(out, columns=list(SUMMARY_COLUMNS))

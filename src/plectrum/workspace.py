@@ -11,14 +11,16 @@ try failed).
 from __future__ import annotations
 
 from collections import namedtuple
+from concurrent.futures import ThreadPoolExecutor
 
+import numba
 import numpy as np
 from numba import njit
 
 from .model import N_STATE
 
-__all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "KERNEL", "MAX_POLY",
-           "N_STAGES", "REJECTED", "Workspace", "new_workspace"]
+__all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "CELLS", "KERNEL", "MAX_POLY",
+           "N_STAGES", "REJECTED", "Workspace", "new_workspace", "over_cells"]
 
 # Options of the kernels that allocate nothing: numba's runtime (NRT) off, so no reference
 # counts. Each count is an atomic operation, and in the event loop they were more than half of
@@ -26,6 +28,36 @@ __all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "KERNEL", "MAX
 # allocating wrapper (``engine.run`` -> ``engine._loop``); numba refuses, at compile time, any
 # operation in it that would need the runtime ("NRT required but not enabled").
 KERNEL = {"cache": True, "_nrt": False}
+
+# Options of a kernel over many independent cells (a sweep, a batch of periodic runs): it
+# releases the GIL, and over_cells() runs it on numba's thread count. (A prange kernel did the
+# same, but numba's parallel passes cost ~10 s of compile per kernel.)
+CELLS = {"cache": True, "nogil": True}
+
+
+def over_cells(kernel, n_cells, *args):
+    """Run ``kernel(start, step, *args)``, which computes cells start, start + step, ... of
+    ``n_cells``, on ``numba.get_num_threads()`` threads (NUMBA_NUM_THREADS), thread i taking
+    cells i, i + T, ... (neighbouring cells of a grid cost alike, so the threads stay
+    balanced). Each cell is computed alone, so results do not depend on the thread count."""
+    threads = max(1, min(numba.get_num_threads(), n_cells))
+    if threads == 1:
+        kernel(0, 1, *args)
+        return
+    pool = _pool(threads)
+    for future in [pool.submit(kernel, i, threads, *args) for i in range(threads)]:
+        future.result()  # re-raises a kernel's error
+
+
+_POOLS = {}
+
+
+def _pool(threads):
+    """One pool per thread count, kept for the process (starting threads per call would cost
+    more than a small batch)."""
+    if threads not in _POOLS:
+        _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="plectrum-cells")
+    return _POOLS[threads]
 
 MAX_POLY = 40  # largest number of dense-output coefficients of any stepper
 N_STAGES = 7  # Dormand-Prince stages (the largest stage count of any stepper)
