@@ -37,9 +37,25 @@ if not _os.environ.get("PLECTRUM_NUMBA_CACHE_SET"):  # children inherit the fold
     _os.environ["NUMBA_CACHE_DIR"] = _numba_cache_dir()
     _os.environ["PLECTRUM_NUMBA_CACHE_SET"] = "1"
 
-from .parameters import ParameterError, Parameters, baseline  # noqa: E402 - after the cache
-from .results import PeriodicPluck, SinglePluck  # noqa: E402
-from .simulate import SimulationError, periodic_pluck, single_pluck  # noqa: E402
+from .parameters import ParameterError, Parameters, SimulationError, baseline  # noqa: E402
+
+# The drivers and results load on first use (PEP 562), so `import plectrum` and the command
+# line's --help do not pay for numba and pandas until a simulation runs.
+_LAZY = {"single_pluck": "simulate", "periodic_pluck": "simulate", "SinglePluck": "results",
+         "PeriodicPluck": "results"}
+
+
+def __getattr__(name):
+    import importlib
+
+    if name in _LAZY:
+        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    if not name.startswith("_") and (_Path(__file__).parent / f"{name}.py").exists():
+        return importlib.import_module(f".{name}", __name__)  # plectrum.simulate, ...
+    raise AttributeError(f"module 'plectrum' has no attribute {name!r}")
+
 
 try:
     __version__ = version("plectrum")

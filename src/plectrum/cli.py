@@ -15,9 +15,8 @@ import sys
 import warnings
 from pathlib import Path
 
-from .contact import ZONES
+from .options import DEFAULT_ATOL, DEFAULT_RTOL, METHODS, ZONES
 from .parameters import ParameterError, baseline
-from .simulate import DEFAULT_ATOL, DEFAULT_RTOL, METHODS
 
 __all__ = ["CliError", "DESCRIPTION", "EPILOG", "OPTION_OF", "PLOT_SUFFIXES", "SI_PLOT_COLUMNS",
            "SWEEP_METHODS", "TABLES", "TABLE_SUFFIXES", "build_parser", "check_output", "main",

@@ -1,4 +1,4 @@
-"""The plectrum, its contact zone and the contact law (DESIGN.md, "Contact law").
+"""The plectrum, its contact zone and the contact law (docs/architecture.md, "Contact law").
 
 This module is the only place that knows when contact may start and end:
 
@@ -23,6 +23,7 @@ import math
 import numpy as np
 from numba import njit
 
+from .options import ZONES
 from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
 
 __all__ = [
@@ -32,7 +33,6 @@ __all__ = [
     "starts_at_entry", "zone_half_angle", "zone_passes",
 ]
 
-ZONES = ("rising", "symmetric")
 
 # Event kinds written by the event loop (one integer column of its event log).
 ZONE_ENTRY, ZONE_EXIT, CONTACT_START, CONTACT_LOSS, CONTACT_GEOMETRIC = range(5)

@@ -20,17 +20,15 @@ from .linear import exact_run
 from .mdtm import mdtm_run, mdtm_single_pluck
 from .metrics import rms_from_load_energy, rms_voltage
 from .model import I_LOAD, N_STATE
+from .options import DEFAULT_ATOL, DEFAULT_RTOL, METHODS
 from .parameters import ParameterError, Parameters, SimulationError
 from .results import EPISODE_COLUMNS, PeriodicPluck, SinglePluck, Trajectory, contact_episodes
 
 __all__ = ["DEFAULT_ATOL", "DEFAULT_RTOL", "METHODS", "STEPPERS", "SimulationError",
            "integrate", "periodic_pluck", "pluck_sweep", "single_pluck"]
 
-METHODS = ("rk", "taylor", "mdtm", "exact")  # exact: gamma = 0 only (plectrum.linear)
 # The event-loop methods and their stepper numbers; mdtm and exact have their own drivers.
 STEPPERS = steppers.NAMES
-DEFAULT_RTOL = 1e-10
-DEFAULT_ATOL = 1e-12
 
 
 def _check_method(method: str) -> str:
