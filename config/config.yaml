@@ -86,7 +86,8 @@ claims: config/paper_claims.yaml
 design:              # beyond the paper (issue 13): design maps, load, gamma, sensitivity, optimum
   method: auto       # per-cell method: auto = exact where gamma = 0 (one parallel kernel), taylor elsewhere
   dt_sample: 0.1     # sampling of x for max |x| (parabola-refined; within 1e-5 relative)
-  chunks: 16         # every grid map is split into this many jobs, then gathered
+  chunks: 2          # jobs per grid map, then gathered (same bytes for any count): one per
+                     # local core; on a cluster raise it with a config file (profiles/slurm)
   zones: [rising, symmetric]
   transient: 10      # the pluck pattern is read after the first 10 passes
   map:               # periodic plucking from rest over omega x w_d

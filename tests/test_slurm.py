@@ -9,6 +9,7 @@ then they fail.
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -23,7 +24,13 @@ TARGETS = ["all"]
 # the partition and account of the test cluster (.ci/slurm-up); any other cluster: set these
 PARTITION = os.environ.get("PLECTRUM_SLURM_PARTITION", "debug")
 ACCOUNT = os.environ.get("PLECTRUM_SLURM_ACCOUNT", "plectrum-ci")
-TIMEOUT = 900  # seconds for each run; `timeout -k` then kills what is left
+# The cluster run's time limit follows what the same workflow costs locally, measured beside
+# it: a loaded machine slows both alike, so a fixed limit would turn load into a failure. The
+# cluster run does the local run's work plus SLURM's scheduling and status polling, every
+# job's start-up inside sbatch, and its own cold numba compile (its cache starts empty).
+CLUSTER_FACTOR = 4.0  # cluster limit = CLUSTER_FACTOR x local run + CLUSTER_FLOOR
+CLUSTER_FLOOR = 600.0  # seconds
+LOCAL_LIMIT = 5400.0  # the local run's own limit: CI's whole budget (only a hang reaches it)
 COMPARED = ("results/tables", "results/figures")
 
 
@@ -73,19 +80,25 @@ def _slurm_jobs():
 
 
 def _start(args, env, log):
-    """Snakemake in the background under `timeout -k`, its output into `log`."""
+    """Snakemake in the background (its own process group), its output into `log`."""
     with open(log, "w") as fh:
-        return subprocess.Popen(["timeout", "-k", "30", str(TIMEOUT), _exe("snakemake"), *args],
-                                cwd=ROOT, env=env, stdout=fh, stderr=subprocess.STDOUT,
-                                stdin=subprocess.DEVNULL)
+        return subprocess.Popen([_exe("snakemake"), *args], cwd=ROOT, env=env, stdout=fh,
+                                stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                start_new_session=True)
 
 
-def _finish(proc, log):
+def _finish(proc, log, deadline):
+    """Wait for the run until ``deadline`` (time.monotonic()); past it, interrupt Snakemake
+    (it cancels its SLURM jobs), then kill what is left. Returns (status, log text)."""
     try:
-        proc.wait(timeout=TIMEOUT + 60)
+        proc.wait(timeout=max(deadline - time.monotonic(), 1.0))
     except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait()
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
     return proc.returncode, Path(log).read_text()
 
 
@@ -120,11 +133,17 @@ def runs(tmp_path_factory):
          "--slurm-status-command", "squeue",  # the test cluster has no slurmdbd for sacct
          "--slurm-keep-successful-logs"],
         env, logs / "cluster.txt")
-    status, log = _finish(cluster_run, logs / "cluster.txt")
-    seconds = time.monotonic() - t0
-    local_status, local_log = _finish(local_run, logs / "local.txt")
-    assert status == 0, f"cluster run failed (status {status}, {seconds:.0f} s):\n{log[-4000:]}"
+    local_status, local_log = _finish(local_run, logs / "local.txt", t0 + LOCAL_LIMIT)
+    local_seconds = time.monotonic() - t0
     assert local_status == 0, local_log[-3000:]
+    limit = CLUSTER_FACTOR * local_seconds + CLUSTER_FLOOR
+    status, log = _finish(cluster_run, logs / "cluster.txt", t0 + limit)
+    seconds = time.monotonic() - t0
+    # a slow run says how slow, so a loaded machine's cost shows in the test output
+    print(f"\nSLURM run {seconds:.0f} s, local run {local_seconds:.0f} s (limit {limit:.0f} s)")
+    assert status == 0, (f"cluster run failed (status {status}, {seconds:.0f} s; limit "
+                         f"{limit:.0f} s = {CLUSTER_FACTOR} x the local run's "
+                         f"{local_seconds:.0f} s + {CLUSTER_FLOOR:.0f} s):\n{log[-4000:]}")
     return {"dir": cluster, "log": log, "seconds": seconds, "local": local}
 
 
@@ -200,14 +219,18 @@ def test_the_checks_see_a_job_that_ran_outside_slurm(runs):
     assert _local_rule_jobs(fake) == ["report"]
 
 
-def test_numba_cache_filled_once_by_the_warmup_job(runs):
-    """The warm-up job compiles into the shared cache; no later job compiles again."""
+def test_numba_cache_filled_by_the_warmup_jobs(runs):
+    """The warm-up jobs (one per kernel family) compile into the shared cache; no later job
+    compiles again: every cache file is older than the last warm-up's marker. So the families
+    each rule asks for (warm(...) in the rules) cover what its job calls."""
     work = runs["dir"]
     cache = [p for p in (work / ".numba_cache").rglob("*") if p.is_file()]
-    assert any(p.suffix == ".nbi" for p in cache), "the warm-up job left no numba cache"
-    warmed = (work / "results/.numba_warmup").stat().st_mtime
+    assert any(p.suffix == ".nbi" for p in cache), "the warm-up jobs left no numba cache"
+    markers = list((work / "results/.numba_warmup").iterdir())
+    assert markers, "no warm-up job ran"
+    warmed = max(m.stat().st_mtime for m in markers)
     late = sorted(p.name for p in cache if p.stat().st_mtime > warmed)
-    assert late == [], f"kernels compiled after the warm-up job: {late}"
+    assert late == [], f"kernels compiled after the warm-up jobs: {late}"
 
 
 def test_tables_and_figures_match_a_local_run(runs):

@@ -53,6 +53,32 @@ def test_config_override_is_validated(tmp_path):
     assert "sideways" in out.stdout + out.stderr
 
 
+def _dry_run_jobs(*args, env=None, cwd=ROOT):
+    """(rule names, warm-up families) of the jobs a dry run would run."""
+    import os
+    import re
+
+    exe = shutil.which("snakemake") or str(Path(sys.executable).parent / "snakemake")
+    out = subprocess.run([exe, "-n", *args], cwd=cwd, capture_output=True, text=True,
+                         timeout=600, env=env or dict(os.environ))
+    assert out.returncode == 0, out.stderr[-2000:]
+    rules = set(re.findall(r"^(?:local)?rule (\w+):", out.stdout, re.M))
+    families = set(re.findall(r"wildcards: family=(\w+)", out.stdout))
+    return rules, families
+
+
+@pytest.mark.parametrize(("target", "families"), [
+    ("fig3", {"rk"}), ("fig8", {"rk"}), ("fig2", {"rk", "mdtm", "taylor"}),
+    ("design", {"batch_exact", "batch_taylor", "exact", "sweep_exact", "taylor"})])
+def test_a_target_warms_only_the_kernels_its_jobs_call(target, families, tmp_path):
+    """One warm-up job per kernel family, each a dependency of the rules that call it: a
+    fresh clone's `snakemake fig3` compiles the rk kernels only."""
+    _, warmed = _dry_run_jobs(target, "--directory", str(tmp_path), "--snakefile",
+                              str(ROOT / "Snakefile"), "--configfile",
+                              str(ROOT / "config/config.yaml"))
+    assert warmed == families
+
+
 SERIES_COLUMNS = ["t", "x", "v", "y", "u", "force", "power", "impulse", "harvested_energy"]
 SWEEP_COLUMNS = ["speed", "w_d", "separation_time", "contact_end", "impulse",
                  "max_contact_force", "release_x", "release_v", "rms_voltage",
@@ -274,3 +300,34 @@ def test_zone_override_reaches_the_fig8_caption_and_annotation(edited_run):
     assert any("-w_d" in t for t in texts)  # the zone band's lower boundary is marked
     page = (edited_run / "results/report/index.html").read_text()
     assert caption.strip() in page
+
+
+def _edited_package(tmp_path, module):
+    """A copy of the plectrum package with one module's source changed (a comment), to be
+    imported by the workflow through PYTHONPATH."""
+    import os
+
+    pkg = tmp_path / "pkg"
+    shutil.copytree(ROOT / "src/plectrum", pkg / "plectrum",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    path = pkg / "plectrum" / f"{module}.py"
+    path.write_text(path.read_text() + "\n# restyled\n")
+    return {**os.environ, "PYTHONPATH": str(pkg)}
+
+
+SIMULATIONS = {"fig2_pluck", "pluck_point", "sweep", "periodic", "error_study", "errata",
+               "appendix_b", "design_chunk", "design_studies", "design_sensitivity",
+               "design_optimum", "numba_warmup"}
+
+
+@pytest.mark.parametrize(("module", "reruns_simulations"),
+                         [("design_plots", False), ("design_report", False),
+                          ("plotting", False), ("linear", True)])
+def test_editing_a_presentation_module_reruns_no_simulation(small_run, tmp_path, module,
+                                                            reruns_simulations):
+    """Restyling a figure (or the design report) reruns figure and report jobs only; editing
+    a kernel module (the control) reruns the simulations."""
+    work, common = small_run
+    rules, _ = _dry_run_jobs(*common, env=_edited_package(tmp_path, module))
+    assert rules, "the edit triggered nothing"
+    assert bool(rules & SIMULATIONS) == reruns_simulations, sorted(rules)

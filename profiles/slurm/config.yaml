@@ -34,14 +34,20 @@ show-failed-logs: true
 # The small jobs are grouped (the `group:` of each rule): every job of the group
 # `simulations` (single plucks, periodic runs, error study, errata, parameter tables) goes into
 # one cluster job, the group `summary` (figures, scorecard, report) is one job by itself, and
-# numba_warmup and each sweep are jobs of their own, so the full replication is five cluster
-# jobs: warm-up, then simulations and the two sweeps side by side, then the summary.
+# each numba_warmup job (one per kernel family the run needs) and each sweep are jobs of their
+# own: the warm-ups, then simulations and the two sweeps side by side, then the summary.
 group-components:
   simulations: 100
 
-# The numba cache: numba_warmup compiles every kernel into .numba_cache/ (NUMBA_CACHE_DIR,
-# set in workflow/rules/common.smk and passed to each job, which sbatch --export=ALL does),
-# and every later job only loads it. numba keys its cache by CPU model: on a cluster whose
+# The design maps are split into design.chunks jobs each (2 in config/config.yaml, one per
+# local core); a cluster runs more side by side: add a config file with
+#   design: {chunks: 16}
+# (`--configfile my-cluster.yaml`, merged over config/config.yaml; a number given with
+# --config arrives as a string, which the config schema refuses).
+
+# The numba cache: the numba_warmup jobs (one per kernel family) compile into .numba_cache/
+# (NUMBA_CACHE_DIR, set in workflow/rules/common.smk and passed to each job, which
+# sbatch --export=ALL does), and every later job only loads it. numba keys its cache by CPU model: on a cluster whose
 # nodes differ, either keep to one node type (slurm_extra: "'--constraint=...'" in
 # default-resources) or export NUMBA_CPU_NAME=generic before `snakemake` (a portable cache;
 # the generic code may differ from a local run in the last bits).

@@ -3,7 +3,7 @@ rule error_study:
     resources: **RESOURCES["error_study"]
     group: "simulations"
     input:
-        WARMUP,
+        warm("rk", "taylor", "mdtm"),
     output:
         errors="results/tables/error_study/{case}.parquet",
         horizons="results/tables/error_study/{case}_horizon.csv",

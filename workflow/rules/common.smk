@@ -4,6 +4,7 @@ import importlib.util
 import os
 
 from plectrum.validation import validate_config
+from plectrum.warmup import FAMILIES as WARMUP_FAMILIES
 
 # schema + finite numbers + cross-field and size checks: one error naming the field, no job run
 validate_config(config, os.path.join(os.path.dirname(os.path.abspath(workflow.main_snakefile)),
@@ -18,7 +19,7 @@ CLAIMS = os.path.join(SOURCE, config["claims"])
 CAPTIONS = os.path.join(SOURCE, "workflow", "report")
 
 FIGURES = list(config["figures"])  # the figure registry, config/figures.yaml
-WARMUP = "results/.numba_warmup"
+WARMUP = "results/.numba_warmup"  # one marker per kernel family: results/.numba_warmup/<family>
 LOGS = "results/logs"
 TABLES = "results/tables"
 
@@ -33,6 +34,36 @@ def code_hash(*modules):
     return h.hexdigest()[:16]
 
 
+def warm(*families):
+    """The warm-up markers of the kernel families a rule's job calls (plectrum.warmup): the
+    rule's input, so the job starts once those kernels are in the cache, and a target compiles
+    only the families of its own jobs."""
+    unknown = sorted(set(families) - set(WARMUP_FAMILIES))
+    if unknown:
+        raise ValueError(f"unknown warm-up families {unknown}: one of {list(WARMUP_FAMILIES)}")
+    return [f"{WARMUP}/{f}" for f in families]
+
+
+def map_families(method, gammas, single=False):
+    """The kernel families of plectrum.design.simulate_cells for a map whose cells take the
+    gammas given: gamma = 0 cells in the exact batch kernel (method auto or exact), the rest
+    through periodic_pluck with taylor; ``single``: the one-pluck energy beside it
+    (linear.sweep at gamma = 0, taylor otherwise)."""
+    exact = method in ("auto", "exact")
+    fams = {"batch_exact"} if exact and 0.0 in gammas else set()
+    if not exact or any(g != 0.0 for g in gammas):
+        fams.add("taylor")
+    if single:
+        fams.add("sweep_exact" if 0.0 in gammas else "taylor")
+    return sorted(fams)
+
+
+def grid_gammas(spec):
+    """The gammas of a grid's cells, as far as the families care: a gamma axis may hold both
+    zero and non-zero values."""
+    return [0.0, 1.0] if "gamma" in spec["axes"] else [config["baseline"]["gamma"]]
+
+
 def file_hash(path):
     with open(path, "rb") as fh:
         return hashlib.sha256(fh.read()).hexdigest()[:16]
@@ -40,7 +71,8 @@ def file_hash(path):
 
 # every library module that computes (all but the presentation layer): editing any of them
 # reruns the simulations
-PRESENTATION = {"plotting", "analysis", "report", "scorecard", "cli", "__init__", "__main__"}
+PRESENTATION = {"plotting", "analysis", "report", "scorecard", "cli", "__init__", "__main__",
+                "design_plots", "design_report", "warmup"}
 LIBRARY = os.path.dirname(importlib.util.find_spec("plectrum").origin)
 NUMERICS = code_hash(*sorted(f[:-3] for f in os.listdir(LIBRARY)
                              if f.endswith(".py") and f[:-3] not in PRESENTATION))

@@ -35,11 +35,21 @@ DESIGN_GRID_SPECS = {
 }
 
 
+GAMMA0 = [config["baseline"]["gamma"]]
+DESIGN_STUDY_FAMILIES = {  # plectrum.design's studies (design_studies.py)
+    "si_load_speed": map_families(DESIGN["method"], GAMMA0),
+    "paper_points": map_families(DESIGN["method"], GAMMA0),
+    "gamma_single": ["taylor"],
+}
+
+
 rule design_chunk:
     """One chunk of a grid map: periodic plucking from rest, one row per cell."""
     resources: **RESOURCES["design_chunk"]
     input:
-        WARMUP,
+        lambda w: warm(*map_families(DESIGN_GRID_SPECS[w.study]["method"],
+                                        grid_gammas(DESIGN_GRID_SPECS[w.study]),
+                                        DESIGN_GRID_SPECS[w.study]["single_t_end"] is not None)),
     output:
         f"{DESIGN_DIR}/chunks/{{study}}_{{zone}}/{{chunk}}.parquet",
     log:
@@ -87,7 +97,7 @@ rule design_studies:
     resources: **RESOURCES["design_studies"]
     group: "simulations"
     input:
-        WARMUP,
+        lambda w: warm(*DESIGN_STUDY_FAMILIES[w.study]),
     output:
         f"{DESIGN_DIR}/{{study}}.csv",
     log:
@@ -110,7 +120,7 @@ rule design_sensitivity:
     resources: **RESOURCES["design_sensitivity"]
     group: "simulations"
     input:
-        WARMUP,
+        warm("batch_taylor"),  # the Sobol model: every cell in the batch kernel (method taylor)
     output:
         indices=DESIGN_TABLES["sobol"],
         samples=f"{DESIGN_DIR}/sobol_samples.parquet",
@@ -132,7 +142,7 @@ rule design_optimum:
     resources: **RESOURCES["design_optimum"]
     group: "simulations"
     input:
-        WARMUP,
+        warm(*map_families(DESIGN["method"], GAMMA0), "exact"),
     output:
         optimum=DESIGN_TABLES["optimum"],
         grid=DESIGN_TABLES["optimum_grid"],

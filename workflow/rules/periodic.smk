@@ -3,7 +3,7 @@ rule periodic:
     resources: **RESOURCES["periodic"]
     group: "simulations"
     input:
-        WARMUP,
+        warm("rk"),
     output:
         series="results/tables/periodic/{case}.parquet",
         revolutions="results/tables/periodic/{case}_revolutions.csv",

@@ -23,7 +23,7 @@ rule appendix_b:
     resources: **RESOURCES["appendix_b"]
     group: "simulations"
     input:
-        WARMUP,
+        warm("rk"),
     output:
         series="results/tables/figA1/series.parquet",
         revolutions="results/tables/figA1/revolutions.csv",

@@ -27,7 +27,7 @@ rule errata:
     resources: **RESOURCES["errata"]
     group: "simulations"
     input:
-        WARMUP,
+        warm("rk", "mdtm"),  # E6 (laplace_coefficients): the paper's series
     output:
         **ERRATA,
     log:

@@ -8,8 +8,8 @@
 # Groups (the `group:` on each rule) bundle the small jobs, because a cluster job costs
 # seconds of scheduling and start-up: `simulations` (the single plucks, periodic runs, error
 # study, errata, parameter tables; independent, bundled by the profile's group-components)
-# and `summary` (figures, scorecard, report; one connected piece). numba_warmup and each
-# sweep are jobs of their own (the sweep rule's group `sweeps` is bundled one component per
+# and `summary` (figures, scorecard, report; one connected piece). Each numba_warmup (one per
+# kernel family) and each sweep are jobs of their own (the sweep rule's group `sweeps` is bundled one component per
 # job): the warm-up must finish before anything loads its cache, and a sweep's cost grows with
 # its grid.
 

@@ -1,9 +1,13 @@
+# mdtm outside the box where it is exact (gamma != 0) checks itself against a taylor run
+FIG2_FAMILIES = {"rk": ["rk"], "mdtm": ["mdtm"] + (["taylor"] if config["fig2"]["gamma"] else [])}
+
+
 rule fig2_pluck:
     """Fig. 2: single pluck with w_d = 0.6, gamma = 0.01 by one method (rk or mdtm)."""
     resources: **RESOURCES["fig2_pluck"]
     group: "simulations"
     input:
-        WARMUP,
+        lambda w: warm(*FIG2_FAMILIES[w.method]),
     output:
         "results/tables/fig2/{method}.parquet",
         contact="results/tables/fig2/contact/{method}.parquet",
@@ -30,7 +34,7 @@ rule pluck_point:
     resources: **RESOURCES["pluck_point"]
     group: "simulations"
     input:
-        WARMUP,
+        warm("rk"),
     output:
         "results/tables/{fig}/S{i}.parquet",
         contact="results/tables/{fig}/contact/S{i}.parquet",
@@ -58,7 +62,7 @@ rule sweep:
     """Figs. 3b-c (plucking speed) and 5b-c (overlap length): one row per pluck."""
     resources: **RESOURCES["sweep"]
     input:
-        WARMUP,
+        warm("rk"),
     output:
         "results/tables/{fig}/sweep.csv",
     log:
