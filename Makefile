@@ -23,11 +23,12 @@ test: setup
 replicate: setup
 	$(BIN)/snakemake --cores 2
 
-# bench: its own numba cache (numba cannot always add an overload of engine.run, which takes
-# the stepper functions as arguments, to an index another process wrote: ReferenceError)
+# bench: run-time benchmarks in their own numba cache, then the compile cost of each kernel
+# family into empty caches (benchmarks/compile.py: one fresh process per family)
 bench: setup
 	$(BIN)/pip install --quiet -e ".[bench]"
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/bench_all.py
+	$(BIN)/python benchmarks/compile.py
 
 # ruff, and snakemake's linter with its one piece of advice we decline (per-rule conda
 # environments: every rule runs in the package's own environment, see README "The workflow")
