@@ -45,7 +45,11 @@ def cpu():
     r = resource.getrusage(resource.RUSAGE_SELF)
     return r.ru_utime + r.ru_stime
 c0, w0 = cpu(), time.perf_counter()
-import plectrum.warmup as wu
+import importlib.util
+spec = importlib.util.spec_from_file_location("plectrum_warmup", sys.argv[2])
+wu = importlib.util.module_from_spec(spec)  # this tree's families (public drivers only), so
+spec.loader.exec_module(wu)                 # an older plectrum on PYTHONPATH runs them too
+import plectrum
 c1, w1 = cpu(), time.perf_counter()
 name = sys.argv[1]
 families = list(wu.FAMILIES) if name == "all" else ([] if name == "import" else [name])
@@ -57,12 +61,15 @@ print(json.dumps({"import_cpu_s": c1 - c0, "import_wall_s": w1 - w0,
 """
 
 
-def _child(name, cache_dir):
+def _child(name, cache_dir, src=None):
     env = {k: v for k, v in os.environ.items() if k != "PLECTRUM_NUMBA_CACHE_SET"}
     env["NUMBA_CACHE_DIR"] = cache_dir
     env.setdefault("NUMBA_NUM_THREADS", "2")
-    out = subprocess.run([sys.executable, "-c", CHILD, name], env=env, capture_output=True,
-                         text=True, check=True, cwd=ROOT)
+    if src is not None:
+        env["PYTHONPATH"] = str(src)
+    out = subprocess.run([sys.executable, "-c", CHILD, name,
+                          str(ROOT / "src" / "plectrum" / "warmup.py")], env=env,
+                         capture_output=True, text=True, check=True, cwd=tempfile.gettempdir())
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -76,11 +83,11 @@ def _cpu_name():
     return platform.processor() or platform.machine()
 
 
-def measure(name):
+def measure(name, src=None):
     with tempfile.TemporaryDirectory(prefix="plectrum-compile-") as cache:
         load0 = os.getloadavg()[0]
-        cold = _child(name, cache)
-        warm = _child(name, cache)
+        cold = _child(name, cache, src)
+        warm = _child(name, cache, src)
     return {"entry_point": name, "compile_cpu_s": cold["cpu_s"], "compile_wall_s": cold["wall_s"],
             "load_cpu_s": warm["cpu_s"], "load_wall_s": warm["wall_s"],
             "import_wall_s": warm["import_wall_s"], "loadavg": load0}
@@ -108,7 +115,8 @@ def startup():
         env = {k: v for k, v in os.environ.items() if k != "PLECTRUM_NUMBA_CACHE_SET"}
         env["NUMBA_CACHE_DIR"] = str(Path(tmp) / "numba")
         common = ["--cores", "2", "--directory", str(Path(tmp) / "work"), "--snakefile",
-                  str(ROOT / "Snakefile"), "--quiet"]
+                  str(ROOT / "Snakefile"), "--configfile", str(ROOT / "config/config.yaml"),
+                  "--quiet"]
         load0 = os.getloadavg()[0]
         rows.append({"step": "snakemake fig3 (fresh results and numba cache)",
                      "seconds": _wall([exe["snakemake"], "fig3", *common], env)})
@@ -126,16 +134,26 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "results" / "benchmarks"))
     ap.add_argument("--only", nargs="*", choices=ENTRY_POINTS, default=list(ENTRY_POINTS))
     ap.add_argument("--no-workflow", action="store_true", help="skip the start-up table")
+    ap.add_argument("--against", metavar="SRC",
+                    help="the src/ folder of another plectrum version: each family is also "
+                         "compiled by it, alternating with this tree's, and the table gets "
+                         "its time and the ratio (this / other)")
     args = ap.parse_args(argv)
     import pandas as pd
 
     rows = []
     for name in args.only:
-        rows.append(measure(name))
-        print(f"{name:14s} compile {rows[-1]['compile_cpu_s']:7.1f} s CPU "
-              f"({rows[-1]['compile_wall_s']:6.1f} s wall), warm load "
-              f"{rows[-1]['load_wall_s']:5.2f} s, load avg {rows[-1]['loadavg']:.1f}",
-              flush=True)
+        row = measure(name)
+        if args.against and name != "import":  # alternating: load falls on both alike
+            other = measure(name, args.against)
+            row["other_compile_cpu_s"] = other["compile_cpu_s"]
+            row["ratio"] = row["compile_cpu_s"] / max(other["compile_cpu_s"], 1e-9)
+        rows.append(row)
+        extra = (f", other {row['other_compile_cpu_s']:.1f} s (ratio {row['ratio']:.2f})"
+                 if "ratio" in row else "")
+        print(f"{name:14s} compile {row['compile_cpu_s']:7.1f} s CPU "
+              f"({row['compile_wall_s']:6.1f} s wall), warm load "
+              f"{row['load_wall_s']:5.2f} s, load avg {row['loadavg']:.1f}{extra}", flush=True)
     df = pd.DataFrame(rows)
     print(f"machine: {_cpu_name()}, {os.cpu_count()} cores; numba "
           f"{__import__('numba').__version__}")

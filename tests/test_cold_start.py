@@ -33,7 +33,7 @@ for dotted in sys.argv[1].split(","):
     out[dotted] = [str(s[0]) for s in getattr(importlib.import_module(module), name).signatures]
 print(json.dumps(out))
 """
-WATCHED = [*BIG_KERNELS, "plectrum.engine._loop", "plectrum.rk.dp_prepare",
+WATCHED = [*BIG_KERNELS, "plectrum.engine.run_with", "plectrum.rk.dp_prepare",
            "plectrum.dtm.taylor_prepare"]
 
 
@@ -58,7 +58,7 @@ def test_rk_compiles_no_taylor_stepper(cold):
     Dormand-Prince only; the loop used to dispatch at run time and compiled both."""
     from plectrum import steppers
 
-    assert cold["plectrum.engine._loop"] == [f"Literal[int]({steppers.DP5})"]
+    assert cold["plectrum.engine.run_with"] == [f"Literal[int]({steppers.DP5})"]
     assert len(cold["plectrum.rk.dp_prepare"]) == 1
     assert cold["plectrum.dtm.taylor_prepare"] == []
 
@@ -69,8 +69,8 @@ def test_a_run_time_stepper_number_is_refused_at_compile_time():
     from plectrum import steppers
 
     with pytest.raises(TypeError, match="compile-time constant"):
-        steppers._pair(types.int64)
-    assert steppers._pair(types.IntegerLiteral(steppers.TAYLOR))[1].__name__ == \
+        steppers.pair(types.int64)
+    assert steppers.pair(types.IntegerLiteral(steppers.TAYLOR))[1].__name__ == \
         "taylor_stepper_step"
 
 

@@ -218,7 +218,7 @@ def test_hot_kernels_run_without_numba_runtime():
     from plectrum.workspace import KERNEL
 
     assert KERNEL == {"cache": True, "_nrt": False}
-    kernels = [engine._loop, linear._run_kernel, linear._advance, linear._contact_phase,
+    kernels = [linear._run_kernel, linear._advance, linear._contact_phase,
                linear._release_phase, linear._close_phase, linear._sample_phase,
                closedform._first_switch, closedform._max_indentation, closedform._max_abs,
                closedform._sample_rows, closedform._sample_simple, closedform._sample_small,
@@ -226,6 +226,10 @@ def test_hot_kernels_run_without_numba_runtime():
     wrappers = [engine.run_with, linear._run, closedform.first_switch, closedform.sample_rows,
                 closedform.new_scratch, linear.new_exact_work]
     assert all(k.targetoptions.get("_nrt") is False for k in kernels)
+    # the event loop is an overload compiled per stepper (engine._loop_for), with KERNEL
+    import inspect
+
+    assert "@overload(_loop, prefer_literal=True, jit_options=KERNEL)" in inspect.getsource(engine)
     assert all(w.targetoptions.get("_nrt", True) is not False for w in wrappers)
 
 

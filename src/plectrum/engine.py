@@ -23,6 +23,7 @@ from collections import namedtuple
 
 import numpy as np
 from numba import njit
+from numba.extending import overload
 
 from . import steppers
 from .columns import (
@@ -182,9 +183,9 @@ def _next_boundary(zone, entries, exits, t_end):
 
 
 @njit(cache=True, inline="always")
-def _attempt(stepper, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
-    """Steps from (t, s) towards t_b until one is accepted. Returns (status, h_done, h_next,
-    landing, n_coef, n_accepted, n_rejected)."""
+def _attempt(step, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
+    """Steps from (t, s) towards t_b with the stepper's ``step`` function until one is
+    accepted. Returns (status, h_done, h_next, landing, n_coef, n_accepted, n_rejected)."""
     n_rej = 0
     while True:
         if n_tried + n_rej >= opts.max_steps:
@@ -195,8 +196,8 @@ def _attempt(stepper, t, s, h, t_b, in_contact, p, ws, opts, n_tried):
             h_try = t_b - t
         elif h_try <= MIN_STEP * max(1.0, abs(t)):
             return STATUS_STEP_TOO_SMALL, 0.0, h, False, 0, 0, n_rej
-        err, n_coef, h_done, h_next = steppers.step(stepper, t, s, h_try, in_contact, p, ws,
-                                                    opts.rtol, opts.atol)
+        err, n_coef, h_done, h_next = step(t, s, h_try, in_contact, p, ws, opts.rtol,
+                                           opts.atol)
         if err <= 1.0:
             landing = landing and h_done == h_try
             return STATUS_OK, h_done, max(h_next, h) if landing else h_next, landing, n_coef, \
@@ -315,67 +316,83 @@ def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, eve
                             events, s_out)
 
 
-@njit(**KERNEL)
 def _loop(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events, s_out,
           ws, zone):
-    """run_with()'s loop, on arrays it allocated (no reference counts: workspace.KERNEL)."""
-    poly, s_new, flags = ws.poly, ws.s_new, ws.flags
-    t = t0
-    n_events = n_steps = n_rejected = 0
-    max_force = h = 0.0
-    status = STATUS_OK
-    for j in range(s.shape[0]):  # (a slice assignment would need the runtime)
-        poly[j, 0] = s[j]
-    isamp = _fill_samples(t_samples, 0, t, 0.0, t, poly, 1, False, p, samples)
-    flags[CARRY] = CARRY_NONE
-    while True:
-        n_events, changed = _cross_boundaries(t, s, p, t_end, entries, exits, zone, events,
-                                              n_events, max_force)
-        if changed:
-            flags[CARRY] = CARRY_NONE
-            max_force = 0.0
-        if n_events > events.shape[0]:
-            status = STATUS_EVENT_CAPACITY
-            break
-        if t >= t_end:
-            break
-        in_contact = zone[1] == 1
-        t_b = _next_boundary(zone, entries, exits, t_end)
-        h = steppers.prepare(stepper, t, s, h, in_contact, p, ws, opts.rtol, opts.atol,
-                             t_end - t0)
-        status, h_used, h, landing, n_coef, n_acc, n_rej = _attempt(
-            stepper, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
-        n_steps += n_acc
-        n_rejected += n_rej
-        if status != STATUS_OK:
-            break
-        t_new = t_b if landing else t + h_used
-        switched = False
-        if zone[0]:
-            d_end = indentation(t_new, s_new[IX], p)
-            switched, theta, i_best = _scan_step(poly, n_coef, t, h_used, d_end, in_contact,
-                                                 p, opts.n_check)
-            if in_contact:
-                peak = _peak_delta(poly, n_coef, t, h_used, p, opts.n_check, i_best,
-                                   theta if switched else 1.0)
-                max_force = max(max_force, p[P_KAPPA] * peak)
+    """run_with()'s loop, on arrays it allocated (no reference counts: workspace.KERNEL);
+    jitted code only. Compiled once per stepper: see :func:`_loop_for`."""
+    raise NotImplementedError("engine._loop is callable from jitted code only")
+
+
+@overload(_loop, prefer_literal=True, jit_options=KERNEL)
+def _loop_for(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events,
+              s_out, ws, zone):
+    """The loop for the stepper number ``stepper`` (a numba literal): its ``prepare`` and
+    ``step`` are free variables of the loop, which numba inlines like any ``inline="always"``
+    function (so the per-step path has no call), and a loop holds only its own stepper. (An
+    overload with ``inline="always"`` on the step itself compiled ~6 s slower: numba's typed
+    inlining re-types the whole Taylor step.)"""
+    prepare, step = steppers.pair(stepper)
+
+    def impl(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events,
+             s_out, ws, zone):
+        poly, s_new, flags = ws.poly, ws.s_new, ws.flags
+        t = t0
+        n_events = n_steps = n_rejected = 0
+        max_force = h = 0.0
+        status = STATUS_OK
+        for j in range(s.shape[0]):  # (a slice assignment would need the runtime)
+            poly[j, 0] = s[j]
+        isamp = _fill_samples(t_samples, 0, t, 0.0, t, poly, 1, False, p, samples)
+        flags[CARRY] = CARRY_NONE
+        while True:
+            n_events, changed = _cross_boundaries(t, s, p, t_end, entries, exits, zone, events,
+                                                  n_events, max_force)
+            if changed:
+                flags[CARRY] = CARRY_NONE
+                max_force = 0.0
+            if n_events > events.shape[0]:
+                status = STATUS_EVENT_CAPACITY
+                break
+            if t >= t_end:
+                break
+            in_contact = zone[1] == 1
+            t_b = _next_boundary(zone, entries, exits, t_end)
+            h = prepare(t, s, h, in_contact, p, ws, opts.rtol, opts.atol, t_end - t0)
+            status, h_used, h, landing, n_coef, n_acc, n_rej = _attempt(
+                step, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
+            n_steps += n_acc
+            n_rejected += n_rej
+            if status != STATUS_OK:
+                break
+            t_new = t_b if landing else t + h_used
+            switched = False
+            if zone[0]:
+                d_end = indentation(t_new, s_new[IX], p)
+                switched, theta, i_best = _scan_step(poly, n_coef, t, h_used, d_end, in_contact,
+                                                     p, opts.n_check)
+                if in_contact:
+                    peak = _peak_delta(poly, n_coef, t, h_used, p, opts.n_check, i_best,
+                                       theta if switched else 1.0)
+                    max_force = max(max_force, p[P_KAPPA] * peak)
+                if switched:
+                    h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
+                                                   ws, opts)
+                    t_new = t + h_used
+            isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
+                                  p, samples)
+            t = t_new
+            for j in range(s.shape[0]):
+                s[j] = s_new[j]
+            flags[CARRY] = CARRY_PENDING
             if switched:
-                h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
-                                               ws, opts)
-                t_new = t + h_used
-        isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
-                              p, samples)
-        t = t_new
+                flags[CARRY] = CARRY_NONE
+                kind = CONTACT_LOSS if in_contact else CONTACT_START
+                n_events = log_event(events, n_events, kind, t, zone[2], s,
+                                      max_force if in_contact else 0.0)
+                zone[1] = 0 if in_contact else 1
+                max_force = 0.0
         for j in range(s.shape[0]):
-            s[j] = s_new[j]
-        flags[CARRY] = CARRY_PENDING
-        if switched:
-            flags[CARRY] = CARRY_NONE
-            kind = CONTACT_LOSS if in_contact else CONTACT_START
-            n_events = log_event(events, n_events, kind, t, zone[2], s,
-                                  max_force if in_contact else 0.0)
-            zone[1] = 0 if in_contact else 1
-            max_force = 0.0
-    for j in range(s.shape[0]):
-        s_out[j] = s[j]
-    return status, min(n_events, events.shape[0]), n_steps, n_rejected
+            s_out[j] = s[j]
+        return status, min(n_events, events.shape[0]), n_steps, n_rejected
+
+    return impl

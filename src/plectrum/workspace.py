@@ -25,7 +25,7 @@ __all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "CELLS", "KERN
 # Options of the kernels that allocate nothing: numba's runtime (NRT) off, so no reference
 # counts. Each count is an atomic operation, and in the event loop they were more than half of
 # a Taylor step (docs/architecture.md, "Speed rules"). Such a kernel gets its arrays from an
-# allocating wrapper (``engine.run`` -> ``engine._loop``); numba refuses, at compile time, any
+# allocating wrapper (``engine.run_with`` -> ``engine._loop``); numba refuses, at compile time, any
 # operation in it that would need the runtime ("NRT required but not enabled").
 KERNEL = {"cache": True, "_nrt": False}
 
