@@ -2,7 +2,8 @@
 
 The numba kernels write plain float arrays; these constants name their columns, and the table
 builders turn them into pandas columns of the same names. ``harvested_energy`` is always the
-load energy Q = int (rho/theta_e) y^2 dt (DESIGN.md "Power and energy"), never the stored E.
+load energy Q = int (rho/theta_e) y^2 dt (docs/architecture.md, "Power and energy"), never
+the stored E.
 """
 
 from __future__ import annotations

@@ -1,11 +1,11 @@
 """Beyond the paper: design maps, load and coupling, nonlinearity, sensitivity, best design.
 
 Every study here is a batch of independent periodic-plucking runs ("cells"), and every cell goes
-through ONE function, :func:`simulate_cells`. Today it loops over
-:func:`plectrum.periodic_pluck`; a batch kernel (numba ``prange`` over cells) can replace its
-body without changing anything else, as long as it keeps the contract stated in its docstring.
+through ONE function, :func:`simulate_cells`: gamma = 0 cells run in the exact batch kernel
+(:func:`plectrum.batch.periodic_cells`, cells on numba's threads), the others through
+:func:`plectrum.periodic_pluck`, under the contract stated in its docstring.
 
-Definitions used throughout (DESIGN.md, "Power and energy"): the load power is
+Definitions used throughout (docs/architecture.md, "Power and energy"): the load power is
 P = (rho/theta_e) y^2 and the harvested energy is its time integral. A cell starts with the beam
 at rest at t = 0 and the plectrum at phase phi0; passes are numbered 1, 2, ... as for
 :func:`plectrum.periodic_pluck`, whose default end time (half a period after the last pass's
@@ -311,7 +311,7 @@ def grid_map(base: Parameters, axes: Mapping, revolutions: int = 30, zone: str =
 
 def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising",
               **kw) -> pd.DataFrame:
-    """The pluck map (DESIGN.md "Design maps"): periodic plucking from rest on the grid
+    """The pluck map (docs/architecture.md, "Design maps"): periodic plucking from rest on the grid
     omega x w_d, one row per cell (MAP_COLUMNS), omega outer and w_d inner; a cell equals
     ``periodic_pluck(params.replace(omega=.., w_d=..), revolutions=.., zone=..)``. Keywords as
     for :func:`grid_map` (chunk, n_chunks, method, dt_sample, transient, progress)."""

@@ -1,7 +1,7 @@
 """Figures of the design studies (plectrum.design): tables in, matplotlib figures out.
 
-Power is the dimensionless load power P = (rho/theta_e) y^2 (DESIGN.md); mean power = harvested
-energy / elapsed time.
+Power is the dimensionless load power P = (rho/theta_e) y^2 (docs/architecture.md); mean
+power = harvested energy / elapsed time.
 """
 
 from __future__ import annotations

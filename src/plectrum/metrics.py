@@ -1,4 +1,4 @@
-"""The quantities a harvester is judged by, defined once (DESIGN.md "Power and energy").
+"""The quantities a harvester is judged by, defined once (docs/architecture.md, "Power and energy").
 
 Load power P = (rho/theta_e) y^2 (dimensionless), harvested energy Q = int P dt, the RMS
 voltage over a window from Q (int y^2 dt = (theta_e/rho) dQ), and the plectrum's impulse on a

@@ -8,7 +8,7 @@ State s = (x, v, y, I, W, D, Q):
     Q = int (rho/theta_e) y^2  energy delivered to the load (the harvested energy)
 
 With E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e) the model gives
-dE/dt = f v - eta v^2 - (rho/theta_e) y^2, i.e. E(t) - E(0) = W - D - Q (DESIGN.md).
+dE/dt = f v - eta v^2 - (rho/theta_e) y^2, i.e. E(t) - E(0) = W - D - Q (docs/architecture.md).
 The load power P and the harvested energy Q live in :mod:`plectrum.metrics`.
 """
 

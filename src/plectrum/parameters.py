@@ -99,7 +99,8 @@ class Parameters:
     def with_speed(self, speed: float, vary: str = "omega") -> Parameters:
         """Parameters with plucking speed v_p = R omega = ``speed``.
 
-        ``vary="omega"`` keeps R and sets omega = speed / R (the project default, DESIGN.md);
+        ``vary="omega"`` keeps R and sets omega = speed / R (the project default,
+        docs/architecture.md);
         ``vary="radius"`` keeps omega and sets R = speed / omega.
         """
         speed = float(speed)

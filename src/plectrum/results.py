@@ -143,7 +143,7 @@ class SinglePluck:
         return float(self.episode_columns["start"][0])
 
     def summary(self) -> dict:
-        """The CLI's JSON keys (DESIGN.md)."""
+        """The CLI's JSON keys (docs/architecture.md)."""
         return {
             "separation_time": self.separation_time,
             "contact_end": self.contact_end,

@@ -1,7 +1,8 @@
 """Tables on disk: Parquet for series, CSV for summaries, each with its provenance.
 
-Every table records the parameters and method that produced it (DESIGN.md, "Tables"): in the
-Parquet schema metadata under the key ``plectrum``, and for CSV in a sidecar ``<file>.meta.json``.
+Every table records the parameters and method that produced it (docs/architecture.md, "Tables"):
+in the Parquet schema metadata under the key ``plectrum``, and for CSV in a sidecar
+``<file>.meta.json``.
 """
 
 from __future__ import annotations
