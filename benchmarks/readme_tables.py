@@ -38,8 +38,36 @@ def b1(d, problem):
                         "/ heyoka const", "/ DOP853"])
 
 
+def compile_tables(out):
+    """The compile-cost and start-up tables of benchmarks/compile.py (compile.csv,
+    startup.csv), if it ran."""
+    parts = []
+    if (out / "compile.csv").exists():
+        c = pd.read_csv(out / "compile.csv")
+        c = c[c["entry_point"] != "import"]
+        other = "ratio" in c
+        header = ["family", "compile (CPU)", *(["before", "ratio"] if other else []),
+                  "warm-cache load (wall)"]
+        rows = []
+        for _, r in c.iterrows():
+            before = [f"{r['other_compile_cpu_s']:.1f} s", f"{r['ratio']:.2f}"] if other else []
+            rows.append((r["entry_point"], f"{r['compile_cpu_s']:.1f} s", *before,
+                         f"{r['load_wall_s']:.2f} s"))
+        parts.append(table(rows, header))
+    if (out / "startup.csv").exists():
+        st = pd.read_csv(out / "startup.csv")
+        parts.append(table([(step, f"{sec:.2f} s") for step, sec in
+                            zip(st["step"], st["seconds"], strict=True)], ["step", "wall"]))
+    return "\n\n".join(parts)
+
+
 def main(argv):
     out = Path(argv[0] if argv else "results/benchmarks")
+    if (out / "compile.csv").exists():
+        print("#### compile cost and start-up\n")
+        print(compile_tables(out) + "\n")
+    if not (out / "b1.csv").exists():
+        return
     print("#### targets\n")
     print(targets(out))
     b = pd.read_csv(out / "b1.csv")
