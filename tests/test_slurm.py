@@ -135,6 +135,8 @@ def runs(tmp_path_factory):
         env, logs / "cluster.txt")
     local_status, local_log = _finish(local_run, logs / "local.txt", t0 + LOCAL_LIMIT)
     local_seconds = time.monotonic() - t0
+    if local_status != 0:
+        _finish(cluster_run, logs / "cluster.txt", time.monotonic())  # stop it, then fail
     assert local_status == 0, local_log[-3000:]
     limit = CLUSTER_FACTOR * local_seconds + CLUSTER_FLOOR
     status, log = _finish(cluster_run, logs / "cluster.txt", t0 + limit)
