@@ -110,3 +110,37 @@ def test_cells_vary_any_field_and_mix_methods():
         assert out["harvested_energy"][i] == pytest.approx(run.harvested_energy, rel=1e-12)
     with pytest.raises(plectrum.ParameterError, match="w_d"):
         periodic_cells(base, {"w_d": [1.0, 400.0]})
+
+
+
+def test_a_forked_child_runs_cells_on_a_pool_of_its_own(monkeypatch):
+    """workspace.over_cells keeps a thread pool per process: a child forked after the parent
+    made one (multiprocessing's default start on Linux) inherits the pool object without its
+    threads, so it must make and use its own."""
+    import multiprocessing as mp
+
+    from plectrum import workspace
+
+    monkeypatch.setattr(workspace.numba, "get_num_threads", lambda: 2)  # a pool, on any host
+    out = np.zeros(8)
+    workspace.over_cells(_fill_cells, out.size, out)  # the parent's pool
+    with mp.get_context("fork").Pool(1) as pool:
+        child, own_pool = pool.apply_async(_cells_in_child, ()).get(timeout=600)  # hang guard
+    np.testing.assert_array_equal(child, np.arange(8.0))
+    np.testing.assert_array_equal(out, np.arange(8.0))
+    assert own_pool
+
+
+def _fill_cells(start, step, out):
+    for c in range(start, out.size, step):
+        out[c] = c
+
+
+def _cells_in_child():
+    import os
+
+    from plectrum import workspace
+
+    out = np.zeros(8)
+    workspace.over_cells(_fill_cells, out.size, out)
+    return out, any(key[0] == os.getpid() for key in workspace._POOLS)

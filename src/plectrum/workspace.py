@@ -10,6 +10,7 @@ try failed).
 
 from __future__ import annotations
 
+import os
 from collections import namedtuple
 from concurrent.futures import ThreadPoolExecutor
 
@@ -54,10 +55,13 @@ _POOLS = {}
 
 def _pool(threads):
     """One pool per thread count, kept for the process (starting threads per call would cost
-    more than a small batch)."""
-    if threads not in _POOLS:
-        _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="plectrum-cells")
-    return _POOLS[threads]
+    more than a small batch). Keyed by the process id too: a child forked after a pool was
+    made (multiprocessing's default on Linux) inherits the pool object but none of its
+    threads, so it makes its own."""
+    key = (os.getpid(), threads)
+    if key not in _POOLS:
+        _POOLS[key] = ThreadPoolExecutor(threads, thread_name_prefix="plectrum-cells")
+    return _POOLS[key]
 
 MAX_POLY = 40  # largest number of dense-output coefficients of any stepper
 N_STAGES = 7  # Dormand-Prince stages (the largest stage count of any stepper)
