@@ -27,7 +27,7 @@ rule all:
     input:
         expand("results/figures/{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
         PARAMETER_TABLES,
-        "results/report/index.html",
+        REPORT_PAGE,
         rules.design.input,
 
 
@@ -38,3 +38,9 @@ for _fig in FIGURES:
             _fig
         input:
             expand("results/figures/{fig}.{ext}", fig=[_fig], ext=["png", "pdf"]),
+
+
+onsuccess:
+    # a run that (re)built the report says where it is (relative to --directory)
+    if os.path.exists(REPORT_PAGE) and os.path.getmtime(REPORT_PAGE) >= RUN_STARTED:
+        print(f"plectrum: the report is at {os.path.abspath(REPORT_PAGE)}")

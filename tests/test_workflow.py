@@ -96,6 +96,9 @@ def small_run(tmp_path_factory):
               "--configfile", str(ROOT / ".test/config.yaml")]
     out = _snakemake("--cores", "2", *common)
     assert out.returncode == 0, out.stderr[-3000:]
+    # the run ends by saying where the report it built is
+    assert f"plectrum: the report is at {work / 'results/report/index.html'}" in \
+        out.stdout + out.stderr
     return work, common
 
 
@@ -140,6 +143,7 @@ def test_rerun_does_nothing_and_report_builds(small_run):
     out = _snakemake("-n", *common)
     assert out.returncode == 0
     assert "Nothing to be done" in out.stdout + out.stderr
+    assert "the report is at" not in out.stdout + out.stderr  # nothing built, nothing said
     out = _snakemake(*common, "--report", str(work / "report.html"))
     assert out.returncode == 0, out.stderr[-2000:]
     html = (work / "report.html").read_text()

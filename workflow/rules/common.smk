@@ -2,6 +2,7 @@
 import hashlib
 import importlib.util
 import os
+import time
 
 from plectrum.validation import validate_config
 from plectrum.warmup import FAMILIES as WARMUP_FAMILIES
@@ -21,6 +22,8 @@ CAPTIONS = os.path.join(SOURCE, "workflow", "report")
 FIGURES = list(config["figures"])  # the figure registry, config/figures.yaml
 WARMUP = "results/.numba_warmup"  # one marker per kernel family: results/.numba_warmup/<family>
 LOGS = "results/logs"
+REPORT_PAGE = "results/report/index.html"
+RUN_STARTED = time.time()  # onsuccess (Snakefile) names the report if this run built it
 TABLES = "results/tables"
 
 

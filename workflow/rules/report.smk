@@ -79,7 +79,7 @@ rule report:
         parameters=PARAMETER_TABLES,
         design=DESIGN_SECTION,  # "Beyond the paper" (design.smk)
     output:
-        page="results/report/index.html",
+        page=REPORT_PAGE,
         # wall times apart from the page, so two runs' pages compare byte for byte
         timings="results/report/timings.html",
     log:

@@ -9,9 +9,9 @@
 # seconds of scheduling and start-up: `simulations` (the single plucks, periodic runs, error
 # study, errata, parameter tables; independent, bundled by the profile's group-components)
 # and `summary` (figures, scorecard, report; one connected piece). Each numba_warmup (one per
-# kernel family) and each sweep are jobs of their own (the sweep rule's group `sweeps` is bundled one component per
-# job): the warm-up must finish before anything loads its cache, and a sweep's cost grows with
-# its grid.
+# kernel family) and each sweep are jobs of their own (the sweep rule's group `sweeps` is
+# bundled one component per job): a warm-up must finish before anything loads its cache, and
+# a sweep's cost grows with its grid.
 
 
 def _scaled(runtime, mem_mb, cpus=1):
