@@ -31,7 +31,7 @@ bench: setup
 	$(BIN)/python benchmarks/compile.py
 
 # ruff, and snakemake's linter with its one piece of advice we decline (per-rule conda
-# environments: every rule runs in the package's own environment, see README "The workflow")
+# environments: every rule runs in the package's own environment, see docs/workflow.md)
 lint: setup
 	$(BIN)/ruff check .
 	@! $(BIN)/snakemake --lint 2>&1 | grep '^ *\* ' | grep -v 'Specify a conda environment'

@@ -1,4 +1,4 @@
-"""Markdown tables for the README "Benchmarks" section from the CSVs of bench_all.py.
+"""Markdown tables for docs/benchmarks.md from the CSVs of bench_all.py.
 
     python benchmarks/readme_tables.py [results/benchmarks]
 """

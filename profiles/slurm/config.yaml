@@ -1,4 +1,4 @@
-# Running the workflow on a SLURM cluster (README "Running on a cluster"):
+# Running the workflow on a SLURM cluster (docs/cluster.md):
 #   pip install -e ".[workflow]"        # includes snakemake-executor-plugin-slurm
 #   snakemake --profile profiles/slurm   # on the login node, from the checkout
 # Snakemake stays on the login node and submits one sbatch job per rule job or group job;
