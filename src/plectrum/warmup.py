@@ -15,6 +15,7 @@ from __future__ import annotations
 import sys
 import time
 import warnings
+from functools import partial
 
 __all__ = ["FAMILIES", "warm"]
 
@@ -30,14 +31,6 @@ def _single(method, gammas):
         plectrum.periodic_pluck(b, omega=0.17, revolutions=1, method=method)
 
 
-def _rk():
-    _single("rk", (0.0, 0.01))
-
-
-def _taylor():
-    _single("taylor", (0.0, 0.01))
-
-
 def _exact():
     import numpy as np
 
@@ -46,10 +39,6 @@ def _exact():
 
     _single("exact", (0.0,))
     linear.ExactPluck(plectrum.baseline()).series(24.0, 3.0, np.linspace(0.0, 5.0, 11))
-
-
-def _mdtm():
-    _single("mdtm", (0.0,))  # at gamma > 0 mdtm also runs a taylor reference: family taylor
 
 
 def _sweep_exact():
@@ -70,13 +59,14 @@ def _batch(gamma):
 
 # family -> what compiles it; the names are the workflow's warm-up targets
 FAMILIES = {
-    "rk": _rk,
-    "taylor": _taylor,
+    "rk": partial(_single, "rk", (0.0, 0.01)),
+    "taylor": partial(_single, "taylor", (0.0, 0.01)),
     "exact": _exact,
-    "mdtm": _mdtm,
+    # at gamma > 0 mdtm also runs a taylor reference: a rule using it asks for taylor too
+    "mdtm": partial(_single, "mdtm", (0.0,)),
     "sweep_exact": _sweep_exact,
-    "batch_exact": lambda: _batch(0.0),
-    "batch_taylor": lambda: _batch(0.01),
+    "batch_exact": partial(_batch, 0.0),
+    "batch_taylor": partial(_batch, 0.01),
 }
 
 
