@@ -1,8 +1,8 @@
 """Every invalid workflow config is refused before any job, naming the field (issue 15).
 
 Mutations are generated from the current config/config.yaml (seeded, deterministic) and run
-in one process through plectrum.validation.validate_config, the function the workflow's
-common.smk calls; a few real ``snakemake -n`` runs show the same refusal from the command
+in one process through validate_config of workflow/config_check.py, the function the
+workflow's common.smk calls; a few real ``snakemake -n`` runs show the same refusal from the command
 line, before any job and without a traceback.
 """
 
@@ -17,9 +17,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from plectrum.validation import ConfigError, validate_config
-
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "workflow"))
+from config_check import ConfigError, validate_config  # noqa: E402 - the workflow's own module
+
 SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text())
 SEED = 20230613

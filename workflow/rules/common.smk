@@ -4,12 +4,17 @@ import importlib.util
 import os
 import time
 
-from plectrum.validation import validate_config
+import sys
+
 from plectrum.warmup import FAMILIES as WARMUP_FAMILIES
 
 # schema + finite numbers + cross-field and size checks: one error naming the field, no job run
-validate_config(config, os.path.join(os.path.dirname(os.path.abspath(workflow.main_snakefile)),
-                                     "workflow", "schemas", "config.schema.yaml"))
+# (workflow/config_check.py: the config's check lives beside the workflow it describes)
+_WORKFLOW_DIR = os.path.join(os.path.dirname(os.path.abspath(workflow.main_snakefile)), "workflow")
+sys.path.insert(0, _WORKFLOW_DIR)
+from config_check import validate_config  # noqa: E402
+
+validate_config(config, os.path.join(_WORKFLOW_DIR, "schemas", "config.schema.yaml"))
 
 # One numba cache per checkout: importing plectrum above set NUMBA_CACHE_DIR (a folder keyed
 # by the library's source hash) and every job inherits it; the warm-up job fills it first.

@@ -1,6 +1,6 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >-
-  plectrum replication config. Applied by plectrum.validation.validate_config (called from
+  plectrum replication config. Applied by validate_config in workflow/config_check.py (called from
   workflow/rules/common.smk), which also refuses NaN and inf anywhere, reads "integer" as a
   YAML integer (1e300 is not one), and checks what a schema cannot: indices into scenario
   lists, RMS windows inside the simulated span, w_d < R, run sizes. Every object forbids
@@ -306,9 +306,9 @@ properties:
             type: object
             additionalProperties: false
             properties:
-              max_force: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+              max_contact_force: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
               max_displacement: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
-            required: [max_force, max_displacement]
+            required: [max_contact_force, max_displacement]
           revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
           seed: {type: integer, minimum: 0, maximum: 4294967295}
           popsize: {type: integer, minimum: 1, maximum: 1000}
