@@ -51,7 +51,7 @@ design:
              rho: [1.0, 20.0], theta_e: [0.01, 0.1], gamma: [0.0, 0.1]}
   optimum:
     bounds: {omega: [0.05, 0.2], w_d: [1.0, 5.0], rho: [1.0, 10.0]}
-    limits: {max_force: 600.0, max_displacement: 40.0}
+    limits: {max_contact_force: 600.0, max_displacement: 40.0}
     revolutions: 4
     seed: 1
     popsize: 3

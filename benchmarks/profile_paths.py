@@ -3,9 +3,9 @@
     python benchmarks/profile_paths.py
 
 Reaches into library kernels (``linear._series``, ``linear._pluck_summary``,
-``linear._run`` with its track_x/lean flags, ``dtm.taylor_stepper_step``, ``dtm.taylor_poly``,
-``dtm.dtm_series``) to split the public calls of bench_all.py into their parts; a library
-refactor may rename them (update here).
+``linear.exact_kernel`` with its track_x/lean flags, ``dtm.taylor_stepper_step``,
+``dtm.taylor_poly``, ``dtm.dtm_series``) to split the public calls of bench_all.py into their
+parts; a library refactor may rename them (update here).
 """
 
 from __future__ import annotations
@@ -93,7 +93,7 @@ def exact_paths():
     en, ex = zone_passes(q, "rising", 0.0, 30)
     te = ex[-1] + 0.5 * q.period
     ev = np.zeros((16 * 31, N_EVENT_COLS))
-    k = cpu(lambda: linear._run(q.kernel_array(), sys_, en, ex, te, np.zeros(0),
+    k = cpu(lambda: linear.exact_kernel(q.kernel_array(), sys_, en, ex, te, np.zeros(0),
                                 np.zeros((0, N_SAMPLE_COLS)), ev, True, True), 51)
     print("exact periodic 30 rev: _run kernel", us(k), f"({us(k / 30)} per pass)",
           "| periodic_batch 1 cell", us(cpu(lambda: plectrum.batch.periodic_batch(

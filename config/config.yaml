@@ -130,7 +130,7 @@ design:              # beyond the paper (issue 13): design maps, load, gamma, se
   optimum:           # maximise mean power over (omega, w_d, rho) under the limits
     bounds: {omega: [0.005, 0.3], w_d: [0.1, 8.0], rho: [0.5, 20.0]}
     limits:          # dimensionless: force in units of the modal stiffness x W, x in W
-      max_force: 600.0
+      max_contact_force: 600.0
       max_displacement: 40.0
     revolutions: 30
     seed: 1

@@ -28,13 +28,13 @@ figures:
   fig7:
     plot: periodic
     tables: {series: {pattern: "periodic/{key}.parquet", keys: fig7},
-             revolutions: {pattern: "periodic/{key}_revolutions.csv", keys: fig7}}
+             passes: {pattern: "periodic/{key}_passes.csv", keys: fig7}}
   fig8:
     plot: periodic
-    tables: {series: [periodic/fig8.parquet], revolutions: [periodic/fig8_revolutions.csv]}
+    tables: {series: [periodic/fig8.parquet], passes: [periodic/fig8_passes.csv]}
   figA1:
     plot: appendix_b
-    tables: {series: figA1/series.parquet, revolutions: figA1/revolutions.csv}
+    tables: {series: figA1/series.parquet, passes: figA1/passes.csv}
   mdtm_error:
     plot: error_study
     tables: {errors: {pattern: "error_study/{key}.parquet", keys: error_study.cases},

@@ -19,11 +19,11 @@ scenarios:   # the selectors used below (YAML anchors)
   fig5_S3: &fig5_S3 {in: "fig5/S*.parquet", speed: 30.0, w_d: 2.0}
   speed_sweep: &speed_sweep {in: "fig3/sweep.csv", axis: speed, w_d: 3.0}
   overlap_sweep: &overlap_sweep {in: "fig5/sweep.csv", axis: w_d, speed: 30.0}
-  fig7a: &fig7a {in: "periodic/*_revolutions.csv", omega: 0.01, revolutions: {min: 2}}
-  fig7b: &fig7b {in: "periodic/*_revolutions.csv", omega: 0.05, revolutions: {min: 3}}
+  fig7a: &fig7a {in: "periodic/*_passes.csv", omega: 0.01, revolutions: {min: 2}}
+  fig7b: &fig7b {in: "periodic/*_passes.csv", omega: 0.05, revolutions: {min: 3}}
   fig7a_series: &fig7a_series {in: "periodic/*.parquet", omega: 0.01}
   fig7b_series: &fig7b_series {in: "periodic/*.parquet", omega: 0.05}
-  fig8: &fig8 {in: "periodic/*_revolutions.csv", omega: 0.17, revolutions: 5}
+  fig8: &fig8 {in: "periodic/*_passes.csv", omega: 0.17, revolutions: 5}
   fig2_mdtm: &fig2_mdtm {in: "fig2/*.parquet", method: mdtm, gamma: 0.01, w_d: 0.6, speed: 30.0}
   fig2_rk: &fig2_rk {in: "fig2/*.parquet", method: rk, gamma: 0.01, w_d: 0.6, speed: 30.0}
   rms_window: &rms_window errata/rms_window.csv
@@ -152,13 +152,13 @@ claims:
     where: Fig. 7b / sec. 4.2
     claim: plucking period T = 125.7
     paper: 125.7
-    measure: {name: period, table: {in: "periodic/*_revolutions.csv", omega: 0.05, revolutions: {min: 2}}}
+    measure: {name: period, table: {in: "periodic/*_passes.csv", omega: 0.05, revolutions: {min: 2}}}
     tolerance: {abs: 0.05}
   - id: fig8_inverse_ratio
     where: Fig. 8 / eq. (26)
     claim: the inverse frequency ratio omega_n/omega is 5.88
     paper: 5.88
-    measure: {name: inverse_omega, table: {in: "periodic/*_revolutions.csv", omega: 0.17}}
+    measure: {name: inverse_omega, table: {in: "periodic/*_passes.csv", omega: 0.17}}
     tolerance: {abs: 0.005}
   - id: fig7a_cycles_repeat
     where: Fig. 7a / sec. 4.2
@@ -174,7 +174,7 @@ claims:
     where: Fig. 7b / sec. 4.2
     claim: the plectrum fails to pluck in the second cycle
     expect: true
-    measure: {name: revolution_missed, table: {in: "periodic/*_revolutions.csv", omega: 0.05, revolutions: {min: 2}}, revolution: 2}
+    measure: {name: pass_missed, table: {in: "periodic/*_passes.csv", omega: 0.05, revolutions: {min: 2}}, number: 2}
   - id: fig7b_rms_exceeds_7a
     where: Fig. 7 / sec. 4.2
     claim: the RMS output voltage of Fig. 7b exceeds that of Fig. 7a

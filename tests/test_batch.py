@@ -5,6 +5,7 @@ import pytest
 
 import plectrum
 from plectrum.batch import periodic_batch
+from plectrum.model import I_WORK
 
 
 @pytest.mark.parametrize("zone", ["rising", "symmetric"])
@@ -17,12 +18,18 @@ def test_exact_batch_equals_periodic_pluck(zone):
     assert batch["ok"].all()
     for i, om in enumerate(omegas):
         run = plectrum.periodic_pluck(base, om, 5, zone=zone, method="exact")
-        rev = run.revolutions
-        np.testing.assert_array_equal(batch["plucked"][i], rev["plucked"].to_numpy())
-        np.testing.assert_allclose(batch["impulse"][i], rev["impulse"].to_numpy(), rtol=1e-14)
-        np.testing.assert_allclose(batch["max_force"][i], rev["max_force"].to_numpy(), rtol=1e-14)
-        np.testing.assert_allclose(batch["pass_harvested_energy"][i],
-                                   rev["harvested_energy"].to_numpy(), rtol=1e-13, atol=1e-13)
+        rev = run.passes
+        np.testing.assert_array_equal(batch["passes"]["plucked"][i], rev["plucked"].to_numpy())
+        np.testing.assert_allclose(batch["passes"]["impulse"][i], rev["impulse"].to_numpy(),
+                                   rtol=1e-14)
+        np.testing.assert_allclose(batch["passes"]["max_contact_force"][i],
+                                   rev["max_contact_force"].to_numpy(), rtol=1e-14)
+        np.testing.assert_allclose(batch["passes"]["pass_harvested_energy"][i],
+                                   rev["pass_harvested_energy"].to_numpy(), rtol=1e-13,
+                                   atol=1e-13)
+        np.testing.assert_allclose(batch["plectrum_work"][i], rev["plectrum_work"].sum()
+                                   + run.trajectory.final_state[I_WORK]
+                                   - rev["beam_work"].sum(), rtol=1e-13)
         assert batch["harvested_energy"][i] == pytest.approx(run.harvested_energy, rel=1e-14)
         assert batch["t_end"][i] == run.stats["t_end"]
         # max |x| by closed-form search >= every sample, and within the sampling error of a
@@ -40,7 +47,11 @@ def test_batch_is_independent_of_cell_order_and_count():
     for i in range(4):
         one = periodic_batch(base, om[i:i + 1], wd[i:i + 1], 6)
         for key, arr in one.items():
-            np.testing.assert_array_equal(arr[0], all_cells[key][i])
+            if key == "passes":
+                for name, a in arr.items():
+                    np.testing.assert_array_equal(a[0], all_cells["passes"][name][i])
+            else:
+                np.testing.assert_array_equal(arr[0], all_cells[key][i])
 
 
 def test_taylor_batch_matches_periodic_pluck():
@@ -48,8 +59,8 @@ def test_taylor_batch_matches_periodic_pluck():
     batch = periodic_batch(base, [0.05, 0.17], 3.0, 5)
     for i, om in enumerate([0.05, 0.17]):
         run = plectrum.periodic_pluck(base, om, 5, method="taylor")
-        np.testing.assert_array_equal(batch["plucked"][i], run.revolutions["plucked"])
-        np.testing.assert_allclose(batch["impulse"][i], run.revolutions["impulse"],
+        np.testing.assert_array_equal(batch["passes"]["plucked"][i], run.passes["plucked"])
+        np.testing.assert_allclose(batch["passes"]["impulse"][i], run.passes["impulse"],
                                    rtol=1e-12, atol=1e-12)
         assert np.isnan(batch["max_displacement"][i])
 
@@ -63,8 +74,8 @@ def test_six_episode_recontact_through_all_four_methods():
     assert len(ref) == 6
     for m, r in runs.items():
         assert len(r.episodes) == 6, m
-        np.testing.assert_allclose(r.episodes["start"], ref["start"], atol=5e-9, err_msg=m)
-        np.testing.assert_allclose(r.episodes["end"], ref["end"], atol=5e-9, err_msg=m)
+        for col in ("contact_start", "separation_time"):
+            np.testing.assert_allclose(r.episodes[col], ref[col], atol=5e-9, err_msg=m)
         # mdtm chains six Pade closed forms: 1e-6 relative, as in the periodic oracle cases
         np.testing.assert_allclose(r.episodes["impulse"], ref["impulse"], rtol=1e-6, err_msg=m)
 
@@ -105,8 +116,8 @@ def test_cells_vary_any_field_and_mix_methods():
     for i in range(3):
         p = base.replace(**{k: v[i] for k, v in cells.items()})
         run = plectrum.periodic_pluck(p, revolutions=4, method=out["method"][i])
-        np.testing.assert_array_equal(out["plucked"][i], run.revolutions["plucked"])
-        np.testing.assert_allclose(out["impulse"][i], run.revolutions["impulse"], rtol=1e-12)
+        np.testing.assert_array_equal(out["passes"]["plucked"][i], run.passes["plucked"])
+        np.testing.assert_allclose(out["passes"]["impulse"][i], run.passes["impulse"], rtol=1e-12)
         assert out["harvested_energy"][i] == pytest.approx(run.harvested_energy, rel=1e-12)
     with pytest.raises(plectrum.ParameterError, match="w_d"):
         periodic_cells(base, {"w_d": [1.0, 400.0]})

@@ -7,7 +7,7 @@ from plectrum import plotting, report
 
 
 def _revs(plucked):
-    return pd.DataFrame({"revolution": range(1, len(plucked) + 1), "plucked": plucked})
+    return pd.DataFrame({"pass": range(1, len(plucked) + 1), "plucked": plucked})
 
 
 @pytest.mark.parametrize(("plucked", "words"), [

@@ -351,7 +351,7 @@ def test_cli_keeps_the_design_contract(capsys, tmp_path):
     code, out, _ = run(capsys, "periodic", "--omega", 0.17, "--revolutions", 3, "--json",
                        "--out", path)
     data = json.loads(out)
-    assert data["revolutions"] == 3 and len(data["impulses"]) == len(data["plucked_revolutions"])
+    assert data["passes"] == 3 and len(data["impulses"]) == len(data["plucked_passes"])
     df, meta = read_table(path)
     assert list(df.columns) == ["t", "x", "v", "y", "u", "force", "power", "impulse",
                                 "harvested_energy"]
@@ -359,8 +359,10 @@ def test_cli_keeps_the_design_contract(capsys, tmp_path):
     code, out, _ = run(capsys, "periodic", "--omega", 0.17, "--revolutions", 3, "--zone",
                        "rising", "--phase", 0, "--overlap", 3, "--radius", 300, "--gamma", 0,
                        "--json")
-    assert set(json.loads(out)) == {"plucked_revolutions", "impulses", "rms_voltage",
-                                    "harvested_energy", "revolutions"}
+    # plucked_revolutions and revolutions: the former names, kept for one release
+    assert set(json.loads(out)) == {"plucked_passes", "impulses", "rms_voltage",
+                                    "harvested_energy", "passes", "plucked_revolutions",
+                                    "revolutions"}
 
 
 def test_unwritable_directory_is_refused(capsys, tmp_path):

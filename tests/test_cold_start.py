@@ -11,9 +11,9 @@ import pytest
 from plectrum import warmup
 
 # the kernels whose compile dominated a first call: one compiled version each (per stepper)
-BIG_KERNELS = ["plectrum.linear._run", "plectrum.linear._run_kernel", "plectrum.linear._advance",
-               "plectrum.linear._sample_phase", "plectrum.linear._close_phase",
-               "plectrum.linear._phase_max_abs_x"]
+BIG_KERNELS = ["plectrum.linear.exact_kernel", "plectrum.linear._run_kernel",
+               "plectrum.linear._advance", "plectrum.linear._sample_phase",
+               "plectrum.linear._close_phase", "plectrum.linear._phase_max_abs_x"]
 
 
 # One fresh process with an empty numba cache compiles these families (~70 s CPU; a warm

@@ -19,11 +19,11 @@ def test_single_pluck_invariants(speed, w_d, gamma):
                                 atol=1e-11)
     eps = res.episodes
     # episodes are ordered, disjoint, inside the zone; only the last may end geometrically
-    assert eps["start"].iloc[0] == 0.0
-    assert np.all(eps["end"].to_numpy() > eps["start"].to_numpy())
-    assert np.all(eps["start"].to_numpy()[1:] > eps["end"].to_numpy()[:-1])
+    assert eps["contact_start"].iloc[0] == 0.0
+    assert np.all(eps["separation_time"].to_numpy() > eps["contact_start"].to_numpy())
+    assert np.all(eps["contact_start"].to_numpy()[1:] > eps["separation_time"].to_numpy()[:-1])
     assert res.separation_time <= t_geo + 1e-12
-    assert all(e == "loss" for e in eps["ending"].iloc[:-1])
+    assert all(e == "loss" for e in eps["contact_end"].iloc[:-1])
     assert (res.contact_end == "geometric") == (abs(res.separation_time - t_geo) < 1e-12)
     # the force is kappa*delta >= 0 in contact and zero outside, the impulse positive
     s = res.series
@@ -40,14 +40,15 @@ def test_two_crossings_in_one_step_are_not_missed():
     tight = plectrum.single_pluck(base, speed=0.5, t_end=10.0, rtol=1e-12, atol=1e-14)
     assert len(tight.episodes) == 6
     assert len(loose.episodes) == len(tight.episodes)
-    np.testing.assert_allclose(loose.episodes["start"], tight.episodes["start"], atol=1e-2)
+    np.testing.assert_allclose(loose.episodes["contact_start"], tight.episodes["contact_start"],
+                               atol=1e-2)
 
 
 def test_pass_entering_above_the_beam_does_not_pluck():
     """Rising zone: a beam tip below u = 0 at the zone entry has delta > 0 there; no upward
     crossing follows while it moves down, so the pass does not pluck (Fig. 7b, second cycle)."""
     res = plectrum.periodic_pluck(plectrum.baseline(), omega=0.05, revolutions=2)
-    rev = res.revolutions
+    rev = res.passes
     assert list(rev["plucked"]) == [True, False]
     entry = rev["zone_entry"].iloc[1]
     x_entry = np.interp(entry, res.series["t"], res.series["x"])
@@ -59,10 +60,10 @@ def test_periodic_zone_claims():
     base = plectrum.baseline()
     f7b = plectrum.periodic_pluck(base, omega=0.05, revolutions=5, zone="rising")
     f8 = plectrum.periodic_pluck(base, omega=0.17, revolutions=5, zone="rising")
-    assert 2 not in f7b.plucked_revolutions and 1 in f7b.plucked_revolutions
-    assert f8.plucked_revolutions == [1]
+    assert 2 not in f7b.plucked_passes and 1 in f7b.plucked_passes
+    assert f8.plucked_passes == [1]
     f8s = plectrum.periodic_pluck(base, omega=0.17, revolutions=5, zone="symmetric")
-    assert f8s.plucked_revolutions != [1]
+    assert f8s.plucked_passes != [1]
     assert math.isfinite(f8.rms_voltage)
 
 

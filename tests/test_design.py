@@ -8,6 +8,7 @@ import pytest
 
 import plectrum
 from plectrum import design
+from plectrum.model import I_WORK
 from plectrum.tables import read_table, write_table
 
 BASE = plectrum.baseline()
@@ -24,12 +25,14 @@ def test_map_cells_equal_periodic_pluck(method):
         res = plectrum.periodic_pluck(BASE, omega=row["omega"], revolutions=5, method=method,
                                       dt_sample=design.DEFAULT_DT_SAMPLE)
         passes = [int(p) for p in row["plucked_passes"].split(",")]
-        assert passes == res.plucked_revolutions
+        assert passes == res.plucked_passes
         assert row["harvested_energy"] == res.harvested_energy
-        assert row["max_force"] == res.revolutions["max_force"].max()
+        assert row["max_contact_force"] == res.passes["max_contact_force"].max()
         assert row["t_end"] == res.stats["t_end"]
         assert row["mean_power"] == res.harvested_energy / res.stats["t_end"]
-        assert row["efficiency"] == res.harvested_energy / res.trajectory.final_state[4]
+        work = res.passes["plectrum_work"].sum()
+        assert row["efficiency"] == pytest.approx(res.harvested_energy / work, rel=1e-12)
+        assert row["beam_work"] == res.trajectory.final_state[I_WORK]
         assert row["max_displacement"] >= np.abs(res.series["x"]).max()
     # the paper's claims the cells reproduce: Fig. 7b misses passes 2 and 4, Fig. 8 plucks once
     assert df["plucked_passes"].tolist() == ["1,3,5", "1"]
@@ -43,9 +46,12 @@ def test_simulate_cells_contract():
     for k in design.CELL_KEYS:
         assert sim[k].shape == (2,)
     assert sim["plucked"].dtype == bool
-    np.testing.assert_allclose(sim["harvested"].sum(axis=1), sim["harvested_energy"],
-                               rtol=1e-12)
-    assert np.all(sim["max_force"][~sim["plucked"]] == 0.0)
+    np.testing.assert_allclose(sim["pass_harvested_energy"].sum(axis=1),
+                               sim["harvested_energy"], rtol=1e-12)
+    assert np.all(sim["max_contact_force"][~sim["plucked"]] == 0.0)
+    # omega = 0.17 releases geometrically: the drive did more work than reached the beam
+    assert sim["plectrum_work"][1] > 2 * sim["beam_work"][1]
+    assert sim["plectrum_work"][0] == pytest.approx(sim["beam_work"][0], rel=1e-12)
     with pytest.raises(plectrum.ParameterError):
         design.simulate_cells(BASE, {"omega": [0.05, 0.1], "w_d": [1.0, 2.0, 3.0]})
     with pytest.raises(plectrum.ParameterError):
@@ -141,13 +147,13 @@ def test_sobol_dummy_input_is_not_sensitive():
 
 def test_best_design_satisfies_limits_and_beats_its_grid():
     bounds = {"omega": [0.03, 0.12], "w_d": [1.0, 5.0], "rho": [1.0, 10.0]}
-    limits = {"max_force": 500.0, "max_displacement": 30.0}
+    limits = {"max_contact_force": 500.0, "max_displacement": 30.0}
     kw = {"revolutions": 3, "seed": 2, "popsize": 3, "maxiter": 3, "polish_step": 0.02,
           "polish_iter": 150, "polish_min_step": 5e-3}
     res = design.best_design(BASE, bounds, limits, **kw)
     opt = res["optimum"]
     assert opt["feasible"] and opt["pluck_fraction"] == 1.0
-    assert opt["max_force"] <= limits["max_force"]
+    assert opt["max_contact_force"] <= limits["max_contact_force"]
     assert opt["max_displacement"] <= limits["max_displacement"]
     for k, (lo, hi) in bounds.items():
         assert lo <= opt[k] <= hi

@@ -223,8 +223,8 @@ def test_hot_kernels_run_without_numba_runtime():
                closedform._first_switch, closedform._max_indentation, closedform._max_abs,
                closedform._sample_rows, closedform._sample_simple, closedform._sample_small,
                closedform._scan_chunk, closedform._root, closedform.cf_value]
-    wrappers = [engine.run_with, linear._run, closedform.first_switch, closedform.sample_rows,
-                closedform.new_scratch, linear.new_exact_work]
+    wrappers = [engine.run_with, linear.exact_kernel, closedform.first_switch,
+                closedform.sample_rows, closedform.new_scratch, linear.new_exact_work]
     assert all(k.targetoptions.get("_nrt") is False for k in kernels)
     # the event loop is an overload compiled per stepper (engine._loop_for), with KERNEL
     import inspect

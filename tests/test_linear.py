@@ -12,14 +12,16 @@ def test_linear_sweep_matches_rk():
     base = plectrum.baseline()
     speeds, overlaps = np.array([0.8, 5.0, 15.0, 24.0, 40.0]), np.array([0.5, 3.0, 6.0])
     df = linear.sweep(base, speeds, overlaps, t_end=300.0)
-    assert len(df) == 15 and df["loss"].any() and (~df["loss"]).any()
+    loss = df["contact_end"] == "loss"
+    assert len(df) == 15 and loss.any() and (~loss).any()
     assert len(plectrum.single_pluck(base, 0.8, t_end=300.0, n_samples=2).episodes) > 1
     for row in df.itertuples():
         r = plectrum.single_pluck(base.replace(w_d=row.w_d), row.speed, t_end=300.0,
                                   n_samples=2, rtol=1e-13, atol=1e-15)
         # the whole pluck, re-contacts included (v_p = 0.8 has several episodes)
         assert row.separation_time == pytest.approx(r.separation_time, abs=1e-10)
-        assert row.loss == (r.contact_end == "loss")
+        assert row.contact_end == r.contact_end
+        assert row.max_contact_force == pytest.approx(r.max_contact_force, rel=1e-7)
         assert row.impulse == pytest.approx(r.impulse, rel=1e-9)
         assert row.rms_voltage == pytest.approx(r.rms_voltage, rel=1e-9)
         assert row.harvested_energy == pytest.approx(r.harvested_energy, rel=1e-9)

@@ -150,7 +150,7 @@ def test_mdtm_slow_plucking_keeps_the_forcing_poles(speed):
     assert np.min(np.abs(cy.poles - 1j * res.params.omega)) < 1e-8
     t_s, _, release, x = exact_linear_pluck(_oracle(res.params), base.w_d,
                                             res.series["t"].to_numpy())
-    assert res.episodes["end"].iloc[0] == pytest.approx(t_s, abs=1e-10)
+    assert res.episodes["separation_time"].iloc[0] == pytest.approx(t_s, abs=1e-10)
     np.testing.assert_allclose(
         [res.episodes["release_x"].iloc[0], res.episodes["release_v"].iloc[0],
          res.episodes["release_y"].iloc[0]], release, atol=1e-9)
@@ -161,7 +161,7 @@ def test_mdtm_periodic_matches_rk():
     for omega, n in ((0.05, 5), (0.17, 5)):
         rk = plectrum.periodic_pluck(base, omega=omega, revolutions=n, rtol=1e-12, atol=1e-14)
         md = plectrum.periodic_pluck(base, omega=omega, revolutions=n, method="mdtm")
-        assert md.plucked_revolutions == rk.plucked_revolutions
+        assert md.plucked_passes == rk.plucked_passes
         np.testing.assert_allclose(md.summary()["impulses"], rk.summary()["impulses"],
                                    rtol=1e-8)
         np.testing.assert_allclose(md.series["x"], rk.series["x"], atol=1e-7)

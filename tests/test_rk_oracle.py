@@ -52,9 +52,9 @@ def test_single_pluck_matches_scipy(speed, w_d, gamma, method):
     # mdtm chains one closed form per phase; the six-episode case accumulates ~1e-9
     tol_t, tol_i, tol_x = (5e-9, 1e-6, 5e-8) if method == "mdtm" else (1e-9, 1e-8, 1e-8)
     for row, (start, end, ending, impulse) in zip(eps.itertuples(), episodes, strict=True):
-        assert row.start == pytest.approx(start, abs=tol_t)
-        assert row.end == pytest.approx(end, abs=tol_t)
-        assert row.ending == ending
+        assert row.contact_start == pytest.approx(start, abs=tol_t)
+        assert row.separation_time == pytest.approx(end, abs=tol_t)
+        assert row.contact_end == ending
         assert row.impulse == pytest.approx(impulse, rel=tol_i)
     np.testing.assert_allclose(res.series["x"], x_ref, rtol=0, atol=tol_x)
 
@@ -110,16 +110,16 @@ def test_periodic_matches_scipy(omega, revolutions, zone, method):
     # same plucked revolutions
     ref_revs = sorted({1 + next(i for i, (a, b) in enumerate(zp) if a - 1e-9 <= s <= b + 1e-9)
                        for s, *_ in episodes})
-    assert res.plucked_revolutions == ref_revs
+    assert res.plucked_passes == ref_revs
     # impulses per revolution to 1e-6 relative
     ref_imp = {}
     for start, _, _, imp in episodes:
         r = 1 + next(i for i, (a, b) in enumerate(zp) if a - 1e-9 <= start <= b + 1e-9)
         ref_imp[r] = ref_imp.get(r, 0.0) + imp
-    for rev, imp in zip(res.plucked_revolutions, res.summary()["impulses"], strict=True):
+    for rev, imp in zip(res.plucked_passes, res.summary()["impulses"], strict=True):
         assert imp == pytest.approx(ref_imp[rev], rel=1e-6)
     assert len(res.episodes) == len(episodes)
     for row, (start, end, ending, _) in zip(res.episodes.itertuples(), episodes, strict=True):
-        assert row.start == pytest.approx(start, abs=1e-9)
-        assert row.end == pytest.approx(end, abs=1e-9)
-        assert row.ending == ending
+        assert row.contact_start == pytest.approx(start, abs=1e-9)
+        assert row.separation_time == pytest.approx(end, abs=1e-9)
+        assert row.contact_end == ending

@@ -133,14 +133,14 @@ def test_only_this_runs_tables_are_candidates(tmp_path):
 
 
 def test_selectors_match_ranges_and_strings(tmp_path):
-    write_table(pd.DataFrame({"revolution": [1, 2, 3], "plucked": [True, False, True],
+    write_table(pd.DataFrame({"pass": [1, 2, 3], "plucked": [True, False, True],
                               "impulse": [3.0, 0.0, 2.0], "zone_exit": [1.0, 2.0, 3.0]}),
-                tmp_path / "periodic/b_revolutions.csv",
+                tmp_path / "periodic/b_passes.csv",
                 params={"omega": 0.05}, extra={"zone": "rising", "revolutions": 3})
     t = scorecard.Tables(tmp_path)
-    sel = {"in": "periodic/*_revolutions.csv", "omega": 0.05}
-    assert t.select({**sel, "revolutions": {"min": 2}}) == "periodic/b_revolutions.csv"
-    assert t.select({**sel, "zone": "rising"}) == "periodic/b_revolutions.csv"
+    sel = {"in": "periodic/*_passes.csv", "omega": 0.05}
+    assert t.select({**sel, "revolutions": {"min": 2}}) == "periodic/b_passes.csv"
+    assert t.select({**sel, "zone": "rising"}) == "periodic/b_passes.csv"
     for bad in ({"revolutions": 5}, {"zone": "symmetric"}, {"revolutions": {"min": 4}}):
         with pytest.raises(scorecard.NotEvaluated):
             t.select({**sel, **bad})

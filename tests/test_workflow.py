@@ -81,11 +81,11 @@ def test_a_target_warms_only_the_kernels_its_jobs_call(target, families, tmp_pat
 
 SERIES_COLUMNS = ["t", "x", "v", "y", "u", "force", "power", "impulse", "harvested_energy"]
 SWEEP_COLUMNS = ["speed", "w_d", "separation_time", "contact_end", "impulse",
-                 "max_contact_force", "release_x", "release_v", "rms_voltage",
+                 "max_contact_force", "release_x", "release_v", "release_y", "rms_voltage",
                  "harvested_energy"]
-REVOLUTION_COLUMNS = ["revolution", "zone_entry", "zone_exit", "plucked", "n_contacts",
-                      "contact_start", "contact_end", "ending", "impulse", "max_force",
-                      "harvested_energy"]
+PASS_COLUMNS = ["pass", "zone_entry", "zone_exit", "plucked", "n_contacts", "contact_start",
+                "separation_time", "contact_end", "impulse", "max_contact_force",
+                "pass_harvested_energy", "beam_work", "plectrum_work"]
 
 
 @pytest.fixture(scope="module")
@@ -120,16 +120,17 @@ def test_small_run_produces_every_figure_and_table(small_run):
         assert list(df.columns) == SWEEP_COLUMNS and len(df) == 6
         assert meta["params"]["kappa"] == 316.23
     for case in ("a", "b", "fig8"):
-        df, _ = read_table(work / f"results/tables/periodic/{case}_revolutions.csv")
-        assert list(df.columns) == REVOLUTION_COLUMNS
+        df, _ = read_table(work / f"results/tables/periodic/{case}_passes.csv")
+        assert list(df.columns) == PASS_COLUMNS
 
 
 # "Not applicable" cells, by definition, not numerics: the contact times of a pass that did
 # not pluck, the usable horizon of a method that never leaves the 1 % band, and the numeric
 # error of a claim that is a statement (its verdict is true/false) or was not evaluated.
-NOT_APPLICABLE = [("*_revolutions.csv", "contact_start"), ("*_revolutions.csv", "contact_end"),
-                  ("figA1/revolutions.csv", "contact_start"),
-                  ("figA1/revolutions.csv", "contact_end"), ("*_horizon.csv", "horizon"),
+NOT_APPLICABLE = [("*_passes.csv", "contact_start"), ("*_passes.csv", "separation_time"),
+                  ("*_passes.csv", "contact_end"), ("figA1/passes.csv", "contact_start"),
+                  ("figA1/passes.csv", "separation_time"), ("figA1/passes.csv", "contact_end"),
+                  ("*_horizon.csv", "horizon"),
                   ("scorecard.csv", "error")]
 
 
@@ -290,7 +291,7 @@ def test_edited_scenarios_give_no_verdict_on_mismatched_tables(edited_run):
 def test_zone_override_reaches_the_fig8_caption_and_annotation(edited_run):
     from plectrum import plotting
 
-    rev = plotting.load(edited_run / "results/tables/periodic/fig8_revolutions.csv")
+    rev = plotting.load(edited_run / "results/tables/periodic/fig8_passes.csv")
     series = plotting.load(edited_run / "results/tables/periodic/fig8.parquet")
     assert series.attrs["meta"]["zone"] == "symmetric"
     caption = (edited_run / "results/figures/fig8.rst").read_text()

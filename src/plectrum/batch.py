@@ -10,75 +10,33 @@ depend on the number of threads.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
 from . import engine
-from .columns import (
-    EV_HARVESTED,
-    EV_IMPULSE,
-    EV_KIND,
-    EV_MAX_FORCE,
-    EV_PASS,
-    N_EVENT_COLS,
-    N_SAMPLE_COLS,
-)
-from .contact import (
-    CONTACT_GEOMETRIC,
-    CONTACT_LOSS,
-    CONTACT_START,
-    ZONE_ENTRY,
-    check_zone,
-    pass_times,
-)
-from .linear import System, system
-from .linear import _run as exact_kernel
+from .columns import N_EVENT_COLS, N_SAMPLE_COLS
+from .contact import check_zone, pass_times, run_horizon, zone_angle
+from .linear import System, exact_kernel, system
 from .model import I_LOAD, I_WORK, N_STATE
 from .parameters import P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+from .passes import PASS_COLUMNS, pass_table
 from .steppers import TAYLOR
 from .workspace import CELLS, over_cells
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
 
 BATCH_METHODS = ("auto", "exact", "taylor")
-PER_PASS = ("plucked", "n_contacts", "impulse", "max_force", "pass_harvested_energy")
-PER_CELL = ("work", "harvested_energy", "max_displacement", "t_end", "ok")
+PER_PASS = PASS_COLUMNS  # the per-pass table of every driver (plectrum.passes)
+PER_CELL = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end", "ok")
+PC_BEAM_WORK, PC_PLECTRUM_WORK, PC_HARVESTED, PC_MAX_X, PC_T_END, PC_OK = range(len(PER_CELL))
 EVENTS_PER_PASS = 16  # event rows per pass (2 zone + 2 per contact episode); more -> ok = 0
-
-
-@njit(cache=True)
-def _pass_table(events, n_ev, final, per_pass):
-    """Per-pass summaries from an event log (the rows of periodic_pluck's revolutions table):
-    plucked, contacts, impulse, peak force, load energy between successive zone entries."""
-    n_pass = per_pass.shape[0]
-    entry_q = np.full(n_pass + 1, np.nan)
-    entry_q[n_pass] = final[I_LOAD]
-    per_pass[:, :] = 0.0
-    i_start = 0.0
-    for r in range(n_ev):
-        kind, k = int(events[r, EV_KIND]), int(events[r, EV_PASS])
-        if kind == ZONE_ENTRY:
-            entry_q[k] = events[r, EV_HARVESTED]
-        elif kind == CONTACT_START:
-            per_pass[k, 0] = 1.0
-            per_pass[k, 1] += 1.0
-            i_start = events[r, EV_IMPULSE]
-        elif kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
-            per_pass[k, 2] += events[r, EV_IMPULSE] - i_start
-            per_pass[k, 3] = max(per_pass[k, 3], events[r, EV_MAX_FORCE])
-    for k in range(n_pass):
-        per_pass[k, 4] = entry_q[k + 1] - entry_q[k]
 
 
 @njit(cache=True)
 def _cell_passes(p, w_d, symmetric, revolutions):
     entries, exits = np.empty(revolutions), np.empty(revolutions)
-    pass_times(p[P_OMEGA], p[P_PHI0], math.asin(w_d / p[P_R]), symmetric, 0.0,
-               entries, exits)
-    t_end = exits[-1] + 0.5 * (2.0 * math.pi / p[P_OMEGA])
-    return entries, exits, t_end
+    pass_times(p[P_OMEGA], p[P_PHI0], zone_angle(w_d, p[P_R]), symmetric, 0.0, entries, exits)
+    return entries, exits, run_horizon(exits[-1], p[P_OMEGA])
 
 
 @njit(**CELLS)
@@ -94,7 +52,7 @@ def _exact_cells(start, step, P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, V
         n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, np.zeros(0),
                                           np.zeros((0, N_SAMPLE_COLS)), events,
                                           bool(True), bool(False))  # noqa: UP018 - not literals
-        _finish_cell(events, n_ev, final, x_max, t_end, per_pass[c], per_cell[c])
+        _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
 
 
 @njit(**CELLS)
@@ -110,18 +68,20 @@ def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, per_pass, p
                                              np.zeros((0, N_SAMPLE_COLS)), events, final)
         if status != engine.STATUS_OK:
             n_ev = events.shape[0] + 1  # flags the cell
-        _finish_cell(events, n_ev, final, np.nan, t_end, per_pass[c], per_cell[c])
+        _finish_cell(events, n_ev, final, np.nan, t_end, p, per_pass[c], per_cell[c])
 
 
 @njit(cache=True)
-def _finish_cell(events, n_ev, final, x_max, t_end, per_pass, per_cell):
-    per_cell[0] = final[I_WORK]
-    per_cell[1] = final[I_LOAD]
-    per_cell[2] = x_max
-    per_cell[3] = t_end
-    per_cell[4] = 1.0 if n_ev <= events.shape[0] else 0.0
-    if per_cell[4] == 1.0:
-        _pass_table(events, n_ev, final, per_pass)
+def _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass, per_cell):
+    per_cell[:] = np.nan
+    per_cell[PC_BEAM_WORK] = final[I_WORK]
+    per_cell[PC_HARVESTED] = final[I_LOAD]
+    per_cell[PC_MAX_X] = x_max
+    per_cell[PC_T_END] = t_end
+    per_cell[PC_OK] = 1.0 if n_ev <= events.shape[0] else 0.0
+    if per_cell[PC_OK] == 1.0:
+        per_cell[PC_PLECTRUM_WORK] = final[I_WORK] + pass_table(events, n_ev, final, p,
+                                                                 per_pass)
     else:
         per_pass[:, :] = np.nan
 
@@ -172,11 +132,13 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     ``cells`` (names of :class:`Parameters` -> arrays of one length, scalars broadcast) set to
     their c-th values, run for ``revolutions`` passes exactly as periodic_pluck does.
 
-    Returns a dict of arrays: PER_PASS names -> (n_cells, revolutions), PER_CELL names ->
-    (n_cells,), and ``method`` (per cell: "exact" or "taylor"). ``method="auto"`` runs the
-    exact method where gamma = 0 and taylor elsewhere. ``max_displacement`` (max |x| over the
-    run) comes from the exact method only (NaN for taylor cells); ``ok`` is False for a cell
-    whose run failed or whose passes had too many contacts (its per-pass rows are NaN).
+    Returns a dict of arrays: PER_CELL names -> (n_cells,), ``method`` (per cell: "exact"
+    or "taylor"), and ``passes``: a dict PER_PASS names -> (n_cells, revolutions), the
+    per-pass table of :mod:`plectrum.passes` (``contact_end`` as its event-kind code).
+    ``method="auto"`` runs the exact method where gamma = 0 and taylor elsewhere.
+    ``max_displacement`` (max |x| over the run) comes from the exact method only (NaN for
+    taylor cells); ``ok`` is False for a cell whose run failed or whose passes had too many
+    contacts (its per-pass rows are NaN).
     """
     zone = check_zone(zone)
     if method not in BATCH_METHODS:
@@ -208,9 +170,10 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
             over_cells(_taylor_cells, sel.size, P[sel], w_d[sel], symmetric, revolutions,
                        opts, pp, pc)
         per_pass[sel], per_cell[sel] = pp, pc
-    out = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
-    out["plucked"] = out["plucked"] == 1.0
-    out.update({name: per_cell[:, i] for i, name in enumerate(PER_CELL)})
+    passes = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
+    passes["plucked"] = passes["plucked"] == 1.0
+    out = {name: per_cell[:, i] for i, name in enumerate(PER_CELL)}
+    out["passes"] = passes
     out["ok"] = out["ok"] == 1.0
     out["method"] = np.where(exact, "exact", "taylor")
     return out

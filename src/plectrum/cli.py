@@ -232,7 +232,7 @@ def _add_periodic(subs, base):
     periodic = subs.add_parser("periodic", help="periodic plucking from rest",
                                description=_wrap("Beam at rest at t = 0, plectrum at phase phi0; "
                                "the passes through the contact zone are numbered 1, 2, ... "
-                               "Prints plucked_revolutions, impulses, rms_voltage, "
+                               "Prints plucked_passes, impulses, rms_voltage, "
                                "harvested_energy, revolutions."), formatter_class=_Formatter)
     periodic.add_argument("--omega", type=_finite, required=True, metavar="W",
                           help="plectrum angular frequency omega, > 0")
@@ -448,7 +448,7 @@ def _run(args):
             title = f"single pluck, v_p = {result.speed:g}, w_d = {p.w_d:g}, {result.method}"
         else:
             title = (f"periodic, omega = {p.omega:g}, {args.zone} zone, plucked passes "
-                     f"{result.plucked_revolutions}, {result.method}")
+                     f"{result.plucked_passes}, {result.method}")
         zone_nd = (0.0 if getattr(args, "zone", "rising") == "rising" else -p.w_d, p.w_d)
         if scales is None:
             fig = plotting.run_figure(series, title, zone=zone_nd)
@@ -501,9 +501,9 @@ def _periodic_grid(args, base, solver, progress):
                              zone=args.zone, dt_sample=1e300, method=args.method,
                              **solver)
         s = res.summary()
-        rows.append({"omega": float(w), "zone": args.zone, "revolutions": s["revolutions"],
-                     "plucked_passes": ",".join(map(str, s["plucked_revolutions"])),
-                     "n_plucked": len(s["plucked_revolutions"]),
+        rows.append({"omega": float(w), "zone": args.zone, "revolutions": s["passes"],
+                     "plucked_passes": ",".join(map(str, s["plucked_passes"])),
+                     "n_plucked": len(s["plucked_passes"]),
                      "impulse": float(sum(s["impulses"])),
                      "rms_voltage": s["rms_voltage"],
                      "harvested_energy": s["harvested_energy"]})
@@ -565,6 +565,10 @@ def _per_pluck_grid(args, base, solver, progress):
         parts.append(pluck_sweep(p, t_end=args.t_end, method=args.method,
                                  progress=progress and one_d, **kw, **solver))
     table = pd.concat(parts, ignore_index=True)
+    if args.speeds is not None and args.overlaps is not None:  # speed-major, as --method exact
+        n_s, n_w = len(args.speeds), len(overlaps)
+        order = [w * n_s + i for i in range(n_s) for w in range(n_w)]
+        table = table.iloc[order].reset_index(drop=True)
     axis = ",".join(a for a, g in (("speed", args.speeds), ("w_d", args.overlaps))
                     if g is not None)
     return table, axis

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .contact import is_switch, plectrum_du, plectrum_u
+from .contact import hidden_crossing, is_switch, plectrum_du, plectrum_u
 from .parameters import P_OMEGA, P_PHI0, P_R
 from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 from .workspace import KERNEL
@@ -610,8 +610,7 @@ def _first_switch(t0, poles, residues, powers, p, a, b, in_contact, cw):
                 if db == 0.0:
                     return tb
                 return _root(t0, poles, residues, powers, p, ta, da, tb, db)
-            dip = da >= 0.0 and db >= 0.0 and sa < 0.0 < sb
-            hump = not in_contact and da < 0.0 and db < 0.0 and sa > 0.0 > sb
+            dip, hump = hidden_crossing(da, db, sa, sb, in_contact)
             if dip or hump:
                 tm = _root(t0, poles, residues, powers, p, ta, sa, tb, sb, True)
                 dm = _delta(tm, t0, poles, residues, powers, p)

@@ -29,8 +29,9 @@ from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameter
 __all__ = [
     "CONTACT_GEOMETRIC", "CONTACT_LOSS", "CONTACT_START", "ENTRY_TOL", "EVENT_NAMES", "ZONES",
     "ZONE_ENTRY", "ZONE_EXIT", "check_zone", "contact_force", "geometric_separation_time",
-    "indentation", "is_switch", "pass_times", "plectrum_displacement", "plectrum_du", "plectrum_u",
-    "starts_at_entry", "zone_half_angle", "zone_passes",
+    "hidden_crossing", "indentation", "is_switch", "pass_times", "plectrum_displacement",
+    "plectrum_du", "plectrum_u", "run_horizon", "starts_at_entry", "zone_angle",
+    "zone_half_angle", "zone_passes",
 ]
 
 
@@ -44,9 +45,23 @@ def plectrum_displacement(t, params: Parameters):
     return params.R * np.sin(params.omega * np.asarray(t, dtype=float) + params.phi0)
 
 
+@njit(cache=True)
+def zone_angle(w_d, R):
+    """a = asin(w_d / R): the plectrum phase at which u = w_d on the rising side (the one
+    place that states it; a rising pass spans a, a symmetric one 2a)."""
+    return math.asin(w_d / R)
+
+
 def zone_half_angle(params: Parameters) -> float:
-    """a = asin(w_d / R): the plectrum phase at which u = w_d on the rising side."""
-    return math.asin(params.w_d / params.R)
+    """:func:`zone_angle` of the params' overlap and radius."""
+    return zone_angle(params.w_d, params.R)
+
+
+@njit(cache=True)
+def run_horizon(last_exit, omega):
+    """End of a periodic run: half a period after the last pass's exit (so the beam's ring
+    after the last pluck is in the run), for periodic_pluck and the batch alike."""
+    return last_exit + 0.5 * (2.0 * math.pi / omega)
 
 
 def geometric_separation_time(params: Parameters) -> float:
@@ -138,6 +153,19 @@ def starts_at_entry(t, x, v, p):
     d = indentation(t, x, p)
     scale = ENTRY_TOL * (1.0 + abs(x) + abs(plectrum_u(t, p)))
     return abs(d) <= scale and plectrum_du(t, p) - v > 0.0
+
+
+@njit(cache=True, inline="always")
+def hidden_crossing(d_a, d_b, s_a, s_b, in_contact):
+    """(dip, hump) for a scan cell whose ends have delta d_a, d_b and slope s_a, s_b: two
+    crossings inside the cell leave the end signs equal, and the slope changing sign flags
+    them. ``dip``: a minimum between two non-negative ends (delta may dip below zero there);
+    ``hump``, out of contact only: a maximum between two negative ends (it may rise above
+    zero). The caller locates the extremum and brackets the crossing by it. Used by the
+    event loop's step scan and by the closed forms' contact search alike."""
+    dip = d_a >= 0.0 and d_b >= 0.0 and s_a < 0.0 < s_b
+    hump = (not in_contact) and d_a < 0.0 and d_b < 0.0 and s_a > 0.0 > s_b
+    return dip, hump
 
 
 @njit(cache=True)

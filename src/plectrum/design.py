@@ -14,7 +14,10 @@ zone exit) is the cell's elapsed time.
 * ``mean_power``     harvested energy / elapsed time t_end,
 * ``energy_per_pass`` harvested energy / number of passes,
 * ``energy_per_pluck`` harvested energy / number of plucked passes,
-* ``efficiency``     harvested energy / work done by the plectrum (integral of f u'),
+* ``efficiency``     harvested energy / work done by the plectrum drive, ``plectrum_work`` (the
+  integral of f u'; ``beam_work``, the integral of f x', is the part that reached the beam:
+  they differ by the contact spring's energy kappa delta^2/2 at each geometric release,
+  :mod:`plectrum.passes`),
 * ``pattern``        the plucking pattern after the transient (the first 10 passes): ``every``,
   ``every 2nd``, ``every 3rd``, ... (one pluck per period), ``2 in 5`` (two plucks per period
   of five passes), ``irregular`` (no period that repeats at least twice), ``none``.
@@ -30,6 +33,8 @@ import numpy as np
 import pandas as pd
 
 from .batch import periodic_cells
+from .columns import EV_X, S_X
+from .model import I_WORK
 from .parameters import ParameterError, Parameters
 from .simulate import periodic_pluck, single_pluck
 
@@ -43,12 +48,12 @@ __all__ = ["CELL_KEYS", "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "DESIGN_VARS", "D
            "si_load_speed_map", "simulate_cells", "single_energy", "sobol_indices",
            "sobol_problem", "write_gathered"]
 
-PASS_KEYS = ("plucked", "impulse", "harvested", "max_force")
-CELL_KEYS = ("work", "harvested_energy", "max_displacement", "t_end")
+PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force")
+CELL_KEYS = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end")
 MAP_COLUMNS = ("omega", "w_d", "zone", "revolutions", "plucked_passes", "n_plucked",
                "pluck_fraction", "pattern", "pattern_period", "energy_per_pass",
-               "energy_per_pluck", "mean_power", "max_force", "max_displacement",
-               "efficiency", "harvested_energy", "work", "t_end")
+               "energy_per_pluck", "mean_power", "max_contact_force", "max_displacement",
+               "efficiency", "harvested_energy", "plectrum_work", "beam_work", "t_end")
 TRANSIENT = 10
 DEFAULT_METHOD = "auto"  # exact where gamma = 0 (plectrum.batch), taylor elsewhere
 DEFAULT_DT_SAMPLE = 0.1
@@ -118,12 +123,13 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
       t_end = last zone exit + half a period.
     * Returns a dict of float64 numpy arrays (``plucked`` is bool):
 
-      - per pass, shape (n, revolutions): ``plucked`` (the pass had a contact), ``impulse``
-        (integral of f over the pass's contacts), ``harvested`` (load energy from this pass's
-        zone entry to the next one's, the last pass to t_end), ``max_force`` (0 if no contact);
-      - per cell, shape (n,): ``work`` (work done by the plectrum, final_state[4]),
-        ``harvested_energy`` (final_state[6] = the sum of ``harvested``), ``max_displacement``
-        (max |x| over [0, t_end]), ``t_end``.
+      - per pass, shape (n, revolutions), the pass table's columns (:mod:`plectrum.passes`):
+        ``plucked`` (the pass had a contact), ``impulse`` (integral of f over the pass's
+        contacts), ``pass_harvested_energy`` (load energy from this pass's zone entry to the
+        next one's, the last pass to t_end), ``max_contact_force`` (0 if no contact);
+      - per cell, shape (n,): ``beam_work`` (the integral of f x'), ``plectrum_work`` (the
+        integral of f u', the drive's work), ``harvested_energy`` (the sum of
+        ``pass_harvested_energy``), ``max_displacement`` (max |x| over [0, t_end]), ``t_end``.
 
     Accuracy: the integrator's (rtol/atol; exact cells: round-off), except
     ``max_displacement`` of taylor/rk cells, which is the largest of the exact event states and
@@ -148,9 +154,8 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     if fast.size:
         batch = periodic_cells(base, {k: a[fast] for k, a in arrays.items()}, revolutions,
                                zone, method=batch_method, rtol=rtol, atol=atol)
-        for key, src in (("plucked", "plucked"), ("impulse", "impulse"),
-                         ("harvested", "pass_harvested_energy"), ("max_force", "max_force")):
-            out[key][fast] = batch[src]
+        for key in PASS_KEYS:
+            out[key][fast] = batch["passes"][key]
         for key in CELL_KEYS:
             out[key][fast] = batch[key]
         # a cell with more contacts per pass than the kernel's event log holds (a wildly
@@ -162,17 +167,17 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
         p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
         res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=loop_method,
                              dt_sample=dt_sample, rtol=rtol, atol=atol)
-        rev = res.revolutions
+        rev = res.passes
         m = len(rev)
-        out["plucked"][i, :m] = rev["plucked"].to_numpy()
-        out["impulse"][i, :m] = rev["impulse"].to_numpy()
-        out["harvested"][i, :m] = rev["harvested_energy"].to_numpy()
-        out["max_force"][i, :m] = rev["max_force"].to_numpy()
+        for key in PASS_KEYS:
+            out[key][i, :m] = rev[key].to_numpy()
         traj = res.trajectory
-        out["work"][i] = traj.final_state[4]
+        out["beam_work"][i] = traj.final_state[I_WORK]
+        out["plectrum_work"][i] = traj.final_state[I_WORK] + float(
+            (rev["plectrum_work"] - rev["beam_work"]).sum())
         out["harvested_energy"][i] = res.harvested_energy
-        out["max_displacement"][i] = max_abs_displacement(traj.t, traj.samples[:, 0],
-                                                          traj.events[:, 3])
+        out["max_displacement"][i] = max_abs_displacement(traj.t, traj.samples[:, S_X],
+                                                          traj.events[:, EV_X])
         out["t_end"][i] = res.stats["t_end"]
     return out
 
@@ -256,7 +261,8 @@ def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIE
     harvested = sim["harvested_energy"]
     with np.errstate(divide="ignore", invalid="ignore"):
         per_pluck = np.where(n_plucked > 0, harvested / np.maximum(n_plucked, 1), 0.0)
-        efficiency = np.where(sim["work"] > 0, harvested / sim["work"], np.nan)
+        work = sim["plectrum_work"]
+        efficiency = np.where(work > 0, harvested / work, np.nan)
     df = pd.DataFrame({k: np.asarray(v, dtype=np.float64) for k, v in columns.items()})
     df["zone"] = zone
     df["revolutions"] = revs
@@ -269,11 +275,12 @@ def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIE
     df["energy_per_pass"] = harvested / revs
     df["energy_per_pluck"] = per_pluck
     df["mean_power"] = harvested / sim["t_end"]
-    df["max_force"] = sim["max_force"].max(axis=1)
+    df["max_contact_force"] = sim["max_contact_force"].max(axis=1)
     df["max_displacement"] = sim["max_displacement"]
     df["efficiency"] = efficiency
     df["harvested_energy"] = harvested
-    df["work"] = sim["work"]
+    df["plectrum_work"] = sim["plectrum_work"]
+    df["beam_work"] = sim["beam_work"]
     df["t_end"] = sim["t_end"]
     return df
 
@@ -510,15 +517,16 @@ MAX_STEP = 0.2
 def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: int,
                  zone: str, **kw) -> pd.DataFrame:
     """Map columns for the designs X (rows: omega, w_d, rho) with their feasibility: every
-    pass plucks, max contact force <= limits['max_force'], max |x| <= limits['max_displacement']
+    pass plucks, max contact force <= limits['max_contact_force'], max |x| <=
+    limits['max_displacement']
     (the violation is the sum of the relative excesses)."""
     X = np.atleast_2d(np.asarray(X, dtype=np.float64))
     cells = dict(zip(DESIGN_VARS, X.T, strict=True))
     sim = simulate_cells(base, cells, revolutions, zone, **kw)
     df = cells_table(sim, cells, zone)
-    f_lim, x_lim = float(limits["max_force"]), float(limits["max_displacement"])
+    f_lim, x_lim = float(limits["max_contact_force"]), float(limits["max_displacement"])
     violation = ((1.0 - df["pluck_fraction"])
-                 + np.maximum(df["max_force"] / f_lim - 1.0, 0.0)
+                 + np.maximum(df["max_contact_force"] / f_lim - 1.0, 0.0)
                  + np.maximum(df["max_displacement"] / x_lim - 1.0, 0.0))
     df["violation"] = violation
     df["feasible"] = violation <= 0.0

@@ -48,8 +48,8 @@ def _violations(row, limits: dict) -> str:
     bad = []
     if row["pluck_fraction"] < 1.0:
         bad.append(f"plucks {int(row['n_plucked'])} of {int(row['revolutions'])} passes")
-    if limits and row["max_force"] > limits["max_force"]:
-        bad.append(f"max force {row['max_force']:.4g} > {limits['max_force']:g}")
+    if limits and row["max_contact_force"] > limits["max_contact_force"]:
+        bad.append(f"max force {row['max_contact_force']:.4g} > {limits['max_contact_force']:g}")
     if limits and row["max_displacement"] > limits["max_displacement"]:
         bad.append(f"max |x| {row['max_displacement']:.4g} > {limits['max_displacement']:g}")
     return "satisfies the limits" if not bad else "is infeasible: " + "; ".join(bad)
@@ -75,7 +75,7 @@ def _optimum_findings(optimum, grid, limits) -> list[str]:
     out.append(
         f"<b>Best design.</b> Mean power {o['mean_power']:.4g} at ω = {o['omega']:.4g}, "
         f"w_d = {o['w_d']:.4g}, ρ = {o['rho']:.4g} (pattern: {o['pattern']}, max contact "
-        f"force {o['max_force']:.4g}, max |x| {o['max_displacement']:.4g}), "
+        f"force {o['max_contact_force']:.4g}, max |x| {o['max_displacement']:.4g}), "
         f"{o['gain_over_baseline']:.3g}× the paper's baseline (ω = {b['omega']:.4g}, "
         f"w_d = {b['w_d']:.4g}, ρ = {b['rho']:.4g}: mean power {b['mean_power']:.4g}, "
         f"the baseline {feasible_b}).")
@@ -122,7 +122,7 @@ def _map_findings(maps, points, paper_points) -> list[str]:
             f"<b>Pluck map, {zone} zone.</b> Every pass plucks in {every:.0%} of the "
             f"{len(df)} cells (patterns: {top}). Highest mean power {best['mean_power']:.4g} "
             f"at ω = {best['omega']:.4g}, w_d = {best['w_d']:.4g} ({best['pattern']}; max |x| "
-            f"{best['max_displacement']:.4g}, max force {best['max_force']:.4g}). At the "
+            f"{best['max_displacement']:.4g}, max force {best['max_contact_force']:.4g}). At the "
             f"paper's points: {'; '.join(pts)}.")
     opt = optimum_per_overlap(pd.concat(maps.values()), every_pass=True)
     for zone, d in opt.groupby("zone"):
@@ -195,21 +195,21 @@ def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, 
     parts = ["<h2 id='beyond-the-paper'>Beyond the paper: design maps</h2>",
              "<p>Periodic plucking from rest over the design space (plectrum.design). Mean "
              "power = harvested load energy ∫(ρ/θ_e) y² dt over the elapsed time; "
-             "efficiency = harvested energy / work done by the plectrum.</p><ul>"]
+             "efficiency = harvested energy / work done by the plectrum drive ∫f u′ dt.</p><ul>"]
     parts += [f"<li>{s}</li>" for s in findings(maps, load, si, gamma_single, gamma_map,
                                                 sobol, optimum, grid, points, base,
                                                 paper_points, limits)]
     parts.append("</ul>")
     parts.append("<h3>Best design, differential evolution and baseline</h3>")
     cols = ["design", "omega", "w_d", "rho", "mean_power", "gain_over_baseline",
-            "pluck_fraction", "pattern", "max_force", "max_displacement", "efficiency",
+            "pluck_fraction", "pattern", "max_contact_force", "max_displacement", "efficiency",
             "feasible"]
     parts.append(_table(optimum[cols]))
     if paper_points is not None:
         parts.append("<h3>The paper's rotation rates, exactly (30 passes from rest)</h3>")
         pp = paper_points.assign(plucked_passes=paper_points["plucked_passes"].map(_passes))
         parts.append(_table(pp[["zone", "omega", "w_d", "plucked_passes", "pattern",
-                                "pluck_fraction", "mean_power", "max_force",
+                                "pluck_fraction", "mean_power", "max_contact_force",
                                 "max_displacement"]]))
     parts.append("<h3>Sobol indices</h3>")
     parts.append(_table(sobol))

@@ -42,6 +42,7 @@ from .contact import (
     ZONE_ENTRY,
     ZONE_EXIT,
     contact_force,
+    hidden_crossing,
     indentation,
     is_switch,
     plectrum_du,
@@ -229,8 +230,7 @@ def _scan_step(poly, n_coef, t, h, d_end, in_contact, p, n_check):
             if d == 0.0:
                 return True, th, i_best
             return True, _root_on_poly(poly, n_coef, t, h, p, th_prev, d_prev, th, d), i_best
-        dip = d_prev >= 0.0 and d >= 0.0 and s_prev < 0.0 < sl
-        hump = not in_contact and d_prev < 0.0 and d < 0.0 and s_prev > 0.0 > sl
+        dip, hump = hidden_crossing(d_prev, d, s_prev, sl, in_contact)
         if dip or hump:
             tm = _root_on_poly(poly, n_coef, t, h, p, th_prev, s_prev, th, sl, True)
             dm = _poly_delta(tm, poly, n_coef, t, h, p)

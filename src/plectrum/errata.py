@@ -48,7 +48,7 @@ def zone_comparison(base: Parameters, cases, **solver) -> pd.DataFrame:
         for zone in ("rising", "symmetric"):
             r = periodic_pluck(base, omega=omega, revolutions=revs, zone=zone, **solver)
             rows.append({"omega": omega, "zone": zone, "revolutions": revs,
-                         "plucked": " ".join(map(str, r.plucked_revolutions)),
+                         "plucked": " ".join(map(str, r.plucked_passes)),
                          "rms_voltage": r.rms_voltage})
     return pd.DataFrame(rows)
 
@@ -62,11 +62,11 @@ def phase_comparison(base: Parameters, phases=(0.0, 2 * math.pi / 3), **solver):
         p = base.replace(phi0=phi0)
         r = periodic_pluck(p, revolutions=1, **solver)
         ep = r.episodes.iloc[0]
-        t_p = float(ep["start"])
+        t_p = float(ep["contact_start"])
         rows.append({"phi0": phi0, "t_p": t_p,
                      "t_p_eq23": ((2 * math.pi - phi0) / p.omega) % p.period,
                      "u_at_t_p": p.R * math.sin(p.omega * t_p + phi0),
-                     "separation_tau": float(ep["end"]) - t_p,
+                     "separation_tau": float(ep["separation_time"]) - t_p,
                      "impulse": float(ep["impulse"])})
     return pd.DataFrame(rows)
 
@@ -117,8 +117,8 @@ def critical_overlap(base: Parameters, speeds, **solver) -> pd.DataFrame:
     for v in speeds:
         p = base.with_speed(v).replace(w_d=0.99 * base.R)
         r = single_pluck(p, t_end=geometric_separation_time(p) + 1.0, n_samples=2, **solver)
-        t_loss = float(r.episodes["end"].iloc[0])
-        ending = str(r.episodes["ending"].iloc[0])
+        t_loss = float(r.episodes["separation_time"].iloc[0])
+        ending = str(r.episodes["contact_end"].iloc[0])
         rows.append({"speed": v, "first_contact_end": ending, "t_loss": t_loss,
                      "critical_overlap": p.R * math.sin(p.omega * t_loss)})
     return pd.DataFrame(rows)

@@ -9,7 +9,7 @@ eigendecompositions directly):
              (i omega - A_c) w = b R,   c = V_c^-1 (z(t_c) - Im(w e^{i (omega t_c + phi0)}));
     release  z(t) = V_f e^{M (t - t_s)} V_f^-1 z(t_s).
 
-:func:`_run` chains the phases through the zone passes with the contact law of
+:func:`exact_kernel` chains the phases through the zone passes with the contact law of
 :mod:`plectrum.contact` (contact starts, losses, re-contacts, geometric ends), all in one numba
 call: crossings by :func:`plectrum.closedform.first_switch`, impulse, work, dissipation and
 load energy as closed-form integrals, samples by the per-sample recurrence of
@@ -46,6 +46,7 @@ from .closedform import (
 )
 from .columns import (
     EV_KIND,
+    EV_MAX_FORCE,
     EV_T,
     EV_X,
     N_EVENT_COLS,
@@ -61,10 +62,12 @@ from .contact import (
     CONTACT_GEOMETRIC,
     CONTACT_LOSS,
     CONTACT_START,
+    EVENT_NAMES,
     ZONE_ENTRY,
     ZONE_EXIT,
     plectrum_u,
     starts_at_entry,
+    zone_angle,
 )
 from .metrics import closed_form_impulse
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, N_STATE
@@ -72,19 +75,21 @@ from .parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, Pa
 from .results import Trajectory
 from .workspace import CELLS, KERNEL, over_cells
 
-__all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_run", "sweep",
+__all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_kernel", "exact_run", "sweep",
            "system"]
 
-SUMMARY_COLUMNS = ("separation_time", "loss", "impulse", "release_x", "release_v",
-                   "release_y", "rms_voltage", "harvested_energy")
+# the sweep's columns after speed and w_d: the same as pluck_sweep's (docs/architecture.md,
+# "Vocabulary"); contact_end is an event kind in the kernel, its name in the table
+SUMMARY_COLUMNS = ("separation_time", "contact_end", "impulse", "max_contact_force",
+                   "release_x", "release_v", "release_y", "rms_voltage", "harvested_energy")
 
 # The eigensystems of both phases; they depend only on eta, kappa, rho and theta_e.
 # w_c, w_f: the weight of each mode's term (:func:`mode_weights`).
 System = namedtuple("System", ["A_c", "lam", "Vc", "Vc_inv", "mu", "Vf", "Vf_inv", "w_c",
                                "w_f"])
 
-# The arrays of one run (:func:`_run` allocates them, its kernel allocates nothing): poles and
-# residue rows of a release (its terms: 2 or 3) and of a contact (+ i omega), zero
+# The arrays of one run (:func:`exact_kernel` allocates them, its kernel allocates nothing):
+# poles and residue rows of a release (its terms: 2 or 3) and of a contact (+ i omega), zero
 # multiplicities, exponentials, the two square integrals, two states with quadratures, and the
 # closed forms' scratch.
 ExactWork = namedtuple("ExactWork", ["q_free", "R_free", "q_contact", "R_contact", "powers",
@@ -336,7 +341,7 @@ def _phase_max_abs_x(p, t0, q, Rz, contact, t1, ws):
 
 
 @njit(cache=True)
-def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean):
+def exact_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean):
     """From rest at t = 0 through the passes to t_end. Returns (n_events, final state,
     max |x| over the run if ``track_x`` else NaN). ``lean`` samples x and y only, into the
     two columns of ``samples`` (else it has N_SAMPLE_COLS). Jitted callers pass both flags
@@ -356,11 +361,11 @@ def _run(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lea
 @njit(**KERNEL)
 def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean, ws,
                 s_fin):
-    """:func:`_run` on the arrays of ``ws`` (no reference counts: workspace.KERNEL); the final
-    state into s_fin. Returns (n_events, max |x|)."""
+    """:func:`exact_kernel` on the arrays of ``ws`` (no reference counts: workspace.KERNEL);
+    the final state into s_fin. Returns (n_events, max |x|)."""
     s, s_tmp = ws.s, ws.s_tmp  # s: state and quadratures at the start of the current phase
     # the phase kind as a plain boolean (a literal would compile _advance once per value)
-    free, contact = bool(False), bool(True)  # noqa: UP018 - not literals (see _run)
+    free, contact = bool(False), bool(True)  # noqa: UP018 - not literals (see exact_kernel)
     for j in range(s.shape[0]):
         s[j] = 0.0
     powers3, powers4 = ws.powers[:ws.q_free.shape[0]], ws.powers[:ws.q_contact.shape[0]]
@@ -424,7 +429,7 @@ def exact_run(params, entries, exits, t_end, t_samples):
     capacity = 8 * (len(entries) + 1)
     while True:
         events = np.empty((capacity, N_EVENT_COLS))
-        n_ev, final, _ = _run(params.kernel_array(), sys, entries, exits, float(t_end),
+        n_ev, final, _ = exact_kernel(params.kernel_array(), sys, entries, exits, float(t_end),
                               t_samples, samples, events, False, False)
         if n_ev <= capacity:
             break
@@ -442,25 +447,31 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     """One exact single pluck from rest (tau = 0 at first contact, phi0 = 0); fills ``out``
     with SUMMARY_COLUMNS (RMS voltage over (0, t_end)). NaN row if the event log overflows."""
     entries = np.zeros(1)
-    exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
+    exits = np.array([zone_angle(w_d, p[P_R]) / p[P_OMEGA]])
     events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
     # fresh arrays and plain booleans: a global array is a readonly type to numba, and either
-    # would compile _run (and all under it) once more
-    n_ev, final, _ = _run(p, sys, entries, exits, t_end, np.zeros(0),
+    # would compile exact_kernel (and all under it) once more
+    n_ev, final, _ = exact_kernel(p, sys, entries, exits, t_end, np.zeros(0),
                           np.zeros((0, N_SAMPLE_COLS)), events, bool(False), bool(False))  # noqa: UP018
     out[:] = np.nan
     if n_ev > SWEEP_EVENTS:
         return
-    for r in range(n_ev - 1, -1, -1):
+    peak = 0.0
+    last = -1
+    for r in range(n_ev):
         kind = int(events[r, EV_KIND])
         if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
-            out[0] = events[r, EV_T]
-            out[1] = 1.0 if kind == CONTACT_LOSS else 0.0
-            out[3], out[4], out[5] = events[r, EV_X], events[r, EV_X + 1], events[r, EV_X + 2]
-            break
+            peak = max(peak, events[r, EV_MAX_FORCE])
+            last = r
+    if last >= 0:
+        out[0] = events[last, EV_T]
+        out[1] = events[last, EV_KIND]
+        out[4], out[5], out[6] = events[last, EV_X], events[last, EV_X + 1], \
+            events[last, EV_X + 2]
     out[2] = final[I_IMPULSE]
-    out[6] = math.sqrt(max(final[I_LOAD], 0.0) * p[P_THETA] / p[P_RHO] / t_end)
-    out[7] = final[I_LOAD]
+    out[3] = peak
+    out[7] = math.sqrt(max(final[I_LOAD], 0.0) * p[P_THETA] / p[P_RHO] / t_end)
+    out[8] = final[I_LOAD]
 
 
 @njit(**CELLS)
@@ -491,7 +502,7 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
     df = pd.DataFrame(out, columns=list(SUMMARY_COLUMNS))
     df.insert(0, "w_d", np.tile(overlaps, len(speeds)))
     df.insert(0, "speed", np.repeat(speeds, len(overlaps)))
-    df["loss"] = df["loss"].astype(bool)
+    df["contact_end"] = [EVENT_NAMES[int(k)] for k in df["contact_end"]]
     return df
 
 
@@ -500,10 +511,10 @@ def _series(p, sys, w_d, t, xy):
     """x and y (the columns of xy) of an exact pluck on the sorted sample times t (from
     tau = 0)."""
     entries = np.zeros(1)
-    exits = np.array([math.asin(w_d / p[P_R]) / p[P_OMEGA]])
+    exits = np.array([zone_angle(w_d, p[P_R]) / p[P_OMEGA]])
     events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
-    n_ev, _, _ = _run(p, sys, entries, exits, t[-1], t, xy, events, bool(False),  # noqa: UP018
-                      bool(True))  # noqa: UP018 - plain booleans, see _run
+    n_ev, _, _ = exact_kernel(p, sys, entries, exits, t[-1], t, xy, events, bool(False),  # noqa: UP018
+                      bool(True))  # noqa: UP018 - plain booleans, see exact_kernel
     for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):
         kind = int(events[r, EV_KIND])
         if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:

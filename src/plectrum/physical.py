@@ -419,13 +419,16 @@ def single_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict
 def periodic_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
     K = scales.modal.modal_stiffness_n_per_m
     return {
-        "plucked_revolutions": summary["plucked_revolutions"],
+        "plucked_passes": summary["plucked_passes"],
         "impulses_n_s": [i * K * scales.W * scales.T for i in summary["impulses"]],
         "rms_voltage_v": summary["rms_voltage"] * scales.V,
         "harvested_energy_uj": scales.energy(summary["harvested_energy"], params.rho,
                                              params.theta_e) * 1e6,
-        "revolutions": summary["revolutions"],
+        "passes": summary["passes"],
         "load_ohm": scales.load_ohm,
+        # former names, kept for one release (docs/cli.md)
+        "plucked_revolutions": summary["plucked_passes"],
+        "revolutions": summary["passes"],
     }
 
 

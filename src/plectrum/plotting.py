@@ -90,11 +90,11 @@ def _and(items) -> str:
     return ", ".join(items[:-1]) + " and " + items[-1]
 
 
-def describe_passes(revolutions) -> str:
+def describe_passes(passes) -> str:
     """Which passes pluck, in words: 'the first pass plucks, the next four fail'."""
-    plucked = [int(r) for r in revolutions.loc[revolutions["plucked"], "revolution"]]
-    missed = [int(r) for r in revolutions.loc[~revolutions["plucked"], "revolution"]]
-    n = len(revolutions)
+    plucked = [int(r) for r in passes.loc[passes["plucked"], "pass"]]
+    missed = [int(r) for r in passes.loc[~passes["plucked"], "pass"]]
+    n = len(passes)
     words = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six"}
     if not missed:
         return {1: "the pass plucks", 2: "both passes pluck"}.get(n, f"all {n} passes pluck")
@@ -324,7 +324,7 @@ def _zone_inset(ax, df, rev, zone, w_d, t="t", x="x", u="u", unit="ND"):
     ins.set_xlim(t0 - pad, t1 + pad)
     ins.tick_params(labelsize=6)
     ins.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(3))
-    ins.set_title(f"pass {int(row['revolution'])}: beam x (blue), plectrum u (gray)",
+    ins.set_title(f"pass {int(row['pass'])}: beam x (blue), plectrum u (gray)",
                   fontsize=6, pad=2)
     ins.grid(False)
     for level, text in ((w_d, "$w_d$"), (lo, "0" if zone == "rising" else "$-w_d$")):
@@ -341,20 +341,20 @@ def _zone_span(p, zone):
 
 
 def _pass_marks(ax, rev, entry="zone_entry"):
-    for r in rev.itertuples():
-        t0 = getattr(r, entry)
-        ax.axvline(t0, color=PLUCK_COLOR if r.plucked else MISS_COLOR, lw=0.9,
-                   ls="-" if r.plucked else "--", zorder=1)
-        ax.annotate(str(r.revolution), (t0, 1.0), xycoords=("data", "axes fraction"),
+    # (column "pass" is a Python keyword, so not an itertuples attribute)
+    for number, t0, plucked in zip(rev["pass"], rev[entry], rev["plucked"], strict=True):
+        ax.axvline(t0, color=PLUCK_COLOR if plucked else MISS_COLOR, lw=0.9,
+                   ls="-" if plucked else "--", zorder=1)
+        ax.annotate(str(number), (t0, 1.0), xycoords=("data", "axes fraction"),
                     xytext=(2, -9), textcoords="offset points", fontsize=7,
-                    color=PLUCK_COLOR if r.plucked else MISS_COLOR)
+                    color=PLUCK_COLOR if plucked else MISS_COLOR)
 
 
 PASS_HANDLES = [Line2D([], [], color=PLUCK_COLOR, lw=0.9, label="pass plucks (number)"),
                 Line2D([], [], color=MISS_COLOR, lw=0.9, ls="--", label="pass fails to pluck")]
 
 
-def periodic(series, revolutions):
+def periodic(series, passes):
     """Figs. 7 and 8: displacement, plectrum motion (with the zone magnified) and power, one
     column per case; pass lines, the period T and the zone from the tables."""
     letters = "abcdefgh"
@@ -363,7 +363,7 @@ def periodic(series, revolutions):
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(3, n, figsize=(5.6 * n if n > 1 else 8, 6.6), sharex="col",
                                  squeeze=False, layout="constrained")
-        for j, (df, rev) in enumerate(zip(series, revolutions, strict=True)):
+        for j, (df, rev) in enumerate(zip(series, passes, strict=True)):
             meta = df.attrs["meta"]
             p, zone = meta["params"], meta.get("zone", "rising")
             omega, w_d = float(p["omega"]), float(p["w_d"])
@@ -410,7 +410,7 @@ def periodic(series, revolutions):
     return fig, facts
 
 
-def appendix_b(series, revolutions):
+def appendix_b(series, passes):
     """Fig. A1: tip displacement (mm) and plectrum motion (mm) against time (ms), SI units.
 
     The paper compares with the experiment of its Ref. [37]; that curve is not public, so the
@@ -420,7 +420,7 @@ def appendix_b(series, revolutions):
     W_mm = meta["scales"]["W_m"] * 1e3
     w_d_mm, R_mm = p["w_d"] * W_mm, p["R"] * W_mm
     f_hz = float(meta["pluck_frequency_hz"])
-    rev = revolutions.copy()
+    rev = passes.copy()
     rev.attrs["zone_span"] = _zone_span(p, zone) * meta["scales"]["T_s"] * 1e3
     with plt.rc_context(STYLE):
         fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5), sharex=True, height_ratios=[2, 1.3],
@@ -441,8 +441,8 @@ def appendix_b(series, revolutions):
                  loc="upper left", fontsize=7)
         b.set(xlabel=r"time $\tilde t$ (ms)", ylabel="plectrum $u$ (mm)")
     facts = {"frequency": f"{f_hz:g}", "period_ms": f"{1e3 / f_hz:.1f}",
-             "zone": ZONE_TEXT[zone], "passes": describe_passes(revolutions),
-             "revolutions": str(len(revolutions)), "w_d_mm": f"{w_d_mm:.2g}"}
+             "zone": ZONE_TEXT[zone], "passes": describe_passes(passes),
+             "revolutions": str(len(passes)), "w_d_mm": f"{w_d_mm:.2g}"}
     return fig, facts
 
 

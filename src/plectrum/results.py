@@ -7,6 +7,7 @@ CLI and the workflow report. pandas tables are built on demand.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -35,6 +36,7 @@ from .contact import (
 )
 from .metrics import load_power
 from .parameters import Parameters
+from .passes import release_spring_energy
 
 __all__ = ["EPISODE_COLUMNS", "PeriodicPluck", "SinglePluck", "Trajectory", "contact_episodes",
            "series_table"]
@@ -63,9 +65,13 @@ class Trajectory:
 
     @cached_property
     def event_table(self) -> pd.DataFrame:
+        """One row per event: kind (code) and event (name), t, pass (from 1), the state and
+        its running quadratures, and the peak force of the episode an end event closes."""
         ev = pd.DataFrame(self.events, columns=list(EVENT_COLUMNS))
         ev["kind"] = ev["kind"].astype(int)
-        ev["pass_index"] = ev["pass_index"].astype(int)
+        ev["pass_index"] = ev["pass_index"].astype(int) + 1
+        ev = ev.rename(columns={"pass_index": "pass", "work": "beam_work",
+                                "max_force": "max_contact_force"})
         ev.insert(1, "event", [EVENT_NAMES[k] for k in ev["kind"]])
         return ev
 
@@ -85,26 +91,35 @@ def series_table(params: Parameters, t, samples) -> pd.DataFrame:
     })
 
 
-EPISODE_COLUMNS = ("revolution", "start", "end", "ending", "impulse", "work", "max_force",
-                   "release_x", "release_v", "release_y")
+EPISODE_COLUMNS = ("pass", "contact_start", "separation_time", "contact_end", "impulse",
+                   "max_contact_force", "beam_work", "plectrum_work", "release_x", "release_v",
+                   "release_y")
 
 
-def contact_episodes(events: np.ndarray) -> dict:
-    """Contact episodes from an event log, as a dict of numpy columns (EPISODE_COLUMNS)."""
+def contact_episodes(events: np.ndarray, params: Parameters) -> dict:
+    """Contact episodes from an event log, as a dict of numpy columns (EPISODE_COLUMNS; the
+    vocabulary of docs/architecture.md): the pass (from 1), start and end times, how the
+    contact ended, its impulse, peak force, the work on the beam and by the plectrum
+    (:mod:`plectrum.passes`) and the state at release."""
     kinds = events[:, EV_KIND].astype(int)
     starts = np.flatnonzero(kinds == CONTACT_START)
     ends = np.flatnonzero((kinds == CONTACT_LOSS) | (kinds == CONTACT_GEOMETRIC))
     ends = ends[: len(starts)]  # the loop pairs every start with the next end
     starts = starts[: len(ends)]
     e, b = events[ends], events[starts]
+    beam_work = e[:, EV_WORK] - b[:, EV_WORK]
+    p = params.kernel_array()
+    spring = np.array([release_spring_energy(r[EV_T], r[EV_X], p) if k == CONTACT_GEOMETRIC
+                       else 0.0 for r, k in zip(e, kinds[ends], strict=True)])
     return {
-        "revolution": e[:, EV_PASS].astype(int) + 1,
-        "start": b[:, EV_T],
-        "end": e[:, EV_T],
-        "ending": np.array([EVENT_NAMES[k] for k in kinds[ends]], dtype=object),
+        "pass": e[:, EV_PASS].astype(int) + 1,
+        "contact_start": b[:, EV_T],
+        "separation_time": e[:, EV_T],
+        "contact_end": np.array([EVENT_NAMES[k] for k in kinds[ends]], dtype=object),
         "impulse": e[:, EV_IMPULSE] - b[:, EV_IMPULSE],
-        "work": e[:, EV_WORK] - b[:, EV_WORK],
-        "max_force": e[:, EV_MAX_FORCE],
+        "max_contact_force": e[:, EV_MAX_FORCE],
+        "beam_work": beam_work,
+        "plectrum_work": beam_work + spring,
         "release_x": e[:, EV_X],
         "release_v": e[:, EV_V],
         "release_y": e[:, EV_Y],
@@ -140,7 +155,7 @@ class SinglePluck:
 
     @property
     def contact_start(self) -> float:
-        return float(self.episode_columns["start"][0])
+        return float(self.episode_columns["contact_start"][0])
 
     def summary(self) -> dict:
         """The CLI's JSON keys (docs/architecture.md)."""
@@ -159,13 +174,14 @@ class SinglePluck:
 
 @dataclass
 class PeriodicPluck:
-    """Periodic plucking from rest: series, per-revolution table and contact episodes."""
+    """Periodic plucking from rest: series, the per-pass table (``passes``, one row per pass,
+    numbered from 1; columns in docs/architecture.md, "Vocabulary") and contact episodes."""
 
     params: Parameters
     zone: str
     method: str
     trajectory: Trajectory
-    revolutions: pd.DataFrame
+    passes: pd.DataFrame
     episodes: pd.DataFrame
     rms_voltage: float
     harvested_energy: float
@@ -176,15 +192,34 @@ class PeriodicPluck:
         return self.trajectory.series
 
     @property
+    def plucked_passes(self) -> list[int]:
+        """The passes (from 1) in which the plectrum plucked."""
+        return [int(r) for r in self.passes.loc[self.passes["plucked"], "pass"]]
+
+    @property
+    def revolutions(self) -> pd.DataFrame:
+        """Deprecated name of :attr:`passes` (kept for one release)."""
+        warnings.warn("PeriodicPluck.revolutions is now PeriodicPluck.passes",
+                      DeprecationWarning, stacklevel=2)
+        return self.passes
+
+    @property
     def plucked_revolutions(self) -> list[int]:
-        return [int(r) for r in self.revolutions.loc[self.revolutions["plucked"], "revolution"]]
+        """Deprecated name of :attr:`plucked_passes` (kept for one release)."""
+        warnings.warn("PeriodicPluck.plucked_revolutions is now PeriodicPluck.plucked_passes",
+                      DeprecationWarning, stacklevel=2)
+        return self.plucked_passes
 
     def summary(self) -> dict:
-        plucked = self.revolutions[self.revolutions["plucked"]]
+        """The CLI's JSON keys (docs/cli.md). ``plucked_revolutions`` and ``revolutions`` are
+        the former names of ``plucked_passes`` and ``passes``, kept for one release."""
+        plucked = self.passes[self.passes["plucked"]]
         return {
-            "plucked_revolutions": self.plucked_revolutions,
+            "plucked_passes": self.plucked_passes,
             "impulses": [float(i) for i in plucked["impulse"]],
             "rms_voltage": self.rms_voltage,
             "harvested_energy": self.harvested_energy,
-            "revolutions": int(len(self.revolutions)),
+            "passes": int(len(self.passes)),
+            "plucked_revolutions": self.plucked_passes,
+            "revolutions": int(len(self.passes)),
         }

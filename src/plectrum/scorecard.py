@@ -6,7 +6,7 @@ statement, a ``measure`` (one of :data:`MEASURES`, with its arguments) and a tol
 **Scenarios, not positions.** A measure's table arguments are *selectors*: a mapping with the
 key ``in`` (a glob over the table names of this run, relative to ``results/tables``) and the
 parameters the table must have recorded, e.g. ``{in: "fig3/S*.parquet", speed: 32, w_d: 3}``
-or ``{in: "periodic/*_revolutions.csv", omega: 0.05, revolutions: {min: 2}}``. The scorecard
+or ``{in: "periodic/*_passes.csv", omega: 0.05, revolutions: {min: 2}}``. The scorecard
 picks the table whose recorded parameters (:func:`recorded`) match. When no table of this run
 matches, the claim is ``not evaluated`` (scenario not in this run) — never a verdict computed
 on another scenario's table.
@@ -226,20 +226,20 @@ def first_impulse_largest(t: Tables, table):
     return bool(len(imp) >= 2 and imp[0] > np.max(imp[1:]))
 
 
-def revolution_missed(t: Tables, table, revolution):
-    """The given pass (1-based) goes through the zone without plucking."""
+def pass_missed(t: Tables, table, number):
+    """Pass ``number`` (from 1) goes through the zone without plucking."""
     r = t.frame(table)
-    return bool(not r.loc[r["revolution"] == revolution, "plucked"].iloc[0])
+    return bool(not r.loc[r["pass"] == number, "plucked"].iloc[0])
 
 
-def plucked_revolutions(t: Tables, table):
+def plucked_passes(t: Tables, table):
     r = t.frame(table)
-    return [int(v) for v in r.loc[r["plucked"], "revolution"]]
+    return [int(v) for v in r.loc[r["plucked"], "pass"]]
 
 
 def plucked_pattern(t: Tables, table, expected):
     """Exactly the ``expected`` passes pluck (detail: the passes that do)."""
-    got = plucked_revolutions(t, table)
+    got = plucked_passes(t, table)
     return got == list(expected), "plucked passes: " + (", ".join(map(str, got)) or "none")
 
 
@@ -293,7 +293,7 @@ def no_common_window(t: Tables, table, reference, window_table, rel):
 MEASURES = {f.__name__: f for f in (
     summary, period, inverse_omega, critical_speed, critical_overlap, optimum_speed,
     saturates_below_critical, interior_maximum, monotone_nondecreasing, cycles_repeat,
-    first_impulse_largest, revolution_missed, plucked_pattern, greater, peak_order,
+    first_impulse_largest, pass_missed, plucked_pattern, greater, peak_order,
     increasing_peaks, relative_difference, rms_at_best_window, no_common_window)}
 
 

@@ -14,18 +14,23 @@ import numpy as np
 import pandas as pd
 
 from . import engine, steppers, validation
-from .columns import EV_HARVESTED, EV_KIND, EV_PASS, N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
-from .contact import ZONE_ENTRY, check_zone, geometric_separation_time, zone_passes
-from .linear import exact_run
+from .columns import N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
+from .contact import EVENT_NAMES, check_zone, geometric_separation_time, run_horizon, zone_passes
+from .linear import SUMMARY_COLUMNS, exact_run
 from .mdtm import mdtm_run, mdtm_single_pluck
 from .metrics import rms_from_load_energy, rms_voltage
 from .model import I_LOAD, N_STATE
 from .options import DEFAULT_ATOL, DEFAULT_RTOL, METHODS
 from .parameters import ParameterError, Parameters, SimulationError
+from .passes import PASS_COLUMNS, pass_table
 from .results import EPISODE_COLUMNS, PeriodicPluck, SinglePluck, Trajectory, contact_episodes
 
-__all__ = ["DEFAULT_ATOL", "DEFAULT_RTOL", "METHODS", "STEPPERS", "SimulationError",
-           "integrate", "periodic_pluck", "pluck_sweep", "single_pluck"]
+__all__ = ["DEFAULT_ATOL", "DEFAULT_RTOL", "METHODS", "STEPPERS", "SWEEP_COLUMNS",
+           "SimulationError", "integrate", "pass_frame", "periodic_pluck", "pluck_sweep",
+           "single_pluck"]
+
+# One row per single pluck of a sweep, whatever the method (docs/architecture.md, "Vocabulary")
+SWEEP_COLUMNS = ("speed", "w_d", *SUMMARY_COLUMNS)
 
 # The event-loop methods and their stepper numbers; mdtm and exact have their own drivers.
 STEPPERS = steppers.NAMES
@@ -108,8 +113,8 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     else:
         traj = integrate(p, [0.0], [t_geo], t_end, t_samples, method=method, rtol=rtol,
                          atol=atol)
-    eps = contact_episodes(traj.events)
-    if len(eps["end"]) == 0:  # cannot happen from rest (delta rises from 0), kept as a guard
+    eps = contact_episodes(traj.events, p)
+    if len(eps["separation_time"]) == 0:  # cannot happen from rest (delta rises from 0)
         raise SimulationError("no contact in a single pluck")
     window = (0.0, t_end) if rms_window is None else tuple(float(w) for w in rms_window)
     return _finish(SinglePluck(
@@ -118,12 +123,12 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         method=method,
         trajectory=traj,
         episode_columns=eps,
-        separation_time=float(eps["end"][-1]),
-        contact_end=str(eps["ending"][-1]),
+        separation_time=float(eps["separation_time"][-1]),
+        contact_end=str(eps["contact_end"][-1]),
         impulse=float(eps["impulse"].sum()),
         release_state=(float(eps["release_x"][-1]), float(eps["release_v"][-1]),
                        float(eps["release_y"][-1])),
-        max_contact_force=float(eps["max_force"].max()),
+        max_contact_force=float(eps["max_contact_force"].max()),
         rms_voltage=rms_voltage(traj.t, traj.samples[:, S_HARVESTED], p, window),
         rms_window=window,
         harvested_energy=float(traj.final_state[I_LOAD]),
@@ -150,7 +155,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     revolutions = int(revolutions)
     entries, exits = zone_passes(p, zone, 0.0, revolutions)
     if t_end is None:
-        t_end = exits[-1] + 0.5 * p.period
+        t_end = run_horizon(exits[-1], p.omega)
     t_end = _check_positive("t_end", t_end)
     dt_sample = _check_positive("dt_sample", dt_sample)
     n = int(math.floor(t_end / dt_sample + 1e-9)) + 1
@@ -164,34 +169,12 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     else:
         traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol,
                          atol=atol)
-    eps = contact_episodes(traj.events)
+    eps = contact_episodes(traj.events, p)
     episodes = pd.DataFrame(eps, columns=list(EPISODE_COLUMNS))
-    ev = traj.events
-    entry_rows = ev[ev[:, EV_KIND] == ZONE_ENTRY]
-    entry_energy = dict(zip(entry_rows[:, EV_PASS].astype(int), entry_rows[:, EV_HARVESTED],
-                            strict=True))
-    rows = []
-    for i in range(revolutions):  # on the numpy columns (a pandas filter per pass: ~0.3 ms)
-        if entries[i] >= t_end:
-            break
-        sel = np.flatnonzero(eps["revolution"] == i + 1)
-        n_c = len(sel)
-        e0 = float(entry_energy.get(i, np.nan))
-        e1 = float(entry_energy.get(i + 1, traj.final_state[I_LOAD]))
-        rows.append({
-            "revolution": i + 1,
-            "zone_entry": float(entries[i]),
-            "zone_exit": float(exits[i]),
-            "plucked": bool(n_c),
-            "n_contacts": int(n_c),
-            "contact_start": float(eps["start"][sel[0]]) if n_c else np.nan,
-            "contact_end": float(eps["end"][sel[-1]]) if n_c else np.nan,
-            "ending": str(eps["ending"][sel[-1]]) if n_c else "",
-            "impulse": float(eps["impulse"][sel].sum()),
-            "max_force": float(eps["max_force"][sel].max()) if n_c else 0.0,
-            "harvested_energy": e1 - e0,
-        })
-    table = pd.DataFrame(rows)
+    n_rows = int(np.count_nonzero(entries < t_end))  # passes that start inside the run
+    per_pass = np.zeros((revolutions, len(PASS_COLUMNS)))
+    pass_table(traj.events, len(traj.events), traj.final_state, p.kernel_array(), per_pass)
+    table = pass_frame(per_pass[:n_rows], entries[:n_rows], exits[:n_rows])
     harvested = float(traj.final_state[I_LOAD])
     rms = rms_from_load_energy(harvested, p.rho, p.theta_e, t_end)
     return _finish(PeriodicPluck(p, zone, method, traj, table, episodes, rms,
@@ -209,10 +192,10 @@ def _finish(result):
         return result
     tol = {"rtol": validation.MDTM_CHECK_RTOL, "atol": validation.MDTM_CHECK_RTOL * 1e-2}
     if isinstance(result, PeriodicPluck):
-        ref = periodic_pluck(result.params, revolutions=len(result.revolutions),
+        ref = periodic_pluck(result.params, revolutions=len(result.passes),
                              zone=result.zone, t_end=result.stats["t_end"],
                              dt_sample=result.stats["t_end"], method="taylor", **tol)
-        impulse = float(ref.revolutions["impulse"].sum())
+        impulse = float(ref.passes["impulse"].sum())
     else:
         ref = single_pluck(result.params, t_end=result.trajectory.t_end, n_samples=2,
                            method="taylor", **tol)
@@ -227,9 +210,9 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
                 progress: bool = False) -> pd.DataFrame:
     """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its speed).
 
-    One row per pluck: speed, w_d, separation_time, contact_end, impulse, max_contact_force,
-    release_x, release_v, rms_voltage, harvested_energy. No series is sampled: the RMS voltage
-    over (0, t_end) comes from the exact load-energy quadrature at the two ends.
+    One row per pluck, the columns of :data:`SWEEP_COLUMNS` (the same for every method and
+    for the exact kernel's :func:`plectrum.linear.sweep`). No series is sampled: the RMS
+    voltage over (0, t_end) comes from the exact load-energy quadrature at the two ends.
     """
     if (speeds is None) == (overlaps is None):
         raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")
@@ -248,5 +231,20 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
                      "contact_end": res.contact_end, "impulse": res.impulse,
                      "max_contact_force": res.max_contact_force,
                      "release_x": res.release_state[0], "release_v": res.release_state[1],
+                     "release_y": res.release_state[2],
                      "rms_voltage": res.rms_voltage, "harvested_energy": res.harvested_energy})
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=list(SWEEP_COLUMNS))
+
+
+def pass_frame(per_pass, entries, exits) -> pd.DataFrame:
+    """The per-pass table of a periodic run: pass (from 1), zone_entry, zone_exit and the
+    PASS_COLUMNS of :func:`plectrum.passes.pass_table` (contact_end as its name, "" where
+    the pass did not pluck)."""
+    df = pd.DataFrame(per_pass, columns=list(PASS_COLUMNS))
+    df.insert(0, "zone_exit", np.asarray(exits, dtype=float))
+    df.insert(0, "zone_entry", np.asarray(entries, dtype=float))
+    df.insert(0, "pass", np.arange(1, len(df) + 1))
+    df["plucked"] = df["plucked"] == 1.0
+    df["n_contacts"] = df["n_contacts"].astype(int)
+    df["contact_end"] = ["" if np.isnan(k) else EVENT_NAMES[int(k)] for k in df["contact_end"]]
+    return df

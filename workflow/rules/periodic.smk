@@ -6,7 +6,7 @@ rule periodic:
         warm("rk"),
     output:
         series="results/tables/periodic/{case}.parquet",
-        revolutions="results/tables/periodic/{case}_revolutions.csv",
+        passes="results/tables/periodic/{case}_passes.csv",
     log:
         f"{LOGS}/periodic_{{case}}.log",
     benchmark:

@@ -26,7 +26,7 @@ rule appendix_b:
         warm("rk"),
     output:
         series="results/tables/figA1/series.parquet",
-        revolutions="results/tables/figA1/revolutions.csv",
+        passes="results/tables/figA1/passes.csv",
     log:
         f"{LOGS}/appendix_b.log",
     benchmark:

@@ -28,5 +28,5 @@ extra = {"summary": physical.periodic_summary_si(res.summary(), params, scales),
                     "load_ohm": scales.load_ohm},
          "pluck_frequency_hz": case["pluck_frequency_hz"], "zone": case["zone"]}
 write_table(si, sm.output.series, params=params, method=res.method, extra=extra)
-write_table(res.revolutions.assign(zone_entry_ms=res.revolutions["zone_entry"] * scales.T * 1e3),
-            sm.output.revolutions, params=params, method=res.method, extra=extra)
+write_table(res.passes.assign(zone_entry_ms=res.passes["zone_entry"] * scales.T * 1e3),
+            sm.output.passes, params=params, method=res.method, extra=extra)

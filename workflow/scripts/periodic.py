@@ -1,4 +1,4 @@
-"""Periodic plucking -> time series (Parquet) and the per-revolution table (CSV)."""
+"""Periodic plucking -> time series (Parquet) and the per-pass table (CSV)."""
 
 import sys
 
@@ -13,5 +13,5 @@ res = plectrum.periodic_pluck(plectrum.Parameters(**sm.params.base), omega=case[
                               dt_sample=sm.params.dt_sample, **sm.params.solver)
 extra = {"summary": res.summary(), "zone": res.zone, "revolutions": case["revolutions"]}
 write_table(res.series, sm.output.series, params=res.params, method=res.method, extra=extra)
-write_table(res.revolutions, sm.output.revolutions, params=res.params, method=res.method,
+write_table(res.passes, sm.output.passes, params=res.params, method=res.method,
             extra=extra)

@@ -1,0 +1,103 @@
+"""The one vocabulary of every table and result plectrum writes (docs/architecture.md,
+"Vocabulary").
+
+Each name means one thing wherever it appears: a series, an event log, the contact episodes,
+the per-pass table of a periodic run, a sweep of single plucks (the same columns for every
+method), the batch kernel's arrays, a design map, and the command line's ``--json`` keys.
+``tests/test_vocabulary.py`` checks every public output against :data:`VOCABULARY` and the
+table in docs/architecture.md against it, so a new column must be named here first.
+
+Units are the paper's dimensionless ones (eq. 6-9): time tau, displacement x (the tip
+displacement over its scale), voltage y, force in the units of x (f = kappa delta), energy in
+the units of the stored energy E = x'^2/2 + x^2/2 + ... (the load energy is
+int (rho/theta_e) y^2 dt), power energy per unit tau. SI outputs (``--units si``,
+:mod:`plectrum.physical`) carry their unit in the name (``_s``, ``_mm``, ``_uj``, ...).
+"""
+
+from __future__ import annotations
+
+__all__ = ["ALIASES", "VOCABULARY", "describe"]
+
+# name -> (meaning, unit)
+VOCABULARY = {
+    # time series
+    "t": ("time", "tau"),
+    "x": ("tip displacement", "x"),
+    "v": ("tip velocity x'", "x/tau"),
+    "y": ("piezo voltage", "y"),
+    "u": ("plectrum position R sin(omega t + phi0)", "x"),
+    "force": ("contact force f = kappa (u - x) in contact, else 0", "force"),
+    "power": ("load power (rho/theta_e) y^2", "power"),
+    "impulse": ("integral of the contact force (cumulative in a series; over the row's "
+                "contacts elsewhere)", "force tau"),
+    "harvested_energy": ("load energy int (rho/theta_e) y^2 dt, from t = 0 (cumulative in a "
+                         "series; the whole run in a summary or map row)", "energy"),
+    # events
+    "kind": ("event kind code (plectrum.contact: ZONE_ENTRY ... CONTACT_GEOMETRIC)", "code"),
+    "event": ("event name: zone_entry, zone_exit, contact_start, loss, geometric", "name"),
+    "pass": ("pass of the plectrum through the contact zone, numbered from 1", "count"),
+    "dissipated": ("damping loss int eta x'^2 dt, from t = 0", "energy"),
+    # episodes, passes, single plucks
+    "contact_start": ("time contact starts (a pass: its first episode's start)", "tau"),
+    "separation_time": ("time the beam leaves the plectrum (a pass or pluck: the end of its "
+                        "last contact episode)", "tau"),
+    "contact_end": ("how the (last) contact ended: loss (delta crosses 0 downward) or "
+                    "geometric (the plectrum leaves the zone in contact); '' if no contact",
+                    "name"),
+    "max_contact_force": ("largest contact force (0 if no contact)", "force"),
+    "beam_work": ("work of the contact force on the beam, int f x' dt", "energy"),
+    "plectrum_work": ("work done by the plectrum drive, int f u' dt (beam_work plus the "
+                      "contact spring's energy kappa delta^2/2 at geometric releases)",
+                      "energy"),
+    "release_x": ("x at the (last) separation", "x"),
+    "release_v": ("x' at the (last) separation", "x/tau"),
+    "release_y": ("y at the (last) separation", "y"),
+    "zone_entry": ("time the plectrum enters the zone", "tau"),
+    "zone_exit": ("time the plectrum leaves the zone", "tau"),
+    "plucked": ("the pass had a contact", "bool"),
+    "n_contacts": ("contact episodes in the pass", "count"),
+    "pass_harvested_energy": ("load energy from the pass's zone entry to the next pass's "
+                              "(the last pass: to the end of the run)", "energy"),
+    # sweeps and summaries
+    "speed": ("plucking speed v_p = R omega", "x/tau"),
+    "w_d": ("overlap length", "x"),
+    "omega": ("plectrum rotation rate", "1/tau"),
+    "rms_voltage": ("RMS of y over the window (default: the whole run)", "y"),
+    "rms_window": ("the RMS voltage's time window", "tau"),
+    "impulses": ("impulse of each plucked pass", "force tau"),
+    "plucked_passes": ("the passes that plucked (a list, or comma-separated in a table)",
+                       "count"),
+    "passes": ("number of passes of the run", "count"),
+    "revolutions": ("number of passes simulated (a run's parameter)", "count"),
+    "release_displacement": ("x at the last separation (single pluck JSON)", "x"),
+    "release_velocity": ("x' at the last separation (single pluck JSON)", "x/tau"),
+    # batch and design maps
+    "max_displacement": ("max |x| over the run", "x"),
+    "t_end": ("end time of the run (periodic: last zone exit + half a period)", "tau"),
+    "ok": ("the batch kernel's run succeeded (else its per-pass rows are NaN)", "bool"),
+    "method": ("the method that computed the row: rk, taylor, exact, mdtm", "name"),
+    "zone": ("contact zone: rising or symmetric", "name"),
+    "n_plucked": ("number of plucked passes", "count"),
+    "pluck_fraction": ("plucked passes / passes", "1"),
+    "pattern": ("plucking pattern after the transient: every, every 2nd, 2 in 5, ...",
+                "name"),
+    "pattern_period": ("period of the pattern in passes (0: irregular)", "count"),
+    "energy_per_pass": ("harvested_energy / passes", "energy"),
+    "energy_per_pluck": ("harvested_energy / plucked passes", "energy"),
+    "mean_power": ("harvested_energy / t_end", "power"),
+    "efficiency": ("harvested_energy / plectrum_work", "1"),
+    "single_pluck_energy": ("load energy of one pluck from rest over a fixed window",
+                            "energy"),
+}
+
+# Former names of public keys, kept as aliases for one release: old -> new.
+ALIASES = {
+    "plucked_revolutions": "plucked_passes",  # PeriodicPluck, periodic --json
+    "revolutions": "passes",  # periodic --json's count of passes
+}
+
+
+def describe(name: str) -> str:
+    """'meaning [unit]' of a column name (KeyError names the unknown column)."""
+    meaning, unit = VOCABULARY[name]
+    return f"{meaning} [{unit}]"
