@@ -7,12 +7,12 @@ B1 single pluck: v_p = 24, w_d = 3, t in [0, contact + 450] from first contact, 
    heyoka (``pars`` and constant-folded, see heyoka_pluck.py) and scipy DOP853/RK45
    (scipy_pluck.py); single points for plectrum exact and mdtm (gamma = 0). Error =
    max |x - x_ref| on the samples, x_ref = plectrum rk at rtol 1e-14, atol 1e-16 (REF_TOL).
-   Summary-only plucks (no samples): plectrum taylor n_samples=2, exact (linear.sweep of one
+   Summary-only plucks (no samples): plectrum taylor n_samples=2, exact (exact.sweep of one
    cell, single_pluck), heyoka propagate_until with impulse and load-energy quadratures.
    Equal-error table: each contender's time interpolated (log-log) to error 1e-10.
 B2 periodic: omega = 0.05, 20 revolutions, both zones, plectrum vs heyoka with events vs scipy;
    and 30 revolutions (rising) with no samples but the two ends (the issue's target case).
-B3 sweep: plucks per second, linear.sweep vs per-pluck drivers and heyoka per pluck.
+B3 sweep: plucks per second, exact.sweep vs per-pluck drivers and heyoka per pluck.
 B5 periodic batch: cells x revolutions per second per core, if the library has the batch API.
 B4 workflow: cold snakemake run (fresh results and numba cache), warm (fresh results), no-op.
 
@@ -43,8 +43,8 @@ import pandas as pd  # noqa: E402
 
 import plectrum  # noqa: E402
 import plectrum.batch  # noqa: E402
-from plectrum import linear  # noqa: E402
-from plectrum.contact import geometric_separation_time, zone_passes  # noqa: E402
+from plectrum.kernels import exact  # noqa: E402
+from plectrum.kernels.contact import geometric_separation_time, zone_passes  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import scipy_pluck  # noqa: E402
@@ -180,7 +180,7 @@ def _b1_singles(base, t_end, t_eval, problem, err, heyoka, quick):
            "heyoka const": lambda: hc.series(base, t_eval)}
     xs = {}
     if base.gamma == 0.0:
-        ex = linear.ExactPluck(base)
+        ex = exact.ExactPluck(base)
         fns["plectrum exact ExactPluck.series"] = lambda: ex.series(SPEED, W_D, t_eval)
         xs["plectrum exact ExactPluck.series"] = fns["plectrum exact ExactPluck.series"]()[0]
         fns["plectrum exact single_pluck"] = _plectrum(base, t_end, "exact", 1.0)
@@ -203,16 +203,16 @@ def _b1_summary_singles(base, t_end, problem, serr, heyoka, quick):
     speeds, overlaps = np.array([SPEED]), np.array([W_D])
 
     def sweep_one():
-        return linear.sweep(base, speeds, overlaps, t_end=t_end)
+        return exact.sweep(base, speeds, overlaps, t_end=t_end)
 
     hp, hc = heyoka(1e-15, "pars", True), heyoka(1e-15, "const", True)
     cases = {"heyoka pars": lambda: hp.summary(base, t_end),
              "heyoka const": lambda: hc.summary(base, t_end),
-             "plectrum exact linear.sweep (1 cell)": sweep_one,
+             "plectrum exact exact.sweep (1 cell)": sweep_one,
              "plectrum exact single_pluck": _plectrum(base, t_end, "exact", 1.0, n=2),
              "plectrum mdtm single_pluck": _plectrum(base, t_end, "mdtm", 1.0, n=2)}
     row = sweep_one().iloc[0]
-    errs = {"plectrum exact linear.sweep (1 cell)": serr(
+    errs = {"plectrum exact exact.sweep (1 cell)": serr(
         (row["release_x"], row["release_v"]))}
     for name in ("plectrum exact single_pluck", "plectrum mdtm single_pluck"):
         errs[name] = serr(_summary_of(cases[name]()))
@@ -220,15 +220,15 @@ def _b1_summary_singles(base, t_end, problem, serr, heyoka, quick):
     med = interleaved(cases, 7 if quick else 41, wall)
     # the sweep kernel alone, many plucks per call: per-pluck cost without Python overhead
     many = np.full(1000, SPEED)
-    t_many = interleaved({"k": lambda: linear.sweep(base, many, overlaps, t_end=t_end)},
+    t_many = interleaved({"k": lambda: exact.sweep(base, many, overlaps, t_end=t_end)},
                          3 if quick else 11)["k"] / len(many)
     rows = [{"problem": problem + " summary", "method": name, "tolerance": np.nan,
              "error": e, "median_s": med[name], "wall_s": wall[name], "build_s": np.nan,
              "heyoka_pars_ratio": med[name] / med["heyoka pars"],
              "heyoka_const_ratio": med[name] / med["heyoka const"]} for name, e in errs.items()]
     rows.append({"problem": problem + " summary",
-                 "method": "plectrum exact linear.sweep (per pluck of 1000)",
-                 "tolerance": np.nan, "error": errs["plectrum exact linear.sweep (1 cell)"],
+                 "method": "plectrum exact exact.sweep (per pluck of 1000)",
+                 "tolerance": np.nan, "error": errs["plectrum exact exact.sweep (1 cell)"],
                  "median_s": t_many, "build_s": np.nan,
                  "heyoka_pars_ratio": t_many / med["heyoka pars"],
                  "heyoka_const_ratio": t_many / med["heyoka const"]})
@@ -382,9 +382,9 @@ def b3(quick):
     overlaps = np.linspace(0.1, 6.0, 100)
     rows = []
     w = {}
-    t = interleaved({"s": lambda: linear.sweep(base, speeds, overlaps)}, 3 if quick else 7,
+    t = interleaved({"s": lambda: exact.sweep(base, speeds, overlaps)}, 3 if quick else 7,
                     w)["s"]
-    rows.append({"problem": "B3 sweep gamma=0", "method": "plectrum exact linear.sweep",
+    rows.append({"problem": "B3 sweep gamma=0", "method": "plectrum exact exact.sweep",
                  "plucks": 10000, "median_s": t, "wall_s": w["s"], "plucks_per_s": 10000 / t})
     sub_s, sub_w = speeds[::10], overlaps[::20]  # 50 plucks for the per-pluck paths
     cases = [(v, w) for v in sub_s for w in sub_w]
@@ -490,7 +490,7 @@ def b4():
 
 
 def work_precision_figure(df, out):
-    from plectrum import plotting
+    from plectrum.presentation import plotting
 
     plt = plotting.plt
     with plt.rc_context({**plotting.STYLE, "savefig.dpi": 220}):
@@ -551,7 +551,7 @@ def main(argv=None):
     for method in ("rk", "taylor", "mdtm", "exact"):
         jit[method] = once(lambda m=method: plectrum.single_pluck(base, speed=24.0, t_end=5.0,
                                                                   method=m))
-    jit["linear.sweep"] = once(lambda: linear.sweep(base, [24.0], [3.0]))
+    jit["exact.sweep"] = once(lambda: exact.sweep(base, [24.0], [3.0]))
     print("plectrum first calls (numba compile or cache load), s: "
           + ", ".join(f"{k} {v:.2f}" for k, v in jit.items()))
     pd.set_option("display.width", 250)

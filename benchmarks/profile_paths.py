@@ -2,9 +2,9 @@
 
     python benchmarks/profile_paths.py
 
-Reaches into library kernels (``linear._series``, ``linear._pluck_summary``,
-``linear.exact_kernel`` with its track_x/lean flags, ``dtm.taylor_stepper_step``,
-``dtm.taylor_poly``, ``dtm.dtm_series``) to split the public calls of bench_all.py into their
+Reaches into library kernels (``exact._series``, ``exact._pluck_summary``,
+``exact.exact_kernel`` with its track_x/lean flags, ``taylor.taylor_stepper_step``,
+``taylor.taylor_poly``, ``taylor.dtm_series``) to split the public calls of bench_all.py into their
 parts; a library refactor may rename them (update here).
 """
 
@@ -24,10 +24,10 @@ import numpy as np  # noqa: E402
 from numba import njit  # noqa: E402
 # isort: on
 import plectrum.batch  # noqa: E402
-from plectrum import dtm, linear  # noqa: E402
-from plectrum.columns import N_EVENT_COLS, N_SAMPLE_COLS  # noqa: E402
-from plectrum.contact import geometric_separation_time, zone_passes  # noqa: E402
-from plectrum.workspace import new_workspace  # noqa: E402
+from plectrum.kernels import exact, taylor  # noqa: E402
+from plectrum.kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS  # noqa: E402
+from plectrum.kernels.contact import geometric_separation_time, zone_passes  # noqa: E402
+from plectrum.kernels.workspace import new_workspace  # noqa: E402
 
 
 def cpu(fn, n=21):
@@ -47,7 +47,7 @@ def _bare_taylor(p, s0, t0, t_end, rtol):
     s = s0.copy()
     t, n = t0, 0
     while t < t_end:
-        _, _, h, _ = dtm.taylor_stepper_step(t, s, t_end - t, False, p, ws, rtol, rtol * 1e-2)
+        _, _, h, _ = taylor.taylor_stepper_step(t, s, t_end - t, False, p, ws, rtol, rtol * 1e-2)
         s[:] = ws.s_new
         t += h
         n += 1
@@ -61,9 +61,9 @@ def _poly_loop(p, n, order, full):
     s[0], s[1] = 20.0, 5.0
     for _ in range(n):
         if full:
-            dtm.taylor_poly(0.0, s, 1.0, order, False, p, ws.X, ws.Y, ws.poly, ws.series)
+            taylor.taylor_poly(0.0, s, 1.0, order, False, p, ws.X, ws.Y, ws.poly, ws.series)
         else:
-            dtm.dtm_series(0.0, s[0], s[1], 0.0, 1.0, order, False, p, ws.X, ws.Y)
+            taylor.dtm_series(0.0, s[0], s[1], 0.0, 1.0, order, False, p, ws.X, ws.Y)
     return ws.X[3]
 
 
@@ -75,25 +75,25 @@ def exact_paths():
     base = plectrum.baseline(w_d=3.0).with_speed(24.0).replace(phi0=0.0)
     t_end = geometric_separation_time(base) + 450.0
     t = np.linspace(0.0, t_end, 4501)
-    sys_, p = linear.system(base), base.kernel_array()
+    sys_, p = exact.system(base), base.kernel_array()
     xy = np.empty((4501, 2))
-    out = np.empty(len(linear.SUMMARY_COLUMNS))
-    full = cpu(lambda: linear._series(p, sys_, 3.0, t, xy), 51)
-    ends = cpu(lambda: linear._series(p, sys_, 3.0, t[[0, -1]], xy[:2]), 51)
+    out = np.empty(len(exact.SUMMARY_COLUMNS))
+    full = cpu(lambda: exact._series(p, sys_, 3.0, t, xy), 51)
+    ends = cpu(lambda: exact._series(p, sys_, 3.0, t[[0, -1]], xy[:2]), 51)
     print("exact B1: _series kernel 4501 samples", us(full), "| 2 samples", us(ends),
           f"| sampling {(full - ends) / 4499 * 1e9:.0f} ns/sample (x and y)")
-    print("exact B1: ExactPluck.series", us(cpu(lambda: linear.ExactPluck(base).series(
+    print("exact B1: ExactPluck.series", us(cpu(lambda: exact.ExactPluck(base).series(
         24.0, 3.0, t), 51)), "(incl. system())", "| system()",
-        us(cpu(lambda: linear.system(base), 51)))
-    print("exact summary: _pluck_summary kernel", us(cpu(lambda: linear._pluck_summary(
-        p, sys_, 3.0, t_end, out), 201)), "| linear.sweep 1 cell (public)",
-        us(cpu(lambda: linear.sweep(base, [24.0], [3.0], t_end=t_end), 51)))
+        us(cpu(lambda: exact.system(base), 51)))
+    print("exact summary: _pluck_summary kernel", us(cpu(lambda: exact._pluck_summary(
+        p, sys_, 3.0, t_end, out), 201)), "| exact.sweep 1 cell (public)",
+        us(cpu(lambda: exact.sweep(base, [24.0], [3.0], t_end=t_end), 51)))
     b0 = plectrum.baseline()
     q = b0.replace(omega=0.05)
     en, ex = zone_passes(q, "rising", 0.0, 30)
     te = ex[-1] + 0.5 * q.period
     ev = np.zeros((16 * 31, N_EVENT_COLS))
-    k = cpu(lambda: linear.exact_kernel(q.kernel_array(), sys_, en, ex, te, np.zeros(0),
+    k = cpu(lambda: exact.exact_kernel(q.kernel_array(), sys_, en, ex, te, np.zeros(0),
                                 np.zeros((0, N_SAMPLE_COLS)), ev, True, True), 51)
     print("exact periodic 30 rev: _run kernel", us(k), f"({us(k / 30)} per pass)",
           "| periodic_batch 1 cell", us(cpu(lambda: plectrum.batch.periodic_batch(
@@ -106,7 +106,7 @@ def taylor_path(gamma, rtol=1e-10):
     base = plectrum.baseline(w_d=3.0, gamma=gamma).with_speed(24.0).replace(phi0=0.0)
     p = base.kernel_array()
     t_end = geometric_separation_time(base) + 450.0
-    order = dtm.taylor_order(rtol)
+    order = taylor.taylor_order(rtol)
 
     def pluck():
         return plectrum.single_pluck(base, t_end=t_end, n_samples=2, method="taylor",

@@ -119,10 +119,10 @@ def targets(out):
     rows.append(("exact B1, 4501 samples <= 0.1 x heyoka", f"{ms(ex)} = "
                  f"{ex / hy('B1 gamma=0'):.2f} x heyoka ({ms(hy('B1 gamma=0'))})",
                  "met" if ex <= 0.1 * hy("B1 gamma=0") else "missed"))
-    s1 = eq[("B1 gamma=0 summary", "plectrum exact linear.sweep (per pluck of 1000)")]
-    s0 = eq[("B1 gamma=0 summary", "plectrum exact linear.sweep (1 cell)")]
+    s1 = eq[("B1 gamma=0 summary", "plectrum exact exact.sweep (per pluck of 1000)")]
+    s0 = eq[("B1 gamma=0 summary", "plectrum exact exact.sweep (1 cell)")]
     rows.append(("exact summary only <= 5 µs per pluck", f"{ms(s1)} per pluck in a sweep "
-                 f"of 1000, {ms(s0)} for a one-cell linear.sweep",
+                 f"of 1000, {ms(s0)} for a one-cell exact.sweep",
                  "met" if s1 <= 5e-6 else "missed"))
     for problem, label in (("B1 gamma=0.01", "taylor gamma = 0.01, 4501 samples"),
                            ("B1 gamma=0.01 summary", "taylor gamma = 0.01, summary only")):

@@ -8,7 +8,7 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from plectrum.contact import geometric_separation_time, zone_passes
+from plectrum.kernels.contact import geometric_separation_time, zone_passes
 
 
 def _rhs(p):

@@ -1,6 +1,6 @@
 # The figure registry: every figure the workflow draws, in order. The Snakefile reads this
 # file from beside itself after config/config.yaml, so a --configfile run draws the same
-# figures. Each entry names its plotting function (plectrum.plotting.FIGURES) and the
+# figures. Each entry names its plotting function (plectrum.presentation.plotting.FIGURES) and the
 # tables it reads, under results/tables/. A table entry is a path, a list of paths, or {pattern, each|pick|keys}:
 # `each: fig3.speeds` expands {i} = 1..len(list), `pick: fig4.points` expands {i} = p + 1
 # for each 0-based position p, `keys: fig7` expands {key} over a mapping's keys. The caption

@@ -1,27 +1,93 @@
-"""What docs/architecture.md promises about the code, checked mechanically."""
+"""What docs/architecture.md promises about the code, checked mechanically: the layer folders
+and their import direction, no import cycles, no private name imported from another module,
+no function over 80 lines, ``__all__`` everywhere, and every module named in the doc."""
 
 import ast
 from pathlib import Path
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "plectrum"
-MODULES = {p.stem: ast.parse(p.read_text()) for p in PKG.glob("*.py") if p.stem != "__main__"}
 MAX_FUNCTION_LINES = 80
 
 
-def _imports(tree):
-    """plectrum modules a module imports (relative imports: from . import x / from .x import)."""
-    out = set()
+def _dotted(path: Path) -> str:
+    parts = path.relative_to(PKG).with_suffix("").parts
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts) or "__init__"
+
+
+MODULES = {_dotted(p): (p, ast.parse(p.read_text())) for p in sorted(PKG.rglob("*.py"))
+           if p.stem != "__main__"}
+
+# The layers, lowest first (docs/architecture.md, "The library"): a module imports only from
+# its own layer or a lower one.
+LAYERS = [
+    ("model", {"options", "parameters", "vocabulary", "lazy"}),
+    ("kernels", {"kernels"}),
+    ("drivers", {"results", "validation", "simulate", "batch", "tables", "physical", "warmup"}),
+    ("studies", {"design", "replication"}),
+    ("presentation", {"presentation", "cli"}),
+]
+
+
+def _layer(name: str) -> int:
+    head = name.split(".")[0]
+    for i, (_, members) in enumerate(LAYERS):
+        if head in members:
+            return i
+    raise AssertionError(f"plectrum.{name} is in no layer of tests/test_architecture.py")
+
+
+def _imports(name: str, path: Path, tree):
+    """(module, imported names) for each import of a plectrum module, as dotted names."""
+    package = name.split(".") if path.stem == "__init__" else name.split(".")[:-1]
+    if name == "__init__":
+        package = []
     for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom) and node.level == 1:
+        if isinstance(node, ast.ImportFrom) and node.level >= 1:
+            base = package[: len(package) - (node.level - 1)]
             if node.module:
-                out.add(node.module.split(".")[0])
+                yield ".".join([*base, node.module]), [a.name for a in node.names]
             else:
-                out.update(a.name for a in node.names)
-    return out
+                for a in node.names:
+                    yield ".".join([*base, a.name]), []
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("plectrum."):
+            yield node.module.removeprefix("plectrum."), [a.name for a in node.names]
+
+
+def _resolve(target: str) -> str | None:
+    """The module an import names (a module, or a package's __init__)."""
+    while target and target not in MODULES:
+        target = target.rpartition(".")[0]
+    return target or None
+
+
+def test_every_module_sits_in_a_layer_and_imports_downwards():
+    bad = []
+    for name, (path, tree) in MODULES.items():
+        if name == "__init__":
+            continue
+        for target, _ in _imports(name, path, tree):
+            mod = _resolve(target)
+            if mod and mod != "__init__" and _layer(mod) > _layer(name):
+                bad.append(f"{name} ({LAYERS[_layer(name)][0]}) imports {mod} "
+                           f"({LAYERS[_layer(mod)][0]})")
+    assert not bad, bad
+
+
+def test_no_private_name_crosses_a_module():
+    bad = [f"{name} imports {n} from {target}" for name, (path, tree) in MODULES.items()
+           for target, names in _imports(name, path, tree) for n in names
+           if n.startswith("_") and not n.startswith("__")]
+    assert not bad, bad
 
 
 def test_no_import_cycles():
-    graph = {name: _imports(tree) & set(MODULES) for name, tree in MODULES.items()}
+    graph = {name: {m for t, _ in _imports(name, *MODULES[name]) if (m := _resolve(t))
+                    and m != name and m != "__init__"} for name in MODULES}
+    # a package's __init__ re-exporting its submodules is not a cycle with them
+    for name in graph:
+        graph[name] = {m for m in graph[name] if not m.startswith(name + ".")}
     state = {}
 
     def visit(node, path):
@@ -40,21 +106,41 @@ def test_no_import_cycles():
 
 def test_no_function_longer_than_the_limit():
     long = [f"{name}.{node.name} ({node.end_lineno - node.lineno + 1} lines)"
-            for name, tree in MODULES.items() for node in ast.walk(tree)
+            for name, (_, tree) in MODULES.items() for node in ast.walk(tree)
             if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef)
             and node.end_lineno - node.lineno + 1 > MAX_FUNCTION_LINES]
     assert not long, long
 
 
 def test_every_module_declares_its_public_surface():
-    missing = [name for name, tree in MODULES.items() if name != "__init__" and not any(
-        isinstance(n, ast.Assign) and any(getattr(t, "id", "") == "__all__" for t in n.targets)
+    missing = [name for name, (_, tree) in MODULES.items() if name != "__init__" and not any(
+        isinstance(n, ast.Assign | ast.AnnAssign)
+        and any(getattr(t, "id", "") == "__all__"
+                for t in (n.targets if isinstance(n, ast.Assign) else [n.target]))
         for n in tree.body)]
     assert not missing, missing
 
 
-def test_architecture_doc_names_every_module():
+def test_architecture_doc_names_every_module_by_its_path():
     doc = (PKG.parents[1] / "docs" / "architecture.md").read_text()
-    absent = [name for name in MODULES if name not in ("__init__", "__main__")
-              and f"`{name}`" not in doc]
+    absent = [name for name in MODULES if name != "__init__" and f"`{name}`" not in doc]
     assert not absent, absent
+
+
+def test_moved_modules_still_import_as_the_same_module_with_a_warning():
+    import importlib
+    import sys
+    import warnings
+
+    import plectrum
+
+    for old, new in plectrum.MOVED.items():
+        sys.modules.pop(f"plectrum.{old}", None)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            module = importlib.import_module(f"plectrum.{old}")
+        assert module is importlib.import_module(f"plectrum.{new}"), old
+        assert module.__spec__.name == f"plectrum.{new}", old  # not clobbered by the alias
+        assert any(issubclass(w.category, DeprecationWarning) and f"plectrum.{new}" in
+                   str(w.message) for w in caught), old
+        assert (PKG / f"{new.replace('.', '/')}.py").exists(), new

@@ -5,7 +5,7 @@ import pytest
 
 import plectrum
 from plectrum.batch import periodic_batch
-from plectrum.model import I_WORK
+from plectrum.kernels.model import I_WORK
 
 
 @pytest.mark.parametrize("zone", ["rising", "symmetric"])
@@ -130,7 +130,7 @@ def test_a_forked_child_runs_cells_on_a_pool_of_its_own(monkeypatch):
     threads, so it must make and use its own."""
     import multiprocessing as mp
 
-    from plectrum import workspace
+    from plectrum.kernels import workspace
 
     monkeypatch.setattr(workspace.numba, "get_num_threads", lambda: 2)  # a pool, on any host
     out = np.zeros(8)
@@ -150,7 +150,7 @@ def _fill_cells(start, step, out):
 def _cells_in_child():
     import os
 
-    from plectrum import workspace
+    from plectrum.kernels import workspace
 
     out = np.zeros(8)
     workspace.over_cells(_fill_cells, out.size, out)

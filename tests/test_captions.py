@@ -3,7 +3,7 @@
 import pandas as pd
 import pytest
 
-from plectrum import plotting, report
+from plectrum.presentation import plotting, report
 
 
 def _revs(plucked):

@@ -238,7 +238,7 @@ def test_version(capsys):
 
 
 def test_choices_come_from_the_library():
-    from plectrum.contact import ZONES
+    from plectrum.kernels.contact import ZONES
     from plectrum.simulate import METHODS
 
     _, subs = _subparsers()

@@ -11,9 +11,9 @@ import pytest
 from plectrum import warmup
 
 # the kernels whose compile dominated a first call: one compiled version each (per stepper)
-BIG_KERNELS = ["plectrum.linear.exact_kernel", "plectrum.linear._run_kernel",
-               "plectrum.linear._advance", "plectrum.linear._sample_phase",
-               "plectrum.linear._close_phase", "plectrum.linear._phase_max_abs_x"]
+BIG_KERNELS = ["plectrum.kernels.exact.exact_kernel", "plectrum.kernels.exact._run_kernel",
+               "plectrum.kernels.exact._advance", "plectrum.kernels.exact._sample_phase",
+               "plectrum.kernels.exact._close_phase", "plectrum.kernels.exact._phase_max_abs_x"]
 
 
 # One fresh process with an empty numba cache compiles these families (~70 s CPU; a warm
@@ -33,8 +33,8 @@ for dotted in sys.argv[1].split(","):
     out[dotted] = [str(s[0]) for s in getattr(importlib.import_module(module), name).signatures]
 print(json.dumps(out))
 """
-WATCHED = [*BIG_KERNELS, "plectrum.engine.run_with", "plectrum.rk.dp_prepare",
-           "plectrum.dtm.taylor_prepare"]
+WATCHED = [*BIG_KERNELS, "plectrum.kernels.engine.run_with", "plectrum.kernels.rk.dp_prepare",
+           "plectrum.kernels.taylor.taylor_prepare"]
 
 
 @pytest.fixture(scope="module")
@@ -56,17 +56,17 @@ def test_big_kernels_are_compiled_once(cold):
 def test_rk_compiles_no_taylor_stepper(cold):
     """The loop is compiled per stepper (its number a literal), so a user of rk pays for
     Dormand-Prince only; the loop used to dispatch at run time and compiled both."""
-    from plectrum import steppers
+    from plectrum.kernels import steppers
 
-    assert cold["plectrum.engine.run_with"] == [f"Literal[int]({steppers.DP5})"]
-    assert len(cold["plectrum.rk.dp_prepare"]) == 1
-    assert cold["plectrum.dtm.taylor_prepare"] == []
+    assert cold["plectrum.kernels.engine.run_with"] == [f"Literal[int]({steppers.DP5})"]
+    assert len(cold["plectrum.kernels.rk.dp_prepare"]) == 1
+    assert cold["plectrum.kernels.taylor.taylor_prepare"] == []
 
 
 def test_a_run_time_stepper_number_is_refused_at_compile_time():
     from numba import types
 
-    from plectrum import steppers
+    from plectrum.kernels import steppers
 
     with pytest.raises(TypeError, match="compile-time constant"):
         steppers.pair(types.int64)

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import plectrum
-from plectrum.contact import geometric_separation_time
+from plectrum.kernels.contact import geometric_separation_time
 
 
 @settings(max_examples=40, deadline=None, derandomize=True)

@@ -8,7 +8,7 @@ import pytest
 
 import plectrum
 from plectrum import design
-from plectrum.model import I_WORK
+from plectrum.kernels.model import I_WORK
 from plectrum.tables import read_table, write_table
 
 BASE = plectrum.baseline()

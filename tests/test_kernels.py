@@ -1,5 +1,5 @@
 """Unit tests of the small numerical pieces: the DP5 and Taylor steppers on a linear ODE with
-a known solution, and the root-finding updates of plectrum.roots."""
+a known solution, and the root-finding updates of plectrum.kernels.roots."""
 
 import math
 
@@ -9,8 +9,8 @@ from numba import njit
 from scipy.linalg import expm
 
 import plectrum
-from plectrum import dtm, rk, roots
-from plectrum.workspace import CARRY, CARRY_NONE, CARRY_PENDING, new_workspace
+from plectrum.kernels import rk, roots, taylor
+from plectrum.kernels.workspace import CARRY, CARRY_NONE, CARRY_PENDING, new_workspace
 
 BASE = plectrum.baseline()
 FREE = np.array([[0, 1, 0], [-1, -BASE.eta, 1], [0, -BASE.theta_e, -BASE.rho]])
@@ -60,7 +60,7 @@ def test_taylor_step_is_exact_to_its_tolerance():
     """One Taylor step of its own (Jorba-Zou) size: error <= 1e-12 against expm."""
     p = BASE.kernel_array()
     ws = new_workspace()
-    _, _, h, _ = dtm.taylor_stepper_step(0.0, S0, 10.0, False, p, ws, 1e-12, 1e-12)
+    _, _, h, _ = taylor.taylor_stepper_step(0.0, S0, 10.0, False, p, ws, 1e-12, 1e-12)
     assert 0.2 < h < 2.0  # order ~15 on a unit-frequency oscillator
     np.testing.assert_allclose(ws.s_new[:3], expm(FREE * h) @ S0[:3], atol=1e-12)
 
@@ -109,7 +109,7 @@ def test_recurrence_samples_equal_an_exponential_per_sample():
     """On a uniform grid the samples come from z_{k+1} = z_k e^{p dt} (re-anchored every
     REANCHOR samples); they equal an exact exponential per sample to 1e-12 over 4501 samples
     of a pluck-sized release (amplitude ~30, 450 time units)."""
-    from plectrum import closedform
+    from plectrum.kernels import closedform
 
     poles = np.array([-0.0073 + 0.9999j, -0.0073 - 0.9999j, -4.7795 + 0j])
     residues = np.array([15.0 - 3.0j, 15.0 + 3.0j, -0.4 + 0j])
@@ -131,7 +131,7 @@ def test_every_sampler_path_equals_an_exponential_per_sample(n_poles, n_rows, un
     poles) and a non-uniform grid (an exponential per sample) agree with direct evaluation to
     1e-12, with a fast-decaying mode (rho-like, -4.78) whose exponential underflows mid-run:
     decayed modes are zeroed at an anchor and blocks are shortened so none turns subnormal."""
-    from plectrum import closedform
+    from plectrum.kernels import closedform
 
     rng = np.random.default_rng(n_poles * 10 + n_rows)
     poles = np.concatenate([[-0.0073 + 0.9999j, -0.0073 - 0.9999j, -4.7795 + 0j],
@@ -148,7 +148,7 @@ def test_every_sampler_path_equals_an_exponential_per_sample(n_poles, n_rows, un
 
 def test_decayed_modes_shorten_the_recurrence_blocks():
     """A mode falling faster than e^-MAX_DECAY per REANCHOR samples gets shorter blocks."""
-    from plectrum import closedform
+    from plectrum.kernels import closedform
 
     slow = np.array([-0.01 + 1j])
     fast = np.array([-4.7795 + 0j])
@@ -160,13 +160,13 @@ def test_decayed_modes_shorten_the_recurrence_blocks():
 def test_forced_amplitude_solves_the_forced_system():
     """Cramer's rule for (i omega I - A_c) w = (0, kappa R, 0) equals LAPACK's solve (1e-13)."""
     import plectrum
-    from plectrum import linear
+    from plectrum.kernels import exact
 
-    sys_ = linear.system(plectrum.baseline())
+    sys_ = exact.system(plectrum.baseline())
     for om in (0.01, 0.17, 1.3):
         A = sys_.A_c
         ref = np.linalg.solve(1j * om * np.eye(3) - A, np.array([0, 2.5, 0], complex))
-        got = linear._forced_amplitude(A, om, 2.5)
+        got = exact._forced_amplitude(A, om, 2.5)
         np.testing.assert_allclose(got, ref, rtol=1e-13, atol=0)
 
 
@@ -174,7 +174,7 @@ def test_folded_pair_sampler_equals_an_exponential_per_sample():
     """A lean release after folding (one term for the conjugate pair, one real mode) takes
     the sampler's fast path, whose real mode is a real multiply per sample: 1e-12 against an
     exponential per sample, through the decaying mode's underflow."""
-    from plectrum import closedform
+    from plectrum.kernels import closedform
 
     poles = np.array([-0.0073 + 0.9999j, -4.7795 + 0j])
     rows = np.array([[30.0 - 6.0j, -0.8 + 0.0j], [0.2 + 1.5j, 0.05 + 0.0j]])
@@ -187,16 +187,16 @@ def test_folded_pair_sampler_equals_an_exponential_per_sample():
 
 @pytest.mark.parametrize("eta", [0.0146, 3.5])  # an underdamped and an overdamped release
 def test_folded_modes_reproduce_the_matrix_exponential(eta):
-    """linear.mode_weights folds each conjugate pair into one term of weight 2 (pairs first,
+    """exact.mode_weights folds each conjugate pair into one term of weight 2 (pairs first,
     real modes next, partners last, real eigenvalues exactly real); the folded closed form
     equals expm(A t) z0 to 1e-12 relative."""
     from scipy.linalg import expm
 
     import plectrum
-    from plectrum import linear
+    from plectrum.kernels import exact
 
     p = plectrum.baseline(eta=eta)
-    sys_ = linear.system(p)
+    sys_ = exact.system(p)
     w = sys_.w_f
     assert list(w) == sorted(w, reverse=True)  # 2s, 1s, 0s
     assert np.all(sys_.mu[w == 1.0].imag == 0.0)
@@ -214,17 +214,18 @@ def test_hot_kernels_run_without_numba_runtime():
     """The event loop, the exact run and the closed-form searches and samplers are compiled
     with workspace.KERNEL (no reference counts; docs/architecture.md, speed rules); their
     allocating wrappers are not (they must allocate)."""
-    from plectrum import closedform, engine, linear
-    from plectrum.workspace import KERNEL
+    from plectrum.kernels import closedform, engine, exact
+    from plectrum.kernels.workspace import KERNEL
 
     assert KERNEL == {"cache": True, "_nrt": False}
-    kernels = [linear._run_kernel, linear._advance, linear._contact_phase,
-               linear._release_phase, linear._close_phase, linear._sample_phase,
-               closedform._first_switch, closedform._max_indentation, closedform._max_abs,
-               closedform._sample_rows, closedform._sample_simple, closedform._sample_small,
+    kernels = [exact._run_kernel, exact._advance, exact._contact_phase,
+               exact._release_phase, exact._close_phase, exact._sample_phase,
+               closedform.first_switch_kernel, closedform.max_indentation_kernel,
+               closedform.max_abs_kernel, closedform.sample_rows_kernel,
+               closedform.sample_simple_kernel, closedform._sample_small,
                closedform._scan_chunk, closedform._root, closedform.cf_value]
-    wrappers = [engine.run_with, linear.exact_kernel, closedform.first_switch,
-                closedform.sample_rows, closedform.new_scratch, linear.new_exact_work]
+    wrappers = [engine.run_with, exact.exact_kernel, closedform.first_switch,
+                closedform.sample_rows, closedform.new_scratch, exact.new_exact_work]
     assert all(k.targetoptions.get("_nrt") is False for k in kernels)
     # the event loop is an overload compiled per stepper (engine._loop_for), with KERNEL
     import inspect
@@ -234,12 +235,12 @@ def test_hot_kernels_run_without_numba_runtime():
 
 
 def test_mode_weights_refuse_an_eigenvalue_without_its_conjugate():
-    from plectrum import linear
+    from plectrum.kernels import exact
 
     ev = np.array([-1.0 + 2.0j, -3.0 + 0j, -0.5 + 1.0j])
     with pytest.raises(RuntimeError, match="conjugate"):
-        linear.mode_weights(ev, np.eye(3, dtype=complex))
-    ev, V, w = linear.mode_weights(np.array([-3.0 + 1e-17j, -1 - 2j, -1 + 2j]),
+        exact.mode_weights(ev, np.eye(3, dtype=complex))
+    ev, V, w = exact.mode_weights(np.array([-3.0 + 1e-17j, -1 - 2j, -1 + 2j]),
                                    np.eye(3, dtype=complex))
     assert list(w) == [2.0, 1.0, 0.0] and ev[0] == -1 + 2j and ev[1] == -3.0
     np.testing.assert_array_equal(V[:, 0], np.eye(3)[:, 2])  # the columns follow the modes

@@ -5,13 +5,13 @@ import pytest
 from oracle import exact_linear_pluck
 
 import plectrum
-from plectrum import linear
+from plectrum.kernels import exact
 
 
 def test_linear_sweep_matches_rk():
     base = plectrum.baseline()
     speeds, overlaps = np.array([0.8, 5.0, 15.0, 24.0, 40.0]), np.array([0.5, 3.0, 6.0])
-    df = linear.sweep(base, speeds, overlaps, t_end=300.0)
+    df = exact.sweep(base, speeds, overlaps, t_end=300.0)
     loss = df["contact_end"] == "loss"
     assert len(df) == 15 and loss.any() and (~loss).any()
     assert len(plectrum.single_pluck(base, 0.8, t_end=300.0, n_samples=2).episodes) > 1
@@ -30,7 +30,7 @@ def test_linear_sweep_matches_rk():
 def test_linear_pluck_matches_matrix_exponential():
     base = plectrum.baseline()
     for speed, w_d in ((15.0, 3.0), (40.0, 0.6)):
-        row = linear.sweep(base, [speed], [w_d]).iloc[0]
+        row = exact.sweep(base, [speed], [w_d]).iloc[0]
         o = {k: getattr(base.with_speed(speed), k)
              for k in ("eta", "gamma", "kappa", "R", "omega", "phi0", "rho", "theta_e")}
         t_s, ending, release, _ = exact_linear_pluck(o, w_d, np.array([0.0]))
@@ -41,14 +41,14 @@ def test_linear_pluck_matches_matrix_exponential():
 
 def test_linear_rejects_nonlinear_and_bad_grids():
     with pytest.raises(plectrum.ParameterError):
-        linear.sweep(plectrum.baseline(gamma=0.01), [10.0], [1.0])
+        exact.sweep(plectrum.baseline(gamma=0.01), [10.0], [1.0])
     with pytest.raises(plectrum.ParameterError):
-        linear.sweep(plectrum.baseline(), [10.0], [400.0])
+        exact.sweep(plectrum.baseline(), [10.0], [400.0])
 
 
 def test_exact_series_matches_rk():
     base = plectrum.baseline()
-    ex = linear.ExactPluck(base)
+    ex = exact.ExactPluck(base)
     for speed, w_d in ((15.0, 3.0), (24.0, 3.0), (40.0, 0.6)):
         r = plectrum.single_pluck(base.replace(w_d=w_d), speed, t_end=200.0, n_samples=2001,
                                   rtol=1e-13, atol=1e-15)

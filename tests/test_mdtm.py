@@ -8,7 +8,7 @@ import sympy as sp
 from oracle import exact_linear_pluck, linear_contact_matrix, linear_free_matrix
 
 import plectrum
-from plectrum import dtm, pade
+from plectrum.kernels import pade, taylor
 
 T_EVAL = np.linspace(0.0, 500.0, 5001)
 
@@ -37,7 +37,7 @@ def test_dtm_series_equals_exact_taylor_coefficients(in_contact):
         z = A * z
     p = plectrum.baseline(omega=0.08).kernel_array()
     X, Y = np.zeros(n + 3), np.zeros(n + 3)
-    dtm.dtm_series(0.0, 1 / 3, -2 / 7, 1 / 11, 1.0, n, in_contact, p, X, Y)
+    taylor.dtm_series(0.0, 1 / 3, -2 / 7, 1 / 11, 1.0, n, in_contact, p, X, Y)
     np.testing.assert_allclose(X[: n + 1], exact_x, rtol=1e-12, atol=1e-300)
     np.testing.assert_allclose(Y[: n + 1], exact_y, rtol=1e-11, atol=1e-300)
 
@@ -48,7 +48,7 @@ def test_cubic_term_by_cauchy_products():
     p = base.kernel_array()
     X, Y = np.zeros(8), np.zeros(8)
     x0, v0, y0 = 0.7, -0.4, 0.2
-    dtm.dtm_series(0.0, x0, v0, y0, 1.0, 5, False, p, X, Y)
+    taylor.dtm_series(0.0, x0, v0, y0, 1.0, 5, False, p, X, Y)
     a0 = -base.eta * v0 - x0 - base.gamma * x0**3 + y0  # x''(0)
     ydot = -base.rho * y0 - base.theta_e * v0
     jerk = -base.eta * a0 - v0 - 3 * base.gamma * x0**2 * v0 + ydot  # x'''(0)
@@ -126,7 +126,7 @@ def test_mdtm_closed_form_never_overflows():
 
 
 def test_error_study_table_and_horizon():
-    from plectrum.accuracy import error_study, usable_horizon
+    from plectrum.replication.accuracy import error_study, usable_horizon
 
     study = error_study(plectrum.baseline(w_d=0.6), 30.0, t_end=50.0, n_samples=51,
                         gammas=(0.0, 0.01), pade_orders=(5,))

@@ -7,7 +7,7 @@ import pytest
 
 import plectrum
 from plectrum import ParameterError
-from plectrum.contact import zone_passes
+from plectrum.kernels.contact import zone_passes
 from plectrum.parameters import Parameters
 
 

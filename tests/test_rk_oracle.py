@@ -7,8 +7,8 @@ import pytest
 from oracle import exact_linear_pluck, passes, scipy_run
 
 import plectrum
-from plectrum.contact import geometric_separation_time
-from plectrum.model import stored_energy as energy
+from plectrum.kernels.contact import geometric_separation_time
+from plectrum.kernels.model import stored_energy as energy
 
 RTOL, ATOL = 1e-12, 1e-14
 T_END = 100.0
@@ -84,7 +84,7 @@ def test_energy_balance(gamma):
     """E(t_end) - E(0) = int f x' - int eta x'^2 - int P (DESIGN.md), to 1e-8 relative."""
     base = plectrum.baseline(gamma=gamma, w_d=0.6)
     res = plectrum.single_pluck(base, speed=30.0, t_end=200.0, rtol=RTOL, atol=ATOL)
-    from plectrum.model import I_DISS, I_LOAD, I_WORK, IV, IX, IY
+    from plectrum.kernels.model import I_DISS, I_LOAD, I_WORK, IV, IX, IY
 
     s = res.trajectory.final_state
     e_end = energy(s[IX], s[IV], s[IY], gamma, base.theta_e)

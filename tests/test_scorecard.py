@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from plectrum import analysis, scorecard
+from plectrum.presentation import analysis, scorecard
 from plectrum.tables import write_table
 
 ROOT = Path(__file__).resolve().parents[1]

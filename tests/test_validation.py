@@ -10,7 +10,7 @@ import pytest
 
 import plectrum
 from plectrum import ParameterError, SimulationError, validation
-from plectrum.contact import zone_passes
+from plectrum.kernels.contact import zone_passes
 
 
 def _refused(fn, name):
@@ -23,7 +23,7 @@ def _refused(fn, name):
 @pytest.fixture
 def no_compute(monkeypatch):
     """Fail loudly if a driver reaches the integrator: the refusal must come first."""
-    from plectrum import engine
+    from plectrum.kernels import engine
 
     def boom(*_a, **_k):
         raise AssertionError("computed before refusing")

@@ -13,7 +13,8 @@ import pandas as pd
 import pytest
 
 import plectrum
-from plectrum import batch, cli, design, linear
+from plectrum import batch, cli, design
+from plectrum.kernels import exact
 from plectrum.simulate import SWEEP_COLUMNS, pluck_sweep
 from plectrum.vocabulary import ALIASES, VOCABULARY
 
@@ -62,7 +63,7 @@ def test_periodic_pass_table_is_one_table_for_every_method(periodic_runs):
 def test_sweep_has_one_header_for_every_method():
     kw = {"speeds": [10.0, 30.0], "t_end": 20.0}
     tables = {m: pluck_sweep(BASE, method=m, **kw) for m in ("rk", "taylor", "mdtm")}
-    tables["exact kernel"] = linear.sweep(BASE, kw["speeds"], [BASE.w_d], t_end=20.0)
+    tables["exact kernel"] = exact.sweep(BASE, kw["speeds"], [BASE.w_d], t_end=20.0)
     for m, df in tables.items():
         assert list(df.columns) == list(SWEEP_COLUMNS), m
         assert df["contact_end"].tolist() == ["loss", "geometric"], m
@@ -94,7 +95,7 @@ def test_batch_and_map_outputs_use_the_vocabulary(periodic_runs):
         got = out["passes"][name][0]
         want = ref[name].to_numpy()
         if name == "contact_end":  # the kernel keeps the event kind; the table its name
-            want = np.array([np.nan if k == "" else plectrum.contact.EVENT_NAMES.index(k)
+            want = np.array([np.nan if k == "" else plectrum.kernels.contact.EVENT_NAMES.index(k)
                              for k in want])
         np.testing.assert_allclose(got.astype(float), want.astype(float), rtol=1e-12,
                                    err_msg=name)

@@ -289,7 +289,7 @@ def test_edited_scenarios_give_no_verdict_on_mismatched_tables(edited_run):
 
 
 def test_zone_override_reaches_the_fig8_caption_and_annotation(edited_run):
-    from plectrum import plotting
+    from plectrum.presentation import plotting
 
     rev = plotting.load(edited_run / "results/tables/periodic/fig8_passes.csv")
     series = plotting.load(edited_run / "results/tables/periodic/fig8.parquet")
@@ -315,7 +315,7 @@ def _edited_package(tmp_path, module):
     pkg = tmp_path / "pkg"
     shutil.copytree(ROOT / "src/plectrum", pkg / "plectrum",
                     ignore=shutil.ignore_patterns("__pycache__"))
-    path = pkg / "plectrum" / f"{module}.py"
+    path = pkg / "plectrum" / f"{module.replace('.', '/')}.py"
     path.write_text(path.read_text() + "\n# restyled\n")
     return {**os.environ, "PYTHONPATH": str(pkg)}
 
@@ -326,12 +326,15 @@ SIMULATIONS = {"fig2_pluck", "pluck_point", "sweep", "periodic", "error_study", 
 
 
 @pytest.mark.parametrize(("module", "reruns_simulations"),
-                         [("design_plots", False), ("design_report", False),
-                          ("plotting", False), ("linear", True)])
+                         [("presentation.design_plots", False),
+                          ("presentation.design_report", False),
+                          ("presentation.plotting", False), ("kernels.exact", True),
+                          ("design.maps", True)])
 def test_editing_a_presentation_module_reruns_no_simulation(small_run, tmp_path, module,
                                                             reruns_simulations):
-    """Restyling a figure (or the design report) reruns figure and report jobs only; editing
-    a kernel module (the control) reruns the simulations."""
+    """Restyling a figure (or the design report) reruns figure and report jobs only: every
+    module under plectrum/presentation/ is presentation by its folder. Editing a kernel or a
+    design module (the controls) reruns the simulations."""
     work, common = small_run
     rules, _ = _dry_run_jobs(*common, env=_edited_package(tmp_path, module))
     assert rules, "the edit triggered nothing"

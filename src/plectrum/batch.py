@@ -3,8 +3,8 @@
 :func:`periodic_batch` runs cells (omega_c, w_d_c) from rest for ``revolutions`` passes,
 exactly as :func:`plectrum.periodic_pluck` does for one (same pass times, same end time, the
 same kernels), and returns per-pass and per-cell summaries, no series. gamma = 0 uses the exact
-method (:mod:`plectrum.linear`), any other gamma the Taylor stepper. Cells run on numba's
-threads (:func:`plectrum.workspace.over_cells`); each is computed alone, so results do not
+method (:mod:`plectrum.kernels.exact`), any other gamma the Taylor stepper. Cells run on numba's
+threads (:func:`plectrum.kernels.workspace.over_cells`); each is computed alone, so results do not
 depend on the number of threads.
 """
 
@@ -13,20 +13,20 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from . import engine
-from .columns import N_EVENT_COLS, N_SAMPLE_COLS
-from .contact import check_zone, pass_times, run_horizon, zone_angle
-from .linear import System, exact_kernel, system
-from .model import I_LOAD, I_WORK, N_STATE
+from .kernels import engine
+from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS
+from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
+from .kernels.exact import System, exact_kernel, system
+from .kernels.model import I_LOAD, I_WORK, N_STATE
+from .kernels.passes import PASS_COLUMNS, pass_table
+from .kernels.steppers import TAYLOR
+from .kernels.workspace import CELLS, over_cells
 from .parameters import P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
-from .passes import PASS_COLUMNS, pass_table
-from .steppers import TAYLOR
-from .workspace import CELLS, over_cells
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
 
 BATCH_METHODS = ("auto", "exact", "taylor")
-PER_PASS = PASS_COLUMNS  # the per-pass table of every driver (plectrum.passes)
+PER_PASS = PASS_COLUMNS  # the per-pass table of every driver (plectrum.kernels.passes)
 PER_CELL = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end", "ok")
 PC_BEAM_WORK, PC_PLECTRUM_WORK, PC_HARVESTED, PC_MAX_X, PC_T_END, PC_OK = range(len(PER_CELL))
 EVENTS_PER_PASS = 16  # event rows per pass (2 zone + 2 per contact episode); more -> ok = 0
@@ -134,7 +134,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
 
     Returns a dict of arrays: PER_CELL names -> (n_cells,), ``method`` (per cell: "exact"
     or "taylor"), and ``passes``: a dict PER_PASS names -> (n_cells, revolutions), the
-    per-pass table of :mod:`plectrum.passes` (``contact_end`` as its event-kind code).
+    per-pass table of :mod:`plectrum.kernels.passes` (``contact_end`` as its event-kind code).
     ``method="auto"`` runs the exact method where gamma = 0 and taylor elsewhere.
     ``max_displacement`` (max |x| over the run) comes from the exact method only (NaN for
     taylor cells); ``ok`` is False for a cell whose run failed or whose passes had too many

@@ -411,7 +411,8 @@ SI_PLOT_COLUMNS = {"t": ("t_s", "time (s)"), "x": ("x_mm", "tip displacement (mm
 
 def _run(args):
     """single and periodic: validate everything, run once, print, write, plot."""
-    from . import physical, plotting
+    from . import physical
+    from .presentation import plotting
     from .simulate import periodic_pluck, single_pluck
     from .tables import write_table
 
@@ -514,7 +515,8 @@ def _exact_grid(args, base):
     """--method exact: the whole (speed, w_d) grid of single plucks in one parallel kernel."""
     import numpy as np
 
-    from . import linear, validation
+    from . import validation
+    from .kernels import exact
 
     if base.gamma != 0.0:
         raise CliError("--gamma", "--method exact needs gamma = 0")
@@ -522,7 +524,7 @@ def _exact_grid(args, base):
     overlaps = args.overlaps if args.overlaps is not None else np.array([base.w_d])
     validation.check_grid(len(speeds) * len(overlaps), "plucks")
     validation.check_single(base, "exact", args.t_end, 2, args.rtol, args.atol)
-    return linear.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
+    return exact.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
 
 
 def _check_plucks(args, base, speeds, overlaps):

@@ -1,8 +1,9 @@
-"""Result objects of the drivers: raw kernel output and the tables built from it.
+"""Result objects of the drivers and the tables built from a run's kernel output.
 
-:class:`Trajectory` holds what one run returned (sample and event arrays, column layout in
-:mod:`plectrum.columns`); :class:`SinglePluck` and :class:`PeriodicPluck` add the summaries the
-CLI and the workflow report. pandas tables are built on demand.
+:class:`plectrum.kernels.trajectory.Trajectory` holds what one run returned (sample and event
+arrays); :class:`SinglePluck` and :class:`PeriodicPluck` add the summaries the CLI and the
+workflow report, in the vocabulary of :mod:`plectrum.vocabulary`. pandas tables are built on
+demand.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from functools import cached_property
 import numpy as np
 import pandas as pd
 
-from .columns import (
+from .kernels.columns import (
     EV_IMPULSE,
     EV_KIND,
     EV_MAX_FORCE,
@@ -24,71 +25,14 @@ from .columns import (
     EV_WORK,
     EV_X,
     EV_Y,
-    EVENT_COLUMNS,
-    SAMPLE_COLUMNS,
 )
-from .contact import (
-    CONTACT_GEOMETRIC,
-    CONTACT_LOSS,
-    CONTACT_START,
-    EVENT_NAMES,
-    plectrum_displacement,
-)
-from .metrics import load_power
+from .kernels.contact import CONTACT_GEOMETRIC, CONTACT_LOSS, CONTACT_START, EVENT_NAMES
+from .kernels.passes import release_spring_energy
+from .kernels.trajectory import Trajectory, series_table
 from .parameters import Parameters
-from .passes import release_spring_energy
 
 __all__ = ["EPISODE_COLUMNS", "PeriodicPluck", "SinglePluck", "Trajectory", "contact_episodes",
            "series_table"]
-
-
-@dataclass
-class Trajectory:
-    """Raw output of one event-loop run: numpy arrays; pandas tables built on demand."""
-
-    params: Parameters
-    method: str
-    t: np.ndarray  # sample times
-    samples: np.ndarray  # columns columns.SAMPLE_COLUMNS
-    events: np.ndarray  # columns columns.EVENT_COLUMNS
-    final_state: np.ndarray
-    t_end: float
-    n_steps: int
-    n_rejected: int
-    closed_forms: dict | None = None  # mdtm only: the phases' ClosedForm objects
-
-    @cached_property
-    def series(self) -> pd.DataFrame:
-        """t, x, v, y, u, force, power, impulse, harvested_energy (cumulative impulse and
-        load energy)."""
-        return series_table(self.params, self.t, self.samples)
-
-    @cached_property
-    def event_table(self) -> pd.DataFrame:
-        """One row per event: kind (code) and event (name), t, pass (from 1), the state and
-        its running quadratures, and the peak force of the episode an end event closes."""
-        ev = pd.DataFrame(self.events, columns=list(EVENT_COLUMNS))
-        ev["kind"] = ev["kind"].astype(int)
-        ev["pass_index"] = ev["pass_index"].astype(int) + 1
-        ev = ev.rename(columns={"pass_index": "pass", "work": "beam_work",
-                                "max_force": "max_contact_force"})
-        ev.insert(1, "event", [EVENT_NAMES[k] for k in ev["kind"]])
-        return ev
-
-
-def series_table(params: Parameters, t, samples) -> pd.DataFrame:
-    cols = dict(zip(SAMPLE_COLUMNS, samples.T, strict=True))
-    return pd.DataFrame({
-        "t": t,
-        "x": cols["x"],
-        "v": cols["v"],
-        "y": cols["y"],
-        "u": plectrum_displacement(t, params),
-        "force": cols["force"],
-        "power": load_power(cols["y"], params.rho, params.theta_e),
-        "impulse": cols["impulse"],
-        "harvested_energy": cols["harvested_energy"],
-    })
 
 
 EPISODE_COLUMNS = ("pass", "contact_start", "separation_time", "contact_end", "impulse",
@@ -100,7 +44,7 @@ def contact_episodes(events: np.ndarray, params: Parameters) -> dict:
     """Contact episodes from an event log, as a dict of numpy columns (EPISODE_COLUMNS; the
     vocabulary of docs/architecture.md): the pass (from 1), start and end times, how the
     contact ended, its impulse, peak force, the work on the beam and by the plectrum
-    (:mod:`plectrum.passes`) and the state at release."""
+    (:mod:`plectrum.kernels.passes`) and the state at release."""
     kinds = events[:, EV_KIND].astype(int)
     starts = np.flatnonzero(kinds == CONTACT_START)
     ends = np.flatnonzero((kinds == CONTACT_LOSS) | (kinds == CONTACT_GEOMETRIC))

@@ -1,8 +1,8 @@
 """Drivers: a single pluck from rest, periodic plucking, and sweeps of single plucks.
 
-The rk and taylor methods call the numba event loop of :mod:`plectrum.engine` once with their
-stepper; mdtm chains the paper's closed forms (:mod:`plectrum.mdtm`); exact (gamma = 0) runs
-the closed-form kernel of :mod:`plectrum.linear`. Every driver checks its input first
+The rk and taylor methods call the numba event loop of :mod:`plectrum.kernels.engine` once with
+their stepper; mdtm chains the paper's closed forms (:mod:`plectrum.kernels.mdtm`); exact (gamma =
+0) runs the closed-form kernel of :mod:`plectrum.kernels.exact`. Every driver checks its input first
 (:mod:`plectrum.validation`). Results are the small dataclasses of :mod:`plectrum.results`.
 """
 
@@ -13,16 +13,23 @@ import math
 import numpy as np
 import pandas as pd
 
-from . import engine, steppers, validation
-from .columns import N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
-from .contact import EVENT_NAMES, check_zone, geometric_separation_time, run_horizon, zone_passes
-from .linear import SUMMARY_COLUMNS, exact_run
-from .mdtm import mdtm_run, mdtm_single_pluck
-from .metrics import rms_from_load_energy, rms_voltage
-from .model import I_LOAD, N_STATE
+from . import validation
+from .kernels import engine, steppers
+from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
+from .kernels.contact import (
+    EVENT_NAMES,
+    check_zone,
+    geometric_separation_time,
+    run_horizon,
+    zone_passes,
+)
+from .kernels.exact import SUMMARY_COLUMNS, exact_run
+from .kernels.mdtm import mdtm_run, mdtm_single_pluck
+from .kernels.metrics import rms_from_load_energy, rms_voltage
+from .kernels.model import I_LOAD, N_STATE
+from .kernels.passes import PASS_COLUMNS, pass_table
 from .options import DEFAULT_ATOL, DEFAULT_RTOL, METHODS
 from .parameters import ParameterError, Parameters, SimulationError
-from .passes import PASS_COLUMNS, pass_table
 from .results import EPISODE_COLUMNS, PeriodicPluck, SinglePluck, Trajectory, contact_episodes
 
 __all__ = ["DEFAULT_ATOL", "DEFAULT_RTOL", "METHODS", "STEPPERS", "SWEEP_COLUMNS",
@@ -55,7 +62,8 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     """Integrate through the given zone passes and sample at ``t_samples`` (sorted)."""
     _check_method(method)
     if method not in STEPPERS:
-        raise ParameterError("method", method, "has no event-loop stepper; use plectrum.mdtm")
+        raise ParameterError("method", method,
+                             "has no event-loop stepper; use plectrum.kernels.mdtm")
     opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, int(max_steps))
     for name, tol in (("rtol", rtol), ("atol", atol)):
         _check_positive(name, tol)
@@ -211,7 +219,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
     """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its speed).
 
     One row per pluck, the columns of :data:`SWEEP_COLUMNS` (the same for every method and
-    for the exact kernel's :func:`plectrum.linear.sweep`). No series is sampled: the RMS
+    for the exact kernel's :func:`plectrum.kernels.exact.sweep`). No series is sampled: the RMS
     voltage over (0, t_end) comes from the exact load-energy quadrature at the two ends.
     """
     if (speeds is None) == (overlaps is None):
@@ -238,7 +246,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
 
 def pass_frame(per_pass, entries, exits) -> pd.DataFrame:
     """The per-pass table of a periodic run: pass (from 1), zone_entry, zone_exit and the
-    PASS_COLUMNS of :func:`plectrum.passes.pass_table` (contact_end as its name, "" where
+    PASS_COLUMNS of :func:`plectrum.kernels.passes.pass_table` (contact_end as its name, "" where
     the pass did not pluck)."""
     df = pd.DataFrame(per_pass, columns=list(PASS_COLUMNS))
     df.insert(0, "zone_exit", np.asarray(exits, dtype=float))

@@ -33,7 +33,8 @@ VOCABULARY = {
     "harvested_energy": ("load energy int (rho/theta_e) y^2 dt, from t = 0 (cumulative in a "
                          "series; the whole run in a summary or map row)", "energy"),
     # events
-    "kind": ("event kind code (plectrum.contact: ZONE_ENTRY ... CONTACT_GEOMETRIC)", "code"),
+    "kind": ("event kind code (plectrum.kernels.contact: ZONE_ENTRY ... CONTACT_GEOMETRIC)",
+             "code"),
     "event": ("event name: zone_entry, zone_exit, contact_start, loss, geometric", "name"),
     "pass": ("pass of the plectrum through the contact zone, numbered from 1", "count"),
     "dissipated": ("damping loss int eta x'^2 dt, from t = 0", "energy"),

@@ -35,19 +35,19 @@ def _exact():
     import numpy as np
 
     import plectrum
-    from plectrum import linear
+    from plectrum.kernels import exact
 
     _single("exact", (0.0,))
-    linear.ExactPluck(plectrum.baseline()).series(24.0, 3.0, np.linspace(0.0, 5.0, 11))
+    exact.ExactPluck(plectrum.baseline()).series(24.0, 3.0, np.linspace(0.0, 5.0, 11))
 
 
 def _sweep_exact():
     import numpy as np
 
     import plectrum
-    from plectrum import linear
+    from plectrum.kernels import exact
 
-    linear.sweep(plectrum.baseline(), np.array([20.0, 30.0]), np.array([1.0, 3.0]), t_end=5.0)
+    exact.sweep(plectrum.baseline(), np.array([20.0, 30.0]), np.array([1.0, 3.0]), t_end=5.0)
 
 
 def _batch(gamma):

@@ -1,4 +1,5 @@
 # Config validation and the helpers every stage uses (no rules here).
+import glob
 import hashlib
 import importlib.util
 import os
@@ -32,13 +33,25 @@ RUN_STARTED = time.time()  # onsuccess (Snakefile) names the report if this run 
 TABLES = "results/tables"
 
 
+def _sources(name):
+    """The source files of plectrum module or package ``name`` (dotted, e.g. "tables",
+    "presentation.plotting", "design"): a package is every module in it."""
+    spec = importlib.util.find_spec(f"plectrum.{name}")
+    if spec.submodule_search_locations:
+        folder = spec.submodule_search_locations[0]
+        return sorted(glob.glob(os.path.join(folder, "**", "*.py"), recursive=True))
+    return [spec.origin]
+
+
 def code_hash(*modules):
     """Hash of plectrum modules' source: a params entry, so editing the library reruns the
     jobs that use it (Snakemake's code trigger sees only the rule's own script)."""
     h = hashlib.sha256()
     for name in modules:
-        with open(importlib.util.find_spec(f"plectrum.{name}").origin, "rb") as fh:
-            h.update(fh.read())
+        for path in _sources(name):
+            h.update(os.path.relpath(path, LIBRARY).encode())
+            with open(path, "rb") as fh:
+                h.update(fh.read())
     return h.hexdigest()[:16]
 
 
@@ -77,16 +90,20 @@ def file_hash(path):
         return hashlib.sha256(fh.read()).hexdigest()[:16]
 
 
-# every library module that computes (all but the presentation layer): editing any of them
-# reruns the simulations
-PRESENTATION = {"plotting", "analysis", "report", "scorecard", "cli", "__init__", "__main__",
-                "design_plots", "design_report", "warmup"}
+# Every library module that computes: all but the presentation folder (tables to figures and
+# pages) and the package's entry points. Editing any of them reruns the simulations; editing
+# plectrum/presentation/ reruns only figure and report jobs. A folder rule, so a new
+# presentation module cannot be forgotten (docs/architecture.md, "The library").
 LIBRARY = os.path.dirname(importlib.util.find_spec("plectrum").origin)
-NUMERICS = code_hash(*sorted(f[:-3] for f in os.listdir(LIBRARY)
-                             if f.endswith(".py") and f[:-3] not in PRESENTATION))
+ENTRY_POINTS = {"__init__.py", "__main__.py", "cli.py", "warmup.py"}  # top level only
+NUMERICS = code_hash(*sorted(
+    os.path.relpath(f, LIBRARY)[:-3].replace(os.sep, ".").removesuffix(".__init__")
+    for f in glob.glob(os.path.join(LIBRARY, "**", "*.py"), recursive=True)
+    if os.path.relpath(f, LIBRARY).split(os.sep)[0] != "presentation"
+    and os.path.relpath(f, LIBRARY) not in ENTRY_POINTS))
 PARAMETER_TABLES = expand("results/tables/parameters/table_{t}.csv",
                           t=config["parameters"]["tables"])
-PLOTTING = code_hash("plotting", "analysis", "tables")
+PLOTTING = code_hash("presentation.plotting", "presentation.analysis", "tables")
 
 
 def baseline(**changes):

@@ -172,7 +172,7 @@ rule design_figures:
     log:
         f"{LOGS}/design/figures.log",
     params:
-        code=PLOTTING + code_hash("design_plots"),
+        code=PLOTTING + code_hash("presentation.design_plots"),
         design=DESIGN,
         base=baseline(),
     script:
@@ -191,7 +191,7 @@ rule design_section:
     log:
         f"{LOGS}/design/section.log",
     params:
-        code=code_hash("design_report", "tables"),
+        code=code_hash("presentation.design_report", "tables"),
         design=DESIGN,
         base=baseline(),
         captions=CAPTIONS,

@@ -16,7 +16,7 @@ rule errata_rms_window:
     log:
         f"{LOGS}/errata_rms_window.log",
     params:
-        code=NUMERICS + code_hash("errata"),
+        code=NUMERICS + code_hash("replication.errata"),
         windows=config["errata"]["rms_windows"],
     script:
         "../scripts/errata_rms_window.py"
@@ -35,7 +35,7 @@ rule errata:
     benchmark:
         "results/benchmarks/errata/errata.tsv"
     params:
-        code=NUMERICS + code_hash("errata"),
+        code=NUMERICS + code_hash("replication.errata"),
         base=baseline(),
         errata=config["errata"],
         speeds=config["fig3"]["speeds"],  # E5 compares the Fig. 3 speeds (one home)
@@ -58,7 +58,7 @@ rule scorecard:
     log:
         f"{LOGS}/scorecard.log",
     params:
-        code=code_hash("scorecard", "analysis", "tables"),
+        code=code_hash("presentation.scorecard", "presentation.analysis", "tables"),
         claims=config["claims"],  # as configured (relative), never an absolute path
     script:
         "../scripts/scorecard.py"
@@ -85,7 +85,7 @@ rule report:
     log:
         f"{LOGS}/report.log",
     params:
-        code=code_hash("report", "scorecard", "physical", "tables"),
+        code=code_hash("presentation.report", "presentation.scorecard", "physical", "tables"),
         config=config,
         overrides=dict(workflow.config_settings.config),
         configfiles=[str(f) for f in workflow.config_settings.configfiles],

@@ -15,7 +15,7 @@ params, scales = physical.si_model(case["table"], base, length_scale=sm.params.l
 omega = 2 * math.pi * case["pluck_frequency_hz"] * scales.T  # Omega / omega_n
 params = params.replace(omega=omega)
 passes = case["revolutions"]
-entries, exits = plectrum.contact.zone_passes(params, case["zone"], 0.0, passes)
+entries, exits = plectrum.kernels.contact.zone_passes(params, case["zone"], 0.0, passes)
 t_end = exits[-1] + case["free_periods"] * params.period
 res = plectrum.periodic_pluck(params, revolutions=passes, zone=case["zone"], t_end=t_end,
                               dt_sample=case["dt_ms"] * 1e-3 / scales.T, **sm.params.solver)

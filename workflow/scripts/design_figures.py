@@ -5,8 +5,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from plectrum import design, design_plots
-from plectrum.plotting import save
+from plectrum import design
+from plectrum.presentation import design_plots
+from plectrum.presentation.plotting import save
 from plectrum.tables import read_table
 
 sm = snakemake  # noqa: F821

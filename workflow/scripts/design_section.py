@@ -3,7 +3,7 @@
 import sys
 from pathlib import Path
 
-from plectrum import design_report
+from plectrum.presentation import design_report
 from plectrum.tables import read_table
 
 sm = snakemake  # noqa: F821

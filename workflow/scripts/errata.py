@@ -3,7 +3,7 @@
 import sys
 
 import plectrum
-from plectrum import errata
+from plectrum.replication import errata
 from plectrum.tables import write_table
 
 sm = snakemake  # noqa: F821

@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from plectrum import errata, scorecard
+from plectrum.presentation import scorecard
+from plectrum.replication import errata
 from plectrum.tables import read_table, write_table
 
 sm = snakemake  # noqa: F821

@@ -3,7 +3,7 @@
 import sys
 
 import plectrum
-from plectrum.accuracy import error_study, usable_horizon
+from plectrum.replication.accuracy import error_study, usable_horizon
 from plectrum.tables import write_table
 
 sm = snakemake  # noqa: F821

@@ -1,10 +1,10 @@
-"""A figure of the registry: its named tables -> plectrum.plotting.FIGURES[plot] -> PNG, PDF
-and the caption (its template filled with the facts the plotting function read)."""
+"""A figure of the registry: its named tables -> plectrum.presentation.plotting.FIGURES[plot]
+-> PNG, PDF and the caption (its template filled with the facts the plotting function read)."""
 
 import sys
 from pathlib import Path
 
-from plectrum import plotting
+from plectrum.presentation import plotting
 
 sm = snakemake  # noqa: F821
 sys.stderr = open(sm.log[0], "w")  # warnings and progress bars go to the job log

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import yaml
 
-from plectrum import report
+from plectrum.presentation import report
 from plectrum.tables import read_table
 
 sm = snakemake  # noqa: F821

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import yaml
 
-from plectrum import scorecard
+from plectrum.presentation import scorecard
 from plectrum.tables import write_table
 
 sm = snakemake  # noqa: F821

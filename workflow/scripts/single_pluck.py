@@ -16,7 +16,7 @@ write_table(res.series, sm.output[0], params=res.params, method=method,
 
 if "contact" in sm.output.keys():
     # the contact phase on a fine grid of its own (Figs. 3a, 5a): 1001 samples to 1.2 t_geo
-    from plectrum.contact import geometric_separation_time
+    from plectrum.kernels.contact import geometric_separation_time
 
     t_fine = 1.2 * geometric_separation_time(res.params)
     fine = plectrum.single_pluck(res.params, t_end=t_fine, n_samples=1001, method=method,

@@ -312,7 +312,7 @@ def build(scorecard: pd.DataFrame, figures: dict[str, Path], captions: dict[str,
             nan_text = "never" if key.startswith("E8") else "–"
             parts.append(_table(df, nan_text=nan_text))
 
-    parts.append(extra_html)  # "Beyond the paper" (plectrum.design_report)
+    parts.append(extra_html)  # "Beyond the paper" (plectrum.presentation.design_report)
     solver = config.get("solver", {})
     parts.append("<h2>Method notes</h2><ul>"
                  "<li><b>Contact law.</b> δ = u − x, u = R sin(ωt + φ0). Contact starts only at "
@@ -368,13 +368,13 @@ def timings_page(bench_dir: Path) -> str:
 
 
 def _read(root: Path, name: str) -> pd.DataFrame:
-    from .tables import read_table
+    from ..tables import read_table
 
     return read_table(root / name)[0]
 
 
 def _e1_rms_window(root, config, claims, scorecard):
-    from .tables import read_table
+    from ..tables import read_table
 
     w, w_meta = read_table(root / "errata/rms_window.csv")
     paper = w_meta.get("paper", {})  # table -> the paper's value, bound by the claims

@@ -85,9 +85,9 @@ def pattern_map(maps: dict[str, pd.DataFrame], points):
 
 def _transient(df) -> int:
     """Passes skipped before the pattern is read (design.classify_pattern's rule)."""
-    from .design import _skip
+    from ..design.maps import transient_passes
 
-    return _skip(int(df["revolutions"].iloc[0]), int(df.attrs.get("transient", 10)))
+    return transient_passes(int(df["revolutions"].iloc[0]), int(df.attrs.get("transient", 10)))
 
 
 def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
@@ -138,7 +138,7 @@ def optimum_omega(optima_all: pd.DataFrame, optima_every: pd.DataFrame):
 def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
     """Energy per pluck and mean power over rho x theta_e (optimal rho per theta_e), and the
     Table 1 harvester in SI: mean power over load x rotation speed (optimal load per speed)."""
-    from .design import optimal_rho
+    from ..design.maps import optimal_rho
 
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, 3, figsize=(14.5, 4.0))

@@ -6,6 +6,11 @@ E3 phase_comparison  phi0 = 2 pi/3 (text) against 0 (Fig. 2 caption); eq. (23)'s
 E4 laplace_coefficients  eq. (18)'s X(k)/k! against the correct k! X(k)
 E5 speed_parametrisation plucking speed through omega (fixed R) or through R (fixed omega)
 E6 critical_overlap  the overlap at which contact is lost, per speed (Fig. 5's S4 = 2.8)
+
+E7 (theta_e's factor 2 in eq. (5), Appendix B's 50.3 ms) is computed from
+:mod:`plectrum.physical`, E8 (single-stage MDTM for gamma != 0) from
+:mod:`plectrum.replication.accuracy`; the report's text for all eight is in
+:mod:`plectrum.presentation.report`.
 """
 
 from __future__ import annotations
@@ -15,10 +20,10 @@ import math
 import numpy as np
 import pandas as pd
 
-from . import dtm, pade
-from .contact import geometric_separation_time
-from .parameters import Parameters
-from .simulate import periodic_pluck, single_pluck
+from ..kernels import pade, taylor
+from ..kernels.contact import geometric_separation_time
+from ..parameters import Parameters
+from ..simulate import periodic_pluck, single_pluck
 
 __all__ = ["critical_overlap", "laplace_coefficients", "phase_comparison", "rms_window",
            "speed_parametrisation", "zone_comparison"]
@@ -81,7 +86,7 @@ def laplace_coefficients(base: Parameters, speed: float, M: int = 5, n_eval: int
     n = 2 * M + 4
     h = pade.series_scale(p, True, 0.0)
     X, Y = np.zeros(n + 3), np.zeros(n + 3)
-    dtm.dtm_series(0.0, 0.0, 0.0, 0.0, h, n, True, p.kernel_array(), X, Y)
+    taylor.dtm_series(0.0, 0.0, 0.0, 0.0, h, n, True, p.kernel_array(), X, Y)
     t = np.linspace(0.0, t_geo, n_eval)
     A = np.array([[0, 1, 0, 0, 0], [-1 - p.kappa, -p.eta, 1, p.kappa * p.R, 0],
                   [0, -p.theta_e, -p.rho, 0, 0], [0, 0, 0, 0, p.omega],

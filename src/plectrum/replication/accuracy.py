@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .parameters import Parameters
-from .simulate import single_pluck
+from ..parameters import Parameters
+from ..simulate import single_pluck
 
 __all__ = ["REF_ATOL", "REF_RTOL", "error_study", "usable_horizon"]
 

@@ -40,8 +40,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..tables import read_table
 from . import analysis
-from .tables import read_table
 
 __all__ = ["VERDICTS", "STATUSES", "MEASURES", "NotEvaluated", "Tables", "recorded",
            "evaluate", "check_claims", "format_value"]
@@ -178,19 +178,19 @@ def _axis(t: Tables, table):
 
 
 def critical_speed(t: Tables, table):
-    """The critical speed of :func:`plectrum.analysis.critical_point`."""
+    """The critical speed of :func:`plectrum.presentation.analysis.critical_point`."""
     p = analysis.critical_point(t.frame(table), _axis(t, table))
     return p.value if p else float("nan")
 
 
 def critical_overlap(t: Tables, table):
-    """The critical overlap of :func:`plectrum.analysis.critical_point` (Fig. 5b)."""
+    """The critical overlap of :func:`plectrum.presentation.analysis.critical_point` (Fig. 5b)."""
     p = analysis.critical_point(t.frame(table), _axis(t, table))
     return p.value if p else float("nan")
 
 
 def optimum_speed(t: Tables, table):
-    """The speed of the largest impulse, :func:`plectrum.analysis.optimum_point`."""
+    """The speed of the largest impulse, :func:`plectrum.presentation.analysis.optimum_point`."""
     return analysis.optimum_point(t.frame(table), _axis(t, table)).value
 
 

@@ -12,7 +12,7 @@ Table 2), F~(k) = kappa (U~(k) - X~(k)) in contact and 0 in release (eq. 16), an
 U~(k) = R (omega h)^k / k! sin(omega t0 + phi0 + k pi/2) (Table 2).
 
 The multistage variant (``taylor``) restarts this series every step: :func:`taylor_prepare` and
-:func:`taylor_stepper_step` are the stepper the event loop of :mod:`plectrum.engine` calls.
+:func:`taylor_stepper_step` are the stepper the event loop of :mod:`plectrum.kernels.engine` calls.
 """
 
 from __future__ import annotations
@@ -22,8 +22,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ..parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
-from .parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA
 
 __all__ = ["INV", "MAX_ORDER", "MIN_ORDER", "cauchy", "cauchy_square", "dtm_series",
            "natural_step", "plectrum_coefficients", "taylor_order", "taylor_poly",
@@ -199,7 +199,7 @@ def natural_step(s, poly, n, rtol, atol):
     return rho * STEP_SAFETY * math.exp(-0.7 / (n - 1))
 
 
-# --- the stepper interface of the event loop (plectrum.engine) ------------------------------
+# --- the stepper interface of the event loop (plectrum.kernels.engine) --------------------
 
 
 @njit(cache=True)

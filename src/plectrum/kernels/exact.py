@@ -10,14 +10,14 @@ eigendecompositions directly):
     release  z(t) = V_f e^{M (t - t_s)} V_f^-1 z(t_s).
 
 :func:`exact_kernel` chains the phases through the zone passes with the contact law of
-:mod:`plectrum.contact` (contact starts, losses, re-contacts, geometric ends), all in one numba
-call: crossings by :func:`plectrum.closedform.first_switch`, impulse, work, dissipation and
-load energy as closed-form integrals, samples by the per-sample recurrence of
-:func:`plectrum.closedform.sample_rows`. It writes the event log and samples of the event
-loop (:mod:`plectrum.columns`), so every driver and table builder reads it alike.
-:func:`sweep` runs many single plucks in one numba call, and :mod:`plectrum.batch` many
-periodic runs (cells on numba's threads, :func:`plectrum.workspace.over_cells`; each cell is
-computed alone, so results do not depend on the thread count).
+:mod:`plectrum.kernels.contact` (contact starts, losses, re-contacts, geometric ends), all in one
+numba call: crossings by :func:`plectrum.kernels.closedform.first_switch`, impulse, work,
+dissipation and load energy as closed-form integrals, samples by the per-sample recurrence of
+:func:`plectrum.kernels.closedform.sample_rows`. It writes the event log and samples of the event
+loop (:mod:`plectrum.kernels.columns`), so every driver and table builder reads it alike.
+:func:`sweep` runs many single plucks in one numba call, and :mod:`plectrum.batch` many periodic
+runs (cells on numba's threads, :func:`plectrum.kernels.workspace.over_cells`; each cell is computed
+alone, so results do not depend on the thread count).
 """
 
 from __future__ import annotations
@@ -30,18 +30,19 @@ import numpy as np
 import pandas as pd
 from numba import njit
 
+from ..parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, ParameterError
 from .closedform import (
     SMALL_POLES,
-    _exp,
-    _first_switch,
-    _max_abs,
-    _max_indentation,
-    _sample_rows,
-    _sample_simple,
     e_integral,
     exp_integral,
+    exp_mode,
+    first_switch_kernel,
     integral_at,
+    max_abs_kernel,
+    max_indentation_kernel,
     new_scratch,
+    sample_rows_kernel,
+    sample_simple_kernel,
     square_integrals_at,
 )
 from .columns import (
@@ -71,8 +72,7 @@ from .contact import (
 )
 from .metrics import closed_form_impulse
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, N_STATE
-from .parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, ParameterError
-from .results import Trajectory
+from .trajectory import Trajectory
 from .workspace import CELLS, KERNEL, over_cells
 
 __all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_kernel", "exact_run", "sweep",
@@ -250,7 +250,7 @@ def _close_phase(p, t0, q, Rz, t1, s, contact, ws):
     n = q.shape[0]
     z, z1, sq = ws.z[:n], ws.z3, ws.sq
     for i in range(n):
-        z[i] = _exp(q[i] * tau)
+        z[i] = exp_mode(q[i] * tau)
     for row in range(3):
         z1[row] = 0.0
         for i in range(n):
@@ -281,11 +281,11 @@ def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean, cw):
         return
     rows = out[lo:hi]
     if lean:
-        _sample_rows(t0, q, Rz[::2], t, rows, cw)
+        sample_rows_kernel(t0, q, Rz[::2], t, rows, cw)
         return
-    _sample_simple(t0, q, Rz[2], t, rows[:, S_Y], rows[:, S_Y], rows[:, S_HARVESTED], False,
+    sample_simple_kernel(t0, q, Rz[2], t, rows[:, S_Y], rows[:, S_Y], rows[:, S_HARVESTED], False,
                    True, cw)
-    _sample_rows(t0, q, Rz, t, rows[:, S_X:S_Y + 1], cw)
+    sample_rows_kernel(t0, q, Rz, t, rows[:, S_X:S_Y + 1], cw)
     ratio = p[P_RHO] / p[P_THETA]
     for k in range(n):
         r = lo + k
@@ -326,13 +326,13 @@ def _phase_max_abs_x(p, t0, q, Rz, contact, t1, ws):
     (gamma = 0), so its search stops once that bound falls below the maximum found."""
     powers = ws.powers[:q.shape[0]]
     if contact:
-        return _max_abs(t0, q, Rz[0], powers, t0, t1, ws.cw)
+        return max_abs_kernel(t0, q, Rz[0], powers, t0, t1, ws.cw)
     best = 0.0
     a = t0
     z = ws.z3
     while a < t1:
         b = min(a + FREE_WINDOW, t1)
-        best = max(best, _max_abs(t0, q, Rz[0], powers, a, b, ws.cw))
+        best = max(best, max_abs_kernel(t0, q, Rz[0], powers, a, b, ws.cw))
         _state_at(t0, q, Rz, b, z)
         if 2.0 * (0.5 * z[0] ** 2 + 0.5 * z[1] ** 2 + 0.5 * z[2] ** 2 / p[P_THETA]) <= best**2:
             break
@@ -386,7 +386,7 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
         if starts_at_entry(t_in, s_tmp[0], s_tmp[1], p):
             start = t_in
         else:
-            start = _first_switch(t0, q, Rz[0], powers3, p, t_in, t_out, free, ws.cw)
+            start = first_switch_kernel(t0, q, Rz[0], powers3, p, t_in, t_out, free, ws.cw)
         while not math.isnan(start):
             if track_x:
                 x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, free, start, ws))
@@ -396,10 +396,10 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
             t0 = start
             q, Rz = ws.q_contact, ws.R_contact
             _contact_phase(p, sys, t0, s, q, Rz)
-            end = _first_switch(t0, q, Rz[0], powers4, p, t0, t_out, contact, ws.cw)
+            end = first_switch_kernel(t0, q, Rz[0], powers4, p, t0, t_out, contact, ws.cw)
             kind = CONTACT_GEOMETRIC if math.isnan(end) else CONTACT_LOSS
             end = t_out if math.isnan(end) else end
-            peak = p[P_KAPPA] * _max_indentation(t0, q, Rz[0], powers4, p, t0, end, ws.cw)
+            peak = p[P_KAPPA] * max_indentation_kernel(t0, q, Rz[0], powers4, p, t0, end, ws.cw)
             if track_x:
                 x_max = max(x_max, _phase_max_abs_x(p, t0, q, Rz, contact, end, ws))
             isamp = _advance(p, t0, q, Rz, contact, s, end, t_samples, isamp, samples, lean, s, ws)
@@ -409,7 +409,7 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
             _release_phase(sys, s, q, Rz)
             if kind == CONTACT_GEOMETRIC:
                 break
-            start = _first_switch(t0, q, Rz[0], powers3, p, t0, t_out, free, ws.cw)
+            start = first_switch_kernel(t0, q, Rz[0], powers3, p, t0, t_out, free, ws.cw)
         isamp = _advance(p, t0, q, Rz, free, s, t_out, t_samples, isamp, samples, lean, s_tmp,
                          ws)
         n_ev = log_event(events, n_ev, ZONE_EXIT, t_out, k, s_tmp, 0.0)
@@ -420,7 +420,7 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
 
 
 def exact_run(params, entries, exits, t_end, t_samples):
-    """The exact method as a :class:`plectrum.results.Trajectory` (method "exact")."""
+    """The exact method as a :class:`plectrum.kernels.trajectory.Trajectory` (method "exact")."""
     sys = system(params)
     entries = np.ascontiguousarray(entries, dtype=np.float64)
     exits = np.ascontiguousarray(exits, dtype=np.float64)

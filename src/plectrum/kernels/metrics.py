@@ -12,7 +12,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError
+from ..parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError
 
 __all__ = ["closed_form_impulse", "load_power", "rms_from_load_energy", "rms_voltage"]
 

@@ -3,13 +3,14 @@
 A release phase is one closed form from its start (rest, or a separation) until the next
 contact, however many passes that spans; a contact phase is one closed form from the plucking
 time (eqs. 23-25). Plucking times and separations follow the contact law of
-:mod:`plectrum.contact`, searched on the closed forms by :mod:`plectrum.closedform`.
+:mod:`plectrum.kernels.contact`, searched on the closed forms by :mod:`plectrum.kernels.closedform`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..parameters import Parameters
 from .closedform import ClosedForm, gauss_legendre
 from .columns import N_SAMPLE_COLS, S_FORCE, S_HARVESTED, S_IMPULSE, S_V, S_X, S_Y
 from .contact import (
@@ -25,8 +26,7 @@ from .contact import (
 from .metrics import closed_form_impulse
 from .model import N_STATE
 from .pade import phase_closed_forms
-from .parameters import Parameters
-from .results import Trajectory
+from .trajectory import Trajectory
 
 __all__ = ["mdtm_run", "mdtm_single_pluck"]
 
@@ -101,7 +101,7 @@ def _contact_episode(run: _Run, release, start, t_out, k, M, order):
 def mdtm_run(params: Parameters, entries, exits, t_end, t_samples, M=5, order=None):
     """MDTM from rest at t = 0 through the zone passes [entries[i], exits[i]] to t_end.
 
-    Returns a :class:`plectrum.results.Trajectory` (method "mdtm") whose ``closed_forms``
+    Returns a :class:`plectrum.kernels.trajectory.Trajectory` (method "mdtm") whose ``closed_forms``
     holds every phase's closed forms.
     """
     run = _Run(params, t_samples)

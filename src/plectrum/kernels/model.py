@@ -9,7 +9,7 @@ State s = (x, v, y, I, W, D, Q):
 
 With E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e) the model gives
 dE/dt = f v - eta v^2 - (rho/theta_e) y^2, i.e. E(t) - E(0) = W - D - Q (docs/architecture.md).
-The load power P and the harvested energy Q live in :mod:`plectrum.metrics`.
+The load power P and the harvested energy Q live in :mod:`plectrum.kernels.metrics`.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..parameters import P_ETA, P_GAMMA, P_RHO, P_THETA
 from .contact import contact_force
-from .parameters import P_ETA, P_GAMMA, P_RHO, P_THETA
 
 __all__ = ["IV", "IX", "IY", "I_DISS", "I_IMPULSE", "I_LOAD", "I_WORK", "N_DYN", "N_STATE",
            "rhs", "stored_energy"]

@@ -1,8 +1,9 @@
 """Sums of exponentials x(t) = Re sum_i r_i (t - t0)^m_i exp(p_i (t - t0)): values, samples,
 integrals, and the contact-law searches on them.
 
-Every closed form in plectrum has this shape: the exact gamma = 0 phases (:mod:`plectrum.linear`,
-from eigensystems) and the paper's Laplace-Pade phases (:mod:`plectrum.pade`, from DTM series).
+Every closed form in plectrum has this shape: the exact gamma = 0 phases
+(:mod:`plectrum.kernels.exact`, from eigensystems) and the paper's Laplace-Pade phases
+(:mod:`plectrum.kernels.pade`, from DTM series).
 This module knows nothing about where the poles came from.
 
 * :func:`cf_value` -- one value (or time derivative);
@@ -11,13 +12,13 @@ This module knows nothing about where the poles came from.
   exponential every ``REANCHOR`` samples so rounding stays below ~1e-13;
 * :func:`exp_sum_integrals` -- int x dt and int x^2 dt in closed form;
 * :func:`first_switch` / :func:`max_indentation` / :func:`max_abs` -- the first crossing of
-  delta = u - x that switches the contact state (:func:`plectrum.contact.is_switch`), the
+  delta = u - x that switches the contact state (:func:`plectrum.kernels.contact.is_switch`), the
   largest delta (peak force) and the largest |x| on an interval: a sign scan, then Illinois
-  (:mod:`plectrum.roots`) on the function or on its derivative, both in closed form.
+  (:mod:`plectrum.kernels.roots`) on the function or on its derivative, both in closed form.
 
 Each of these public functions allocates a :class:`Scratch` and calls its ``_`` kernel, which
 allocates nothing and runs without numba's runtime (``workspace.KERNEL``, no reference
-counts); :mod:`plectrum.linear` calls the kernels directly with one scratch per run.
+counts); :mod:`plectrum.kernels.exact` calls the kernels directly with one scratch per run.
 """
 
 from __future__ import annotations
@@ -29,16 +30,18 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from ..parameters import P_OMEGA, P_PHI0, P_R
 from .contact import hidden_crossing, is_switch, plectrum_du, plectrum_u
-from .parameters import P_OMEGA, P_PHI0, P_R
 from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 from .workspace import KERNEL
 
 __all__ = [
     "ClosedForm", "REANCHOR", "SCAN_CHUNK", "Scratch", "cf_value", "e_integral", "exp_integral",
-    "exp_sum_integrals", "first_switch", "gauss_legendre", "grid_cells", "integral_at", "max_abs",
-    "max_indentation", "sample_rows", "sample_simple", "square_integral",
-    "square_integrals_at", "square_kernel", "new_scratch",
+    "exp_mode", "exp_sum_integrals", "first_switch", "first_switch_kernel", "gauss_legendre",
+    "grid_cells", "integral_at", "max_abs", "max_abs_kernel", "max_indentation",
+    "max_indentation_kernel", "sample_rows", "sample_rows_kernel", "sample_simple",
+    "sample_simple_kernel", "square_integral", "square_integrals_at", "square_kernel",
+    "new_scratch",
 ]
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
@@ -53,7 +56,7 @@ SMALL_POLES, SMALL_ROWS = 4, 4  # the fast sampler's sizes (the exact method: 3-
 # without numba's runtime (workspace.KERNEL): per-sample factors and exponentials of n poles,
 # the padded poles and rows of _sample_small, the pair kernel of square_kernel, and one chunk
 # of a sign scan. The public functions below allocate one and call the ``_`` kernel;
-# plectrum.linear keeps one per run.
+# plectrum.kernels.exact keeps one per run.
 Scratch = namedtuple("Scratch", ["step", "z", "P", "A", "K1", "K2", "scan"])
 
 
@@ -69,7 +72,7 @@ def new_scratch(n):
 
 
 @njit(**KERNEL)
-def _exp(z):
+def exp_mode(z):
     """e^z, its real part clipped at EXP_CLIP; a real z (a real pole) costs no sin/cos."""
     if z.imag == 0.0:
         return complex(math.exp(min(z.real, EXP_CLIP)), 0.0)
@@ -84,7 +87,7 @@ def cf_value(t0, poles, residues, powers, t, deriv):
     tau = t - t0
     acc = 0.0
     for i in range(poles.shape[0]):
-        e = _exp(poles[i] * tau) * residues[i]
+        e = exp_mode(poles[i] * tau) * residues[i]
         m = powers[i]
         if deriv == 0:
             term = e * tau**m if m > 0 else e
@@ -175,7 +178,7 @@ def _anchor(z, poles, tau):
     """z_i = e^{p_i tau}, exactly (the start of a block of the recurrence); below DEAD it is
     set to 0 (a decayed mode: its term is lost in the rounding of any other)."""
     for i in range(poles.shape[0]):
-        z[i] = _exp(poles[i] * tau)
+        z[i] = exp_mode(poles[i] * tau)
         if z[i].real * z[i].real + z[i].imag * z[i].imag < DEAD * DEAD:  # (abs: a hypot)
             z[i] = 0.0
 
@@ -230,12 +233,12 @@ def _terms(residues, poles, z, want_slope):
 def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
     """x, x' and int_{t0}^t x^2 at every sorted t (simple poles only); ``der``/``sq`` are
     written only when asked. Recurrence on a uniform grid, an exponential per sample else."""
-    _sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq,
+    sample_simple_kernel(t0, poles, residues, t, val, der, sq, want_der, want_sq,
                    new_scratch(poles.shape[0]))
 
 
 @njit(**KERNEL)
-def _sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq, cw):
+def sample_simple_kernel(t0, poles, residues, t, val, der, sq, want_der, want_sq, cw):
     """:func:`sample_simple` with the scratch cw."""
     nt = t.shape[0]
     if nt == 0:
@@ -266,11 +269,11 @@ def sample_rows(t0, poles, rows, t, out):
     Up to SMALL_POLES poles and SMALL_ROWS rows on a uniform grid take
     :func:`_sample_small` (everything in registers, ~5 ns per sample); the rest the
     array loop below."""
-    _sample_rows(t0, poles, rows, t, out, new_scratch(poles.shape[0]))
+    sample_rows_kernel(t0, poles, rows, t, out, new_scratch(poles.shape[0]))
 
 
 @njit(**KERNEL)
-def _sample_rows(t0, poles, rows, t, out, cw):
+def sample_rows_kernel(t0, poles, rows, t, out, cw):
     """:func:`sample_rows` with the scratch cw."""
     n, nt, nr = poles.shape[0], t.shape[0], rows.shape[0]
     if nt == 0 or nr == 0:
@@ -587,12 +590,12 @@ def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
     negative ends): the extremum is located and, where it lies on the other side, the
     crossing is bracketed by it. This is what finds the re-contact that follows a loss of
     contact within a fraction of a cell when the plectrum moves slowly."""
-    return _first_switch(t0, poles, residues, powers, p, a, b, in_contact,
+    return first_switch_kernel(t0, poles, residues, powers, p, a, b, in_contact,
                          new_scratch(poles.shape[0]))
 
 
 @njit(**KERNEL)
-def _first_switch(t0, poles, residues, powers, p, a, b, in_contact, cw):
+def first_switch_kernel(t0, poles, residues, powers, p, a, b, in_contact, cw):
     """:func:`first_switch` with the scratch cw."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
@@ -643,11 +646,11 @@ def _best_point(t0, poles, residues, powers, p, a, b, mode, cw):
 @njit(cache=True)
 def max_indentation(t0, poles, residues, powers, p, a, b):
     """max of delta on [a, b]: grid scan, then the root of delta' around the best cell."""
-    return _max_indentation(t0, poles, residues, powers, p, a, b, new_scratch(poles.shape[0]))
+    return max_indentation_kernel(t0, poles, residues, powers, p, a, b, new_scratch(poles.shape[0]))
 
 
 @njit(**KERNEL)
-def _max_indentation(t0, poles, residues, powers, p, a, b, cw):
+def max_indentation_kernel(t0, poles, residues, powers, p, a, b, cw):
     """:func:`max_indentation` with the scratch cw."""
     best, i_best, n_grid, h = _best_point(t0, poles, residues, powers, p, a, b, SCAN_DELTA, cw)
     lo = a + max(i_best - 1, 0) * h
@@ -663,11 +666,11 @@ def _abs_value(t, t0, poles, residues, powers):
 @njit(cache=True)
 def max_abs(t0, poles, residues, powers, a, b):
     """max |x| on [a, b]: grid scan, then the root of x' around the best cell."""
-    return _max_abs(t0, poles, residues, powers, a, b, new_scratch(poles.shape[0]))
+    return max_abs_kernel(t0, poles, residues, powers, a, b, new_scratch(poles.shape[0]))
 
 
 @njit(**KERNEL)
-def _max_abs(t0, poles, residues, powers, a, b, cw):
+def max_abs_kernel(t0, poles, residues, powers, a, b, cw):
     """:func:`max_abs` with the scratch cw (its searches take no plectrum: any row serves as
     the unused parameter array)."""
     no_p = cw.scan[1]

@@ -12,8 +12,8 @@ This module is the only place that knows when contact may start and end:
   (eq. 25). The entry and exit times are closed-form, so integrators land on them exactly.
 
 The numba predicates below are called by every method: the RK/Taylor event loop
-(:mod:`plectrum.engine`), the exact gamma = 0 path (:mod:`plectrum.linear`) and the MDTM driver
-(:mod:`plectrum.mdtm`); none of them re-states the law.
+(:mod:`plectrum.kernels.engine`), the exact gamma = 0 path (:mod:`plectrum.kernels.exact`)
+and the MDTM driver (:mod:`plectrum.kernels.mdtm`); none of them re-states the law.
 """
 
 from __future__ import annotations
@@ -23,8 +23,8 @@ import math
 import numpy as np
 from numba import njit
 
-from .options import ZONES
-from .parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+from ..options import ZONES
+from ..parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
 
 __all__ = [
     "CONTACT_GEOMETRIC", "CONTACT_LOSS", "CONTACT_START", "ENTRY_TOL", "EVENT_NAMES", "ZONES",

@@ -20,8 +20,8 @@ Series -> Laplace transform -> Pade -> partial fractions -> closed form:
   problem) are removed; poles within 1e-6 (relative, scaled time) of the imaginary axis are
   the undamped forcing poles +-i omega and are put on the axis instead.
 
-The result is a :class:`plectrum.closedform.ClosedForm` (a sum of exponentials); the MDTM
-driver that chains one closed form per phase is :mod:`plectrum.mdtm`.
+The result is a :class:`plectrum.kernels.closedform.ClosedForm` (a sum of exponentials); the MDTM
+driver that chains one closed form per phase is :mod:`plectrum.kernels.mdtm`.
 """
 
 from __future__ import annotations
@@ -31,9 +31,9 @@ import math
 import numpy as np
 from numba import njit
 
-from . import dtm
+from ..parameters import Parameters
+from . import taylor
 from .closedform import ClosedForm
-from .parameters import Parameters
 
 __all__ = ["closed_form_from_series", "pade_poles_residues", "phase_closed_forms",
            "robust_pade", "series_scale"]
@@ -235,7 +235,7 @@ def phase_closed_forms(params: Parameters, t0, state, in_contact, M=5, order=Non
     h = series_scale(params, in_contact, state[0])
     X = np.zeros(n + 3)
     Y = np.zeros(n + 3)
-    dtm.dtm_series(float(t0), float(state[0]), float(state[1]), float(state[2]), h, n,
+    taylor.dtm_series(float(t0), float(state[0]), float(state[1]), float(state[2]), h, n,
                    in_contact, params.kernel_array(), X, Y)
     cx = closed_form_from_series(X[: n + 1], h, t0, M)
     cy = closed_form_from_series(Y[: n + 1], h, t0, M)

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .design import optimal_rho, optimum_per_overlap
+from ..design.maps import optimal_rho, optimum_per_overlap
 
 __all__ = ["findings", "section_html"]
 

@@ -1,12 +1,13 @@
 """The event-driven integration loop, entirely in numba.
 
 A stepper is a pair of jitted functions (``prepare``, ``step``) reached through the registry
-:mod:`plectrum.steppers` by its number (:mod:`plectrum.rk`: Dormand-Prince; :mod:`plectrum.dtm`:
-Taylor); each owns its step-size control and leaves the step's dense output in the workspace as
-a polynomial in theta = (t' - t)/h. The loop never asks which stepper it runs. It
+:mod:`plectrum.kernels.steppers` by its number (:mod:`plectrum.kernels.rk`: Dormand-Prince;
+:mod:`plectrum.kernels.taylor`: Taylor); each owns its step-size control and leaves the step's dense
+output in the workspace as a polynomial in theta = (t' - t)/h. The loop never asks which stepper it
+runs. It
 
 * lands exactly on the closed-form zone entry and exit times (never detects them) and applies
-  the contact law of :mod:`plectrum.contact` there (:func:`_cross_boundaries`);
+  the contact law of :mod:`plectrum.kernels.contact` there (:func:`_cross_boundaries`);
 * inside a zone, checks the sign of delta at ``n_check`` interior points of every step (so two
   crossings inside one step are not missed, cf. scipy issue 9228), brackets the first switching
   crossing and finds it on the interpolant (:func:`_scan_step`), then polishes it by Newton on
@@ -25,6 +26,7 @@ import numpy as np
 from numba import njit
 from numba.extending import overload
 
+from ..parameters import P_KAPPA
 from . import steppers
 from .columns import (
     S_FORCE,
@@ -49,7 +51,6 @@ from .contact import (
     starts_at_entry,
 )
 from .model import I_IMPULSE, I_LOAD, IV, IX, IY
-from .parameters import P_KAPPA
 from .roots import (
     MAX_ITER,
     bracket_small,
@@ -283,11 +284,11 @@ def _polish_event(stepper, t, s, h, theta, in_contact, p, ws, opts):
 @njit(cache=True)
 def run_with(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
     """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]] with
-    the stepper number ``stepper`` (:mod:`plectrum.steppers`), a compile-time constant: jitted
-    callers pass a name imported from it (``from .steppers import TAYLOR``; an attribute
-    read, ``steppers.TAYLOR``, is not a compile-time constant to numba). Returns (status,
-    n_events, n_steps, n_rejected); the final state is written to s_out, samples beyond the
-    last reached time stay as they were."""
+    the stepper number ``stepper`` (:mod:`plectrum.kernels.steppers`), a compile-time constant:
+    jitted callers pass a name imported from it (``from .steppers import TAYLOR``; an attribute
+    read, ``steppers.TAYLOR``, is not a compile-time constant to numba). Returns (status, n_events,
+    n_steps, n_rejected); the final state is written to s_out, samples beyond the last reached time
+    stay as they were."""
     zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
     return _loop(stepper, opts, p, s0.copy(), t0, t_end, entries, exits, t_samples, samples,
                  events, s_out, new_workspace(), zone)

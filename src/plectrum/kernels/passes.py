@@ -27,10 +27,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..parameters import P_KAPPA
 from .columns import EV_HARVESTED, EV_IMPULSE, EV_KIND, EV_MAX_FORCE, EV_PASS, EV_T, EV_WORK, EV_X
 from .contact import CONTACT_GEOMETRIC, CONTACT_LOSS, CONTACT_START, ZONE_ENTRY, plectrum_u
 from .model import I_LOAD
-from .parameters import P_KAPPA
 
 __all__ = ["PASS_COLUMNS", "PT_BEAM_WORK", "PT_CONTACT_END", "PT_CONTACT_START", "PT_ENERGY",
            "PT_IMPULSE", "PT_MAX_FORCE", "PT_N_CONTACTS", "PT_PLECTRUM_WORK", "PT_PLUCKED",

@@ -1,4 +1,5 @@
-"""Beyond the paper: design maps, load and coupling, nonlinearity, sensitivity, best design.
+"""Beyond the paper: design maps, load and coupling, nonlinearity (the sensitivity study is
+:mod:`plectrum.design.sensitivity`, the best design :mod:`plectrum.design.optimum`).
 
 Every study here is a batch of independent periodic-plucking runs ("cells"), and every cell goes
 through ONE function, :func:`simulate_cells`: gamma = 0 cells run in the exact batch kernel
@@ -17,7 +18,7 @@ zone exit) is the cell's elapsed time.
 * ``efficiency``     harvested energy / work done by the plectrum drive, ``plectrum_work`` (the
   integral of f u'; ``beam_work``, the integral of f x', is the part that reached the beam:
   they differ by the contact spring's energy kappa delta^2/2 at each geometric release,
-  :mod:`plectrum.passes`),
+  :mod:`plectrum.kernels.passes`),
 * ``pattern``        the plucking pattern after the transient (the first 10 passes): ``every``,
   ``every 2nd``, ``every 3rd``, ... (one pluck per period), ``2 in 5`` (two plucks per period
   of five passes), ``irregular`` (no period that repeats at least twice), ``none``.
@@ -32,21 +33,18 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from .batch import periodic_cells
-from .columns import EV_X, S_X
-from .model import I_WORK
-from .parameters import ParameterError, Parameters
-from .simulate import periodic_pluck, single_pluck
+from ..batch import periodic_cells
+from ..kernels.columns import EV_X, S_X
+from ..kernels.model import I_WORK
+from ..parameters import ParameterError, Parameters
+from ..simulate import periodic_pluck, single_pluck
 
-__all__ = ["CELL_KEYS", "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "DESIGN_VARS", "DUMMY", "FIELDS",
-           "GRID_REL_TOL", "MAP_COLUMNS", "MAX_STEP", "PASS_KEYS", "SENSITIVITY_INPUTS",
-           "SENSITIVITY_OUTPUTS", "TRANSIENT", "axis_values", "best_design", "cells_table",
-           "chunk_slice", "classify_pattern", "design_table", "gamma_map", "gamma_single",
-           "gather", "grid_cells", "grid_check", "grid_map", "load_coupling_map",
-           "max_abs_displacement", "optimal_rho", "optimum_per_overlap", "ordinal",
-           "pattern_period", "pattern_search", "pluck_map", "point_table", "sensitivity_model",
-           "si_load_speed_map", "simulate_cells", "single_energy", "sobol_indices",
-           "sobol_problem", "write_gathered"]
+__all__ = ["CELL_KEYS", "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "FIELDS", "MAP_COLUMNS",
+           "PASS_KEYS", "TRANSIENT", "axis_values", "cells_table", "chunk_slice",
+           "classify_pattern", "gamma_map", "gamma_single", "gather", "grid_cells", "grid_map",
+           "load_coupling_map", "max_abs_displacement", "optimal_rho", "optimum_per_overlap",
+           "ordinal", "pattern_period", "pluck_map", "point_table", "si_load_speed_map",
+           "simulate_cells", "single_energy", "write_gathered"]
 
 PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force")
 CELL_KEYS = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end")
@@ -123,7 +121,7 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
       t_end = last zone exit + half a period.
     * Returns a dict of float64 numpy arrays (``plucked`` is bool):
 
-      - per pass, shape (n, revolutions), the pass table's columns (:mod:`plectrum.passes`):
+      - per pass, shape (n, revolutions), the pass table's columns (:mod:`plectrum.kernels.passes`):
         ``plucked`` (the pass had a contact), ``impulse`` (integral of f over the pass's
         contacts), ``pass_harvested_energy`` (load energy from this pass's zone entry to the
         next one's, the last pass to t_end), ``max_contact_force`` (0 if no contact);
@@ -210,7 +208,7 @@ def classify_pattern(plucked, transient: int = TRANSIENT) -> str:
     skipped, so short runs still get a pattern): every, every 2nd, ..., 'm in k', irregular,
     none."""
     seq = np.asarray(plucked, dtype=bool)
-    seq = seq[_skip(seq.size, transient):]
+    seq = seq[transient_passes(seq.size, transient):]
     k = pattern_period(seq)
     if k == 0:
         return "none"
@@ -224,13 +222,14 @@ def classify_pattern(plucked, transient: int = TRANSIENT) -> str:
     return f"{m} in {k}"
 
 
-def _skip(n: int, transient: int) -> int:
+def transient_passes(n: int, transient: int) -> int:
+    """Passes a pattern skips as transient in a run of n: ``transient``, at most a third."""
     return min(int(transient), n // 3)
 
 
 def _tail_period(plucked, transient: int = TRANSIENT) -> int:
     seq = np.asarray(plucked, dtype=bool)
-    return pattern_period(seq[_skip(seq.size, transient):])
+    return pattern_period(seq[transient_passes(seq.size, transient):])
 
 
 # --- the pluck map ---------------------------------------------------------------------------
@@ -358,14 +357,14 @@ def optimum_per_overlap(df: pd.DataFrame, quantity: str = "mean_power",
 def single_energy(base: Parameters, cells: Mapping, t_end: float) -> np.ndarray:
     """Harvested energy of one pluck from rest over [0, t_end] per cell (single_pluck at the
     cell's own speed R omega): the exact linear path when gamma = 0, taylor otherwise."""
-    from . import linear
+    from ..kernels import exact
 
     arrays, n = _cell_arrays(cells)
     out = np.empty(n)
     for i in range(n):
         p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
         if p.gamma == 0.0:
-            row = linear.sweep(p, [p.plucking_speed], [p.w_d], t_end=t_end)
+            row = exact.sweep(p, [p.plucking_speed], [p.w_d], t_end=t_end)
             out[i] = row["harvested_energy"].iloc[0]
         else:
             out[i] = single_pluck(p, t_end=t_end, n_samples=2,
@@ -393,7 +392,7 @@ def si_load_speed_map(base: Parameters, table: str, loads_kohm, rpm, revolutions
     """The Table ``table`` harvester (its theta_e; rho from the load) with base's plectrum
     (R, w_d, kappa dimensionless in units of ``length_scale``): mean power in uW and energy per
     pluck in uJ over load [kOhm] x rotation speed [rpm]."""
-    from .physical import si_model
+    from ..physical import si_model
 
     rows = []
     loads_kohm = np.asarray(loads_kohm, dtype=np.float64)
@@ -439,200 +438,10 @@ def gamma_map(base: Parameters, gammas, omega, revolutions: int = 30, zone: str 
                     **{"method": "taylor", **kw})
 
 
-# --- global sensitivity -----------------------------------------------------------------------
-
-SENSITIVITY_INPUTS = ("eta", "kappa", "w_d", "v_p", "rho", "theta_e", "gamma")
-SENSITIVITY_OUTPUTS = ("mean_power", "energy_per_pluck")
-DUMMY = "dummy"
-
-
-def sobol_problem(ranges: Mapping, dummy: bool = True) -> dict:
-    names = [k for k in ranges]
-    bounds = [[float(ranges[k][0]), float(ranges[k][1])] for k in names]
-    if dummy:
-        names.append(DUMMY)
-        bounds.append([0.0, 1.0])
-    return {"num_vars": len(names), "names": names, "bounds": bounds}
-
-
-def sensitivity_model(base: Parameters, X: np.ndarray, names, revolutions: int, zone: str,
-                      **kw) -> pd.DataFrame:
-    """The model the Sobol analysis sees: one periodic run per row of X (columns ``names``;
-    v_p enters as omega = v_p / R; the dummy column is ignored)."""
-    cells = {}
-    for j, name in enumerate(names):
-        if name == DUMMY:
-            continue
-        if name == "v_p":
-            cells["omega"] = X[:, j] / base.R
-        else:
-            cells[name] = X[:, j]
-    sim = simulate_cells(base, cells, revolutions, zone, displacement=False, **kw)
-    return cells_table(sim, cells, zone)
-
-
-def sobol_indices(base: Parameters, ranges: Mapping, n_base: int = 1024, revolutions: int = 10,
-                  zone: str = "rising", seed: int = 1, num_resamples: int = 200,
-                  conf_level: float = 0.95, dummy: bool = True, model=None,
-                  **kw) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """First- and total-order Sobol indices (SALib: Saltelli's scheme on a scrambled Sobol
-    sequence, N (D + 2) runs, bootstrap confidence intervals) of SENSITIVITY_OUTPUTS to the
-    inputs of ``ranges`` (uniform over each range) and a dummy input the model ignores.
-
-    Returns (indices table: output, input, S1, S1_conf, ST, ST_conf; the samples with outputs).
-    ``model(X, names) -> DataFrame with the output columns`` replaces the plucking model (tests).
-    """
-    from SALib.analyze import sobol as sobol_analyze
-    from SALib.sample import sobol as sobol_sample
-
-    problem = sobol_problem(ranges, dummy)
-    X = sobol_sample.sample(problem, int(n_base), calc_second_order=False, seed=int(seed))
-    if model is None:
-        out = sensitivity_model(base, X, problem["names"], revolutions, zone, **kw)
-    else:
-        out = model(X, problem["names"])
-    rows = []
-    for q in SENSITIVITY_OUTPUTS:
-        Y = np.asarray(out[q], dtype=np.float64)
-        Si = sobol_analyze.analyze(problem, Y, calc_second_order=False,
-                                   num_resamples=int(num_resamples), conf_level=conf_level,
-                                   seed=int(seed))
-        for j, name in enumerate(problem["names"]):
-            rows.append({"output": q, "input": name, "S1": float(Si["S1"][j]),
-                         "S1_conf": float(Si["S1_conf"][j]), "ST": float(Si["ST"][j]),
-                         "ST_conf": float(Si["ST_conf"][j])})
-    samples = pd.DataFrame(X, columns=problem["names"])
-    for q in SENSITIVITY_OUTPUTS:
-        samples[q] = np.asarray(out[q], dtype=np.float64)
-    return pd.DataFrame(rows), samples
-
-
-# --- best design under limits -------------------------------------------------------------------
-
-DESIGN_VARS = ("omega", "w_d", "rho")
-GRID_REL_TOL = 1e-4
-MAX_STEP = 0.2
-
-
-def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: int,
-                 zone: str, **kw) -> pd.DataFrame:
-    """Map columns for the designs X (rows: omega, w_d, rho) with their feasibility: every
-    pass plucks, max contact force <= limits['max_contact_force'], max |x| <=
-    limits['max_displacement']
-    (the violation is the sum of the relative excesses)."""
-    X = np.atleast_2d(np.asarray(X, dtype=np.float64))
-    cells = dict(zip(DESIGN_VARS, X.T, strict=True))
-    sim = simulate_cells(base, cells, revolutions, zone, **kw)
-    df = cells_table(sim, cells, zone)
-    f_lim, x_lim = float(limits["max_contact_force"]), float(limits["max_displacement"])
-    violation = ((1.0 - df["pluck_fraction"])
-                 + np.maximum(df["max_contact_force"] / f_lim - 1.0, 0.0)
-                 + np.maximum(df["max_displacement"] / x_lim - 1.0, 0.0))
-    df["violation"] = violation
-    df["feasible"] = violation <= 0.0
-    return df
-
-
-def _score(df: pd.DataFrame) -> np.ndarray:
-    """Objective to minimise: -mean_power if feasible, else the violation (> 0)."""
-    return np.where(df["feasible"], -df["mean_power"], df["violation"]).astype(float)
-
-
-def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
-                   revolutions: int = 30, zone: str = "rising", step: float = 0.01,
-                   min_step: float = 1e-4, max_iter: int = 150, **kw) -> tuple[np.ndarray, int]:
-    """Deterministic pattern search from x0: each iteration evaluates, as one batch, the 26
-    neighbours x * (1 + h d), d in {-1, 0, 1}^3 without 0, moves to the best if it improves
-    (and doubles h, up to MAX_STEP) and halves h otherwise; when h falls below ``min_step``
-    after a round that moved, it starts again at ``step``, so the result beats all its
-    neighbours at every scale
-    step, step/2, ..., min_step (the polish after differential evolution: the power landscape
-    has edges where a pass stops plucking, which gradient polishers cannot handle).
-    Returns (x, evaluations)."""
-    lo = np.array([float(bounds[k][0]) for k in DESIGN_VARS])
-    hi = np.array([float(bounds[k][1]) for k in DESIGN_VARS])
-    dirs = np.array([d for d in np.ndindex(3, 3, 3) if d != (1, 1, 1)], dtype=float) - 1.0
-    x = np.clip(np.asarray(x0, dtype=np.float64), lo, hi)
-    f = _score(design_table(base, x[None, :], limits, revolutions, zone, **kw))[0]
-    nfev, h, moved = 1, float(step), False
-    for _ in range(int(max_iter)):
-        if h < min_step:
-            if not moved:
-                break
-            h, moved = float(step), False
-        cand = np.clip(x[None, :] * (1.0 + h * dirs), lo, hi)
-        scores = _score(design_table(base, cand, limits, revolutions, zone, **kw))
-        nfev += len(cand)
-        k = int(np.argmin(scores))
-        if scores[k] < f:
-            x, f, moved = cand[k], scores[k], True
-            h = min(2.0 * h, MAX_STEP)  # a walk along a ridge speeds up
-        else:
-            h *= 0.5
-    return x, nfev
-
-
-def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions: int = 30,
-                zone: str = "rising", seed: int = 1, popsize: int = 15, maxiter: int = 40,
-                tol: float = 1e-6, polish_step: float = 0.01, polish_iter: int = 150,
-                polish_min_step: float = 1e-4, **kw) -> dict:
-    """Maximise the mean power over (omega, w_d, rho) within ``bounds`` subject to ``limits``
-    with scipy's differential evolution (seeded, deterministic: the population is evaluated as
-    one batch per generation through simulate_cells, ``updating='deferred'``), then polish with
-    :func:`pattern_search` (deterministic too).
-
-    Infeasible designs score their constraint violation (> 0), feasible ones -mean_power (< 0),
-    so any feasible design beats any infeasible one. Returns the optimum's row, the baseline's
-    row (base's omega, w_d, rho), the DE result before polishing and the evaluation counts
-    (``nfev``: designs DE evaluated, ``polish_nfev``: designs the polish evaluated).
-    """
-    from scipy.optimize import differential_evolution
-
-    b = [tuple(float(v) for v in bounds[k]) for k in DESIGN_VARS]
-    n_cells = [0]
-
-    def objective(X):  # X: (3, S), scipy's vectorized layout
-        n_cells[0] += X.shape[1]
-        return _score(design_table(base, X.T, limits, revolutions, zone, **kw))
-
-    res = differential_evolution(objective, b, seed=int(seed), popsize=int(popsize),
-                                 maxiter=int(maxiter), tol=tol, polish=False,
-                                 vectorized=True, updating="deferred", init="sobol")
-    x, n_polish = pattern_search(base, res.x, bounds, limits, revolutions, zone,
-                                 step=polish_step, max_iter=polish_iter,
-                                 min_step=polish_min_step, **kw)
-    X = np.array([x, res.x, [base.omega, base.w_d, base.rho]])
-    rows = design_table(base, X, limits, revolutions, zone, **kw)
-    return {"optimum": rows.iloc[0], "de": rows.iloc[1], "baseline": rows.iloc[2],
-            "nfev": n_cells[0], "nit": int(res.nit), "polish_nfev": n_polish,
-            "message": str(res.message)}
-
-
-def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapping,
-               revolutions: int = 30, zone: str = "rising", rel_width: float = 0.05,
-               n: int = 5, rel_tol: float = GRID_REL_TOL, **kw) -> pd.DataFrame:
-    """Brute force around the optimum: an n x n x n grid over +-rel_width (relative, clipped to
-    the bounds) of omega, w_d and rho, each with its feasibility and mean power; the column
-    ``better`` marks feasible points whose mean power exceeds the optimum's by more than
-    ``rel_tol`` (relative; the optimum is a local one to that accuracy: near it the power
-    surface is flat to ~1e-5 along a ridge the compass search follows slowly)."""
-    axes = []
-    for k in DESIGN_VARS:
-        c = float(optimum[k])
-        lo, hi = (float(v) for v in bounds[k])
-        axes.append(np.linspace(max(lo, c * (1 - rel_width)), min(hi, c * (1 + rel_width)), n))
-    G = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
-    df = design_table(base, G, limits, revolutions, zone, **kw)
-    p_opt = float(optimum["mean_power"])
-    df["gain_over_optimum"] = df["mean_power"] / p_opt - 1.0
-    df["better"] = df["feasible"] & (df["gain_over_optimum"] > rel_tol)
-    return df
-
-
 def write_gathered(chunks, meta: Mapping, path) -> None:
     """Write the gathered map with the chunks' shared provenance (chunk numbers dropped, so
     the file is the same bytes for any number of chunks)."""
-    from .tables import write_table
+    from ..tables import write_table
 
     extra = {k: v for k, v in meta.items()
              if k not in ("chunk", "n_chunks", "params", "method", "plectrum_version")}

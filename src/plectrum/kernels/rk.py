@@ -2,7 +2,7 @@
 
 One small unit, as in scipy.integrate._ivp.rk: the tableau as constants, a step function, and
 the dense output written as a polynomial in theta = (t - t_n)/h so that the event loop
-(:mod:`plectrum.engine`) can root-find and sample on it without knowing the method.
+(:mod:`plectrum.kernels.engine`) can root-find and sample on it without knowing the method.
 """
 
 from __future__ import annotations
@@ -139,7 +139,7 @@ def _accept_factor(err):
     return min(MAX_FACTOR, max(MIN_FACTOR, SAFETY * math.pow(err, -1.0 / ORDER)))
 
 
-# --- the stepper interface of the event loop (plectrum.engine) ------------------------------
+# --- the stepper interface of the event loop (plectrum.kernels.engine) --------------------
 
 
 @njit(cache=True)

@@ -23,8 +23,8 @@ import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
+from ..tables import read_table  # noqa: E402
 from . import analysis  # noqa: E402
-from .tables import read_table  # noqa: E402
 
 __all__ = ["AXIS_TEXT", "COLORS", "FIGURES", "PASS_HANDLES", "STYLE", "ZONE_TEXT", "appendix_b",
            "caption", "describe_passes", "error_study", "fig2", "load", "periodic", "response",
@@ -237,7 +237,7 @@ def _sweep_facts(points, sweep, axis, values, crit, opt, x) -> dict:
 def sweep(points, sweep):
     """Figs. 3 and 5: (a) contact force vs tau at the named points, (b) separation time,
     (c) impulse over the sweep, with the critical point and (speed) the optimum of
-    :mod:`plectrum.analysis`. The axis is the one the sweep table recorded."""
+    :mod:`plectrum.presentation.analysis`. The axis is the one the sweep table recorded."""
     axis = sweep.attrs["meta"].get("axis", "speed")
     _, sym, xlabel = AXIS_TEXT[axis]
     crit = analysis.critical_point(sweep, axis)
@@ -458,7 +458,7 @@ def _case_title(err) -> str:
 
 def error_study(errors, horizons, pade_order=5):
     """MDTM and taylor errors against time, and the usable horizon against gamma, one row per
-    case of the study (tables of plectrum.accuracy)."""
+    case of the study (tables of plectrum.replication.accuracy)."""
     cases = list(zip(errors, horizons, strict=True))
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(len(cases), 2, figsize=(10, 3.4 * len(cases)), squeeze=False,

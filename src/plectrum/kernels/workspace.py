@@ -1,11 +1,11 @@
 """Scratch arrays of one integration, allocated once per run and shared by its pieces.
 
-A stepper (:mod:`plectrum.rk`, :mod:`plectrum.dtm`) writes its new state to ``s_new`` and the
-step's dense output to ``poly`` (a polynomial in theta = (t' - t)/h per state component); the
-event loop (:mod:`plectrum.engine`) reads them. ``X``, ``Y`` and ``series`` are the Taylor
-stepper's series (x, y; the plectrum, x^2 and the contact force). ``flags`` carries the little
-state a stepper keeps between steps (whether its first stage can be reused, whether the last
-try failed).
+A stepper (:mod:`plectrum.kernels.rk`, :mod:`plectrum.kernels.taylor`) writes its new state to
+``s_new`` and the step's dense output to ``poly`` (a polynomial in theta = (t' - t)/h per state
+component); the event loop (:mod:`plectrum.kernels.engine`) reads them. ``X``, ``Y`` and ``series``
+are the Taylor stepper's series (x, y; the plectrum, x^2 and the contact force). ``flags`` carries
+the little state a stepper keeps between steps (whether its first stage can be reused, whether the
+last try failed).
 """
 
 from __future__ import annotations

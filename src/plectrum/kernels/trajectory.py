@@ -1,0 +1,70 @@
+"""What one run of a kernel returned: sample and event arrays, and their tables.
+
+Every method's driver (the event loop for rk and taylor, :mod:`plectrum.kernels.exact`,
+:mod:`plectrum.kernels.mdtm`) returns a :class:`Trajectory`; the column layout of its arrays
+is :mod:`plectrum.kernels.columns`, the names of its tables :mod:`plectrum.vocabulary`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import pandas as pd
+
+from ..parameters import Parameters
+from .columns import EVENT_COLUMNS, SAMPLE_COLUMNS
+from .contact import EVENT_NAMES, plectrum_displacement
+from .metrics import load_power
+
+__all__ = ["Trajectory", "series_table"]
+
+
+@dataclass
+class Trajectory:
+    """Raw output of one event-loop run: numpy arrays; pandas tables built on demand."""
+
+    params: Parameters
+    method: str
+    t: np.ndarray  # sample times
+    samples: np.ndarray  # columns columns.SAMPLE_COLUMNS
+    events: np.ndarray  # columns columns.EVENT_COLUMNS
+    final_state: np.ndarray
+    t_end: float
+    n_steps: int
+    n_rejected: int
+    closed_forms: dict | None = None  # mdtm only: the phases' ClosedForm objects
+
+    @cached_property
+    def series(self) -> pd.DataFrame:
+        """t, x, v, y, u, force, power, impulse, harvested_energy (cumulative impulse and
+        load energy)."""
+        return series_table(self.params, self.t, self.samples)
+
+    @cached_property
+    def event_table(self) -> pd.DataFrame:
+        """One row per event: kind (code) and event (name), t, pass (from 1), the state and
+        its running quadratures, and the peak force of the episode an end event closes."""
+        ev = pd.DataFrame(self.events, columns=list(EVENT_COLUMNS))
+        ev["kind"] = ev["kind"].astype(int)
+        ev["pass_index"] = ev["pass_index"].astype(int) + 1
+        ev = ev.rename(columns={"pass_index": "pass", "work": "beam_work",
+                                "max_force": "max_contact_force"})
+        ev.insert(1, "event", [EVENT_NAMES[k] for k in ev["kind"]])
+        return ev
+
+
+def series_table(params: Parameters, t, samples) -> pd.DataFrame:
+    cols = dict(zip(SAMPLE_COLUMNS, samples.T, strict=True))
+    return pd.DataFrame({
+        "t": t,
+        "x": cols["x"],
+        "v": cols["v"],
+        "y": cols["y"],
+        "u": plectrum_displacement(t, params),
+        "force": cols["force"],
+        "power": load_power(cols["y"], params.rho, params.theta_e),
+        "impulse": cols["impulse"],
+        "harvested_energy": cols["harvested_energy"],
+    })
