@@ -86,6 +86,7 @@ BAD = [
     (["periodic", "--omega", "0.05", "--revolutions", "1e9"], "--revolutions"),
     (["periodic", "--omega", "0.05", "--zone", "sideways"], "--zone"),
     (["periodic", "--omega", "0.05", "--phase", "nan"], "--phase"),
+    (["periodic", "--omega", "0.05", "--phase", "1e300"], "--phase"),  # below float resolution
     (["periodic", "--omega", "0.05", "--dt-sample", "0"], "--dt-sample"),
     (["periodic", "--omega", "0.05", "--dt-sample", "1e-9"], "--dt-sample"),
     (["periodic", "--omega", "0.05", "--t-end", "1e300"], "--t-end"),
@@ -263,7 +264,7 @@ def test_model_parameters_reach_the_run(capsys):
 def test_periodic_phase_and_csv_out(capsys, tmp_path):
     path = tmp_path / "run.csv"
     code, out, _ = run(capsys, "periodic", "--omega", 0.05, "--revolutions", 3, "--phase",
-                       "1e300", "--out", path, "--json")
+                       "1e6", "--out", path, "--json")
     assert code == 0 and json.loads(out)["revolutions"] == 3
     df, meta = read_table(path)
     assert list(df.columns)[:3] == ["t", "x", "v"] and meta["command"] == "periodic"

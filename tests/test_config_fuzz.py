@@ -198,6 +198,7 @@ def cross_field_cases():
         ("fig3.sweep.n", 10**9, "fig3.sweep.n"),
         ("baseline", [1, 2], "baseline"),
         ("baseline.kappa", 1e300, "baseline.kappa"),  # too stiff for any solver
+        ("baseline.phi0", 1e300, "baseline.phi0"),  # no value mod 2 pi at this size
         ("baseline.rho", 1e300, "baseline.rho"),
         ("claims", "", "claims"),
         ("periodic.zone", "sideways", "periodic.zone"),

@@ -178,11 +178,11 @@ def test_small_negative_gamma_inside_the_well_is_supported():
     assert math.isfinite(res.harvested_energy) and res.harvested_energy > 0
 
 
-# --- any finite phase -------------------------------------------------------------------
+# --- any accepted phase -----------------------------------------------------------------
 
 
-@pytest.mark.parametrize("phi0", [1e15, 1e17, 1e20, 1e300, -1e300, 7.0])
-def test_zone_passes_for_any_finite_phase(phi0):
+@pytest.mark.parametrize("phi0", [1e6, -1e6, 12345.678, 7.0, -7.0])
+def test_zone_passes_for_any_accepted_phase(phi0):
     b = plectrum.baseline(omega=0.05, phi0=phi0)
     assert 0.0 <= abs(b.phi0) < 2 * math.pi
     for zone in ("rising", "symmetric"):
@@ -191,9 +191,17 @@ def test_zone_passes_for_any_finite_phase(phi0):
         np.testing.assert_allclose(np.diff(exit_), 2 * math.pi / b.omega, rtol=1e-12)
 
 
-def test_phase_1e300_finishes_like_its_reduced_phase():
-    res = plectrum.periodic_pluck(plectrum.baseline(phi0=1e300), omega=0.05, revolutions=3)
-    ref = plectrum.periodic_pluck(plectrum.baseline(phi0=math.fmod(1e300, 2 * math.pi)),
+@pytest.mark.parametrize("phi0", [1e300, -1e300, 1e16, 1.000001e6])
+def test_a_phase_beyond_float_resolution_is_refused(phi0):
+    """|phi0| > 1e6: its value mod 2 pi is rounding noise (the spacing of doubles at 1e16 is
+    2 rad), so it is refused naming the field rather than silently reduced."""
+    with pytest.raises(plectrum.ParameterError, match=r"phi0.*\|phi0\| <= 1e\+06"):
+        plectrum.baseline(phi0=phi0)
+
+
+def test_a_large_resolvable_phase_runs_like_its_reduced_phase():
+    res = plectrum.periodic_pluck(plectrum.baseline(phi0=1e6), omega=0.05, revolutions=3)
+    ref = plectrum.periodic_pluck(plectrum.baseline(phi0=math.fmod(1e6, 2 * math.pi)),
                                   omega=0.05, revolutions=3)
     assert res.summary() == ref.summary()
 

@@ -152,7 +152,7 @@ def _model_options(sub, base, phase: bool):
                    help=_d("electromechanical coupling theta_e, > 0", base.theta_e))
     if phase:
         g.add_argument("--phase", type=_finite, default=0.0, metavar="PHI0",
-                       help=_d("plectrum phase phi0 at t = 0, radians", 0.0))
+                       help=_d("plectrum phase phi0 at t = 0, radians, |PHI0| <= 1e6", 0.0))
 
 
 def _solver_options(sub, methods=METHODS, default="rk"):

@@ -11,7 +11,8 @@ from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
-__all__ = ["KERNEL_FIELDS", "ParameterError", "Parameters", "SimulationError", "baseline"]
+__all__ = ["KERNEL_FIELDS", "MAX_PHASE", "ParameterError", "Parameters", "SimulationError",
+           "baseline"]
 
 
 class ParameterError(ValueError):
@@ -27,6 +28,11 @@ class SimulationError(RuntimeError):
     """A run could not finish (step limit, step underflow, a method outside its domain)."""
 
 
+# |phi0| beyond this has no meaningful value mod 2 pi: the spacing of doubles near 1e6 is
+# 1.2e-10 rad (the phase to ~1e-10), near 1e16 it is 2 rad, near 1e300 ~1e284 rad.
+MAX_PHASE = 1e6
+
+
 @dataclass(frozen=True)
 class Parameters:
     """Dimensionless model parameters (all floats).
@@ -36,8 +42,9 @@ class Parameters:
     kappa    linear contact stiffness                           (> 0)
     R        plectrum radius of the circular motion             (> 0)
     omega    plectrum angular frequency                         (> 0)
-    phi0     plectrum phase at t = 0                            (finite; reduced mod 2 pi
-                                                                 when |phi0| >= 2 pi)
+    phi0     plectrum phase at t = 0 [rad]                      (|phi0| <= MAX_PHASE;
+                                                                 reduced mod 2 pi when
+                                                                 |phi0| >= 2 pi)
     w_d      overlap length (contact zone half-height)          (0 < w_d < R)
     rho      circuit time constant ratio 1/(R_load C_p omega_n) (> 0)
     theta_e  electromechanical coupling                         (> 0)
@@ -65,6 +72,11 @@ class Parameters:
             if not math.isfinite(as_float):
                 raise ParameterError(f.name, value, "must be finite")
             object.__setattr__(self, f.name, as_float)
+        if abs(self.phi0) > MAX_PHASE:
+            raise ParameterError("phi0", self.phi0, f"must satisfy |phi0| <= {MAX_PHASE:g} rad: "
+                                 "beyond, its value mod 2 pi is lost to rounding (the spacing "
+                                 f"of doubles near {self.phi0:.3g} is "
+                                 f"{math.ulp(self.phi0):.3g} rad); give the phase in [0, 2 pi)")
         if abs(self.phi0) >= 2.0 * math.pi:
             # u(t) is the same for phi0 and phi0 mod 2 pi; reducing once keeps every phase
             # omega t + phi0 resolvable (phi0 = 1e300 would leave omega t below its ulp)

@@ -39,7 +39,7 @@ properties:
       kappa: {$ref: "#/definitions/positive"}
       R: {$ref: "#/definitions/positive"}
       omega: {$ref: "#/definitions/positive"}
-      phi0: {type: number, default: 0.0}
+      phi0: {type: number, default: 0.0, minimum: -1.0e+6, maximum: 1.0e+6}
       w_d: {$ref: "#/definitions/positive"}
       rho: {$ref: "#/definitions/positive"}
       theta_e: {$ref: "#/definitions/positive"}
