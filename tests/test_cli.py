@@ -87,6 +87,9 @@ BAD = [
     (["periodic", "--omega", "0.05", "--zone", "sideways"], "--zone"),
     (["periodic", "--omega", "0.05", "--phase", "nan"], "--phase"),
     (["periodic", "--omega", "0.05", "--phase", "1e300"], "--phase"),  # below float resolution
+    # the closed forms' cancellation limit (w_d >= v_p / sqrt(3000 kappa))
+    (["single", "--speed", "24", "--overlap", "1e-6", "--method", "exact"], "--overlap"),
+    (["sweep", "--speeds", "24", "--overlaps", "1e-6", "--method", "exact"], "--overlaps"),
     (["periodic", "--omega", "0.05", "--dt-sample", "0"], "--dt-sample"),
     (["periodic", "--omega", "0.05", "--dt-sample", "1e-9"], "--dt-sample"),
     (["periodic", "--omega", "0.05", "--t-end", "1e300"], "--t-end"),

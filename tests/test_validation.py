@@ -7,6 +7,8 @@ import warnings
 import numpy as np
 import pandas as pd
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import plectrum
 from plectrum import ParameterError, SimulationError, validation
@@ -231,3 +233,76 @@ def test_library_results_are_finite():
     assert np.all(np.isfinite(single.series.to_numpy(dtype=float)))
     per = plectrum.periodic_pluck(base, omega=0.05, revolutions=3, method="mdtm")
     assert np.all(np.isfinite(per.series.to_numpy(dtype=float)))
+
+
+# --- the closed forms' cancellation limit (issue 26) ---------------------------------------
+
+TINY = plectrum.baseline(w_d=1e-6)
+
+
+def test_a_pluck_the_closed_forms_cannot_resolve_is_refused():
+    """w_d = 1e-6 at v_p = 24: exact and mdtm gave an impulse of 9.7e-16 where rk, taylor and
+    the hand estimate kappa v_p t_c^2 / 2 (t_c = asin(w_d/R)/omega) give 6.588e-12."""
+    for method in ("exact", "mdtm"):
+        with pytest.raises(ParameterError, match=r"w_d.*cancel.*use rk or taylor"):
+            plectrum.single_pluck(TINY, speed=24.0, t_end=500.0, method=method)
+    p = TINY.with_speed(24.0)
+    t_c = math.asin(p.w_d / p.R) / p.omega
+    hand = p.kappa * 24.0 * t_c**2 / 2  # delta = v_p t - x, x << delta over the contact
+    for method in ("rk", "taylor"):
+        r = plectrum.single_pluck(TINY, speed=24.0, t_end=500.0, method=method, n_samples=2)
+        # the beam moves by ~impulse * t_c ~ 3e-19 << delta ~ 1e-6 over the contact: the hand
+        # estimate is exact to ~1e-12 relative, the integrators to their rtol
+        assert r.impulse == pytest.approx(hand, rel=1e-8), method
+
+
+def test_the_batch_and_the_sweep_respect_the_cancellation_limit():
+    from plectrum.kernels import closedform, exact
+
+    base = plectrum.baseline()
+    w_min = closedform.min_overlap(90.0, base.kappa)  # v_p = R omega = 90 at omega = 0.3
+    cells = {"omega": [0.3, 0.3], "w_d": [0.5 * w_min, 2.0 * w_min]}
+    out = plectrum.periodic_cells(base, cells, revolutions=2)
+    assert list(out["method"]) == ["taylor", "exact"]  # auto: the closed form where accurate
+    with pytest.raises(ParameterError, match="w_d"):
+        plectrum.periodic_cells(base, cells, revolutions=2, method="exact")
+    with pytest.raises(ParameterError, match="overlaps"):
+        exact.sweep(base, [90.0], [0.5 * w_min])
+
+
+@settings(max_examples=30, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(kappa=st.floats(10.0, 1000.0), speed=st.floats(0.5, 90.0),
+       log_w=st.floats(math.log10(3e-4), math.log10(3.0)))
+def test_every_accepted_closed_form_pluck_agrees_with_taylor(kappa, speed, log_w):
+    """Over the accepted range of kappa, v_p and w_d (down to the closed forms' limit), exact
+    is within 3e-7 of taylor at rtol 1e-13 (rk and taylor agree to 5e-11 there; the largest
+    exact error measured inside the limit is 1.2e-7, slow plucks near the limit: 2.5x margin
+    for another CPU's rounding), and mdtm is either within its verified box's 3e-7 or carries
+    an error estimate that is right to 3e-7 (the estimate's reference is taylor at rtol 1e-9,
+    measured off by up to 1.6e-7 on slow plucks). No accepted input is silently wrong."""
+    p = plectrum.baseline(kappa=kappa, w_d=10.0**log_w)
+    ref = plectrum.single_pluck(p, speed=speed, t_end=30.0, method="taylor", n_samples=2,
+                                rtol=1e-13, atol=1e-18)
+
+    def err(r):
+        return max(abs(r.impulse / ref.impulse - 1),
+                   abs(r.harvested_energy / ref.harvested_energy - 1))
+
+    for method in ("exact", "mdtm"):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", validation.MdtmAccuracyWarning)
+                r = plectrum.single_pluck(p, speed=speed, t_end=30.0, method=method,
+                                          n_samples=2)
+        except ParameterError as exc:
+            assert exc.name == "w_d" and "cancel" in str(exc)
+            continue
+        if method == "exact":
+            assert err(r) <= 3e-7, (method, err(r))
+            continue
+        est = r.stats["mdtm_error_estimate"]
+        if est["impulse"] is None:  # inside the verified box: unchecked, so it must be right
+            assert err(r) <= 3e-7, (method, err(r))
+        else:
+            assert err(r) <= max(est["impulse"], est["harvested_energy"]) + 3e-7

@@ -14,6 +14,7 @@ import numpy as np
 from numba import njit
 
 from .kernels import engine
+from .kernels.closedform import MAX_CANCELLATION, cancellation_measure, min_overlap
 from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS
 from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
 from .kernels.exact import System, exact_kernel, system
@@ -135,7 +136,8 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     Returns a dict of arrays: PER_CELL names -> (n_cells,), ``method`` (per cell: "exact"
     or "taylor"), and ``passes``: a dict PER_PASS names -> (n_cells, revolutions), the
     per-pass table of :mod:`plectrum.kernels.passes` (``contact_end`` as its event-kind code).
-    ``method="auto"`` runs the exact method where gamma = 0 and taylor elsewhere.
+    ``method="auto"`` runs the exact method where gamma = 0 and the closed form is accurate
+    (:data:`plectrum.kernels.closedform.MAX_CANCELLATION`), taylor elsewhere.
     ``max_displacement`` (max |x| over the run) comes from the exact method only (NaN for
     taylor cells); ``ok`` is False for a cell whose run failed or whose passes had too many
     contacts (its per-pass rows are NaN).
@@ -149,9 +151,19 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     n = max((np.size(v) for v in cells.values()), default=1)
     rows, P, w_d = _cell_rows(base, cells, n)
     gamma0 = np.array([r.gamma == 0.0 for r in rows], dtype=bool)
-    exact = gamma0 if method == "auto" else np.full(n, method == "exact")
+    # the closed forms' cancellation limit (kernels.closedform.MAX_CANCELLATION): auto runs
+    # such cells with taylor, an explicit exact refuses them
+    closed_ok = np.array([cancellation_measure(r.plucking_speed, r.kappa, r.w_d)
+                          <= MAX_CANCELLATION for r in rows], dtype=bool)
+    exact = gamma0 & closed_ok if method == "auto" else np.full(n, method == "exact")
     if method == "exact" and not gamma0.all():
         raise ParameterError("gamma", base.gamma, "must be 0 in every cell for method exact")
+    if method == "exact" and not closed_ok.all():
+        r = rows[int(np.flatnonzero(~closed_ok)[0])]
+        w_min = min_overlap(r.plucking_speed, r.kappa)
+        raise ParameterError("w_d", r.w_d, f"must be >= {w_min:.3g} for method exact at "
+                             f"v_p = {r.plucking_speed:.6g} (the closed form's cancellation "
+                             "limit); use method auto or taylor")
     per_pass = np.zeros((n, revolutions, len(PER_PASS)))
     per_cell = np.zeros((n, len(PER_CELL)))
     symmetric = zone == "symmetric"

@@ -524,7 +524,11 @@ def _exact_grid(args, base):
     overlaps = args.overlaps if args.overlaps is not None else np.array([base.w_d])
     validation.check_grid(len(speeds) * len(overlaps), "plucks")
     validation.check_single(base, "exact", args.t_end, 2, args.rtol, args.atol)
-    return exact.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
+    try:
+        return exact.sweep(base, speeds, overlaps, t_end=args.t_end), "speed,w_d"
+    except ParameterError as exc:  # a grid-wide limit (the closed forms' cancellation)
+        raise CliError({"overlaps": "--overlaps", "speeds": "--speeds"}.get(exc.name, exc.name),
+                       str(exc)) from None
 
 
 def _check_plucks(args, base, speeds, overlaps):

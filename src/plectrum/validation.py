@@ -22,16 +22,17 @@ from __future__ import annotations
 import math
 import warnings
 
+from .kernels.closedform import MAX_CANCELLATION, cancellation_measure, min_overlap
 from .parameters import ParameterError, Parameters, SimulationError
 
-__all__ = ["ATOL_RANGE", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE", "MAX_GRID_CELLS",
-           "MAX_MEMORY_BYTES", "MAX_REVOLUTIONS", "MAX_SAMPLES", "MAX_SPAN", "MAX_STIFFNESS",
-           "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL", "MDTM_MAX_GAMMA",
+__all__ = ["ATOL_RANGE", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE", "CLOSED_FORM_METHODS",
+           "MAX_GRID_CELLS", "MAX_MEMORY_BYTES", "MAX_REVOLUTIONS", "MAX_SAMPLES", "MAX_SPAN",
+           "MAX_STIFFNESS", "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL", "MDTM_MAX_GAMMA",
            "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning",
-           "RTOL_RANGE", "check_count", "check_grid", "check_memory", "check_method_domain",
-           "check_periodic", "check_single", "check_solver", "check_span", "check_stiffness",
-           "check_sweep", "integration_failure", "judge_mdtm", "mdtm_needs_reference", "rates",
-           "zone_time"]
+           "RTOL_RANGE", "check_closed_form", "check_count", "check_grid", "check_memory",
+           "check_method_domain", "check_periodic", "check_single", "check_solver", "check_span",
+           "check_stiffness", "check_sweep", "integration_failure", "judge_mdtm",
+           "mdtm_needs_reference", "rates", "zone_time"]
 
 # --- tolerances ---------------------------------------------------------------------------
 
@@ -68,15 +69,35 @@ BYTES_PER_EVENT = 8 * 11 * 64  # event-log rows reserved per zone pass
 MDTM_MIN_OMEGA = 1e-3
 # The same comparison over kappa, eta, rho, theta_e one at a time (five plucks each, against
 # taylor at rtol 1e-11): <= 3e-7 inside this box; outside it up to 3e-4 (kappa 3000 at
-# v_p = 1), 3e2 (rho = 1000). Inside the box at gamma = 0 mdtm runs unchecked; outside it the
-# a-posteriori estimate runs and refuses a result above MDTM_WARN_THRESHOLD.
+# v_p = 1), 3e2 (rho = 1000); w_d below the measured 0.5: up to 9e-6 (w_d = 1e-3 at
+# v_p = 5, kappa = 1000) inside the cancellation limit below. Inside the box at gamma = 0
+# mdtm runs unchecked; outside it the a-posteriori estimate runs and refuses a result above
+# MDTM_WARN_THRESHOLD.
 MDTM_VERIFIED = {"kappa": (1.0, 1e3), "eta": (0.0, 1.0), "rho": (0.1, 30.0),
-                 "theta_e": (1e-4, 10.0)}
+                 "theta_e": (1e-4, 10.0), "w_d": (0.5, math.inf)}
 # Above this the single-stage form is meaningless (its energy error is ~100 % at 0.1).
 MDTM_MAX_GAMMA = 1.0
 # Above this relative difference from a taylor run (impulse or harvested energy) mdtm warns.
 MDTM_WARN_THRESHOLD = 1e-3
 MDTM_CHECK_RTOL = 1e-9  # the estimate's own error ~1e-8, far below the threshold
+
+
+# --- the closed forms' cancellation limit (exact and mdtm) ---------------------------------
+
+# The limit and its measurement are the kernels' (plectrum.kernels.closedform.MAX_CANCELLATION).
+CLOSED_FORM_METHODS = ("exact", "mdtm")
+
+
+def check_closed_form(params: Parameters, method: str) -> None:
+    """Refuse exact or mdtm where the closed form's cancellation costs more than 1e-8."""
+    v, k = params.plucking_speed, params.kappa
+    if method in CLOSED_FORM_METHODS and cancellation_measure(v, k, params.w_d) > \
+            MAX_CANCELLATION:
+        raise ParameterError("w_d", params.w_d, f"must be >= "
+                             f"{min_overlap(v, k):.3g} for method {method} at "
+                             f"v_p = {v:.6g}, kappa = {k:.6g}: below, the closed form's "
+                             "particular and free parts cancel to more than ~1e-7 relative; "
+                             "use rk or taylor")
 
 
 class MdtmAccuracyWarning(UserWarning):
@@ -229,9 +250,11 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
 
     mdtm: gamma >= 0 (a softening spring can escape over its barrier, which one closed form
     per phase cannot represent); gamma <= MDTM_MAX_GAMMA; omega >= MDTM_MIN_OMEGA (see the
-    constants). exact: gamma = 0. rk and taylor have no a-priori limit; a softening
-    pluck that escapes is explained by :func:`integration_failure`.
+    constants). exact: gamma = 0. Both: the cancellation limit (:func:`check_closed_form`). rk
+    and taylor have no a-priori limit; a softening pluck that escapes is explained by
+    :func:`integration_failure`.
     """
+    check_closed_form(params, method)
     if method == "exact":
         if params.gamma != 0.0:
             raise ParameterError("gamma", params.gamma, "must be 0 for method exact (every "

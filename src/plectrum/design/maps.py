@@ -34,6 +34,7 @@ import numpy as np
 import pandas as pd
 
 from ..batch import periodic_cells
+from ..kernels.closedform import MAX_CANCELLATION, cancellation_measure
 from ..kernels.columns import EV_X, S_X
 from ..kernels.model import I_WORK
 from ..parameters import ParameterError, Parameters
@@ -103,6 +104,15 @@ def max_abs_displacement(t, x, event_x=()) -> float:
     return max(best, peak)
 
 
+def _closed_form_accurate(base: Parameters, arrays: Mapping, n: int) -> np.ndarray:
+    """Per cell: inside the closed forms' cancellation limit (closedform.MAX_CANCELLATION)."""
+    def field(name):
+        return arrays.get(name, np.full(n, getattr(base, name)))
+
+    speed = field("R") * field("omega")
+    return cancellation_measure(speed, field("kappa"), field("w_d")) <= MAX_CANCELLATION
+
+
 def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
                    zone: str = "rising", *, method: str = DEFAULT_METHOD,
                    dt_sample: float = DEFAULT_DT_SAMPLE, rtol: float = 1e-10,
@@ -115,7 +125,8 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
       rho, theta_e) to 1-D arrays of one common length n (length-1 arrays and scalars are
       broadcast). Cell i is ``base.replace(**{k: cells[k][i]})``; fields not given are base's.
     * Each cell is ``periodic_pluck(cell, revolutions=revolutions, zone=zone, method=m)`` with
-      m = ``method``, or for "auto" the exact method where gamma = 0 and taylor elsewhere;
+      m = ``method``, or for "auto" the exact method where gamma = 0 and the closed form is
+      accurate (``kernels.closedform.MAX_CANCELLATION``), taylor elsewhere;
       exact cells run in one parallel numba call (:func:`plectrum.batch.periodic_cells`):
       beam at rest at t = 0, plectrum at phase phi0, ``revolutions`` zone passes, end time
       t_end = last zone exit + half a period.
@@ -145,7 +156,10 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     out["plucked"] = np.zeros((n, revolutions), dtype=bool)
     out.update({k: np.zeros(n) for k in CELL_KEYS})
     gamma = arrays.get("gamma", np.full(n, base.gamma))
-    fast = np.flatnonzero(gamma == 0.0) if method in ("auto", "exact") else np.zeros(0, int)
+    linear = gamma == 0.0
+    if method == "auto":  # the closed form where it is accurate (an explicit exact refuses)
+        linear &= _closed_form_accurate(base, arrays, n)
+    fast = np.flatnonzero(linear) if method in ("auto", "exact") else np.zeros(0, int)
     batch_method = "exact"
     if not displacement and method in ("auto", "taylor"):
         fast, batch_method = np.arange(n), method
@@ -363,7 +377,7 @@ def single_energy(base: Parameters, cells: Mapping, t_end: float) -> np.ndarray:
     out = np.empty(n)
     for i in range(n):
         p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
-        if p.gamma == 0.0:
+        if p.gamma == 0.0 and _closed_form_accurate(p, {}, 1)[0]:
             row = exact.sweep(p, [p.plucking_speed], [p.w_d], t_end=t_end)
             out[i] = row["harvested_energy"].iloc[0]
         else:

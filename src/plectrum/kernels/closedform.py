@@ -35,14 +35,39 @@ from .contact import hidden_crossing, is_switch, plectrum_du, plectrum_u
 from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 from .workspace import KERNEL
 
-__all__ = [
-    "ClosedForm", "REANCHOR", "SCAN_CHUNK", "Scratch", "cf_value", "e_integral", "exp_integral",
-    "exp_mode", "exp_sum_integrals", "first_switch", "first_switch_kernel", "gauss_legendre",
-    "grid_cells", "integral_at", "max_abs", "max_abs_kernel", "max_indentation",
-    "max_indentation_kernel", "sample_rows", "sample_rows_kernel", "sample_simple",
-    "sample_simple_kernel", "square_integral", "square_integrals_at", "square_kernel",
-    "new_scratch",
-]
+__all__ = ["ClosedForm", "MAX_CANCELLATION", "REANCHOR", "SCAN_CHUNK", "Scratch",
+           "cancellation_measure", "cf_value", "e_integral", "exp_integral", "exp_mode",
+           "exp_sum_integrals", "first_switch", "first_switch_kernel", "gauss_legendre",
+           "grid_cells", "integral_at", "max_abs", "max_abs_kernel", "max_indentation",
+           "max_indentation_kernel", "min_overlap", "new_scratch", "sample_rows",
+           "sample_rows_kernel", "sample_simple", "sample_simple_kernel", "square_integral",
+           "square_integrals_at", "square_kernel"]
+
+# The cancellation limit of every closed form of a contact phase (exact, mdtm). A contact
+# phase is the particular solution of the plectrum's forcing (velocity amplitude ~v_p) plus
+# free modes that cancel it at the phase's start; where the indentation grows slowly compared
+# with v_p, the state and its integrals are small differences of O(v_p) terms. Measured on 80
+# plucks from rest (kappa 10 ... 1000, v_p 0.5 ... 90, w_d 1e-3 ... 3, against taylor at
+# rtol 1e-13): the relative error of the impulse and the harvested energy grows as g^2,
+# g = v_p^2 / (kappa w_d^2), with error / g^2 <= 1.3e-15 (w_d = 1e-6 at v_p = 24 gave an
+# impulse of 9.7e-16 for 6.6e-12). At g <= MAX_CANCELLATION the largest error, over a
+# second sample of 110 plucks near the limit (kappa 10 ... 1000, v_p 0.5 ... 90; rk and
+# taylor agree to 5e-11 there), was 1.2e-7, at v_p <= 1 (slow plucks lose a few more digits);
+# <= 1.1e-8 at v_p >= 3; above the limit errors reach 1e-6 ... 1e-2. Beyond the limit the
+# closed-form methods are refused (plectrum.validation) or, in the batch's auto mode, not
+# used; tests/test_validation.py samples the accepted range against taylor.
+MAX_CANCELLATION = 3e3
+
+
+def cancellation_measure(speed, kappa, w_d):
+    """g = v_p^2 / (kappa w_d^2), the closed forms' cancellation measure (numpy-friendly)."""
+    return speed * speed / (kappa * w_d * w_d)
+
+
+def min_overlap(speed, kappa):
+    """The smallest overlap the closed forms accept at this plucking speed and stiffness."""
+    return abs(speed) / math.sqrt(kappa * MAX_CANCELLATION)
+
 
 REANCHOR = 256  # samples between exact exponentials on a uniform grid
 DEAD, MAX_DECAY = 1e-100, 460.0  # a decayed mode; the largest fall e^-x within one block

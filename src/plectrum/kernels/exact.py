@@ -40,6 +40,7 @@ from .closedform import (
     integral_at,
     max_abs_kernel,
     max_indentation_kernel,
+    min_overlap,
     new_scratch,
     sample_rows_kernel,
     sample_simple_kernel,
@@ -494,6 +495,12 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
         raise ParameterError("speeds", speeds, "need finite speeds > 0")
     if np.any(~np.isfinite(overlaps)) or np.any(overlaps <= 0) or np.any(overlaps >= base.R):
         raise ParameterError("overlaps", overlaps, f"need 0 < w_d < R = {base.R}")
+    w_min = min_overlap(speeds.max(initial=0.0), base.kappa)
+    if overlaps.size and overlaps.min() < w_min:
+        raise ParameterError("overlaps", float(overlaps.min()), f"need w_d >= {w_min:.3g} at the "
+                             f"fastest speed {speeds.max():g} (the closed form's "
+                             "cancellation limit, closedform.MAX_CANCELLATION); use rk or "
+                             "taylor sweeps below it")
     out = np.empty((len(speeds) * len(overlaps), len(SUMMARY_COLUMNS)))
     over_cells(_sweep, out.shape[0], base.replace(phi0=0.0).kernel_array(), system(base),
                speeds, overlaps, float(t_end), out)
