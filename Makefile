@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 
-.PHONY: setup test replicate bench lint clean
+.PHONY: setup test test-portable replicate bench lint clean
 
 $(BIN)/activate: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -16,9 +16,26 @@ $(BIN)/activate: pyproject.toml
 
 setup: $(BIN)/activate
 
+# the numerics whose digits depend on the CPU's kernels (the Pade's SVD in mdtm, closed-form
+# limits) again under another OpenBLAS kernel family than this CPU's own (docs/testing.md)
+BLAS_SENSITIVE := tests/test_mdtm.py tests/test_validation.py
+NUMERIC_TESTS := tests/test_kernels.py tests/test_rk_oracle.py tests/test_mdtm.py \
+	tests/test_validation.py tests/test_linear.py tests/test_batch.py \
+	tests/test_contact_law.py tests/test_design.py tests/test_physical.py \
+	tests/test_vocabulary.py
+
 test: setup
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
+	OPENBLAS_CORETYPE=Prescott $(BIN)/python -m pytest -q -p no:cacheprovider $(BLAS_SENSITIVE)
+
+# the numeric suite as another x86-64 CPU would run it: numba compiling for a generic x86-64
+# (no AVX-512 or FMA) and OpenBLAS forced to two other kernel families
+test-portable: setup
+	for core in Haswell Prescott; do \
+	  NUMBA_CPU_NAME=generic OPENBLAS_CORETYPE=$$core \
+	    $(BIN)/python -m pytest -q -p no:cacheprovider $(NUMERIC_TESTS) || exit 1; \
+	done
 
 replicate: setup
 	$(BIN)/snakemake --cores 2

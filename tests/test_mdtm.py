@@ -65,7 +65,11 @@ def test_robust_pade_reduces_degree_and_finds_double_pole():
     assert cf.degree[1] == 3
     assert sorted(np.round(cf.poles.real, 6)) == [-2.0, -2.0, -1.0]
     t = np.linspace(0, 20, 101)
-    np.testing.assert_allclose(cf(t), t * np.exp(-2 * t) + 0.5 * np.exp(-t), atol=1e-10)
+    # A double pole is ill-conditioned: a perturbation e of the Pade's linear system moves it
+    # by ~sqrt(e). With OpenBLAS's SkylakeX kernels the poles come out as -2.0 to 1e-11 and
+    # the function to 7.8e-11; with its Haswell, Sandybridge, Nehalem or Prescott kernels (and
+    # on an AMD EPYC) as -1.99999994 (sqrt(u) = 1.5e-8 relative) and 1.56e-8. 1e-7: 6x that.
+    np.testing.assert_allclose(cf(t), t * np.exp(-2 * t) + 0.5 * np.exp(-t), atol=1e-7)
 
 
 @pytest.mark.parametrize("speed", [15.0, 24.0, 40.0])

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 import plectrum
 from plectrum import ParameterError, SimulationError, validation
-from plectrum.kernels.contact import zone_passes
+from plectrum.kernels.contact import geometric_separation_time, zone_passes
 
 
 def _refused(fn, name):
@@ -105,15 +105,35 @@ def test_mdtm_refuses_outside_its_measured_domain(speed, w_d, name, no_compute):
     assert str(validation.MDTM_MIN_OMEGA) in msg
 
 
-@pytest.mark.parametrize(("speed", "w_d"), [(0.3, 3.0), (15.0, 200.0), (1.0, 0.5),
-                                           (24.0, 299.9), (0.6, 10.0)])  # long chattering passes
-def test_mdtm_is_exact_at_the_edge_of_its_domain(speed, w_d):
+@pytest.mark.parametrize(("speed", "w_d"), [(15.0, 200.0), (24.0, 299.9), (1.5, 10.0),
+                                           (10.0, 299.9)])  # long chattering passes
+def test_mdtm_is_exact_at_the_edge_of_its_verified_domain(speed, w_d):
+    """Inside the verified box (omega >= 5e-3, zone pass <= 50): no check runs, and mdtm
+    agrees with rk. Measured with OpenBLAS kernels SkylakeX, Haswell and Prescott: <= 3.1e-8
+    for these four (w_d = 299.9 at v_p = 10, a 45-unit chattering pass), so 3e-7 (the box's
+    stated accuracy) leaves a 10x margin for another CPU."""
     base = plectrum.baseline(w_d=w_d)
-    rk = plectrum.single_pluck(base, speed, n_samples=2)
+    rk = plectrum.single_pluck(base, speed, n_samples=2, rtol=1e-12, atol=1e-14)
     md = plectrum.single_pluck(base, speed, n_samples=2, method="mdtm")
-    assert md.impulse == pytest.approx(rk.impulse, rel=1e-7)
-    assert md.harvested_energy == pytest.approx(rk.harvested_energy, rel=1e-7)
+    assert md.impulse == pytest.approx(rk.impulse, rel=3e-7)
+    assert md.harvested_energy == pytest.approx(rk.harvested_energy, rel=3e-7)
     assert md.stats["mdtm_error_estimate"]["harvested_energy"] is None  # exact: no check run
+
+
+@pytest.mark.parametrize(("speed", "w_d"), [(0.3, 3.0), (1.0, 0.5), (0.6, 10.0),
+                                           (3.0, 299.9)])
+def test_mdtm_checks_itself_where_its_accuracy_depends_on_the_cpu(speed, w_d):
+    """omega < 5e-3 or a zone pass > 50 time units: the Pade's rank decisions differ between
+    BLAS kernels (v_p = 0.3, w_d = 3: 9e-10 with SkylakeX, 1e-4 with Haswell or Prescott),
+    so the result carries its estimate against taylor, and the estimate is right (its
+    reference is taylor at rtol 1e-9: measured off by up to 1.6e-7 on slow plucks)."""
+    base = plectrum.baseline(w_d=w_d)
+    rk = plectrum.single_pluck(base, speed, n_samples=2, rtol=1e-12, atol=1e-14)
+    md = plectrum.single_pluck(base, speed, n_samples=2, method="mdtm")
+    est = md.stats["mdtm_error_estimate"]
+    assert est["impulse"] is not None
+    assert abs(md.impulse / rk.impulse - 1) <= est["impulse"] + 3e-7
+    assert abs(md.harvested_energy / rk.harvested_energy - 1) <= est["harvested_energy"] + 3e-7
 
 
 def test_mdtm_estimate_is_small_where_mdtm_is_good():
@@ -306,3 +326,26 @@ def test_every_accepted_closed_form_pluck_agrees_with_taylor(kappa, speed, log_w
             assert err(r) <= 3e-7, (method, err(r))
         else:
             assert err(r) <= max(est["impulse"], est["harvested_energy"]) + 3e-7
+
+
+@settings(max_examples=25, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(eta=st.floats(0.0, 1.0), gamma=st.floats(0.0, 0.1), log_kappa=st.floats(0.0, 3.0),
+       log_rho=st.floats(-1.0, math.log10(30.0)), log_theta=st.floats(-3.0, 0.0),
+       log_w=st.floats(-6.0, math.log10(299.0)), log_v=st.floats(math.log10(0.05), 2.0))
+def test_rk_and_taylor_agree_over_the_accepted_range(eta, gamma, log_kappa, log_rho,
+                                                     log_theta, log_w, log_v):
+    """The two integrators, independent steppers with the same event loop, over every model
+    parameter's range down to w_d = 1e-6: impulse and harvested energy agree to 1e-7
+    relative, or to 1e-12 absolute where a quantity is of the order of atol (w_d = 1e-6: an
+    energy of ~1e-24, which both resolve only to atol)."""
+    p = plectrum.Parameters(eta=eta, gamma=gamma, kappa=10.0**log_kappa, R=300.0, omega=0.1,
+                            phi0=0.0, w_d=10.0**log_w, rho=10.0**log_rho,
+                            theta_e=10.0**log_theta)
+    speed = 10.0**log_v
+    t_end = geometric_separation_time(p.with_speed(speed)) + 30.0
+    runs = [plectrum.single_pluck(p, speed, t_end=t_end, n_samples=2, method=m, rtol=1e-12,
+                                  atol=1e-14) for m in ("rk", "taylor")]
+    for q in ("impulse", "harvested_energy"):
+        a, b = (getattr(r, q) for r in runs)
+        assert a == pytest.approx(b, rel=1e-7, abs=1e-12), (q, a, b)

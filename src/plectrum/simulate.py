@@ -194,7 +194,8 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
 def _finish(result):
     """After a driver's run: an mdtm result outside the box where it is exact gets its error
     estimate against a taylor run of the same case (:func:`validation.judge_mdtm`)."""
-    if result.method != "mdtm" or not validation.mdtm_needs_reference(result.params):
+    zone = getattr(result, "zone", "rising")
+    if result.method != "mdtm" or not validation.mdtm_needs_reference(result.params, zone):
         if result.method == "mdtm":
             validation.judge_mdtm(result, None, None)
         return result

@@ -28,11 +28,11 @@ from .parameters import ParameterError, Parameters, SimulationError
 __all__ = ["ATOL_RANGE", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE", "CLOSED_FORM_METHODS",
            "MAX_GRID_CELLS", "MAX_MEMORY_BYTES", "MAX_REVOLUTIONS", "MAX_SAMPLES", "MAX_SPAN",
            "MAX_STIFFNESS", "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL", "MDTM_MAX_GAMMA",
-           "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning",
-           "RTOL_RANGE", "check_closed_form", "check_count", "check_grid", "check_memory",
-           "check_method_domain", "check_periodic", "check_single", "check_solver", "check_span",
-           "check_stiffness", "check_sweep", "integration_failure", "judge_mdtm",
-           "mdtm_needs_reference", "rates", "zone_time"]
+           "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_VERIFIED_OMEGA", "MDTM_VERIFIED_ZONE_TIME",
+           "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning", "RTOL_RANGE", "check_closed_form",
+           "check_count", "check_grid", "check_memory", "check_method_domain", "check_periodic",
+           "check_single", "check_solver", "check_span", "check_stiffness", "check_sweep",
+           "integration_failure", "judge_mdtm", "mdtm_needs_reference", "rates", "zone_time"]
 
 # --- tolerances ---------------------------------------------------------------------------
 
@@ -75,6 +75,15 @@ MDTM_MIN_OMEGA = 1e-3
 # MDTM_WARN_THRESHOLD.
 MDTM_VERIFIED = {"kappa": (1.0, 1e3), "eta": (0.0, 1.0), "rho": (0.1, 30.0),
                  "theta_e": (1e-4, 10.0), "w_d": (0.5, math.inf)}
+# Slow plucks and long zone passes: the Pade's rank decisions on the forcing poles +-i omega
+# and on long chattering contacts differ between BLAS kernels (OPENBLAS_CORETYPE SkylakeX,
+# Haswell, Prescott on one machine, gamma = 0, baseline otherwise, against rk at rtol 1e-12):
+# at omega = 1e-3 ... 1.2e-3 errors of 1e-9 on one kernel family and 1e-4 on another; v_p =
+# 0.6 with w_d = 30 (a 50-unit pass) 6e-8 / 5e-5 / 1.3e-3; v_p = 3 with w_d = 299.9 (150
+# units) 1e-6 on all. With omega >= 5e-3 and a zone pass <= 50 time units every case was
+# <= 2.5e-7 on all three (<= 3e-9 for passes <= 20). Outside, the a-posteriori check runs.
+MDTM_VERIFIED_OMEGA = 5e-3
+MDTM_VERIFIED_ZONE_TIME = 50.0
 # Above this the single-stage form is meaningless (its energy error is ~100 % at 0.1).
 MDTM_MAX_GAMMA = 1.0
 # Above this relative difference from a taylor run (impulse or harvested energy) mdtm warns.
@@ -277,11 +286,15 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
                              "forcing is resolved poorly by the closed form; use rk or taylor")
 
 
-def mdtm_needs_reference(params: Parameters) -> bool:
+def mdtm_needs_reference(params: Parameters, zone: str = "rising") -> bool:
     """Does an mdtm result at these parameters need an a-posteriori check? Not at gamma = 0
-    inside the box verified against rk (MDTM_VERIFIED), where it agrees to 5e-9."""
+    inside the box verified against rk on three BLAS kernel families (MDTM_VERIFIED, omega
+    >= MDTM_VERIFIED_OMEGA, a zone pass no longer than MDTM_VERIFIED_ZONE_TIME), where it
+    agrees to <= 3e-7."""
     outside = [k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(params, k) <= hi]
-    return params.gamma != 0.0 or bool(outside)
+    slow = (params.omega < MDTM_VERIFIED_OMEGA
+            or zone_time(params, zone) > MDTM_VERIFIED_ZONE_TIME)
+    return params.gamma != 0.0 or bool(outside) or slow
 
 
 def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
@@ -295,7 +308,8 @@ def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
     if ref_impulse is None:
         est = {"impulse": None, "harvested_energy": None,
                "reference": "none: gamma = 0 inside mdtm's measured domain (agrees with rk "
-                            "to 5e-9)", "threshold": MDTM_WARN_THRESHOLD}
+                            "to 3e-7 on three BLAS kernel families)",
+               "threshold": MDTM_WARN_THRESHOLD}
         result.stats["mdtm_error_estimate"] = est
         return est
     p = result.params
