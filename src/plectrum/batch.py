@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 from .kernels import engine
-from .kernels.closedform import MAX_CANCELLATION, cancellation_measure, min_overlap
+from .kernels.closedform import closed_form_accurate, min_overlap
 from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS
 from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
 from .kernels.exact import System, exact_kernel, system
@@ -153,8 +153,8 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     gamma0 = np.array([r.gamma == 0.0 for r in rows], dtype=bool)
     # the closed forms' cancellation limit (kernels.closedform.MAX_CANCELLATION): auto runs
     # such cells with taylor, an explicit exact refuses them
-    closed_ok = np.array([cancellation_measure(r.plucking_speed, r.kappa, r.w_d)
-                          <= MAX_CANCELLATION for r in rows], dtype=bool)
+    closed_ok = np.array([closed_form_accurate(r.plucking_speed, r.kappa, r.w_d) for r in rows],
+                         dtype=bool)
     exact = gamma0 & closed_ok if method == "auto" else np.full(n, method == "exact")
     if method == "exact" and not gamma0.all():
         raise ParameterError("gamma", base.gamma, "must be 0 in every cell for method exact")

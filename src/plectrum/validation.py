@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 import warnings
 
-from .kernels.closedform import MAX_CANCELLATION, cancellation_measure, min_overlap
+from .kernels.closedform import closed_form_accurate, min_overlap
 from .parameters import ParameterError, Parameters, SimulationError
 
 __all__ = ["ATOL_RANGE", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE", "CLOSED_FORM_METHODS",
@@ -98,10 +98,10 @@ CLOSED_FORM_METHODS = ("exact", "mdtm")
 
 
 def check_closed_form(params: Parameters, method: str) -> None:
-    """Refuse exact or mdtm where the closed form's cancellation costs more than 1e-8."""
+    """Refuse exact or mdtm beyond the closed forms' cancellation limit (errors above ~1e-7,
+    :data:`plectrum.kernels.closedform.MAX_CANCELLATION`)."""
     v, k = params.plucking_speed, params.kappa
-    if method in CLOSED_FORM_METHODS and cancellation_measure(v, k, params.w_d) > \
-            MAX_CANCELLATION:
+    if method in CLOSED_FORM_METHODS and not closed_form_accurate(v, k, params.w_d):
         raise ParameterError("w_d", params.w_d, f"must be >= "
                              f"{min_overlap(v, k):.3g} for method {method} at "
                              f"v_p = {v:.6g}, kappa = {k:.6g}: below, the closed form's "

@@ -43,16 +43,19 @@ def _sources(name):
     return [spec.origin]
 
 
+def _files_hash(paths):
+    h = hashlib.sha256()
+    for path in paths:
+        h.update(os.path.relpath(path, LIBRARY).encode())
+        with open(path, "rb") as fh:
+            h.update(fh.read())
+    return h.hexdigest()[:16]
+
+
 def code_hash(*modules):
     """Hash of plectrum modules' source: a params entry, so editing the library reruns the
     jobs that use it (Snakemake's code trigger sees only the rule's own script)."""
-    h = hashlib.sha256()
-    for name in modules:
-        for path in _sources(name):
-            h.update(os.path.relpath(path, LIBRARY).encode())
-            with open(path, "rb") as fh:
-                h.update(fh.read())
-    return h.hexdigest()[:16]
+    return _files_hash(path for name in modules for path in _sources(name))
 
 
 def warm(*families):
@@ -96,9 +99,8 @@ def file_hash(path):
 # presentation module cannot be forgotten (docs/architecture.md, "The library").
 LIBRARY = os.path.dirname(importlib.util.find_spec("plectrum").origin)
 ENTRY_POINTS = {"__init__.py", "__main__.py", "cli.py", "warmup.py"}  # top level only
-NUMERICS = code_hash(*sorted(
-    os.path.relpath(f, LIBRARY)[:-3].replace(os.sep, ".").removesuffix(".__init__")
-    for f in glob.glob(os.path.join(LIBRARY, "**", "*.py"), recursive=True)
+NUMERICS = _files_hash(sorted(
+    f for f in glob.glob(os.path.join(LIBRARY, "**", "*.py"), recursive=True)
     if os.path.relpath(f, LIBRARY).split(os.sep)[0] != "presentation"
     and os.path.relpath(f, LIBRARY) not in ENTRY_POINTS))
 PARAMETER_TABLES = expand("results/tables/parameters/table_{t}.csv",

@@ -3,7 +3,6 @@
 # config["design"]["chunks"] jobs and gathered (byte-identical for any number of chunks).
 DESIGN = config["design"]
 DESIGN_DIR = "results/tables/design"
-DESIGN_CODE = NUMERICS + code_hash("design")
 DESIGN_GRIDS = {"map": DESIGN["zones"], "load": DESIGN["zones"][:1],
                 "gamma": DESIGN["zones"][:1]}
 DESIGN_MAPS = [f"{DESIGN_DIR}/{s}_{z}.parquet" for s, zs in DESIGN_GRIDS.items() for z in zs]
@@ -61,7 +60,7 @@ rule design_chunk:
         zone="rising|symmetric",
         chunk=r"\d+",
     params:
-        code=DESIGN_CODE,
+        code=NUMERICS,
         base=baseline(),
         grid=lambda w: DESIGN_GRID_SPECS[w.study],
         n_chunks=DESIGN["chunks"],
@@ -87,7 +86,7 @@ rule design_gather:
         study="map|load|gamma",
         zone="rising|symmetric",
     params:
-        code=DESIGN_CODE,
+        code=NUMERICS,
     script:
         "../scripts/design_gather.py"
 
@@ -107,7 +106,7 @@ rule design_studies:
     wildcard_constraints:
         study="si_load_speed|gamma_single|paper_points",
     params:
-        code=DESIGN_CODE,
+        code=NUMERICS,
         base=baseline(),
         design=DESIGN,
         solver=solver(),
@@ -129,7 +128,7 @@ rule design_sensitivity:
     benchmark:
         "results/benchmarks/design/sensitivity.tsv"
     params:
-        code=DESIGN_CODE,
+        code=NUMERICS,
         base=baseline(),
         design=DESIGN,
         solver=solver(),
@@ -151,7 +150,7 @@ rule design_optimum:
     benchmark:
         "results/benchmarks/design/optimum.tsv"
     params:
-        code=DESIGN_CODE,
+        code=NUMERICS,
         base=baseline(),
         design=DESIGN,
         solver=solver(),

@@ -9,7 +9,7 @@ rule parameters:
     benchmark:
         "results/benchmarks/parameters/{table}.tsv"
     params:
-        code=NUMERICS + code_hash("physical"),
+        code=NUMERICS,
         base=baseline(),
         length_scale=config["parameters"]["length_scale_m"],
     wildcard_constraints:
@@ -32,7 +32,7 @@ rule appendix_b:
     benchmark:
         "results/benchmarks/appendix_b/appendix_b.tsv"
     params:
-        code=NUMERICS + code_hash("physical"),
+        code=NUMERICS,
         base=baseline(),
         length_scale=config["parameters"]["length_scale_m"],
         case=config["appendix_b"],

@@ -16,7 +16,7 @@ rule errata_rms_window:
     log:
         f"{LOGS}/errata_rms_window.log",
     params:
-        code=NUMERICS + code_hash("replication.errata"),
+        code=NUMERICS,
         windows=config["errata"]["rms_windows"],
     script:
         "../scripts/errata_rms_window.py"
@@ -35,7 +35,7 @@ rule errata:
     benchmark:
         "results/benchmarks/errata/errata.tsv"
     params:
-        code=NUMERICS + code_hash("replication.errata"),
+        code=NUMERICS,
         base=baseline(),
         errata=config["errata"],
         speeds=config["fig3"]["speeds"],  # E5 compares the Fig. 3 speeds (one home)

@@ -34,7 +34,7 @@ import numpy as np
 import pandas as pd
 
 from ..batch import periodic_cells
-from ..kernels.closedform import MAX_CANCELLATION, cancellation_measure
+from ..kernels.closedform import closed_form_accurate
 from ..kernels.columns import EV_X, S_X
 from ..kernels.model import I_WORK
 from ..parameters import ParameterError, Parameters
@@ -109,8 +109,7 @@ def _closed_form_accurate(base: Parameters, arrays: Mapping, n: int) -> np.ndarr
     def field(name):
         return arrays.get(name, np.full(n, getattr(base, name)))
 
-    speed = field("R") * field("omega")
-    return cancellation_measure(speed, field("kappa"), field("w_d")) <= MAX_CANCELLATION
+    return closed_form_accurate(field("R") * field("omega"), field("kappa"), field("w_d"))
 
 
 def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,

@@ -36,12 +36,12 @@ from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 from .workspace import KERNEL
 
 __all__ = ["ClosedForm", "MAX_CANCELLATION", "REANCHOR", "SCAN_CHUNK", "Scratch",
-           "cancellation_measure", "cf_value", "e_integral", "exp_integral", "exp_mode",
-           "exp_sum_integrals", "first_switch", "first_switch_kernel", "gauss_legendre",
-           "grid_cells", "integral_at", "max_abs", "max_abs_kernel", "max_indentation",
-           "max_indentation_kernel", "min_overlap", "new_scratch", "sample_rows",
-           "sample_rows_kernel", "sample_simple", "sample_simple_kernel", "square_integral",
-           "square_integrals_at", "square_kernel"]
+           "cancellation_measure", "cf_value", "closed_form_accurate", "e_integral",
+           "exp_integral", "exp_mode", "exp_sum_integrals", "first_switch", "first_switch_kernel",
+           "gauss_legendre", "grid_cells", "integral_at", "max_abs", "max_abs_kernel",
+           "max_indentation", "max_indentation_kernel", "min_overlap", "new_scratch",
+           "sample_rows", "sample_rows_kernel", "sample_simple", "sample_simple_kernel",
+           "square_integral", "square_integrals_at", "square_kernel"]
 
 # The cancellation limit of every closed form of a contact phase (exact, mdtm). A contact
 # phase is the particular solution of the plectrum's forcing (velocity amplitude ~v_p) plus
@@ -62,6 +62,12 @@ MAX_CANCELLATION = 3e3
 def cancellation_measure(speed, kappa, w_d):
     """g = v_p^2 / (kappa w_d^2), the closed forms' cancellation measure (numpy-friendly)."""
     return speed * speed / (kappa * w_d * w_d)
+
+
+def closed_form_accurate(speed, kappa, w_d):
+    """Inside the cancellation limit (g <= MAX_CANCELLATION): the one test every caller of the
+    closed forms applies (numpy-friendly)."""
+    return cancellation_measure(speed, kappa, w_d) <= MAX_CANCELLATION
 
 
 def min_overlap(speed, kappa):

@@ -33,6 +33,7 @@ from numba import njit
 from ..parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, ParameterError
 from .closedform import (
     SMALL_POLES,
+    closed_form_accurate,
     e_integral,
     exp_integral,
     exp_mode,
@@ -431,7 +432,7 @@ def exact_run(params, entries, exits, t_end, t_samples):
     while True:
         events = np.empty((capacity, N_EVENT_COLS))
         n_ev, final, _ = exact_kernel(params.kernel_array(), sys, entries, exits, float(t_end),
-                              t_samples, samples, events, False, False)
+                                      t_samples, samples, events, False, False)
         if n_ev <= capacity:
             break
         capacity = 2 * n_ev
@@ -453,7 +454,8 @@ def _pluck_summary(p, sys, w_d, t_end, out):
     # fresh arrays and plain booleans: a global array is a readonly type to numba, and either
     # would compile exact_kernel (and all under it) once more
     n_ev, final, _ = exact_kernel(p, sys, entries, exits, t_end, np.zeros(0),
-                          np.zeros((0, N_SAMPLE_COLS)), events, bool(False), bool(False))  # noqa: UP018
+                                  np.zeros((0, N_SAMPLE_COLS)), events, bool(False),  # noqa: UP018
+                                  bool(False))  # noqa: UP018 - plain booleans, see above
     out[:] = np.nan
     if n_ev > SWEEP_EVENTS:
         return
@@ -496,7 +498,7 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
     if np.any(~np.isfinite(overlaps)) or np.any(overlaps <= 0) or np.any(overlaps >= base.R):
         raise ParameterError("overlaps", overlaps, f"need 0 < w_d < R = {base.R}")
     w_min = min_overlap(speeds.max(initial=0.0), base.kappa)
-    if overlaps.size and overlaps.min() < w_min:
+    if overlaps.size and not closed_form_accurate(speeds.max(), base.kappa, overlaps.min()):
         raise ParameterError("overlaps", float(overlaps.min()), f"need w_d >= {w_min:.3g} at the "
                              f"fastest speed {speeds.max():g} (the closed form's "
                              "cancellation limit, closedform.MAX_CANCELLATION); use rk or "
@@ -520,8 +522,8 @@ def _series(p, sys, w_d, t, xy):
     entries = np.zeros(1)
     exits = np.array([zone_angle(w_d, p[P_R]) / p[P_OMEGA]])
     events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
-    n_ev, _, _ = exact_kernel(p, sys, entries, exits, t[-1], t, xy, events, bool(False),  # noqa: UP018
-                      bool(True))  # noqa: UP018 - plain booleans, see exact_kernel
+    n_ev, _, _ = exact_kernel(p, sys, entries, exits, t[-1], t, xy, events,
+                              bool(False), bool(True))  # noqa: UP018 - plain booleans, see exact_kernel
     for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):
         kind = int(events[r, EV_KIND])
         if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
