@@ -13,15 +13,16 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 
-def passes(R, omega, phi0, w_d, zone, n):
-    """Zone passes [entry, exit] after t = 0, from the phase intervals (independent of plectrum)."""
+def passes(R, omega, phi0, w_d, zone, n, n_plectra=1):
+    """Zone passes [entry, exit] after t = 0, from the phase intervals (independent of plectrum).
+    With N plectra the k-th plectrum's intervals are shifted by 2 pi k / N."""
     a = math.asin(w_d / R)
     lo = 0.0 if zone == "rising" else -a
     out = []
-    k = -1
+    k = -n_plectra
     while len(out) < n:
-        t_in = (2 * math.pi * k + lo - phi0) / omega
-        t_out = (2 * math.pi * k + a - phi0) / omega
+        t_in = (2 * math.pi * k / n_plectra + lo - phi0) / omega
+        t_out = (2 * math.pi * k / n_plectra + a - phi0) / omega
         if t_out > 0:
             out.append((max(t_in, 0.0), t_out))
         k += 1
@@ -30,12 +31,16 @@ def passes(R, omega, phi0, w_d, zone, n):
 
 def scipy_run(p, zone_passes, t_end, t_eval, rtol=1e-12, atol=1e-14, method="DOP853"):
     """Event-driven scipy run. ``p`` is a dict with eta, gamma, kappa, R, omega, phi0, rho,
-    theta_e. Returns (episodes, x at t_eval) with episodes = [(start, end, ending, impulse)]."""
+    theta_e (and optionally n_plectra: the plectrum in the zone during pass j is the one at
+    phase omega t + phi0 - 2 pi j' / N, j' its index on the rotor). Returns (episodes, x at
+    t_eval) with episodes = [(start, end, ending, impulse)]."""
     eta, gam, kap = p["eta"], p["gamma"], p["kappa"]
-    R, om, ph, rho, th = p["R"], p["omega"], p["phi0"], p["rho"], p["theta_e"]
+    R, om, rho, th = p["R"], p["omega"], p["rho"], p["theta_e"]
+    n_plectra = p.get("n_plectra", 1)
+    shift = [p["phi0"]]  # the phase of the plectrum in the zone (set per pass below)
 
     def u(t):
-        return R * np.sin(om * t + ph)
+        return R * np.sin(om * t + shift[0])
 
     def f(t, s, contact):
         x, v, y = s[0], s[1], s[2]
@@ -71,6 +76,10 @@ def scipy_run(p, zone_passes, t_end, t_eval, rtol=1e-12, atol=1e-14, method="DOP
         if t_in >= t_end:
             break
         t, s, _ = advance(t, s, t_in, False, False)
+        # the plectrum whose zone this is: its index j' rounds (omega t_out + phi0) N / 2 pi
+        j = round((om * t_out + p["phi0"]) * n_plectra / (2 * math.pi))
+        shift[0] = p["phi0"] - 2 * math.pi * j / n_plectra
+        ph = shift[0]
         contact = abs(delta(t, s)) <= 1e-12 and R * om * math.cos(om * t + ph) - s[1] > 0
         if contact:
             start = (t, s[3])

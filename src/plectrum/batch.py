@@ -22,7 +22,7 @@ from .kernels.model import I_LOAD, I_WORK, N_STATE
 from .kernels.passes import PASS_COLUMNS, pass_table
 from .kernels.steppers import TAYLOR
 from .kernels.workspace import CELLS, over_cells
-from .parameters import P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+from .parameters import P_NPLECTRA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
 
@@ -36,8 +36,10 @@ EVENTS_PER_PASS = 16  # event rows per pass (2 zone + 2 per contact episode); mo
 @njit(cache=True)
 def _cell_passes(p, w_d, symmetric, revolutions):
     entries, exits = np.empty(revolutions), np.empty(revolutions)
-    pass_times(p[P_OMEGA], p[P_PHI0], zone_angle(w_d, p[P_R]), symmetric, 0.0, entries, exits)
-    return entries, exits, run_horizon(exits[-1], p[P_OMEGA])
+    n = p[P_NPLECTRA]
+    pass_times(p[P_OMEGA], p[P_PHI0], zone_angle(w_d, p[P_R]), symmetric, 0.0, entries, exits,
+               n)
+    return entries, exits, run_horizon(exits[-1], p[P_OMEGA], n)
 
 
 @njit(**CELLS)

@@ -11,8 +11,8 @@ from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
-__all__ = ["KERNEL_FIELDS", "MAX_PHASE", "ParameterError", "Parameters", "SimulationError",
-           "baseline"]
+__all__ = ["KERNEL_FIELDS", "MAX_PHASE", "MAX_PLECTRA", "ParameterError", "Parameters",
+           "SimulationError", "baseline"]
 
 
 class ParameterError(ValueError):
@@ -31,6 +31,7 @@ class SimulationError(RuntimeError):
 # |phi0| beyond this has no meaningful value mod 2 pi: the spacing of doubles near 1e6 is
 # 1.2e-10 rad (the phase to ~1e-10), near 1e16 it is 2 rad, near 1e300 ~1e284 rad.
 MAX_PHASE = 1e6
+MAX_PLECTRA = 64  # plectra on one rotor (more leave zones narrower than pi/64 rad)
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,9 @@ class Parameters:
     w_d      overlap length (contact zone half-height)          (0 < w_d < R)
     rho      circuit time constant ratio 1/(R_load C_p omega_n) (> 0)
     theta_e  electromechanical coupling                         (> 0)
+    n_plectra  plectra evenly spaced on the rotor (an integer; N = 1 is the paper's model):
+             N zone passes per revolution, each plectrum's own u = R sin(psi - 2 pi k / N)
+             (asin(w_d / R) < pi / N, so zones do not overlap)
     """
 
     eta: float
@@ -59,9 +63,17 @@ class Parameters:
     w_d: float
     rho: float
     theta_e: float
+    n_plectra: int = 1
 
     def __post_init__(self):
+        n = self.n_plectra
+        if isinstance(n, bool) or not isinstance(n, int | float | np.integer | np.floating) \
+                or not math.isfinite(n) or n != int(n) or not 1 <= n <= MAX_PLECTRA:
+            raise ParameterError("n_plectra", n, f"must be an integer in 1..{MAX_PLECTRA}")
+        object.__setattr__(self, "n_plectra", int(n))
         for f in fields(self):
+            if f.name == "n_plectra":
+                continue
             value = getattr(self, f.name)
             if isinstance(value, bool | str | bytes):  # float() would accept True and "3"
                 raise ParameterError(f.name, value, "must be a real number")
@@ -88,6 +100,11 @@ class Parameters:
             raise ParameterError("eta", self.eta, "must be >= 0")
         if not 0.0 < self.w_d < self.R:
             raise ParameterError("w_d", self.w_d, f"must satisfy 0 < w_d < R (R={self.R})")
+        if self.n_plectra > 1 and math.asin(self.w_d / self.R) >= math.pi / self.n_plectra:
+            raise ParameterError("n_plectra", self.n_plectra,
+                                 f"leaves zones that overlap: asin(w_d/R) = "
+                                 f"{math.asin(self.w_d / self.R):.4g} rad must be < pi/N = "
+                                 f"{math.pi / self.n_plectra:.4g} rad")
 
     # -- convenience -------------------------------------------------------------------------
     @property
@@ -97,8 +114,13 @@ class Parameters:
 
     @property
     def period(self) -> float:
-        """Plucking period T = 2 pi / omega."""
+        """Revolution period T = 2 pi / omega (with N plectra a pass every T / N)."""
         return 2.0 * math.pi / self.omega
+
+    @property
+    def pass_period(self) -> float:
+        """Time between two zone passes, 2 pi / (N omega)."""
+        return self.period / self.n_plectra
 
     def replace(self, **changes) -> Parameters:
         """A copy with some fields changed (validated again)."""
@@ -134,8 +156,9 @@ class Parameters:
 
 # Order of the packed array the numba kernels read (w_d is not needed inside: the contact
 # zone reaches the kernels as precomputed entry/exit times).
-KERNEL_FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "rho", "theta_e")
-P_ETA, P_GAMMA, P_KAPPA, P_R, P_OMEGA, P_PHI0, P_RHO, P_THETA = range(len(KERNEL_FIELDS))
+KERNEL_FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "rho", "theta_e", "n_plectra")
+(P_ETA, P_GAMMA, P_KAPPA, P_R, P_OMEGA, P_PHI0, P_RHO, P_THETA,
+ P_NPLECTRA) = range(len(KERNEL_FIELDS))
 
 
 def baseline(**changes) -> Parameters:

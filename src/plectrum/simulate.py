@@ -163,7 +163,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     revolutions = int(revolutions)
     entries, exits = zone_passes(p, zone, 0.0, revolutions)
     if t_end is None:
-        t_end = run_horizon(exits[-1], p.omega)
+        t_end = run_horizon(exits[-1], p.omega, p.n_plectra)
     t_end = _check_positive("t_end", t_end)
     dt_sample = _check_positive("dt_sample", dt_sample)
     n = int(math.floor(t_end / dt_sample + 1e-9)) + 1

@@ -271,6 +271,9 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
         return
     if method != "mdtm":
         return
+    if params.n_plectra != 1:
+        raise ParameterError("n_plectra", params.n_plectra, "must be 1 for method mdtm (the "
+                             "paper's one-plectrum model); use exact, rk or taylor")
     if params.gamma < 0:
         raise ParameterError("gamma", params.gamma, "must be >= 0 for method mdtm (a "
                              "softening spring can escape over its barrier 1/(4|gamma|), "

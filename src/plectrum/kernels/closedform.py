@@ -30,8 +30,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ..parameters import P_OMEGA, P_PHI0, P_R
-from .contact import hidden_crossing, is_switch, plectrum_du, plectrum_u
+from ..parameters import P_OMEGA, P_R
+from .contact import hidden_crossing, is_switch, plectrum_du, plectrum_phase, plectrum_u
 from .roots import MAX_ITER, bracket_small, illinois_update, secant_point
 from .workspace import KERNEL
 
@@ -572,14 +572,15 @@ def _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw):
         block = _block(poles, h, True)
         step, z = cw.step[:n], cw.z[:n]
         _steps(poles, h, step)
-        R, om, ph = 0.0, 0.0, 0.0
+        R, om = 0.0, 0.0
         if mode != SCAN_ABS:
-            R, om, ph = p[P_R], p[P_OMEGA], p[P_PHI0]
+            R, om = p[P_R], p[P_OMEGA]
         rot = complex(math.cos(om * h), math.sin(om * h))
         for k0 in range(c0, last + 1, block):
             ta = a + k0 * h
             _anchor(z, poles, ta - t0)
-            w = complex(math.cos(om * ta + ph), math.sin(om * ta + ph))
+            ph = plectrum_phase(ta, p) if mode != SCAN_ABS else 0.0
+            w = complex(math.cos(ph), math.sin(ph))
             for k in range(k0, min(k0 + block, last + 1)):
                 if k > k0:
                     w *= rot

@@ -2,7 +2,9 @@
 
 This module is the only place that knows when contact may start and end:
 
-* delta = u - x with u = R sin(omega t + phi0) (the indentation);
+* delta = u - x with u = R sin(omega t + phi0) (the indentation); with N plectra evenly spaced
+  (``n_plectra``) u is that of the plectrum nearest the zone, R sin(psi) with the phase psi of
+  :func:`plectrum_phase` reduced to (-pi/N, pi/N];
 * contact starts only at an upward zero crossing of delta inside the zone (the plectrum catches
   the beam from below), or at the zone entry if delta = 0 there and is rising;
 * while in contact f = kappa delta;
@@ -24,13 +26,13 @@ import numpy as np
 from numba import njit
 
 from ..options import ZONES
-from ..parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+from ..parameters import P_KAPPA, P_NPLECTRA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
 
 __all__ = [
     "CONTACT_GEOMETRIC", "CONTACT_LOSS", "CONTACT_START", "ENTRY_TOL", "EVENT_NAMES", "ZONES",
     "ZONE_ENTRY", "ZONE_EXIT", "check_zone", "contact_force", "geometric_separation_time",
     "hidden_crossing", "indentation", "is_switch", "pass_times", "plectrum_displacement",
-    "plectrum_du", "plectrum_u", "run_horizon", "starts_at_entry", "zone_angle",
+    "plectrum_du", "plectrum_phase", "plectrum_u", "run_horizon", "starts_at_entry", "zone_angle",
     "zone_half_angle", "zone_passes",
 ]
 
@@ -41,8 +43,14 @@ EVENT_NAMES = ("zone_entry", "zone_exit", "contact_start", "loss", "geometric")
 
 
 def plectrum_displacement(t, params: Parameters):
-    """u(t) = R sin(omega t + phi0), eq. (9)."""
-    return params.R * np.sin(params.omega * np.asarray(t, dtype=float) + params.phi0)
+    """u(t) = R sin(omega t + phi0), eq. (9) (N plectra: the nearest plectrum's, see
+    :func:`plectrum_phase`)."""
+    psi = params.omega * np.asarray(t, dtype=float) + params.phi0
+    n = params.n_plectra
+    if n > 1:
+        s = 2.0 * math.pi / n
+        psi = psi - s * np.round(psi / s)
+    return params.R * np.sin(psi)
 
 
 @njit(cache=True)
@@ -58,10 +66,11 @@ def zone_half_angle(params: Parameters) -> float:
 
 
 @njit(cache=True)
-def run_horizon(last_exit, omega):
-    """End of a periodic run: half a period after the last pass's exit (so the beam's ring
-    after the last pluck is in the run), for periodic_pluck and the batch alike."""
-    return last_exit + 0.5 * (2.0 * math.pi / omega)
+def run_horizon(last_exit, omega, n_plectra):
+    """End of a periodic run: half a pass period 2 pi / (N omega) after the last pass's exit
+    (so the beam's ring after the last pluck is in the run, and with N = 1 half a revolution),
+    for periodic_pluck and the batch alike."""
+    return last_exit + 0.5 * (2.0 * math.pi / omega) / n_plectra
 
 
 def geometric_separation_time(params: Parameters) -> float:
@@ -89,14 +98,19 @@ def zone_passes(params: Parameters, zone: str, t_start: float, n_passes: int):
         raise ParameterError("t_start", t_start, "must be finite")
     entries, exits = np.empty(int(n_passes)), np.empty(int(n_passes))
     pass_times(params.omega, params.phi0, zone_half_angle(params), zone == "symmetric",
-               float(t_start), entries, exits)
+               float(t_start), entries, exits, params.n_plectra)
     return entries, exits
 
 
 @njit(cache=True)
-def pass_times(omega, phi0, a, symmetric, t_start, entries, exits):
+def pass_times(omega, phi0, a, symmetric, t_start, entries, exits, n_plectra):
     """The kernel of :func:`zone_passes` (fills entries and exits). phi0 is reduced mod 2 pi
-    first, so any finite phase gives the same passes as its representative in [0, 2 pi)."""
+    first, so any finite phase gives the same passes as its representative in [0, 2 pi).
+    With N plectra the passes are those of one plectrum at N omega and phase N phi0 (the same
+    times; N = 1 is the plain formula), each spanning a / omega (rising)."""
+    if n_plectra > 1:
+        n = float(n_plectra)
+        omega, phi0, a = n * omega, n * phi0, n * a
     two_pi = 2.0 * math.pi
     ph = phi0 % two_pi
     lo = -a if symmetric else 0.0
@@ -115,14 +129,29 @@ def pass_times(omega, phi0, a, symmetric, t_start, entries, exits):
 # --- numba predicates used inside the event loop ------------------------------------------
 
 
+@njit(cache=True, inline="always")
+def plectrum_phase(t, p):
+    """The phase psi of u = R sin(psi) at time t: omega t + phi0 for one plectrum; with N
+    plectra the nearest plectrum's, psi - (2 pi/N) round(psi N/(2 pi)), in (-pi/N, pi/N].
+    Within a pass it is omega t + const, so every closed form and series that expands u
+    about a time inside the pass (the exact phases, the Taylor coefficients, the impulse) only
+    needs the phase at that time. N = 1 is bit-identical to the plain formula."""
+    psi = p[P_OMEGA] * t + p[P_PHI0]
+    n = p[P_NPLECTRA]
+    if n > 1.0:
+        s = 2.0 * math.pi / n
+        psi -= s * round(psi / s)
+    return psi
+
+
 @njit(cache=True)
 def plectrum_u(t, p):
-    return p[P_R] * math.sin(p[P_OMEGA] * t + p[P_PHI0])
+    return p[P_R] * math.sin(plectrum_phase(t, p))
 
 
 @njit(cache=True)
 def plectrum_du(t, p):
-    return p[P_R] * p[P_OMEGA] * math.cos(p[P_OMEGA] * t + p[P_PHI0])
+    return p[P_R] * p[P_OMEGA] * math.cos(plectrum_phase(t, p))
 
 
 @njit(cache=True)

@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 from numba import njit
 
-from ..parameters import P_ETA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA, ParameterError
+from ..parameters import P_ETA, P_KAPPA, P_OMEGA, P_R, P_RHO, P_THETA, ParameterError
 from .closedform import (
     SMALL_POLES,
     closed_form_accurate,
@@ -68,6 +68,7 @@ from .contact import (
     EVENT_NAMES,
     ZONE_ENTRY,
     ZONE_EXIT,
+    plectrum_phase,
     plectrum_u,
     starts_at_entry,
     zone_angle,
@@ -179,7 +180,7 @@ def _contact_phase(p, sys, t_c, z_c, q, Rz):
     """Poles (the modes' terms, then i omega) and residue rows of x, v, y of a contact from
     (t_c, z_c[:3]), into q and Rz (3 x len(q))."""
     om = p[P_OMEGA]
-    rot = np.exp(1j * (om * t_c + p[P_PHI0]))
+    rot = np.exp(1j * plectrum_phase(t_c, p))
     w0, w1, w2 = _forced_amplitude(sys.A_c, om, p[P_KAPPA] * p[P_R])
     w0, w1, w2 = w0 * rot, w1 * rot, w2 * rot
     # the homogeneous part takes what forcing misses: c = Vc^-1 (z_c - Im w)
@@ -231,7 +232,7 @@ def _plectrum_work(p, t0, q, Rz, z, tau, x0, x1):
     u = Re(U e^{i omega tau}) and v = Re sum r_v e^{q tau}: Re(a) Re(b) = Re(ab + a conj b)/2;
     z_k = e^{q_k tau}, so e^{(i omega + q_k) tau} = e^{i omega tau} z_k."""
     om = p[P_OMEGA]
-    U = -1j * p[P_R] * np.exp(1j * (om * t0 + p[P_PHI0]))
+    U = -1j * p[P_R] * np.exp(1j * plectrum_phase(t0, p))
     spin = np.exp(1j * om * tau)
     acc = 0.0
     for k in range(q.shape[0]):

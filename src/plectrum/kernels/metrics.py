@@ -12,7 +12,8 @@ import math
 import numpy as np
 from numba import njit
 
-from ..parameters import P_KAPPA, P_OMEGA, P_PHI0, P_R, ParameterError
+from ..parameters import P_KAPPA, P_NPLECTRA, P_OMEGA, P_PHI0, P_R, ParameterError
+from .contact import plectrum_phase
 
 __all__ = ["closed_form_impulse", "load_power", "rms_from_load_energy", "rms_voltage"]
 
@@ -33,6 +34,8 @@ def closed_form_impulse(p, t0, t1, x_integral):
     """int_{t0}^{t1} kappa (u - x) dt with u = R sin(omega t + phi0) integrated exactly and
     ``x_integral`` = int_{t0}^{t1} x dt (t1 and x_integral: scalars, or arrays alike)."""
     om, ph = p[P_OMEGA], p[P_PHI0]
+    if p[P_NPLECTRA] > 1.0:  # [t0, t1] lies in one pass: the phase of that pass's plectrum
+        ph = plectrum_phase(t0, p) - om * t0
     u_integral = p[P_R] * (np.cos(om * t0 + ph) - np.cos(om * t1 + ph)) / om
     return p[P_KAPPA] * (u_integral - x_integral)
 

@@ -22,7 +22,8 @@ import math
 import numpy as np
 from numba import njit
 
-from ..parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_PHI0, P_R, P_RHO, P_THETA
+from ..parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_R, P_RHO, P_THETA
+from .contact import plectrum_phase
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
 
 __all__ = ["INV", "MAX_ORDER", "MIN_ORDER", "cauchy", "cauchy_square", "dtm_series",
@@ -37,7 +38,7 @@ INV = 1.0 / np.arange(1, 64, dtype=np.float64)
 def plectrum_coefficients(t0, h, n, p, out):
     """U~(k), k = 0..n-1, of u = R sin(omega t + phi0) about t0 in the scaled time."""
     wh = p[P_OMEGA] * h
-    base = p[P_OMEGA] * t0 + p[P_PHI0]
+    base = plectrum_phase(t0, p)
     sb, cb = math.sin(base), math.cos(base)
     c = p[P_R]
     for k in range(n):
