@@ -25,7 +25,8 @@ VOCABULARY = {
     "x": ("tip displacement", "x"),
     "v": ("tip velocity x'", "x/tau"),
     "y": ("piezo voltage", "y"),
-    "u": ("plectrum position R sin(omega t + phi0)", "x"),
+    "u": ("plectrum position R sin(omega t + phi0) (N plectra: the one nearest the zone)",
+          "x"),
     "force": ("contact force f = kappa (u - x) in contact, else 0", "force"),
     "power": ("load power (rho/theta_e) y^2", "power"),
     "impulse": ("integral of the contact force (cumulative in a series; over the row's "
@@ -89,6 +90,24 @@ VOCABULARY = {
     "efficiency": ("harvested_energy / plectrum_work", "1"),
     "single_pluck_energy": ("load energy of one pluck from rest over a fixed window",
                             "energy"),
+    "entry_delta": ("indentation delta = u - x at the pass's zone entry", "x"),
+    "entry_margin": ("min over passes 2..N of |entry_delta| / w_d (pass 1, the pluck from "
+                     "rest, excluded; NaN with one pass)", "1"),
+    "fragile": ("entry_margin below the map's fragile_margin: a pass a tiny perturbation "
+                "flips", "bool"),
+    "converged": ("an independent recomputation (exact: taylor at rtol 1e-12; taylor: at "
+                  "rtol/100) gives the same plucked passes and mean_power within 1e-6 "
+                  "relative", "bool"),
+    "check_mean_power": ("mean_power of the independent recomputation", "power"),
+    "band_mean_power": ("mean of mean_power over the speed band omega (1 + s), s in "
+                        "linspace(-b, b, band_points)", "power"),
+    "band_min_power": ("minimum of mean_power over the speed band", "power"),
+    "band_max_contact_force": ("largest max_contact_force over the speed band", "force"),
+    "band_max_displacement": ("largest max_displacement over the speed band", "x"),
+    "band_min_pluck_fraction": ("smallest pluck_fraction over the speed band", "1"),
+    "refined": ("the row is an adaptive refinement point between two grid columns", "bool"),
+    "n_plectra": ("plectra evenly spaced on the rotor (N zone passes per revolution)",
+                  "count"),
 }
 
 # Former names of public keys, kept as aliases for one release: old -> new.

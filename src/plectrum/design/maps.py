@@ -40,23 +40,31 @@ from ..kernels.model import I_WORK
 from ..parameters import ParameterError, Parameters
 from ..simulate import periodic_pluck, single_pluck
 
-__all__ = ["CELL_KEYS", "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "FIELDS", "MAP_COLUMNS",
-           "PASS_KEYS", "TRANSIENT", "axis_values", "cells_table", "chunk_slice",
-           "classify_pattern", "gamma_map", "gamma_single", "gather", "grid_cells", "grid_map",
+__all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
+           "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "FIELDS", "FRAGILE_MARGIN", "MAP_COLUMNS",
+           "PASS_KEYS", "TRANSIENT", "axis_values", "band_offsets", "band_summary", "cells_table",
+           "check_convergence", "chunk_slice", "classify_pattern", "entry_margin",
+           "evaluate_cells", "gamma_map", "gamma_single", "gather", "grid_cells", "grid_map",
            "load_coupling_map", "max_abs_displacement", "optimal_rho", "optimum_per_overlap",
            "ordinal", "pattern_period", "pluck_map", "point_table", "si_load_speed_map",
            "simulate_cells", "single_energy", "write_gathered"]
 
-PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force")
+PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force", "entry_delta")
 CELL_KEYS = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end")
 MAP_COLUMNS = ("omega", "w_d", "zone", "revolutions", "plucked_passes", "n_plucked",
                "pluck_fraction", "pattern", "pattern_period", "energy_per_pass",
                "energy_per_pluck", "mean_power", "max_contact_force", "max_displacement",
-               "efficiency", "harvested_energy", "plectrum_work", "beam_work", "t_end")
+               "efficiency", "harvested_energy", "plectrum_work", "beam_work", "t_end",
+               "entry_margin", "fragile")
+BAND_COLUMNS = ("band_mean_power", "band_min_power", "band_max_contact_force",
+                "band_max_displacement", "band_min_pluck_fraction")
 TRANSIENT = 10
+FRAGILE_MARGIN = 2e-3  # entry_margin below this: fragile (|delta| < 0.6 % of w_d = 3 ...)
+CONVERGED_RTOL = 1e-6  # converged: mean_power of the recomputation within this, relative
+DEFAULT_BAND_POINTS = 9
 DEFAULT_METHOD = "auto"  # exact where gamma = 0 (plectrum.batch), taylor elsewhere
 DEFAULT_DT_SAMPLE = 0.1
-FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "w_d", "rho", "theta_e")
+FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "w_d", "rho", "theta_e", "n_plectra")
 
 
 # --- the one per-cell entry point -------------------------------------------------------------
@@ -134,10 +142,12 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
       - per pass, shape (n, revolutions), the pass table's columns (:mod:`plectrum.kernels.passes`):
         ``plucked`` (the pass had a contact), ``impulse`` (integral of f over the pass's
         contacts), ``pass_harvested_energy`` (load energy from this pass's zone entry to the
-        next one's, the last pass to t_end), ``max_contact_force`` (0 if no contact);
+        next one's, the last pass to t_end), ``max_contact_force`` (0 if no contact),
+        ``entry_delta`` (delta = u - x at the zone entry);
       - per cell, shape (n,): ``beam_work`` (the integral of f x'), ``plectrum_work`` (the
         integral of f u', the drive's work), ``harvested_energy`` (the sum of
-        ``pass_harvested_energy``), ``max_displacement`` (max |x| over [0, t_end]), ``t_end``.
+        ``pass_harvested_energy``), ``max_displacement`` (max |x| over [0, t_end]), ``t_end``,
+        ``w_d`` (the cell's overlap), ``exact`` (bool: the exact method computed it).
 
     Accuracy: the integrator's (rtol/atol; exact cells: round-off), except
     ``max_displacement`` of taylor/rk cells, which is the largest of the exact event states and
@@ -154,6 +164,8 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     out = {k: np.zeros((n, revolutions)) for k in PASS_KEYS}
     out["plucked"] = np.zeros((n, revolutions), dtype=bool)
     out.update({k: np.zeros(n) for k in CELL_KEYS})
+    out["w_d"] = np.array(arrays.get("w_d", np.full(n, base.w_d)), dtype=np.float64)
+    out["exact"] = np.zeros(n, dtype=bool)
     gamma = arrays.get("gamma", np.full(n, base.gamma))
     linear = gamma == 0.0
     if method == "auto":  # the closed form where it is accurate (an explicit exact refuses)
@@ -171,9 +183,11 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
             out[key][fast] = batch[key]
         # a cell with more contacts per pass than the kernel's event log holds (a wildly
         # chattering pluck) is not lost: it runs again below through periodic_pluck
+        out["exact"][fast] = np.asarray(batch["method"]) == "exact"
         fast = fast[batch["ok"]]
     slow = np.setdiff1d(np.arange(n), fast)
     loop_method = "taylor" if method == "auto" else method
+    out["exact"][slow] = loop_method == "exact"
     for i in _progress(slow, progress, slow.size, "cells"):
         p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
         res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=loop_method,
@@ -263,10 +277,23 @@ def chunk_slice(n_cells: int, chunk: int, n_chunks: int) -> slice:
     return slice(int(bounds[chunk]), int(bounds[chunk + 1]))
 
 
-def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIENT
-                ) -> pd.DataFrame:
+def entry_margin(entry_delta, w_d) -> np.ndarray:
+    """min over passes 2..N of |entry_delta| / w_d per cell (pass 1, the pluck from rest where
+    delta = 0 by construction, is excluded; NaN for a one-pass run)."""
+    d = np.abs(np.asarray(entry_delta, dtype=np.float64))[:, 1:]
+    w = np.asarray(w_d, dtype=np.float64).reshape(-1, 1)
+    if d.shape[1] == 0:
+        return np.full(d.shape[0], np.nan)
+    with np.errstate(invalid="ignore"):
+        return np.nanmin(d / w, axis=1) if np.isfinite(d).any() else np.full(d.shape[0],
+                                                                               np.nan)
+
+
+def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIENT,
+                fragile_margin: float = FRAGILE_MARGIN) -> pd.DataFrame:
     """One row per cell from :func:`simulate_cells` output; ``columns`` are the leading
-    per-cell input columns (e.g. omega, w_d)."""
+    per-cell input columns (e.g. omega, w_d). A cell is ``fragile`` where its
+    ``entry_margin`` is below ``fragile_margin``."""
     plucked = sim["plucked"]
     n, revs = plucked.shape
     n_plucked = plucked.sum(axis=1)
@@ -294,6 +321,9 @@ def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIE
     df["plectrum_work"] = sim["plectrum_work"]
     df["beam_work"] = sim["beam_work"]
     df["t_end"] = sim["t_end"]
+    margin = entry_margin(sim["entry_delta"], sim["w_d"])
+    df["entry_margin"] = margin
+    df["fragile"] = margin < fragile_margin
     return df
 
 
@@ -307,34 +337,152 @@ def axis_values(spec) -> np.ndarray:
     return np.asarray(spec, dtype=np.float64).ravel()
 
 
+def band_offsets(speed_band: float, band_points: int = DEFAULT_BAND_POINTS) -> np.ndarray:
+    """s = numpy.linspace(-b, b, band_points), the relative speed offsets of a band; with an
+    odd count the middle one is exactly 0 (the nominal cell itself)."""
+    b = float(speed_band)
+    if not (math.isfinite(b) and 0.0 < b < 0.5):
+        raise ParameterError("speed_band", speed_band, "must be in (0, 0.5): a relative "
+                             "half-width of the speed range, e.g. 0.05 for +-5 %")
+    if isinstance(band_points, bool) or int(band_points) != band_points or band_points < 2:
+        raise ParameterError("band_points", band_points, "must be an integer >= 2")
+    s = np.linspace(-b, b, int(band_points))
+    if s.size % 2:
+        s[s.size // 2] = 0.0
+    return s
+
+
+def band_summary(df: pd.DataFrame, n_band: int) -> pd.DataFrame:
+    """BAND_COLUMNS per cell from a table whose rows are the cells' band points (cell-major,
+    ``n_band`` consecutive rows per cell)."""
+    def per_cell(col):
+        return df[col].to_numpy(dtype=np.float64).reshape(-1, n_band)
+
+    return pd.DataFrame({
+        "band_mean_power": per_cell("mean_power").mean(axis=1),
+        "band_min_power": per_cell("mean_power").min(axis=1),
+        "band_max_contact_force": per_cell("max_contact_force").max(axis=1),
+        "band_max_displacement": per_cell("max_displacement").max(axis=1),
+        "band_min_pluck_fraction": per_cell("pluck_fraction").min(axis=1),
+    })
+
+
+def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: int,
+                      zone: str, rtol: float = 1e-10, atol: float = 1e-12) -> dict:
+    """Recompute every cell independently and compare: exact cells with taylor at rtol 1e-12
+    (atol 1e-14), taylor cells with taylor at rtol/100 (atol/100), both in the batch kernel.
+    Returns ``converged`` (the same plucked passes and mean_power within CONVERGED_RTOL
+    relative) and ``check_mean_power``, per cell."""
+    arrays, n = _cell_arrays(cells)
+    exact = np.asarray(sim["exact"], dtype=bool)
+    check_power = np.full(n, np.nan)
+    same = np.zeros(n, dtype=bool)
+    for group, (r, a) in ((exact, (1e-12, 1e-14)), (~exact, (rtol / 100.0, atol / 100.0))):
+        idx = np.flatnonzero(group)
+        if not idx.size:
+            continue
+        ref = simulate_cells(base, {k: v[idx] for k, v in arrays.items()}, revolutions, zone,
+                             method="taylor", rtol=r, atol=a, displacement=False)
+        check_power[idx] = ref["harvested_energy"] / ref["t_end"]
+        same[idx] = (ref["plucked"] == sim["plucked"][idx]).all(axis=1)
+    power = sim["harvested_energy"] / sim["t_end"]
+    scale = np.maximum(np.abs(power), np.finfo(float).tiny)
+    close = np.abs(check_power - power) <= CONVERGED_RTOL * scale
+    return {"converged": same & close, "check_mean_power": check_power}
+
+
+def evaluate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
+                   zone: str = "rising", *, speed_band: float = 0.0,
+                   band_points: int = DEFAULT_BAND_POINTS, check: bool = False,
+                   transient: int = TRANSIENT, fragile_margin: float = FRAGILE_MARGIN,
+                   **kw) -> pd.DataFrame:
+    """Map rows (MAP_COLUMNS) for the given cells, through :func:`simulate_cells` (``kw``:
+    method, dt_sample, rtol, atol, progress).
+
+    ``speed_band = b > 0`` adds BAND_COLUMNS: every cell also runs at omega (1 + s) for s in
+    :func:`band_offsets` (all other fields fixed) and reports the mean and minimum of
+    ``mean_power`` and the extremes of the limit quantities over those points (an odd
+    ``band_points`` includes s = 0, the nominal cell, which is then not run twice).
+    ``check=True`` adds ``converged`` and ``check_mean_power`` (:func:`check_convergence`),
+    for the nominal cells and, with a band, ``band_converged``: every band point converged.
+    """
+    arrays, n = _cell_arrays(cells)
+    cells = dict(arrays)
+    if not speed_band:
+        sim = simulate_cells(base, cells, revolutions, zone, **kw)
+        df = cells_table(sim, cells, zone, transient, fragile_margin)
+        if check:
+            df = df.assign(**check_convergence(base, cells, sim, revolutions, zone,
+                                               kw.get("rtol", 1e-10), kw.get("atol", 1e-12)))
+        return df
+    s = band_offsets(speed_band, band_points)
+    nb = s.size
+    omega = np.broadcast_to(arrays.get("omega", np.full(n, base.omega)), (n,))
+    band = {k: np.repeat(v, nb) for k, v in arrays.items()}
+    band["omega"] = np.repeat(omega, nb) * np.tile(1.0 + s, n)
+    sim = simulate_cells(base, band, revolutions, zone, **kw)
+    rows = cells_table(sim, band, zone, transient, fragile_margin)
+    if nb % 2:
+        nominal = rows.iloc[nb // 2::nb].reset_index(drop=True)
+        for k, v in arrays.items():  # the cells' own columns, bit for bit
+            if k in nominal:
+                nominal[k] = v
+    else:
+        sim0 = simulate_cells(base, cells, revolutions, zone, **kw)
+        nominal = cells_table(sim0, cells, zone, transient, fragile_margin)
+    out = pd.concat([nominal, band_summary(rows, nb)], axis=1)
+    if check:
+        ok = check_convergence(base, band, sim, revolutions, zone, kw.get("rtol", 1e-10),
+                               kw.get("atol", 1e-12))
+        conv = ok["converged"].reshape(n, nb)
+        if nb % 2:
+            out["converged"] = conv[:, nb // 2]
+            out["check_mean_power"] = ok["check_mean_power"].reshape(n, nb)[:, nb // 2]
+        else:
+            out = out.assign(**check_convergence(base, cells, sim0, revolutions, zone,
+                                                 kw.get("rtol", 1e-10), kw.get("atol", 1e-12)))
+        out["band_converged"] = conv.all(axis=1)
+    return out
+
+
 def grid_map(base: Parameters, axes: Mapping, revolutions: int = 30, zone: str = "rising", *,
              chunk: int = 0, n_chunks: int = 1, method: str = DEFAULT_METHOD,
              dt_sample: float = DEFAULT_DT_SAMPLE, transient: int = TRANSIENT,
-             single_t_end: float | None = None, progress=False, **solver) -> pd.DataFrame:
+             single_t_end: float | None = None, progress=False, speed_band: float = 0.0,
+             band_points: int = DEFAULT_BAND_POINTS, check: bool = False,
+             fragile_margin: float = FRAGILE_MARGIN, **solver) -> pd.DataFrame:
     """Periodic plucking from rest on the Cartesian grid of two parameter axes (``axes``: an
     ordered mapping name -> values, first outer): one row per cell, the two axis columns then
     MAP_COLUMNS' quantities. ``chunk``/``n_chunks`` compute one contiguous part of the rows;
     concatenating all chunks in order gives exactly the unchunked table. ``single_t_end`` adds
-    ``single_pluck_energy``, the load energy of one pluck from rest over [0, single_t_end]."""
+    ``single_pluck_energy``, the load energy of one pluck from rest over [0, single_t_end].
+    ``speed_band``, ``band_points``, ``check`` and ``fragile_margin`` as for
+    :func:`evaluate_cells`."""
     (a_name, a_vals), (b_name, b_vals) = list(axes.items())
     a, b = grid_cells(a_vals, b_vals)
     sl = chunk_slice(a.size, chunk, n_chunks)
     cells = {a_name: a[sl], b_name: b[sl]}
-    sim = simulate_cells(base, cells, revolutions, zone, method=method, dt_sample=dt_sample,
-                         progress=progress, **solver)
-    df = cells_table(sim, cells, zone, transient)
+    df = evaluate_cells(base, cells, revolutions, zone, speed_band=speed_band,
+                        band_points=band_points, check=check, transient=transient,
+                        fragile_margin=fragile_margin, method=method, dt_sample=dt_sample,
+                        progress=progress, **solver)
     if single_t_end is not None:
         df.insert(2, "single_pluck_energy", single_energy(base, cells, single_t_end))
     return df
 
 
-def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising",
+def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising", *,
+              speed_band: float = 0.0, band_points: int = DEFAULT_BAND_POINTS,
               **kw) -> pd.DataFrame:
     """The pluck map (docs/architecture.md, "Design maps"): periodic plucking from rest on the grid
     omega x w_d, one row per cell (MAP_COLUMNS), omega outer and w_d inner; a cell equals
-    ``periodic_pluck(params.replace(omega=.., w_d=..), revolutions=.., zone=..)``. Keywords as
-    for :func:`grid_map` (chunk, n_chunks, method, dt_sample, transient, progress)."""
-    return grid_map(params, {"omega": omega, "w_d": w_d}, revolutions, zone, **kw)
+    ``periodic_pluck(params.replace(omega=.., w_d=..), revolutions=.., zone=..)``.
+    ``speed_band = b > 0`` adds BAND_COLUMNS (``band_mean_power``, ``band_min_power``, ...:
+    the cell at omega (1 + s), s in linspace(-b, b, band_points)). Other keywords as for
+    :func:`grid_map` (chunk, n_chunks, method, dt_sample, transient, progress, check,
+    fragile_margin)."""
+    return grid_map(params, {"omega": omega, "w_d": w_d}, revolutions, zone,
+                    speed_band=speed_band, band_points=band_points, **kw)
 
 
 def point_table(base: Parameters, points, revolutions: int = 30, zones=("rising",),

@@ -16,7 +16,11 @@ everywhere. The columns (``PASS_COLUMNS``; docs/architecture.md, "Vocabulary"):
 * ``plectrum_work``: the work done by the plectrum drive, the integral of f u'. They differ by
   the elastic energy kappa delta^2/2 the contact spring holds when the plectrum leaves the zone
   still in contact (a geometric release): f u' - f x' = kappa delta delta', and delta = 0 where
-  an episode starts and where contact is lost.
+  an episode starts and where contact is lost;
+* ``entry_delta``: the indentation delta = u - x at the pass's zone entry (NaN if the entry is
+  not in the log). Its sign decides many passes of the rising zone (delta > 0: the plectrum
+  enters above the beam and cannot catch it from below); |entry_delta| / w_d small is a pass
+  a tiny perturbation flips (the design maps' ``entry_margin``).
 
 A pass whose zone entry is not in the log (it lies at or after the run's end) has NaN energies
 and zero contacts; the drivers leave such passes out of their tables.
@@ -33,14 +37,15 @@ from .contact import CONTACT_GEOMETRIC, CONTACT_LOSS, CONTACT_START, ZONE_ENTRY,
 from .model import I_LOAD
 
 __all__ = ["PASS_COLUMNS", "PT_BEAM_WORK", "PT_CONTACT_END", "PT_CONTACT_START", "PT_ENERGY",
-           "PT_IMPULSE", "PT_MAX_FORCE", "PT_N_CONTACTS", "PT_PLECTRUM_WORK", "PT_PLUCKED",
-           "PT_SEPARATION", "pass_table", "release_spring_energy"]
+           "PT_ENTRY_DELTA", "PT_IMPULSE", "PT_MAX_FORCE", "PT_N_CONTACTS", "PT_PLECTRUM_WORK",
+           "PT_PLUCKED", "PT_SEPARATION", "pass_table", "release_spring_energy"]
 
 PASS_COLUMNS = ("plucked", "n_contacts", "contact_start", "separation_time", "contact_end",
                 "impulse", "max_contact_force", "pass_harvested_energy", "beam_work",
-                "plectrum_work")
+                "plectrum_work", "entry_delta")
 (PT_PLUCKED, PT_N_CONTACTS, PT_CONTACT_START, PT_SEPARATION, PT_CONTACT_END, PT_IMPULSE,
- PT_MAX_FORCE, PT_ENERGY, PT_BEAM_WORK, PT_PLECTRUM_WORK) = range(len(PASS_COLUMNS))
+ PT_MAX_FORCE, PT_ENERGY, PT_BEAM_WORK, PT_PLECTRUM_WORK,
+ PT_ENTRY_DELTA) = range(len(PASS_COLUMNS))
 
 
 @njit(cache=True)
@@ -63,12 +68,14 @@ def pass_table(events, n_ev, final, p, per_pass):
         per_pass[k, PT_CONTACT_START] = np.nan
         per_pass[k, PT_SEPARATION] = np.nan
         per_pass[k, PT_CONTACT_END] = np.nan
+        per_pass[k, PT_ENTRY_DELTA] = np.nan
     i_start = w_start = 0.0
     extra = 0.0
     for r in range(n_ev):
         kind, k = int(events[r, EV_KIND]), int(events[r, EV_PASS])
         if kind == ZONE_ENTRY:
             entry_q[k] = events[r, EV_HARVESTED]
+            per_pass[k, PT_ENTRY_DELTA] = plectrum_u(events[r, EV_T], p) - events[r, EV_X]
         elif kind == CONTACT_START:
             if per_pass[k, PT_N_CONTACTS] == 0.0:
                 per_pass[k, PT_CONTACT_START] = events[r, EV_T]
