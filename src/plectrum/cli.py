@@ -288,13 +288,63 @@ def _add_params(subs):
                              "harvester of the paper: natural frequency (determinant and "
                              "finite elements), modal mass and stiffness, C_p, theta, and eta, "
                              "rho, theta_e, the scales T, W, V."), formatter_class=_Formatter)
-    params.add_argument("--table", choices=TABLES, required=True,
-                        help="harvester table of the paper: 1 (Table 1) or A1 (Table A1, "
-                        "Appendix A)")
+    which = params.add_mutually_exclusive_group(required=True)
+    which.add_argument("--table", choices=TABLES,
+                       help="harvester table of the paper: 1 (Table 1) or A1 (Table A1, "
+                       "Appendix A)")
+    which.add_argument("--harvester", metavar="FILE",
+                       help="a harvester file (YAML; config/harvesters/ has examples), or a "
+                       "built-in name: " + ", ".join(_builtin_harvesters()))
     params.add_argument("--load", type=_positive, metavar="OHMS",
                         help="load resistance in ohm (default: the load that gives rho = 4.78, "
                         "the paper's value)")
     params.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+
+
+def _builtin_harvesters():
+    return ("1", "A1", "pzt5h")  # plectrum.physical.BUILTIN (not imported: --help stays light)
+
+
+def _add_design(subs):
+    d = subs.add_parser("design", help="the design map of your own harvester in SI (rpm x "
+                        "overlap in mm)", description=_wrap(
+                            "The pluck map of a device (a harvester file with its rotor, load "
+                            "and limits) over rotation speed and overlap, in SI: mean power "
+                            "(mW), energy per pluck (uJ), power density (mW/cm^3), peak "
+                            "contact force (N), tip displacement (mm), peak clamp strain, "
+                            "which cells meet the file's limits, and which are fragile (a "
+                            "pass decided by a margin below 0.2 % of the overlap). With "
+                            "--speed-band every cell is also run across omega (1 + s), "
+                            "|s| <= band, and the best cell is the best band mean. A grid "
+                            "is MIN:MAX:N or a comma-separated list."),
+                        formatter_class=_Formatter)
+    d.add_argument("--harvester", required=True, metavar="FILE",
+                   help="device file (YAML), or a built-in name: "
+                   + ", ".join(_builtin_harvesters()))
+    d.add_argument("--rpm", type=_grid, required=True, metavar="GRID",
+                   help="rotation speeds [rpm]")
+    d.add_argument("--overlap-mm", type=_grid, required=True, metavar="GRID",
+                   help="overlaps of plectrum and beam tip [mm]")
+    d.add_argument("--load-kohm", type=_positive, metavar="R",
+                   help="load resistance [kOhm] (default: the file's load_kohm)")
+    d.add_argument("--plectra", type=_count, metavar="N",
+                   help="plectra evenly spaced on the rotor (default: the file's rotor)")
+    d.add_argument("--speed-band", type=_finite, default=0.0, metavar="B",
+                   help=_d("relative half-width of the speed band, e.g. 0.05 for +-5 %% "
+                           "(0: nominal speeds only)", 0.0))
+    d.add_argument("--band-points", type=_count, default=9, metavar="N",
+                   help=_d("speeds per band", 9))
+    d.add_argument("--revolutions", type=_count, default=30, metavar="N",
+                   help=_d("zone passes of each cell", 30))
+    d.add_argument("--zone", default="rising", choices=ZONES,
+                   help=_d("contact zone", "rising"))
+    d.add_argument("--check", action="store_true", help="recompute every cell independently "
+                   "and report 'converged' (about 3x the time)")
+    d.add_argument("--no-progress", action="store_true", help="no progress bar")
+    g = d.add_argument_group("output")
+    g.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    g.add_argument("--out", metavar="FILE", help="write the map to FILE.csv or FILE.parquet")
+    g.add_argument("--plot", metavar="FILE", help="draw the power map into FILE.png or FILE.pdf")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -310,6 +360,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_periodic(subs, base)
     _add_sweep(subs, base)
     _add_params(subs)
+    _add_design(subs)
     return parser
 
 
@@ -465,8 +516,9 @@ def _run(args):
 def _check_grid_choice(args):
     if args.speeds is None and args.overlaps is None and args.omegas is None:
         raise CliError("--speeds/--overlaps/--omegas", "give at least one grid")
-    if args.omegas is not None and (args.speeds is not None or args.overlaps is not None):
-        raise CliError("--omegas", "cannot be combined with --speeds/--overlaps")
+    if args.omegas is not None and args.speeds is not None:
+        raise CliError("--omegas", "cannot be combined with --speeds (with --overlaps it is "
+                       "the pluck map omega x w_d)")
 
 
 def _check_grids_positive(args):
@@ -509,6 +561,27 @@ def _periodic_grid(args, base, solver, progress):
                      "rms_voltage": s["rms_voltage"],
                      "harvested_energy": s["harvested_energy"]})
     return pd.DataFrame(rows), "omega"
+
+
+def _pluck_map(args, base, solver, progress):
+    """--omegas with --overlaps: the pluck map (plectrum.design.pluck_map), omega outer."""
+    from . import validation
+    from .design import pluck_map
+
+    validation.check_grid(len(args.omegas) * len(args.overlaps), "runs")
+    for w in (args.omegas.min(), args.omegas.max()):
+        for o in (args.overlaps.min(), args.overlaps.max()):
+            try:
+                validation.check_periodic(base.replace(omega=float(w), w_d=float(o)),
+                                          args.method, args.revolutions, args.zone, None,
+                                          1e300, args.rtol, args.atol)
+            except ParameterError as exc:
+                opt = {"omega": "--omegas", "w_d": "--overlaps"}.get(exc.name)
+                raise CliError(opt or _option(exc.name, "sweep") or exc.name, str(exc)
+                               ) from None
+    table = pluck_map(base, args.omegas, args.overlaps, args.revolutions, args.zone,
+                      method=args.method, progress=progress, **solver)
+    return table, "omega,w_d"
 
 
 def _exact_grid(args, base):
@@ -606,7 +679,9 @@ def _sweep(args):
     _check_grids_positive(args)
     solver = {"rtol": args.rtol, "atol": args.atol}
     progress = not args.no_progress
-    if args.omegas is not None:
+    if args.omegas is not None and args.overlaps is not None:
+        table, axis = _pluck_map(args, base, solver, progress)
+    elif args.omegas is not None:
         table, axis = _periodic_grid(args, base, solver, progress)
     elif args.method == "exact":
         table, axis = _exact_grid(args, base)
@@ -619,7 +694,91 @@ def _sweep(args):
 def _params_command(args):
     from . import physical
 
-    _print(physical.parameter_report(args.table, baseline(), args.load), args.json)
+    if args.table is not None:
+        _print(physical.parameter_report(args.table, baseline(), args.load), args.json)
+        return 0
+    device = _device(args.harvester)
+    base = baseline(eta=2.0 * device.harvester.damping_ratio, kappa=device.kappa(),
+                    R=device.rotor.radius_mm * 1e-3 / physical.DEFAULT_LENGTH_SCALE)
+    load = args.load if args.load is not None else (
+        device.load_kohm * 1e3 if device.load_kohm is not None else None)
+    report = physical.parameter_report(device.harvester, base, load)
+    report["table"] = device.harvester.name
+    report["plectra"] = device.rotor.plectra
+    report["volume_cm3"] = device.volume_cm3
+    _print(report, args.json)
+    return 0
+
+
+def _device(source):
+    from . import devices
+    from .physical import HarvesterFileError
+
+    try:
+        return devices.load_device(source)
+    except HarvesterFileError as exc:
+        raise CliError("--harvester", str(exc)) from None
+
+
+def _design(args):
+    import numpy as np
+
+    from . import devices
+    from .design.maps import band_offsets
+    from .tables import write_table
+
+    out = check_output("--out", args.out, TABLE_SUFFIXES)
+    plot = check_output("--plot", args.plot, PLOT_SUFFIXES)
+    device = _device(args.harvester)
+    for opt, grid in (("--rpm", args.rpm), ("--overlap-mm", args.overlap_mm)):
+        if not np.all(grid > 0):
+            raise CliError(opt, f"values must be > 0 (got {float(np.min(grid)):g})")
+    if args.speed_band:
+        try:
+            band_offsets(args.speed_band, args.band_points)
+        except ParameterError as exc:
+            raise CliError("--speed-band" if exc.name == "speed_band" else "--band-points",
+                           str(exc)) from None
+    from . import validation
+
+    validation.check_grid(len(args.rpm) * len(args.overlap_mm) * (
+        args.band_points if args.speed_band else 1), "cells")
+    if args.revolutions < 1:
+        raise CliError("--revolutions", f"must be >= 1 (got {args.revolutions})")
+    try:  # every corner of the grid is a valid model before the first cell runs
+        for r in (args.rpm.min(), args.rpm.max()):
+            for o in (args.overlap_mm.min(), args.overlap_mm.max()):
+                devices.device_model(device, float(r), float(o), args.load_kohm, args.plectra)
+    except ParameterError as exc:
+        opt = {"w_d": "--overlap-mm", "n_plectra": "--plectra", "omega": "--rpm"}.get(exc.name)
+        raise CliError(opt or "--harvester", str(exc)) from None
+    df = devices.si_design_map(device, args.rpm, args.overlap_mm, args.load_kohm,
+                               args.plectra, args.revolutions, args.zone,
+                               speed_band=args.speed_band, band_points=args.band_points,
+                               check=args.check, progress=not args.no_progress)
+    key = "band_mean_power_mw" if args.speed_band else "mean_power_mw"
+    feasible = df[df["feasible"]]
+    summary = {"harvester": device.harvester.name, "cells": len(df),
+               "feasible": int(df["feasible"].sum()), "fragile": int(df["fragile"].sum())}
+    if args.check:
+        summary["unconverged"] = int((~df["converged"]).sum())
+        feasible = feasible[feasible["converged"]]
+    if len(feasible):
+        best = feasible.loc[feasible[key].idxmax()]
+        summary.update({"best_rpm": float(best["rpm"]), "best_overlap_mm":
+                        float(best["overlap_mm"]), f"best_{key}": float(best[key]),
+                        "best_pattern": str(best["pattern"]),
+                        "best_fragile": bool(best["fragile"])})
+    else:
+        summary["best_rpm"] = None
+    if out is not None:
+        write_table(df, out, extra={"command": "design", "harvester": str(args.harvester),
+                                    "speed_band": args.speed_band})
+    if plot is not None:
+        from .presentation import design_plots, plotting
+
+        plotting.save_one(design_plots.si_map(df, device.harvester.name, key), plot)
+    _print(summary, args.json)
     return 0
 
 
@@ -658,6 +817,8 @@ def main(argv=None) -> int:
         try:
             if args.command == "params":
                 return _params_command(args)
+            if args.command == "design":
+                return _design(args)
             if args.command == "sweep":
                 return _sweep(args)
             return _run(args)

@@ -25,17 +25,20 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
 
 from .parameters import ParameterError, Parameters
 
-__all__ = ["DEFAULT_LENGTH_SCALE", "Harvester", "Layer", "ModalModel", "ModeShape", "Scales",
-           "SteppedBeam", "TABLES", "TABLE_1", "TABLE_A1", "UNIFORM_ROOT", "dimensionless",
-           "harvester", "hermite_fe_frequency", "load_for_rho", "modal_model", "mode_shape",
-           "natural_frequency", "parameter_report", "periodic_summary_si", "si_model",
-           "single_summary_si", "stepped_beam"]
+__all__ = ["BUILTIN", "DEFAULT_LENGTH_SCALE", "EPS0", "HARVESTER_DIR", "HARVESTER_KEYS",
+           "Harvester", "HarvesterFileError", "LAYER_FIELDS", "Layer", "ModalModel", "ModeShape",
+           "PIEZO_COUPLING", "PIEZO_PERMITTIVITY", "Scales", "SteppedBeam", "TABLES", "TABLE_1",
+           "TABLE_A1", "UNIFORM_ROOT", "check_keys", "clamp_strain_per_tip", "dimensionless",
+           "harvester", "hermite_fe_frequency", "load_for_rho", "load_harvester", "modal_model",
+           "mode_shape", "natural_frequency", "parameter_report", "periodic_summary_si",
+           "positive_field", "read_yaml", "si_model", "single_summary_si", "stepped_beam"]
 
 UNIFORM_ROOT = 1.8751040687119611  # beta L of a uniform clamped-free beam, first mode
 
@@ -51,7 +54,8 @@ class Layer:
 
 @dataclass(frozen=True)
 class Harvester:
-    """A bimorph cantilever: substrate plus two identical piezoelectric layers from the clamp."""
+    """A bimorph cantilever: substrate plus two identical piezoelectric layers from the clamp
+    (SI units; read from a harvester file by :func:`load_harvester`)."""
 
     name: str
     substrate: Layer
@@ -59,6 +63,7 @@ class Harvester:
     e31: float  # C/m^2 (magnitude is what enters theta^2)
     eps33: float  # F/m
     source: str = ""
+    damping_ratio: float = 0.0073  # zeta of the first mode (eta = 2 zeta)
 
     def __post_init__(self):
         for part in ("substrate", "piezo"):
@@ -87,25 +92,136 @@ class Harvester:
                 s.density * s.width * s.thickness)
 
 
-def _harvester(name, sub, pz, e31, eps, source):
-    return Harvester(name, Layer(*sub), Layer(*pz), e31, eps, source)
+# --- harvester files (config/harvesters, shipped in plectrum/harvesters) -----------------
+
+EPS0 = 8.8541878128e-12  # F/m
+HARVESTER_DIR = Path(__file__).parent / "harvesters"
+BUILTIN = {"1": "table_1.yaml", "A1": "table_A1.yaml", "pzt5h": "pzt5h_bimorph.yaml"}
+
+# field -> (what it is, unit factor to SI); every layer needs all of them
+LAYER_FIELDS = {
+    "length_mm": ("length from the clamp", 1e-3),
+    "width_mm": ("width", 1e-3),
+    "thickness_mm": ("thickness (one layer)", 1e-3),
+    "density_kg_m3": ("density", 1.0),
+    "youngs_modulus_gpa": ("Young's modulus", 1e9),
+}
+PIEZO_COUPLING = {"e31_c_m2": ("|e31|", 1.0), "d31_pm_v": ("|d31| (e31 = d31 E_p)", 1e-12)}
+PIEZO_PERMITTIVITY = {
+    "eps33_nf_m": ("the beam's permittivity eps33 (plane stress, eps33_bar)", 1e-9),
+    "eps33t_relative": ("K33^T, the free relative permittivity (eps33_bar = K33^T eps0 - "
+                        "e31^2 / E_p)", EPS0),
+}
+HARVESTER_KEYS = ("name", "source", "layers", "substrate", "piezo", "damping_ratio", "rotor",
+                  "load_kohm", "limits")
 
 
-# Table 1 (PSI-5H5E bimorph) and Table A1 (the harvester of the paper's Ref. [37]). SI units.
-TABLE_1 = _harvester(
-    "1", (48.8e-3, 12.7e-3, 0.60e-3, 7640.0, 167e9), (13.2e-3, 12.7e-3, 0.277e-3, 7520.0, 46e9),
-    10.8, 25.1e-9, "Sensors 2023, 23, 5978, Table 1 (e31 = -10.8 C/m^2; magnitude used)")
-TABLE_A1 = _harvester(
-    "A1", (56.8e-3, 10.5e-3, 0.6e-3, 8363.0, 75e9), (46.4e-3, 6.5e-3, 0.2e-3, 7488.0, 40e9),
-    186e-12 * 40e9, 19.52e-9,
-    "Sensors 2023, 23, 5978, Table A1; e31 = d31 E_p = 186 pm/V x 40 GPa = 7.44 C/m^2")
+class HarvesterFileError(ParameterError):
+    """A harvester or device file has a missing, unknown or invalid field (``name``: the file
+    and the field's dotted path)."""
+
+
+def positive_field(where: str, key: str, value, allow_none: bool = False):
+    """A finite number > 0 (or None if allowed), else HarvesterFileError naming ``where.key``."""
+    if value is None and allow_none:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise HarvesterFileError(f"{where}.{key}", value, "must be a number")
+    if not (math.isfinite(value) and value > 0):
+        raise HarvesterFileError(f"{where}.{key}", value, "must be finite and > 0")
+    return float(value)
+
+
+def check_keys(where: str, data, allowed, required=()) -> dict:
+    """``data`` is a mapping whose keys are all in ``allowed`` and include ``required``."""
+    if not isinstance(data, dict):
+        raise HarvesterFileError(where, data, "must be a mapping of fields")
+    for key in data:
+        if key not in allowed:
+            raise HarvesterFileError(f"{where}.{key}", data[key], "is not a field here (known: "
+                                     f"{', '.join(allowed)})")
+    for key in required:
+        if key not in data:
+            raise HarvesterFileError(f"{where}.{key}", None, "is required")
+    return data
+
+
+def _layer(where: str, data: dict) -> Layer:
+    return Layer(*(positive_field(where, k, data[k]) * unit
+                   for k, (_, unit) in LAYER_FIELDS.items()))
+
+
+def _one_of(where: str, data: dict, options: dict) -> tuple[str, float]:
+    given = [k for k in options if k in data]
+    if len(given) != 1:
+        raise HarvesterFileError(f"{where}.{'|'.join(options)}", given or None,
+                                 "give exactly one of them")
+    key = given[0]
+    return key, positive_field(where, key, data[key]) * options[key][1]
+
+
+def read_yaml(source) -> tuple[dict, str]:
+    """(mapping, label) of a YAML file path, a built-in name (``BUILTIN``) or a mapping."""
+    import yaml
+
+    if isinstance(source, dict):
+        return source, "harvester"
+    name = str(source)
+    path = HARVESTER_DIR / BUILTIN[name] if name in BUILTIN else Path(name)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise HarvesterFileError("harvester", name, f"cannot be read ({exc.strerror or exc})"
+                                 ) from None
+    except yaml.YAMLError as exc:
+        raise HarvesterFileError(path.name, name, f"is not valid YAML ({exc})") from None
+    return data, path.name
+
+
+def load_harvester(source) -> Harvester:
+    """The Harvester of a harvester file (a path, a built-in name: 1, A1, pzt5h, or the parsed
+    mapping), validated field by field: an error names the file and the field."""
+    data, label = read_yaml(source)
+    check_keys(label, data, HARVESTER_KEYS, ("name", "layers", "substrate", "piezo",
+                                             "damping_ratio"))
+    if data["layers"] != 2 or isinstance(data["layers"], bool):
+        raise HarvesterFileError(f"{label}.layers", data["layers"], "must be 2: plectrum "
+                                 "models bimorphs (two identical series-connected layers)")
+    sub = check_keys(f"{label}.substrate", data["substrate"], tuple(LAYER_FIELDS),
+                     tuple(LAYER_FIELDS))
+    pz = check_keys(f"{label}.piezo", data["piezo"],
+                    (*LAYER_FIELDS, *PIEZO_COUPLING, *PIEZO_PERMITTIVITY), tuple(LAYER_FIELDS))
+    substrate, piezo = _layer(f"{label}.substrate", sub), _layer(f"{label}.piezo", pz)
+    key, coupling = _one_of(f"{label}.piezo", pz, PIEZO_COUPLING)
+    e31 = coupling * piezo.youngs_modulus if key == "d31_pm_v" else coupling
+    key, eps = _one_of(f"{label}.piezo", pz, PIEZO_PERMITTIVITY)
+    if key == "eps33t_relative":
+        eps -= e31**2 / piezo.youngs_modulus
+        if eps <= 0:
+            raise HarvesterFileError(f"{label}.piezo.eps33t_relative", pz[key],
+                                     "leaves eps33_bar <= 0 with this d31 and E_p")
+    zeta = data["damping_ratio"]
+    if isinstance(zeta, bool) or not isinstance(zeta, int | float) or not 0 <= zeta < 1:
+        raise HarvesterFileError(f"{label}.damping_ratio", zeta, "must be a number in [0, 1)")
+    return Harvester(str(data["name"]), substrate, piezo, e31, eps, str(data.get("source", "")),
+                     float(zeta))
+
+
+TABLE_1 = load_harvester("1")
+TABLE_A1 = load_harvester("A1")
 TABLES = {"1": TABLE_1, "A1": TABLE_A1}
 
 
-def harvester(table: str) -> Harvester:
-    if str(table) not in TABLES:
-        raise ParameterError("table", table, f"must be one of {', '.join(TABLES)}")
-    return TABLES[str(table)]
+def harvester(table) -> Harvester:
+    """A paper table (1 or A1), a Harvester, or a harvester file (path or built-in name)."""
+    if isinstance(table, Harvester):
+        return table
+    if str(table) in TABLES:
+        return TABLES[str(table)]
+    if str(table) in BUILTIN or str(table).endswith((".yaml", ".yml")):
+        return load_harvester(table)
+    raise ParameterError("table", table, f"must be one of {', '.join(TABLES)} or a harvester "
+                         "file (.yaml)")
 
 
 # --- the characteristic determinant -------------------------------------------------------
@@ -314,6 +430,27 @@ def hermite_fe_frequency(h: Harvester, n_elements: int = 80) -> float:
     return math.sqrt(vals[0])
 
 
+def clamp_strain_per_tip(h: Harvester, shape: str = "mode") -> float:
+    """Peak surface strain of the piezoelectric layers at the clamp per metre of tip deflection
+    [1/m]: the outer surface's distance from the (symmetric) neutral axis, h_s/2 + h_p, times
+    the curvature at the clamp per tip deflection.
+
+    ``shape="mode"``: the first mode's curvature |phi''(0)| with phi(L) = 1 (the single-mode
+    model's own shape; (beta L)^2 / L^2 = 3.516 / L^2 for a uniform beam). ``shape="static"``:
+    the static shape under a tip load, L / (EI_1 int_0^L (L - x)^2 / EI(x) dx) (3 / L^2 for a
+    uniform beam, so the strain is 3 h delta / (2 L^2) with h the total thickness).
+    """
+    c = 0.5 * h.substrate.thickness + h.piezo.thickness
+    if shape == "mode":
+        return c * abs(float(mode_shape(h).derivative(0.0, 2)[0]))
+    if shape == "static":
+        (ei1, _), (ei2, _) = h.covered, h.bare
+        L, Lp = h.substrate.length, h.piezo.length
+        compliance = (L**3 - (L - Lp) ** 3) / (3.0 * ei1) + (L - Lp) ** 3 / (3.0 * ei2)
+        return c * (L / ei1) / compliance
+    raise ParameterError("shape", shape, "must be 'mode' or 'static'")
+
+
 # --- dimensionless groups ----------------------------------------------------------------
 
 
@@ -385,9 +522,10 @@ def load_for_rho(h: Harvester, rho: float) -> float:
 DEFAULT_LENGTH_SCALE = 1e-4
 
 
-def si_model(table: str, base: Parameters, load_ohm: float | None = None,
+def si_model(table, base: Parameters, load_ohm: float | None = None,
              length_scale: float = DEFAULT_LENGTH_SCALE, factor_two: bool = False):
-    """(Parameters, Scales) for a tabulated harvester with the plectrum of ``base``.
+    """(Parameters, Scales) for a harvester (a table 1/A1, a Harvester or a harvester file)
+    with the plectrum of ``base``.
 
     eta, kappa, R, omega, w_d, phi0, gamma come from ``base`` (dimensionless); rho and theta_e
     from the table and the load. ``load_ohm=None`` picks the load that gives base.rho."""
@@ -432,9 +570,10 @@ def periodic_summary_si(summary: dict, params: Parameters, scales: Scales) -> di
     }
 
 
-def parameter_report(table: str, base: Parameters, load_ohm: float | None = None,
+def parameter_report(table, base: Parameters, load_ohm: float | None = None,
                      length_scale: float = DEFAULT_LENGTH_SCALE) -> dict:
-    """Dimensional and dimensionless parameters of a tabulated harvester (``plectrum params``)."""
+    """Dimensional and dimensionless parameters of a harvester (a table, a Harvester or a
+    harvester file; ``plectrum params``), with base's plectrum and damping."""
     h = harvester(table)
     params, scales = si_model(table, base, load_ohm, length_scale)
     mm = scales.modal
@@ -458,4 +597,6 @@ def parameter_report(table: str, base: Parameters, load_ohm: float | None = None
         "voltage_scale_v": scales.V,
         "plectrum_radius_m": params.R * scales.W,
         "overlap_m": params.w_d * scales.W,
+        "clamp_strain_per_tip_mm": clamp_strain_per_tip(h) * 1e-3,
+        "clamp_strain_per_tip_mm_static": clamp_strain_per_tip(h, "static") * 1e-3,
     }

@@ -42,9 +42,10 @@ from ..simulate import periodic_pluck, single_pluck
 
 __all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
            "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "FIELDS", "FRAGILE_MARGIN", "MAP_COLUMNS",
-           "PASS_KEYS", "TRANSIENT", "axis_values", "band_offsets", "band_summary", "cells_table",
-           "check_convergence", "chunk_slice", "classify_pattern", "entry_margin",
-           "evaluate_cells", "gamma_map", "gamma_single", "gather", "grid_cells", "grid_map",
+           "PASS_KEYS", "PROGRESS_CHUNK", "TRANSIENT", "axis_values", "band_offsets",
+           "band_summary", "cells_table", "check_convergence", "chunk_slice", "classify_pattern",
+           "entry_margin", "evaluate_cells", "gamma_map", "gamma_single", "gather", "grid_cells",
+           "grid_map",
            "load_coupling_map", "max_abs_displacement", "optimal_rho", "optimum_per_overlap",
            "ordinal", "pattern_period", "pluck_map", "point_table", "si_load_speed_map",
            "simulate_cells", "single_energy", "write_gathered"]
@@ -62,6 +63,7 @@ TRANSIENT = 10
 FRAGILE_MARGIN = 2e-3  # entry_margin below this: fragile (|delta| < 0.6 % of w_d = 3 ...)
 CONVERGED_RTOL = 1e-6  # converged: mean_power of the recomputation within this, relative
 DEFAULT_BAND_POINTS = 9
+PROGRESS_CHUNK = 4096  # cells per batch call when a progress bar is shown
 DEFAULT_METHOD = "auto"  # exact where gamma = 0 (plectrum.batch), taylor elsewhere
 DEFAULT_DT_SAMPLE = 0.1
 FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "w_d", "rho", "theta_e", "n_plectra")
@@ -155,12 +157,27 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     at dt_sample = 0.1 it is within 1e-5 relative of dt_sample = 0.01 over omega 0.005-0.3,
     w_d 0.5-7.5 (3e-6 measured; 7e-4 at 0.25; tests/test_design.py checks
     it). Sampling costs ~10 % of a cell's time at dt_sample = 0.1.
-    ``progress`` (True or a file) shows a tqdm bar. ``displacement=False`` (a study that does
-    not read ``max_displacement``, e.g. the Sobol model) runs the taylor cells in the batch
+    ``progress`` (True or a file) shows a tqdm bar (over chunks of PROGRESS_CHUNK cells;
+    each cell is computed alone, so chunking does not change a bit). ``displacement=False``
+    (a study that does not read ``max_displacement``, e.g. the Sobol model) runs the taylor
+    cells in the batch
     kernel too, with ``max_displacement`` NaN there.
     """
     arrays, n = _cell_arrays(cells)
     revolutions = int(revolutions)
+    if progress and n > PROGRESS_CHUNK:  # the batch in chunks, so a bar can move
+        from tqdm import tqdm
+
+        parts = []
+        file = progress if hasattr(progress, "write") else sys.stderr
+        with tqdm(total=n, desc="cells", unit="cell", file=file, mininterval=2.0) as bar:
+            for lo in range(0, n, PROGRESS_CHUNK):
+                part = {k: a[lo:lo + PROGRESS_CHUNK] for k, a in arrays.items()}
+                parts.append(simulate_cells(base, part, revolutions, zone, method=method,
+                                            dt_sample=dt_sample, rtol=rtol, atol=atol,
+                                            displacement=displacement))
+                bar.update(min(PROGRESS_CHUNK, n - lo))
+        return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
     out = {k: np.zeros((n, revolutions)) for k in PASS_KEYS}
     out["plucked"] = np.zeros((n, revolutions), dtype=bool)
     out.update({k: np.zeros(n) for k in CELL_KEYS})

@@ -14,7 +14,8 @@ from matplotlib.patches import Patch
 from .plotting import STYLE, plt
 
 __all__ = ["PATTERN_CLASSES", "PATTERN_COLORS", "gamma_study", "load_coupling", "optimum",
-           "optimum_omega", "pattern_class", "pattern_map", "power_map", "sensitivity"]
+           "optimum_omega", "pattern_class", "pattern_map", "power_map", "sensitivity",
+           "si_map"]
 
 PATTERN_CLASSES = ("every", "every 2nd", "every 3rd", "every 4th", "every 5th",
                    "every 6th or rarer", "other periodic", "irregular", "none")
@@ -242,5 +243,45 @@ def optimum(table: pd.DataFrame, grid: pd.DataFrame):
             ax.set(xlabel=SYMBOLS[v], title=f"{SYMBOLS[v]} through the optimum")
         axes[0].set_ylabel("mean power (ND)")
         axes[0].legend(fontsize=7)
+        fig.tight_layout()
+    return fig
+
+
+def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw"):
+    """A device's design map in SI (plectrum.devices.si_design_map): ``key`` (mean power or
+    band mean power, mW; log colour, cells with no power in grey) over rpm x overlap [mm],
+    hatched where a limit fails, the fragile cells dotted and the best feasible cell starred."""
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.4, 4.9))
+        xs, ys, z = _grid(df, "rpm", "overlap_mm", key)
+        pos = z[np.isfinite(z) & (z > 0)]
+        ax.set_facecolor("#d0d0d0")
+        if pos.size:
+            norm = LogNorm(vmin=max(pos.min(), pos.max() * 1e-4), vmax=pos.max())
+            mesh = ax.pcolormesh(xs, ys, np.where(z > 0, np.clip(z, norm.vmin, None), np.nan),
+                                 norm=norm, cmap="viridis", shading="nearest", rasterized=True)
+            label = ("band mean power [mW]" if key.startswith("band") else "mean power [mW]")
+            fig.colorbar(mesh, ax=ax, label=label + f" (floor {norm.vmin:.2g})")
+        _, _, bad = _grid(df, "rpm", "overlap_mm", (~df["feasible"]).astype(float).to_numpy())
+        if np.nanmax(bad) > 0:
+            ax.contourf(xs, ys, bad, levels=[0.5, 1.5], colors="none", hatches=["////"])
+        handles = [Patch(facecolor="none", edgecolor="black", hatch="////",
+                         label="a limit fails")]
+        frag = df[df["fragile"]]
+        if len(frag):
+            handles.append(ax.plot(frag["rpm"], frag["overlap_mm"], ".", color="white", ms=3,
+                                   mec="black", mew=0.3,
+                                   label="fragile (entry margin < 0.2 %)")[0])
+        ok = df[df["feasible"]]
+        if len(ok):
+            best = ok.loc[ok[key].idxmax()]
+            handles.append(ax.plot(best["rpm"], best["overlap_mm"], "*", color="crimson",
+                                   ms=13, mec="white", label=f"best feasible: {best[key]:.3g} "
+                                   "mW")[0])
+        ax.set(xlabel="rotation speed [rpm]", ylabel="overlap $w_d$ [mm]",
+               title=f"{name}: {'band ' if key.startswith('band') else ''}mean power")
+        ax.grid(False)
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3,
+                  fontsize=7, frameon=False)
         fig.tight_layout()
     return fig

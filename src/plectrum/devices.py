@@ -1,0 +1,198 @@
+"""Your own harvester: a device file (beam, rotor, load, limits in SI) and its design map.
+
+A device file is a harvester file (:func:`plectrum.physical.load_harvester`: layers, lengths,
+widths, thicknesses, moduli, densities, d31 or e31, eps33, damping) with three optional
+sections that complete the device (``config/harvesters/*.yaml`` are examples):
+
+* ``rotor``: ``radius_mm``, the contact stiffness as ``kappa`` (over the beam's modal
+  stiffness) or ``contact_stiffness_n_m``, ``plectra`` (N evenly spaced, default 1) and the
+  speed range ``rpm: [min, max]``;
+* ``load_kohm``: the load resistance (null: the load that gives the paper's rho = 4.78);
+* ``limits``: ``max_contact_force_n``, ``max_tip_displacement_mm``, ``max_strain`` (peak
+  surface strain of the piezoelectric layers at the clamp, from the mode shape's curvature
+  times the tip displacement, :func:`plectrum.physical.clamp_strain_per_tip`); null: none.
+
+:func:`si_design_map` runs the pluck map over rotation speed [rpm] x overlap [mm] for a device
+and reports it in SI: mean power (mW), energy per pluck (uJ), power density (mW/cm^3 of the
+beam's volume), peak contact force (N), tip displacement (mm), peak strain, and whether the
+limits hold (at every speed of the band when a speed band is given). The beam is linear
+(gamma = 0), so the results do not depend on the length scale W that makes them dimensionless.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from .design.maps import DEFAULT_BAND_POINTS, evaluate_cells, grid_cells
+from .parameters import baseline
+from .physical import (
+    DEFAULT_LENGTH_SCALE,
+    Harvester,
+    HarvesterFileError,
+    check_keys,
+    clamp_strain_per_tip,
+    dimensionless,
+    load_for_rho,
+    load_harvester,
+    modal_model,
+    positive_field,
+    read_yaml,
+)
+
+__all__ = ["Device", "Limits", "ROTOR_KEYS", "Rotor", "SI_COLUMNS", "device_model",
+           "load_device", "si_design_map"]
+
+ROTOR_KEYS = ("radius_mm", "kappa", "contact_stiffness_n_m", "plectra", "rpm")
+LIMIT_KEYS = ("max_contact_force_n", "max_tip_displacement_mm", "max_strain")
+SI_COLUMNS = ("rpm", "overlap_mm", "load_kohm", "plectra", "mean_power_mw",
+              "energy_per_pluck_uj", "power_density_mw_cm3", "max_contact_force_n",
+              "max_tip_displacement_mm", "peak_strain", "feasible")
+
+
+@dataclass(frozen=True)
+class Rotor:
+    radius_mm: float
+    kappa: float | None = None  # contact stiffness / modal stiffness
+    contact_stiffness_n_m: float | None = None
+    plectra: int = 1
+    rpm: tuple[float, float] = (100.0, 4500.0)
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_contact_force_n: float | None = None
+    max_tip_displacement_mm: float | None = None
+    max_strain: float | None = None
+
+
+@dataclass(frozen=True)
+class Device:
+    """A harvester with its rotor, load and limits (SI)."""
+
+    harvester: Harvester
+    rotor: Rotor
+    load_kohm: float | None
+    limits: Limits
+    label: str = ""
+
+    @property
+    def volume_cm3(self) -> float:
+        """The beam's volume: substrate plus both piezoelectric layers [cm^3]."""
+        s, p = self.harvester.substrate, self.harvester.piezo
+        return (s.length * s.width * s.thickness + 2 * p.length * p.width * p.thickness) * 1e6
+
+    def kappa(self) -> float:
+        if self.rotor.kappa is not None:
+            return self.rotor.kappa
+        return self.rotor.contact_stiffness_n_m / modal_model(
+            self.harvester).modal_stiffness_n_per_m
+
+
+def _rotor(label: str, data) -> Rotor:
+    where = f"{label}.rotor"
+    check_keys(where, data, ROTOR_KEYS, ("radius_mm", "rpm"))
+    given = [k for k in ("kappa", "contact_stiffness_n_m") if data.get(k) is not None]
+    if len(given) != 1:
+        raise HarvesterFileError(f"{where}.kappa|contact_stiffness_n_m", given or None,
+                                 "give exactly one of them")
+    plectra = data.get("plectra", 1)
+    if isinstance(plectra, bool) or not isinstance(plectra, int) or plectra < 1:
+        raise HarvesterFileError(f"{where}.plectra", plectra, "must be an integer >= 1")
+    rpm = data["rpm"]
+    if not (isinstance(rpm, list | tuple) and len(rpm) == 2):
+        raise HarvesterFileError(f"{where}.rpm", rpm, "must be [min, max]")
+    lo, hi = (positive_field(where, "rpm", v) for v in rpm)
+    if not lo < hi:
+        raise HarvesterFileError(f"{where}.rpm", rpm, "needs min < max")
+    return Rotor(positive_field(where, "radius_mm", data["radius_mm"]),
+                 positive_field(where, "kappa", data.get("kappa"), True),
+                 positive_field(where, "contact_stiffness_n_m",
+                                data.get("contact_stiffness_n_m"), True), plectra, (lo, hi))
+
+
+def load_device(source) -> Device:
+    """The Device of a device file (path, built-in name or mapping; see the module docstring).
+    A missing ``rotor`` is the paper's (R = 30 mm, kappa = 316.23, one plectrum)."""
+    data, label = read_yaml(source)
+    h = load_harvester(source)  # the harvester part, with the same field-named errors
+    rotor = _rotor(label, data["rotor"]) if data.get("rotor") is not None else Rotor(
+        30.0, kappa=baseline().kappa)
+    limits = data.get("limits") or {}
+    check_keys(f"{label}.limits", limits, LIMIT_KEYS)
+    lim = Limits(*(positive_field(f"{label}.limits", k, limits.get(k), True)
+                   for k in LIMIT_KEYS))
+    load = positive_field(label, "load_kohm", data.get("load_kohm"), True)
+    return Device(h, rotor, load, lim, label)
+
+
+def device_model(device: Device, rpm: float, overlap_mm: float, load_kohm=None, plectra=None,
+                 length_scale: float = DEFAULT_LENGTH_SCALE):
+    """(Parameters, Scales) of a device at one speed [rpm], overlap [mm], load [kOhm] and
+    number of plectra (defaults: the device file's)."""
+    h = device.harvester
+    load = load_kohm if load_kohm is not None else device.load_kohm
+    load_ohm = load * 1e3 if load is not None else load_for_rho(h, baseline().rho)
+    omega_n = modal_model(h).omega_n
+    n = int(plectra if plectra is not None else device.rotor.plectra)
+    W = float(length_scale)
+    p, sc = dimensionless(h, load_ohm, h.damping_ratio, W, device.kappa(),
+                          device.rotor.radius_mm * 1e-3 / W, rpm * 2 * math.pi / 60 / omega_n,
+                          overlap_mm * 1e-3 / W)
+    return p.replace(n_plectra=n), sc
+
+
+def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
+                  revolutions: int = 30, zone: str = "rising", *, speed_band: float = 0.0,
+                  band_points: int = DEFAULT_BAND_POINTS, check: bool = False,
+                  length_scale: float = DEFAULT_LENGTH_SCALE, progress=False,
+                  **kw) -> pd.DataFrame:
+    """The pluck map of a device over rpm x overlap [mm] (rpm outer), in SI (SI_COLUMNS first,
+    then the dimensionless map columns of :func:`plectrum.design.maps.evaluate_cells`).
+
+    ``feasible``: every stated limit holds (with a speed band: at every band point). The power
+    density is per cm^3 of the beam (substrate and both layers)."""
+    rpm = np.atleast_1d(np.asarray(rpm, dtype=np.float64))
+    overlap_mm = np.atleast_1d(np.asarray(overlap_mm, dtype=np.float64))
+    base, sc = device_model(device, float(rpm[0]), float(overlap_mm[0]), load_kohm, plectra,
+                            length_scale)
+    r, o = grid_cells(rpm, overlap_mm)
+    omega = r * 2 * math.pi / 60 * sc.T
+    cells = {"omega": omega, "w_d": o * 1e-3 / length_scale}
+    df = evaluate_cells(base, cells, revolutions, zone, speed_band=speed_band,
+                        band_points=band_points, check=check, progress=progress, **kw)
+    K = sc.modal.modal_stiffness_n_per_m
+    strain = clamp_strain_per_tip(device.harvester)
+
+    def joules(q):
+        return sc.energy(np.asarray(q, dtype=float), base.rho, base.theta_e)
+
+    si = pd.DataFrame({
+        "rpm": r, "overlap_mm": o, "load_kohm": sc.load_ohm * 1e-3,
+        "plectra": base.n_plectra,
+        "mean_power_mw": joules(df["mean_power"]) / sc.T * 1e3,
+        "energy_per_pluck_uj": joules(df["energy_per_pluck"]) * 1e6,
+        "max_contact_force_n": df["max_contact_force"] * K * sc.W,
+        "max_tip_displacement_mm": df["max_displacement"] * sc.W * 1e3,
+    })
+    si["power_density_mw_cm3"] = si["mean_power_mw"] / device.volume_cm3
+    si["peak_strain"] = si["max_tip_displacement_mm"] * 1e-3 * strain
+    band = "band_" if speed_band else ""
+    force = df[f"{band}max_contact_force"] * K * sc.W
+    tip_mm = df[f"{band}max_displacement"] * sc.W * 1e3
+    ok = np.ones(len(df), dtype=bool)
+    lim = device.limits
+    if lim.max_contact_force_n is not None:
+        ok &= force.to_numpy() <= lim.max_contact_force_n
+    if lim.max_tip_displacement_mm is not None:
+        ok &= tip_mm.to_numpy() <= lim.max_tip_displacement_mm
+    if lim.max_strain is not None:
+        ok &= tip_mm.to_numpy() * 1e-3 * strain <= lim.max_strain
+    si["feasible"] = ok
+    if speed_band:
+        si["band_mean_power_mw"] = joules(df["band_mean_power"]) / sc.T * 1e3
+        si["band_min_power_mw"] = joules(df["band_min_power"]) / sc.T * 1e3
+    return pd.concat([si, df], axis=1)
