@@ -85,7 +85,8 @@ claims: config/paper_claims.yaml
 
 design:              # beyond the paper (issue 13): design maps, load, gamma, sensitivity, optimum
   method: auto       # per-cell method: auto = exact where gamma = 0 (one parallel kernel), taylor elsewhere
-  dt_sample: 0.1     # sampling of x for max |x| (parabola-refined; within 1e-5 relative)
+  dt_sample: 0.1     # sampling of x for max |x| of taylor cells (every peak parabola-refined;
+                     # within 3e-4 relative, 1e-5 at 0.02; exact cells: a closed-form search)
   chunks: 2          # jobs per grid map, then gathered (same bytes for any count): one per
                      # local core; on a cluster raise it with a config file (profiles/slurm)
   zones: [rising, symmetric]

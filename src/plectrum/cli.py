@@ -711,7 +711,7 @@ def _params_command(args):
 
 
 def _device(source):
-    from . import devices
+    from .design import devices
     from .physical import HarvesterFileError
 
     try:
@@ -723,7 +723,7 @@ def _device(source):
 def _design(args):
     import numpy as np
 
-    from . import devices
+    from .design import devices
     from .design.maps import band_offsets
     from .tables import write_table
 

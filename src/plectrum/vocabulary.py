@@ -108,6 +108,8 @@ VOCABULARY = {
     "refined": ("the row is an adaptive refinement point between two grid columns", "bool"),
     "n_plectra": ("plectra evenly spaced on the rotor (N zone passes per revolution)",
                   "count"),
+    "exact": ("the exact method computed the cell (else taylor or the given method)",
+              "bool"),
 }
 
 # Former names of public keys, kept as aliases for one release: old -> new.

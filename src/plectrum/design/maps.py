@@ -47,7 +47,8 @@ __all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
            "entry_margin", "evaluate_cells", "gamma_map", "gamma_single", "gather", "grid_cells",
            "grid_map",
            "load_coupling_map", "max_abs_displacement", "optimal_rho", "optimum_per_overlap",
-           "ordinal", "pattern_period", "pluck_map", "point_table", "si_load_speed_map",
+           "ordinal", "pattern_period", "pluck_map", "point_table", "refine_intervals",
+           "refine_map", "si_load_speed_map",
            "simulate_cells", "single_energy", "write_gathered"]
 
 PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force", "entry_delta")
@@ -96,22 +97,30 @@ def _cell_arrays(cells: Mapping, n: int | None = None) -> tuple[dict, int]:
 
 
 def max_abs_displacement(t, x, event_x=()) -> float:
-    """max |x| from samples, refined by the parabola through the largest sample and its two
-    neighbours (uniform spacing), and the exact event states (contact starts/ends)."""
-    x = np.asarray(x)
+    """max |x| from uniformly spaced samples, every local maximum of |x| refined by the
+    parabola through it and its two neighbours (the global maximum may sit between the
+    samples of a peak whose top sample is not the largest), and the exact event states
+    (contact starts/ends)."""
+    x = np.asarray(x, dtype=np.float64)
     best = float(np.max(np.abs(event_x))) if len(event_x) else 0.0
     if x.size == 0:
         return best
     a = np.abs(x)
-    i = int(np.argmax(a))
-    peak = float(a[i])
-    if 0 < i < x.size - 1 and math.isclose(t[i + 1] - t[i], t[i] - t[i - 1], rel_tol=1e-9):
-        s = math.copysign(1.0, x[i])
-        ym, y0, yp = s * x[i - 1], s * x[i], s * x[i + 1]
-        curv = ym - 2.0 * y0 + yp
-        if curv < 0.0:
-            peak = max(peak, y0 - (yp - ym) ** 2 / (8.0 * curv))
-    return max(best, peak)
+    best = max(best, float(a.max()))
+    if x.size < 3:
+        return best
+    t = np.asarray(t, dtype=np.float64)
+    k = np.flatnonzero((a[1:-1] >= a[:-2]) & (a[1:-1] >= a[2:])) + 1
+    uniform = np.isclose(t[k + 1] - t[k], t[k] - t[k - 1], rtol=1e-9, atol=0.0)
+    k = k[uniform]
+    s = np.sign(x[k])
+    ym, y0, yp = s * x[k - 1], s * x[k], s * x[k + 1]
+    curv = ym - 2.0 * y0 + yp
+    down = curv < 0.0
+    if down.any():
+        peak = y0[down] - (yp[down] - ym[down]) ** 2 / (8.0 * curv[down])
+        best = max(best, float(peak.max()))
+    return best
 
 
 def _closed_form_accurate(base: Parameters, arrays: Mapping, n: int) -> np.ndarray:
@@ -120,6 +129,20 @@ def _closed_form_accurate(base: Parameters, arrays: Mapping, n: int) -> np.ndarr
         return arrays.get(name, np.full(n, getattr(base, name)))
 
     return closed_form_accurate(field("R") * field("omega"), field("kappa"), field("w_d"))
+
+
+def _in_chunks(base, arrays, n, progress, *args, **kw) -> dict:
+    """:func:`simulate_cells` over chunks of PROGRESS_CHUNK cells with one progress bar."""
+    from tqdm import tqdm
+
+    parts = []
+    file = progress if hasattr(progress, "write") else sys.stderr
+    with tqdm(total=n, desc="cells", unit="cell", file=file, mininterval=2.0) as bar:
+        for lo in range(0, n, PROGRESS_CHUNK):
+            part = {k: a[lo:lo + PROGRESS_CHUNK] for k, a in arrays.items()}
+            parts.append(simulate_cells(base, part, *args, **kw))
+            bar.update(min(PROGRESS_CHUNK, n - lo))
+    return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
 
 
 def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
@@ -153,10 +176,13 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
 
     Accuracy: the integrator's (rtol/atol; exact cells: round-off), except
     ``max_displacement`` of taylor/rk cells, which is the largest of the exact event states and
-    the samples every ``dt_sample`` refined by a parabola (exact cells: a closed-form search):
-    at dt_sample = 0.1 it is within 1e-5 relative of dt_sample = 0.01 over omega 0.005-0.3,
-    w_d 0.5-7.5 (3e-6 measured; 7e-4 at 0.25; tests/test_design.py checks
-    it). Sampling costs ~10 % of a cell's time at dt_sample = 0.1.
+    the samples every ``dt_sample``, each peak refined by a parabola
+    (:func:`max_abs_displacement`; exact cells: a closed-form search). At dt_sample = 0.1 it
+    is within 3e-4 relative of the true max |x| (1.6e-4 measured over gamma 0.01-0.1, omega
+    0.05-0.3, w_d 0.75-7.5: the largest |x| is often reached in contact, where the stiff
+    contact spring, frequency sqrt(1 + kappa) ~ 18, bends x faster than a parabola through
+    samples 0.1 apart follows), within 1e-5 at dt_sample = 0.02; tests/test_design.py
+    checks both at gamma > 0. Sampling costs ~10 % of a cell's time at dt_sample = 0.1.
     ``progress`` (True or a file) shows a tqdm bar (over chunks of PROGRESS_CHUNK cells;
     each cell is computed alone, so chunking does not change a bit). ``displacement=False``
     (a study that does not read ``max_displacement``, e.g. the Sobol model) runs the taylor
@@ -166,18 +192,8 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     arrays, n = _cell_arrays(cells)
     revolutions = int(revolutions)
     if progress and n > PROGRESS_CHUNK:  # the batch in chunks, so a bar can move
-        from tqdm import tqdm
-
-        parts = []
-        file = progress if hasattr(progress, "write") else sys.stderr
-        with tqdm(total=n, desc="cells", unit="cell", file=file, mininterval=2.0) as bar:
-            for lo in range(0, n, PROGRESS_CHUNK):
-                part = {k: a[lo:lo + PROGRESS_CHUNK] for k, a in arrays.items()}
-                parts.append(simulate_cells(base, part, revolutions, zone, method=method,
-                                            dt_sample=dt_sample, rtol=rtol, atol=atol,
-                                            displacement=displacement))
-                bar.update(min(PROGRESS_CHUNK, n - lo))
-        return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+        return _in_chunks(base, arrays, n, progress, revolutions, zone, method=method,
+                          dt_sample=dt_sample, rtol=rtol, atol=atol, displacement=displacement)
     out = {k: np.zeros((n, revolutions)) for k in PASS_KEYS}
     out["plucked"] = np.zeros((n, revolutions), dtype=bool)
     out.update({k: np.zeros(n) for k in CELL_KEYS})
@@ -206,22 +222,27 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     loop_method = "taylor" if method == "auto" else method
     out["exact"][slow] = loop_method == "exact"
     for i in _progress(slow, progress, slow.size, "cells"):
-        p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
-        res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=loop_method,
-                             dt_sample=dt_sample, rtol=rtol, atol=atol)
-        rev = res.passes
-        m = len(rev)
-        for key in PASS_KEYS:
-            out[key][i, :m] = rev[key].to_numpy()
-        traj = res.trajectory
-        out["beam_work"][i] = traj.final_state[I_WORK]
-        out["plectrum_work"][i] = traj.final_state[I_WORK] + float(
-            (rev["plectrum_work"] - rev["beam_work"]).sum())
-        out["harvested_energy"][i] = res.harvested_energy
-        out["max_displacement"][i] = max_abs_displacement(traj.t, traj.samples[:, S_X],
-                                                          traj.events[:, EV_X])
-        out["t_end"][i] = res.stats["t_end"]
+        _one_cell(base.replace(**{k: float(a[i]) for k, a in arrays.items()}), i, out,
+                  revolutions, zone, loop_method, dt_sample, rtol, atol)
     return out
+
+
+def _one_cell(p, i, out, revolutions, zone, method, dt_sample, rtol, atol):
+    """Cell i of :func:`simulate_cells` through periodic_pluck, into ``out``."""
+    res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=method,
+                         dt_sample=dt_sample, rtol=rtol, atol=atol)
+    rev = res.passes
+    m = len(rev)
+    for key in PASS_KEYS:
+        out[key][i, :m] = rev[key].to_numpy()
+    traj = res.trajectory
+    out["beam_work"][i] = traj.final_state[I_WORK]
+    out["plectrum_work"][i] = traj.final_state[I_WORK] + float(
+        (rev["plectrum_work"] - rev["beam_work"]).sum())
+    out["harvested_energy"][i] = res.harvested_energy
+    out["max_displacement"][i] = max_abs_displacement(traj.t, traj.samples[:, S_X],
+                                                      traj.events[:, EV_X])
+    out["t_end"][i] = res.stats["t_end"]
 
 
 # --- patterns ------------------------------------------------------------------------------------
@@ -500,6 +521,48 @@ def pluck_map(params: Parameters, omega, w_d, revolutions: int = 30, zone: str =
     fragile_margin)."""
     return grid_map(params, {"omega": omega, "w_d": w_d}, revolutions, zone,
                     speed_band=speed_band, band_points=band_points, **kw)
+
+
+def refine_intervals(df: pd.DataFrame, axis: str = "omega", by=("zone", "w_d"),
+                     factor: int = 10) -> pd.DataFrame:
+    """The points to add between neighbouring grid cells along ``axis`` whose plucked passes
+    differ (a stripe edge, where the pluck pattern changes on a finer scale than the grid):
+    the ``factor - 1`` interior points of a ``factor`` times finer grid in each such interval.
+    Returns one row per point: the ``by`` columns and ``axis``."""
+    rows = []
+    for key, g in df.groupby(list(by), sort=False):
+        g = g.sort_values(axis)
+        a = g[axis].to_numpy()
+        changes = g["plucked_passes"].to_numpy()
+        edge = np.flatnonzero(changes[1:] != changes[:-1])
+        if not edge.size:
+            continue
+        frac = np.arange(1, factor) / factor
+        pts = (a[edge, None] + (a[edge + 1] - a[edge])[:, None] * frac[None, :]).ravel()
+        keys = dict(zip(by, key if isinstance(key, tuple) else (key,), strict=True))
+        rows.append(pd.DataFrame({**keys, axis: pts}))
+    cols = [*by, axis]
+    return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame(columns=cols)
+
+
+def refine_map(base: Parameters, df: pd.DataFrame, revolutions: int = 30, factor: int = 10,
+               **kw) -> pd.DataFrame:
+    """Map rows (``refined`` = True) at the interior points of a ``factor`` times finer omega
+    grid wherever neighbouring cells of the pluck map ``df`` differ in their plucked passes
+    (:func:`refine_intervals`), per zone; ``kw`` as for :func:`evaluate_cells`. The best cell
+    of the map with its refinement is within 1 % of the best of the finer grid (the stripes'
+    edges are resolved where the power jumps; between equal neighbours it is smooth:
+    tests/test_robust_design.py checks it on a map)."""
+    pts = refine_intervals(df, "omega", ("zone", "w_d"), factor)
+    parts = []
+    for zone, g in pts.groupby("zone", sort=False):
+        cells = {"omega": g["omega"].to_numpy(), "w_d": g["w_d"].to_numpy()}
+        parts.append(evaluate_cells(base, cells, revolutions, zone, **kw))
+    if not parts:
+        return df.iloc[:0].assign(refined=pd.Series(dtype=bool))
+    out = pd.concat(parts, ignore_index=True)
+    out["refined"] = True
+    return out
 
 
 def point_table(base: Parameters, points, revolutions: int = 30, zones=("rising",),

@@ -27,9 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .design.maps import DEFAULT_BAND_POINTS, evaluate_cells, grid_cells
-from .parameters import baseline
-from .physical import (
+from ..parameters import baseline
+from ..physical import (
     DEFAULT_LENGTH_SCALE,
     Harvester,
     HarvesterFileError,
@@ -42,6 +41,7 @@ from .physical import (
     positive_field,
     read_yaml,
 )
+from .maps import DEFAULT_BAND_POINTS, evaluate_cells, grid_cells
 
 __all__ = ["Device", "Limits", "ROTOR_KEYS", "Rotor", "SI_COLUMNS", "device_model",
            "load_device", "si_design_map"]
