@@ -58,3 +58,9 @@ design:
     maxiter: 2
     polish_step: 0.0002
     grid: {rel_width: 0.02, n: 2}
+  robust: {speed_band: 0.05, band_points: 3, min_pluck_fraction: 0.0, profile_points: 5}
+  refine: {factor: 3}
+  fragile_margin: 2.0e-3
+  device: {rpm: {min: 100.0, max: 600.0, n: 3}, overlap_mm: {min: 0.1, max: 0.3, n: 2},
+           speed_band: 0.05, band_points: 3, revolutions: 4}
+harvester: config/harvesters/pzt5h_bimorph.yaml

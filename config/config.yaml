@@ -139,3 +139,18 @@ design:              # beyond the paper (issue 13): design maps, load, gamma, se
     maxiter: 40
     polish_step: 0.01
     grid: {rel_width: 0.02, n: 7}   # brute-force check: 7^3 points within +-2 %
+  robust:            # the robust optimum: the best mean power averaged over omega (1 + s),
+    speed_band: 0.05 # s in linspace(-0.05, 0.05, 9): a rotor whose speed drifts by +-5 %
+    band_points: 9
+    min_pluck_fraction: 0.0  # the band's edges may miss passes (the band mean counts them);
+                             # the force and displacement limits hold at every band point
+    profile_points: 41       # the figure's power across the band
+  refine: {factor: 10}       # map stripes: a 10x finer omega grid where neighbours differ
+  fragile_margin: 2.0e-3     # a cell is fragile where a pass is decided by |delta| < 0.2 % w_d
+  device:            # your own harvester in SI: snakemake design --config harvester=FILE
+    rpm: {min: 60.0, max: 1200.0, n: 60}
+    overlap_mm: {min: 0.05, max: 0.6, n: 30}
+    speed_band: 0.05
+    band_points: 9
+    revolutions: 30
+harvester: config/harvesters/pzt5h_bimorph.yaml  # the device of the design study (a file)

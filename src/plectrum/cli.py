@@ -291,10 +291,11 @@ def _add_params(subs):
     which = params.add_mutually_exclusive_group(required=True)
     which.add_argument("--table", choices=TABLES,
                        help="harvester table of the paper: 1 (Table 1) or A1 (Table A1, "
-                       "Appendix A)")
+                       "Appendix A) (default: none; give --table or --harvester)")
     which.add_argument("--harvester", metavar="FILE",
                        help="a harvester file (YAML; config/harvesters/ has examples), or a "
-                       "built-in name: " + ", ".join(_builtin_harvesters()))
+                       "built-in name: " + ", ".join(_builtin_harvesters())
+                       + " (default: none; give --table or --harvester)")
     params.add_argument("--load", type=_positive, metavar="OHMS",
                         help="load resistance in ohm (default: the load that gives rho = 4.78, "
                         "the paper's value)")
@@ -343,8 +344,10 @@ def _add_design(subs):
     d.add_argument("--no-progress", action="store_true", help="no progress bar")
     g = d.add_argument_group("output")
     g.add_argument("--json", action="store_true", help="print the summary as one JSON object")
-    g.add_argument("--out", metavar="FILE", help="write the map to FILE.csv or FILE.parquet")
-    g.add_argument("--plot", metavar="FILE", help="draw the power map into FILE.png or FILE.pdf")
+    g.add_argument("--out", metavar="FILE", help="write the map to FILE.csv or FILE.parquet "
+                   "(default: none)")
+    g.add_argument("--plot", metavar="FILE", help="draw the power map into FILE.png or FILE.pdf "
+                   "(default: none)")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -7,7 +7,8 @@ DESIGN_GRIDS = {"map": DESIGN["zones"], "load": DESIGN["zones"][:1],
                 "gamma": DESIGN["zones"][:1]}
 DESIGN_MAPS = [f"{DESIGN_DIR}/{s}_{z}.parquet" for s, zs in DESIGN_GRIDS.items() for z in zs]
 DESIGN_FIGURES = ["design_pattern_map", "design_power_map", "design_optimum_omega",
-                  "design_load", "design_gamma", "design_sensitivity", "design_optimum"]
+                  "design_load", "design_gamma", "design_sensitivity", "design_optimum",
+                  "design_robust", "design_device"]
 DESIGN_TABLES = {
     "maps": DESIGN_MAPS,
     "si": f"{DESIGN_DIR}/si_load_speed.csv",
@@ -16,7 +17,25 @@ DESIGN_TABLES = {
     "sobol": f"{DESIGN_DIR}/sobol_indices.csv",
     "optimum": f"{DESIGN_DIR}/optimum.csv",
     "optimum_grid": f"{DESIGN_DIR}/optimum_grid.csv",
+    "robust": f"{DESIGN_DIR}/robust_profile.csv",
+    "refined": [f"{DESIGN_DIR}/map_{z}_refined.parquet" for z in DESIGN_GRIDS["map"]],
+    "device": f"{DESIGN_DIR}/device_map.parquet",
 }
+
+
+def _harvester_file(name):
+    """The device file of the design study: relative to the working directory if it is
+    there, else to the checkout (config/harvesters/...)."""
+    return name if os.path.isabs(name) or os.path.exists(name) else os.path.join(SOURCE, name)
+
+
+HARVESTER = _harvester_file(config["harvester"])
+try:  # a bad device file stops the run before any job, naming the file and the field
+    from plectrum.design import devices as _devices
+
+    _devices.load_device(HARVESTER)
+except ValueError as exc:
+    raise ValueError(f"config harvester={config['harvester']!r}: {exc}") from None
 DESIGN_SECTION = "results/report/design_section.html"
 
 
@@ -66,6 +85,7 @@ rule design_chunk:
         n_chunks=DESIGN["chunks"],
         dt_sample=DESIGN["dt_sample"],
         transient=DESIGN["transient"],
+        fragile_margin=DESIGN["fragile_margin"],
         solver=solver(),
     script:
         "../scripts/design_chunk.py"
@@ -145,6 +165,7 @@ rule design_optimum:
     output:
         optimum=DESIGN_TABLES["optimum"],
         grid=DESIGN_TABLES["optimum_grid"],
+        robust=DESIGN_TABLES["robust"],
     log:
         f"{LOGS}/design/optimum.log",
     benchmark:
@@ -156,6 +177,53 @@ rule design_optimum:
         solver=solver(),
     script:
         "../scripts/design_optimum.py"
+
+
+rule design_refine:
+    """A map's stripes resolved: a finer omega grid wherever neighbouring cells differ."""
+    resources: **RESOURCES["design_studies"]
+    group: "simulations"
+    input:
+        grid=f"{DESIGN_DIR}/map_{{zone}}.parquet",
+        warm=warm(*map_families(DESIGN["method"], GAMMA0)),
+    output:
+        f"{DESIGN_DIR}/map_{{zone}}_refined.parquet",
+    log:
+        f"{LOGS}/design/refine_{{zone}}.log",
+    benchmark:
+        "results/benchmarks/design/refine_{zone}.tsv"
+    wildcard_constraints:
+        zone="rising|symmetric",
+    params:
+        code=NUMERICS,
+        base=baseline(),
+        design=DESIGN,
+        solver=solver(),
+    script:
+        "../scripts/design_refine.py"
+
+
+rule design_device:
+    """The device file's design map in SI (rpm x overlap, with its speed band)."""
+    resources: **RESOURCES["design_studies"]
+    group: "simulations"
+    input:
+        harvester=HARVESTER,
+        warm=warm(*map_families(DESIGN["method"], GAMMA0)),
+    output:
+        DESIGN_TABLES["device"],
+    log:
+        f"{LOGS}/design/device.log",
+    benchmark:
+        "results/benchmarks/design/device.tsv"
+    params:
+        code=NUMERICS,
+        harvester=lambda w: file_hash(HARVESTER),
+        device=DESIGN["device"],
+        design=DESIGN,
+        solver=solver(),
+    script:
+        "../scripts/design_device.py"
 
 
 rule design_figures:

@@ -322,7 +322,34 @@ properties:
               n: {type: integer, minimum: 2, maximum: 50}
             required: [rel_width, n]
         required: [bounds, limits, revolutions, seed, popsize, maxiter, polish_step, grid]
+      robust:
+        type: object
+        additionalProperties: false
+        properties:
+          speed_band: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
+          band_points: {type: integer, minimum: 2, maximum: 1001}
+          min_pluck_fraction: {type: number, minimum: 0, maximum: 1}
+          profile_points: {type: integer, minimum: 2, maximum: 10001}
+        required: [speed_band, band_points, min_pluck_fraction, profile_points]
+      refine:
+        type: object
+        additionalProperties: false
+        properties:
+          factor: {type: integer, minimum: 2, maximum: 1000}
+        required: [factor]
+      fragile_margin: {type: number, exclusiveMinimum: 0, maximum: 1}
+      device:
+        type: object
+        additionalProperties: false
+        properties:
+          rpm: {$ref: "#/properties/design/$defs/design_axis"}
+          overlap_mm: {$ref: "#/properties/design/$defs/design_axis"}
+          speed_band: {type: number, minimum: 0, exclusiveMaximum: 0.5}
+          band_points: {type: integer, minimum: 2, maximum: 1001}
+          revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+        required: [rpm, overlap_mm, speed_band, band_points, revolutions]
     required: [method, dt_sample, chunks, zones, transient, map, paper_points, load, si,
-               gamma, sensitivity, optimum]
+               gamma, sensitivity, optimum, robust, refine, fragile_margin, device]
+  harvester: {type: string, minLength: 1}
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
-           error_study, parameters, appendix_b, errata, claims]
+           error_study, parameters, appendix_b, errata, claims, harvester]

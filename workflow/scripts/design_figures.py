@@ -39,6 +39,11 @@ figures = {
     "design_sensitivity": design_plots.sensitivity(read_table(sm.input.sobol)[0]),
     "design_optimum": design_plots.optimum(read_table(sm.input.optimum)[0],
                                            read_table(sm.input.optimum_grid)[0]),
+    "design_robust": design_plots.robust(read_table(sm.input.robust)[0],
+                                         read_table(sm.input.optimum)[0]),
 }
+device, device_meta = read_table(sm.input.device)
+band = "band_mean_power_mw" if "band_mean_power_mw" in device else "mean_power_mw"
+figures["design_device"] = design_plots.si_map(device, device_meta["harvester"], band)
 for name, fig in figures.items():
     save(fig, out / name)

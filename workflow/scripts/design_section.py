@@ -22,6 +22,9 @@ page = design_report.section_html(
     read_table(sm.input.sobol)[0], read_table(sm.input.optimum)[0],
     read_table(sm.input.optimum_grid)[0], [tuple(p) for p in sm.params.design["paper_points"]],
     sm.params.base, figures, captions, paper_points=read_table(sm.input.paper_points)[0],
-    limits=sm.params.design["optimum"]["limits"])
+    limits=sm.params.design["optimum"]["limits"], extra={
+        "robust": read_table(sm.input.robust)[0],
+        "refined": {meta["zone"]: df for df, meta in map(read_table, sm.input.refined)},
+        "device": (dev := read_table(sm.input.device))[0], "device_meta": dev[1]})
 Path(sm.output[0]).parent.mkdir(parents=True, exist_ok=True)
 Path(sm.output[0]).write_text(page)

@@ -14,7 +14,7 @@ from matplotlib.patches import Patch
 from .plotting import STYLE, plt
 
 __all__ = ["PATTERN_CLASSES", "PATTERN_COLORS", "gamma_study", "load_coupling", "optimum",
-           "optimum_omega", "pattern_class", "pattern_map", "power_map", "sensitivity",
+           "optimum_omega", "pattern_class", "pattern_map", "power_map", "robust", "sensitivity",
            "si_map"]
 
 PATTERN_CLASSES = ("every", "every 2nd", "every 3rd", "every 4th", "every 5th",
@@ -112,7 +112,10 @@ def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
             ax.grid(False)
             ax.legend(loc="upper right", fontsize=7, labelcolor="white")
         axes[0][0].set_ylabel(r"overlap $w_d$")
-        fig.colorbar(mesh, ax=axes[0].tolist(), label="mean load power (ND)")
+        below = int((vals < norm.vmin).sum())
+        fig.colorbar(mesh, ax=axes[0].tolist(), extend="min",
+                     label=f"mean load power (ND); {below} of {len(vals)} cells below "
+                           f"{norm.vmin:.2g} drawn at the floor")
     return fig
 
 
@@ -152,7 +155,7 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
             ax.plot(base["rho"], base["theta_e"], "w*", ms=10, label="baseline")
             ax.set(xscale="log", yscale="log", xlabel=r"$\rho = 1/(R_{load} C_p \omega_n)$",
                    ylabel=r"$\theta_e$", title=label)
-            ax.legend(fontsize=7, loc="lower left")
+            ax.legend(fontsize=7, loc="lower left", facecolor="white", framealpha=0.9)
             ax.grid(False)
             fig.colorbar(m, ax=ax)
         ax = axes[2]
@@ -164,9 +167,9 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
         ax.set(xscale="log", xlabel="load [kΩ]", ylabel="rotation speed [rpm]",
                title=f"Table 1 harvester, R = {si['radius_mm'].iloc[0]:g} mm, "
                      f"w_d = {si['overlap_mm'].iloc[0]:g} mm: mean power [µW]")
-        ax.legend(fontsize=7, loc="lower left")
+        ax.legend(fontsize=7, loc="lower left", facecolor="white", framealpha=0.9)
         ax.grid(False)
-        fig.colorbar(m, ax=ax)
+        fig.colorbar(m, ax=ax, label="mean power [µW]")
         fig.tight_layout()
     return fig
 
@@ -183,8 +186,11 @@ def gamma_study(single: pd.DataFrame, gmap: pd.DataFrame, points):
         a2.set_ylabel(r"separation time $\tau_s$", color="C1")
         a2.grid(False)
         handles = _pattern_panel(b, gmap, "omega", "gamma")
-        for om, _ in points:
-            b.axvline(om, color="crimson", lw=0.8, ls=":")
+        for i, (om, _) in enumerate(points):
+            line = b.axvline(om, color="crimson", lw=0.8, ls=":")
+            if i == 0:
+                line.set_label("ω of the paper's Figs. 7–8")
+                handles = [*handles, line]
         b.set(xlabel=r"$\omega$", ylabel=r"$\gamma$",
               title=r"pluck pattern over $\omega \times \gamma$ ($w_d$ of the baseline)")
         b.grid(False)
@@ -283,5 +289,28 @@ def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw"):
         ax.grid(False)
         ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3,
                   fontsize=7, frameon=False)
+        fig.tight_layout()
+    return fig
+
+
+def robust(profile: pd.DataFrame, table: pd.DataFrame):
+    """Mean power across the speed band omega (1 + s) of the nominal (knife-edge) and the
+    robust optimum, each with its band mean (dashed)."""
+    names = {"optimum": ("nominal optimum", "C3"), "robust_optimum": ("robust optimum", "C0")}
+    t = table.set_index("design")
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.8, 3.8))
+        for name, (label, color) in names.items():
+            d = profile[profile["design"] == name]
+            row = t.loc[name]
+            ax.plot(100 * d["s"], d["mean_power"], ".-", color=color, ms=4,
+                    label=f"{label}: ω = {row['omega']:.4g}, $w_d$ = {row['w_d']:.3g}, "
+                          f"ρ = {row['rho']:.3g}")
+            ax.axhline(row["band_mean_power"], color=color, ls="--", lw=1,
+                       label=f"{label}: band mean {row['band_mean_power']:.3g}")
+        ax.set(xlabel=r"speed offset $s$ [%] (plectrum at $\omega(1+s)$)",
+               ylabel="mean power (ND)", title="power across the speed band")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2,
+                  frameon=False)
         fig.tight_layout()
     return fig

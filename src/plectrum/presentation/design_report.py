@@ -58,10 +58,16 @@ def _violations(row, limits: dict) -> str:
 def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame,
              gamma_single: pd.DataFrame, gamma_map: pd.DataFrame, sobol: pd.DataFrame,
              optimum: pd.DataFrame, grid: pd.DataFrame, points, base: dict,
-             paper_points: pd.DataFrame | None = None, limits: dict | None = None
-             ) -> list[str]:
-    """The section's statements, one sentence each, numbers from the tables."""
+             paper_points: pd.DataFrame | None = None, limits: dict | None = None,
+             extra: dict | None = None) -> list[str]:
+    """The section's statements, one sentence each, numbers from the tables. ``extra``: the
+    robust profile (``robust``), the maps' refinements (``refined``: zone -> rows) and the
+    device map (``device``, ``device_meta``), each optional."""
+    extra = extra or {}
     return [*_optimum_findings(optimum, grid, limits),
+            *_robust_findings(optimum, extra.get("robust")),
+            *_fragile_findings(maps, extra.get("refined") or {}),
+            *_device_findings(extra.get("device"), extra.get("device_meta") or {}),
             *_map_findings(maps, points, paper_points),
             *_load_findings(load, base), *_si_findings(si),
             *_gamma_findings(gamma_single, gamma_map), *_sobol_findings(sobol)]
@@ -94,9 +100,88 @@ def _optimum_findings(optimum, grid, limits) -> list[str]:
             f"ρ matter little near it.")
     out.append(
         f"<b>Grid check.</b> {len(grid)} points around the optimum, {n_feas} feasible; "
-        f"{int(grid['better'].sum())} feasible points beat it by more than 1e-4 relative "
-        f"(largest gain found {grid.loc[grid['feasible'], 'gain_over_optimum'].max():.2g}).")
+        + (f"{int(grid['better'].sum())} feasible points beat it by more than 1e-4 relative "
+           f"(largest gain found {grid.loc[grid['feasible'], 'gain_over_optimum'].max():.2g})."
+           if n_feas else "none of them is feasible, so none beats it."))
     return out
+
+
+def _relative(a: float, b: float) -> str:
+    """'12 % below' / '3 % above' / 'equal to': a against b, in words."""
+    r = a / b - 1.0
+    if abs(r) < 0.005:
+        return "equal to"
+    return f"{abs(r):.0%} {'below' if r < 0 else 'above'}"
+
+
+def _robust_findings(optimum, profile) -> list[str]:
+    t = optimum.set_index("design")
+    if "robust_optimum" not in t.index or profile is None:
+        return []
+    o, r = t.loc["optimum"], t.loc["robust_optimum"]
+    b = profile["s"].abs().max()
+    k = profile[profile["design"] == "optimum"]
+    return [
+        f"<b>A design that survives speed drift.</b> Over ±{b:.0%} of rotation speed the "
+        f"nominal optimum (ω = {o['omega']:.4g}) averages {o['band_mean_power']:.4g} "
+        f"({o['band_mean_power'] / o['mean_power']:.0%} of its nominal {o['mean_power']:.4g}; "
+        f"at worst {o['band_min_power']:.3g}, and at {int((k['pluck_fraction'] < 1).sum())} of "
+        f"{len(k)} speeds of the band a pass is missed). The robust optimum, maximising the "
+        f"band mean under the same force and displacement limits at every band point, is "
+        f"ω = {r['omega']:.4g}, w_d = {r['w_d']:.4g}, ρ = {r['rho']:.4g}: band mean "
+        f"{r['band_mean_power']:.4g} ({r['band_mean_power'] / o['band_mean_power']:.2f}× the "
+        f"knife edge's), worst {r['band_min_power']:.3g}. Its band mean is "
+        f"{_relative(r['band_mean_power'], o['mean_power'])} the knife edge's nominal power, "
+        f"for a design whose power holds across the band; both are converged (an independent "
+        f"recomputation agrees to 1e-6). Its nominal cell is "
+        f"{'fragile' if r['fragile'] else 'not fragile'} (entry margin "
+        f"{r['entry_margin']:.2g})."]
+
+
+def _fragile_findings(maps, refined) -> list[str]:
+    out = []
+    for zone, df in maps.items():
+        if "fragile" not in df:
+            continue
+        text = (f"<b>Fragile cells, {zone} zone.</b> {df['fragile'].mean():.1%} of the "
+                f"{len(df)} cells have a pass decided by less than 0.2 % of the overlap "
+                f"(|δ| at zone entry / w_d; the smallest margin "
+                f"{df['entry_margin'].min():.2g}): such a cell's pattern flips with a tiny "
+                "change of speed or phase.")
+        r = refined.get(zone)
+        if r is not None and len(r):
+            best_grid = df["mean_power"].max()
+            best = max(best_grid, r["mean_power"].max())
+            text += (f" The map's grid aliases its stripes: refining the ω intervals where "
+                     f"neighbours differ ({len(r)} extra cells) finds a best mean power "
+                     f"{best:.4g}, {best / best_grid - 1:.0%} above the grid's "
+                     f"{best_grid:.4g}.")
+        out.append(text)
+    return out
+
+
+def _device_findings(device, meta) -> list[str]:
+    if device is None or not len(device):
+        return []
+    ok = device[device["feasible"]]
+    key = "band_mean_power_mw" if "band_mean_power_mw" in device else "mean_power_mw"
+    lim = meta.get("limits", {})
+    text = (f"<b>Your own device: {html.escape(str(meta.get('harvester', '')))}.</b> "
+            f"{len(device)} cells over {device['rpm'].min():.4g}–{device['rpm'].max():.4g} "
+            f"rpm and {device['overlap_mm'].min():.3g}–{device['overlap_mm'].max():.3g} mm "
+            f"overlap, {int(device['plectra'].iloc[0])} plectra, a "
+            f"{device['load_kohm'].iloc[0]:.3g} kΩ load; limits: contact force "
+            f"{lim.get('max_contact_force_n')} N, tip {lim.get('max_tip_displacement_mm')} mm, "
+            f"strain {lim.get('max_strain')}. {len(ok)} cells meet them, "
+            f"{device['fragile'].mean():.0%} are fragile.")
+    if len(ok):
+        b = ok.loc[ok[key].idxmax()]
+        text += (f" Best: {b[key]:.3g} mW (band mean; nominal {b['mean_power_mw']:.3g} mW, "
+                 f"{b['power_density_mw_cm3']:.3g} mW/cm³, {b['energy_per_pluck_uj']:.3g} µJ "
+                 f"per pluck) at {b['rpm']:.4g} rpm, {b['overlap_mm']:.3g} mm "
+                 f"({b['pattern']}; peak strain {b['peak_strain']:.2g}, force "
+                 f"{b['max_contact_force_n']:.3g} N).")
+    return [text]
 
 
 def _map_findings(maps, points, paper_points) -> list[str]:
@@ -190,7 +275,7 @@ def _sobol_findings(sobol) -> list[str]:
 
 def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, points,
                  base: dict, figures: dict, captions: dict, paper_points=None,
-                 limits: dict | None = None) -> str:
+                 limits: dict | None = None, extra: dict | None = None) -> str:
     """The "Beyond the paper" HTML section (figures embedded as data URIs)."""
     parts = ["<h2 id='beyond-the-paper'>Beyond the paper: design maps</h2>",
              "<p>Periodic plucking from rest over the design space (plectrum.design). Mean "
@@ -198,13 +283,17 @@ def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, 
              "efficiency = harvested energy / work done by the plectrum drive ∫f u′ dt.</p><ul>"]
     parts += [f"<li>{s}</li>" for s in findings(maps, load, si, gamma_single, gamma_map,
                                                 sobol, optimum, grid, points, base,
-                                                paper_points, limits)]
+                                                paper_points, limits, extra)]
     parts.append("</ul>")
-    parts.append("<h3>Best design, differential evolution and baseline</h3>")
-    cols = ["design", "omega", "w_d", "rho", "mean_power", "gain_over_baseline",
-            "pluck_fraction", "pattern", "max_contact_force", "max_displacement", "efficiency",
-            "feasible"]
-    parts.append(_table(optimum[cols]))
+    parts.append("<h3>Best design (nominal and robust), differential evolution and "
+                 "baseline</h3>")
+    cols = ["design", "omega", "w_d", "rho", "mean_power", "band_mean_power",
+            "band_min_power", "gain_over_baseline", "pluck_fraction", "pattern",
+            "max_contact_force", "max_displacement", "entry_margin", "converged",
+            "nominal_feasible", "feasible"]
+    parts.append(_table(optimum[[c for c in cols if c in optimum]]))
+    parts.append("<p>feasible: the limits hold at every speed of the band; nominal_feasible: "
+                 "at the design's own speed with every pass plucking.</p>")
     if paper_points is not None:
         parts.append("<h3>The paper's rotation rates, exactly (30 passes from rest)</h3>")
         pp = paper_points.assign(plucked_passes=paper_points["plucked_passes"].map(_passes))
