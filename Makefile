@@ -45,6 +45,7 @@ replicate: setup
 bench: setup
 	$(BIN)/pip install --quiet -e ".[bench]"
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/bench_all.py
+	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/robust_map.py
 	$(BIN)/python benchmarks/compile.py
 
 # ruff, and snakemake's linter with its one piece of advice we decline (per-rule conda

@@ -53,6 +53,28 @@ def test_config_override_is_validated(tmp_path):
     assert "sideways" in out.stdout + out.stderr
 
 
+def test_device_file_override_is_validated_and_runs_the_device_study(tmp_path):
+    """`snakemake design --config harvester=FILE`: a bad file stops the run naming the file's
+    field; a good one (outside the checkout) becomes the design_device job's input."""
+    import yaml
+
+    data = yaml.safe_load((ROOT / "config/harvesters/pzt5h_bimorph.yaml").read_text())
+    data["piezo"]["density_kg_m3"] = -1.0
+    bad = tmp_path / "mine.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    common = ["-n", "--directory", str(tmp_path), "--snakefile", str(ROOT / "Snakefile"),
+              "--configfile", str(ROOT / "config/config.yaml")]
+    out = _snakemake("design", *common, "--config", f"harvester={bad}")
+    assert out.returncode != 0
+    assert "mine.yaml.piezo.density_kg_m3" in out.stdout + out.stderr
+    data["piezo"]["density_kg_m3"] = 7800.0
+    good = tmp_path / "good.yaml"
+    good.write_text(yaml.safe_dump(data))
+    out = _snakemake("design", *common, "--config", f"harvester={good}")
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert "rule design_device:" in out.stdout and str(good) in out.stdout
+
+
 def _dry_run_jobs(*args, env=None, cwd=ROOT):
     """(rule names, warm-up families) of the jobs a dry run would run."""
     import os
@@ -85,7 +107,7 @@ SWEEP_COLUMNS = ["speed", "w_d", "separation_time", "contact_end", "impulse",
                  "harvested_energy"]
 PASS_COLUMNS = ["pass", "zone_entry", "zone_exit", "plucked", "n_contacts", "contact_start",
                 "separation_time", "contact_end", "impulse", "max_contact_force",
-                "pass_harvested_energy", "beam_work", "plectrum_work"]
+                "pass_harvested_energy", "beam_work", "plectrum_work", "entry_delta"]
 
 
 @pytest.fixture(scope="module")

@@ -25,6 +25,22 @@ SOURCE = os.path.dirname(os.path.abspath(workflow.main_snakefile))
 CLAIMS = os.path.join(SOURCE, config["claims"])
 CAPTIONS = os.path.join(SOURCE, "workflow", "report")
 
+
+def harvester_file(name):
+    """The device file of the design study: relative to the working directory if it is
+    there, else to the checkout (config/harvesters/...)."""
+    return name if os.path.isabs(name) or os.path.exists(name) else os.path.join(SOURCE, name)
+
+
+HARVESTER = harvester_file(config["harvester"])
+try:  # a bad device file stops the run before any job, naming the file and the field
+    from plectrum.design import devices as _devices
+
+    _devices.load_device(HARVESTER)
+except ValueError as exc:
+    raise ValueError(f"config harvester={config['harvester']!r}: {exc}") from None
+
+
 FIGURES = list(config["figures"])  # the figure registry, config/figures.yaml
 WARMUP = "results/.numba_warmup"  # one marker per kernel family: results/.numba_warmup/<family>
 LOGS = "results/logs"

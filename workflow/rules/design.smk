@@ -22,20 +22,6 @@ DESIGN_TABLES = {
     "device": f"{DESIGN_DIR}/device_map.parquet",
 }
 
-
-def _harvester_file(name):
-    """The device file of the design study: relative to the working directory if it is
-    there, else to the checkout (config/harvesters/...)."""
-    return name if os.path.isabs(name) or os.path.exists(name) else os.path.join(SOURCE, name)
-
-
-HARVESTER = _harvester_file(config["harvester"])
-try:  # a bad device file stops the run before any job, naming the file and the field
-    from plectrum.design import devices as _devices
-
-    _devices.load_device(HARVESTER)
-except ValueError as exc:
-    raise ValueError(f"config harvester={config['harvester']!r}: {exc}") from None
 DESIGN_SECTION = "results/report/design_section.html"
 
 
@@ -180,9 +166,10 @@ rule design_optimum:
 
 
 rule design_refine:
-    """A map's stripes resolved: a finer omega grid wherever neighbouring cells differ."""
+    """A map's stripes resolved: a finer omega grid wherever neighbouring cells differ (in
+    the summary group: it reads a gathered map, as the figures do)."""
     resources: **RESOURCES["design_studies"]
-    group: "simulations"
+    group: "summary"
     input:
         grid=f"{DESIGN_DIR}/map_{{zone}}.parquet",
         warm=warm(*map_families(DESIGN["method"], GAMMA0)),
