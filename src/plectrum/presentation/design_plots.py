@@ -114,8 +114,8 @@ def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
         axes[0][0].set_ylabel(r"overlap $w_d$")
         below = int((vals < norm.vmin).sum())
         fig.colorbar(mesh, ax=axes[0].tolist(), extend="min",
-                     label=f"mean load power (ND); {below} of {len(vals)} cells below "
-                           f"{norm.vmin:.2g} drawn at the floor")
+                     label=f"mean load power (ND)\n{below / len(vals):.0%} of the cells are "
+                           f"below {norm.vmin:.2g}, drawn at the floor")
     return fig
 
 
@@ -152,10 +152,10 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
             m = ax.pcolormesh(xs, ys, z, cmap="magma", shading="nearest", rasterized=True)
             o = optimal_rho(load, q)
             ax.plot(o["rho_opt"], o["theta_e"], "c.-", ms=4, label="optimal ρ per θ_e")
-            ax.plot(base["rho"], base["theta_e"], "w*", ms=10, label="baseline")
+            ax.plot(base["rho"], base["theta_e"], "w*", ms=10, mec="k", mew=0.6, label="baseline")
             ax.set(xscale="log", yscale="log", xlabel=r"$\rho = 1/(R_{load} C_p \omega_n)$",
                    ylabel=r"$\theta_e$", title=label)
-            ax.legend(fontsize=7, loc="lower left", facecolor="white", framealpha=0.9)
+            ax.legend(fontsize=7, loc="lower left", frameon=True, facecolor="white", framealpha=0.9)
             ax.grid(False)
             fig.colorbar(m, ax=ax)
         ax = axes[2]
@@ -167,7 +167,7 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
         ax.set(xscale="log", xlabel="load [kΩ]", ylabel="rotation speed [rpm]",
                title=f"Table 1 harvester, R = {si['radius_mm'].iloc[0]:g} mm, "
                      f"w_d = {si['overlap_mm'].iloc[0]:g} mm: mean power [µW]")
-        ax.legend(fontsize=7, loc="lower left", facecolor="white", framealpha=0.9)
+        ax.legend(fontsize=7, loc="lower left", frameon=True, facecolor="white", framealpha=0.9)
         ax.grid(False)
         fig.colorbar(m, ax=ax, label="mean power [µW]")
         fig.tight_layout()
