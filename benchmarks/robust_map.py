@@ -23,6 +23,16 @@ import plectrum
 from plectrum import design
 
 
+def _cpu() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
 def _time(fn, repeats):
     out = []
     for _ in range(repeats):
@@ -56,7 +66,7 @@ def main(argv=None):
     df["ratio_to_nominal"] = df["median_s"] / nominal
     df["compile_or_load_s"] = compile_s
     df["threads"] = int(os.environ.get("NUMBA_NUM_THREADS", os.cpu_count() or 1))
-    df["machine"] = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores"
+    df["machine"] = f"{_cpu()}, {os.cpu_count()} cores"
     df["load_1min"] = os.getloadavg()[0]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
