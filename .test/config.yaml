@@ -33,7 +33,8 @@ design:
   chunks: 4          # >= 4: the SLURM test runs every chunk as its own cluster job
   zones: [rising, symmetric]
   transient: 10
-  map: {omega: {min: 0.05, max: 0.17, n: 3}, w_d: {min: 1.0, max: 3.0, n: 2}, revolutions: 6}
+  map: {omega: {min: 0.05, max: 0.17, n: 3}, w_d: {min: 1.0, max: 3.0, n: 2}, revolutions: 6,
+        check: true}
   paper_points: [[0.05, 3.0], [0.17, 3.0]]
   load: {rho: {min: 1.0, max: 10.0, n: 2, log: true}, theta_e: {min: 0.02, max: 0.05, n: 2},
          revolutions: 4, t_single: 200.0}

@@ -95,6 +95,7 @@ design:              # beyond the paper (issue 13): design maps, load, gamma, se
     omega: {min: 0.005, max: 0.3, n: 200}
     w_d: {min: 0.1, max: 8.0, n: 120}
     revolutions: 30
+    check: true      # every cell recomputed independently: the 'converged' column
   paper_points:      # (omega, w_d) marked on the maps: Figs. 7a, 7b and 8
     - [0.01, 3.0]
     - [0.05, 3.0]

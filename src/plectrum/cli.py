@@ -15,7 +15,7 @@ import sys
 import warnings
 from pathlib import Path
 
-from .options import DEFAULT_ATOL, DEFAULT_RTOL, METHODS, ZONES
+from .options import DEFAULT_ATOL, DEFAULT_RTOL, FRAGILE_MARGIN, METHODS, ZONES
 from .parameters import ParameterError, baseline
 
 __all__ = ["CliError", "DESCRIPTION", "EPILOG", "OPTION_OF", "PLOT_SUFFIXES", "SI_PLOT_COLUMNS",
@@ -314,7 +314,8 @@ def _add_design(subs):
                             "(mW), energy per pluck (uJ), power density (mW/cm^3), peak "
                             "contact force (N), tip displacement (mm), peak clamp strain, "
                             "which cells meet the file's limits, and which are fragile (a "
-                            "pass decided by a margin below 0.2 % of the overlap). With "
+                            f"pass decided by a margin below {100 * FRAGILE_MARGIN:g} % of the "
+                            "overlap). With "
                             "--speed-band every cell is also run across omega (1 + s), "
                             "|s| <= band, and the best cell is the best band mean. A grid "
                             "is MIN:MAX:N or a comma-separated list."),
@@ -780,7 +781,8 @@ def _design(args):
     if plot is not None:
         from .presentation import design_plots, plotting
 
-        plotting.save_one(design_plots.si_map(df, device.harvester.name, key), plot)
+        plotting.save_one(design_plots.si_map(df, device.harvester.name, key, FRAGILE_MARGIN),
+                          plot)
     _print(summary, args.json)
     return 0
 

@@ -29,7 +29,7 @@ DESIGN_SECTION = "results/report/design_section.html"
 DESIGN_GRID_SPECS = {
     "map": {"axes": {"omega": DESIGN["map"]["omega"], "w_d": DESIGN["map"]["w_d"]},
             "revolutions": DESIGN["map"]["revolutions"], "method": DESIGN["method"],
-            "single_t_end": None},
+            "single_t_end": None, "check": DESIGN["map"].get("check", False)},
     "load": {"axes": {"rho": DESIGN["load"]["rho"], "theta_e": DESIGN["load"]["theta_e"]},
              "revolutions": DESIGN["load"]["revolutions"], "method": DESIGN["method"],
              "single_t_end": DESIGN["load"]["t_single"]},

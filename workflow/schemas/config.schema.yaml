@@ -233,6 +233,7 @@ properties:
           omega: {$ref: "#/properties/design/$defs/design_axis"}
           w_d: {$ref: "#/properties/design/$defs/design_axis"}
           revolutions: {$ref: "#/properties/design/$defs/design_revolutions"}
+          check: {type: boolean}
         required: [omega, w_d, revolutions]
       paper_points:
         type: array

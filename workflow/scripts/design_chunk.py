@@ -19,7 +19,8 @@ df = design.grid_map(base, axes, grid["revolutions"], sm.wildcards.zone, chunk=c
                      n_chunks=int(sm.params.n_chunks), method=grid["method"],
                      dt_sample=sm.params.dt_sample, transient=sm.params.transient,
                      single_t_end=grid["single_t_end"], progress=progress,
-                     fragile_margin=sm.params.fragile_margin, **sm.params.solver)
+                     fragile_margin=sm.params.fragile_margin, check=grid.get("check", False),
+                     **sm.params.solver)
 write_table(df, sm.output[0], params=base, method=grid["method"],
             extra={"study": sm.wildcards.study, "zone": sm.wildcards.zone, "grid": grid,
                    "chunk": chunk, "n_chunks": int(sm.params.n_chunks)})

@@ -44,6 +44,7 @@ figures = {
 }
 device, device_meta = read_table(sm.input.device)
 band = "band_mean_power_mw" if "band_mean_power_mw" in device else "mean_power_mw"
-figures["design_device"] = design_plots.si_map(device, device_meta["harvester"], band)
+figures["design_device"] = design_plots.si_map(device, device_meta["harvester"], band,
+                                              cfg["fragile_margin"])
 for name, fig in figures.items():
     save(fig, out / name)

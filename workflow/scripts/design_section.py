@@ -25,6 +25,7 @@ page = design_report.section_html(
     limits=sm.params.design["optimum"]["limits"], extra={
         "robust": read_table(sm.input.robust)[0],
         "refined": {meta["zone"]: df for df, meta in map(read_table, sm.input.refined)},
-        "device": (dev := read_table(sm.input.device))[0], "device_meta": dev[1]})
+        "device": (dev := read_table(sm.input.device))[0], "device_meta": dev[1],
+        "fragile_margin": sm.params.design["fragile_margin"]})
 Path(sm.output[0]).parent.mkdir(parents=True, exist_ok=True)
 Path(sm.output[0]).write_text(page)

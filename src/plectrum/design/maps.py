@@ -37,6 +37,7 @@ from ..batch import periodic_cells
 from ..kernels.closedform import closed_form_accurate
 from ..kernels.columns import EV_X, S_X
 from ..kernels.model import I_WORK
+from ..options import FRAGILE_MARGIN
 from ..parameters import ParameterError, Parameters
 from ..simulate import periodic_pluck, single_pluck
 
@@ -61,7 +62,6 @@ MAP_COLUMNS = ("omega", "w_d", "zone", "revolutions", "plucked_passes", "n_pluck
 BAND_COLUMNS = ("band_mean_power", "band_min_power", "band_max_contact_force",
                 "band_max_displacement", "band_min_pluck_fraction")
 TRANSIENT = 10
-FRAGILE_MARGIN = 2e-3  # entry_margin below this: fragile (|delta| < 0.6 % of w_d = 3 ...)
 CONVERGED_RTOL = 1e-6  # converged: mean_power of the recomputation within this, relative
 DEFAULT_BAND_POINTS = 9
 PROGRESS_CHUNK = 4096  # cells per batch call when a progress bar is shown

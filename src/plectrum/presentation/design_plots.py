@@ -11,6 +11,7 @@ import pandas as pd
 from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm
 from matplotlib.patches import Patch
 
+from ..options import FRAGILE_MARGIN
 from .plotting import STYLE, plt
 
 __all__ = ["PATTERN_CLASSES", "PATTERN_COLORS", "gamma_study", "load_coupling", "optimum",
@@ -253,7 +254,8 @@ def optimum(table: pd.DataFrame, grid: pd.DataFrame):
     return fig
 
 
-def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw"):
+def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw",
+           fragile_margin: float = FRAGILE_MARGIN):
     """A device's design map in SI (plectrum.devices.si_design_map): ``key`` (mean power or
     band mean power, mW; log colour, cells with no power in grey) over rpm x overlap [mm],
     hatched where a limit fails, the fragile cells dotted and the best feasible cell starred."""
@@ -277,7 +279,7 @@ def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw"):
         if len(frag):
             handles.append(ax.plot(frag["rpm"], frag["overlap_mm"], ".", color="white", ms=3,
                                    mec="black", mew=0.3,
-                                   label="fragile (entry margin < 0.2 %)")[0])
+                                   label=f"fragile (entry margin < {fragile_margin:.2g})")[0])
         ok = df[df["feasible"]]
         if len(ok):
             best = ok.loc[ok[key].idxmax()]

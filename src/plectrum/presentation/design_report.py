@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..design.maps import optimal_rho, optimum_per_overlap
+from ..design.maps import FRAGILE_MARGIN, optimal_rho, optimum_per_overlap
 
 __all__ = ["findings", "section_html"]
 
@@ -61,12 +61,14 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
              paper_points: pd.DataFrame | None = None, limits: dict | None = None,
              extra: dict | None = None) -> list[str]:
     """The section's statements, one sentence each, numbers from the tables. ``extra``: the
-    robust profile (``robust``), the maps' refinements (``refined``: zone -> rows) and the
-    device map (``device``, ``device_meta``), each optional."""
+    robust profile (``robust``), the maps' refinements (``refined``: zone -> rows), the
+    device map (``device``, ``device_meta``) and the maps' ``fragile_margin``, each
+    optional."""
     extra = extra or {}
     return [*_optimum_findings(optimum, grid, limits),
             *_robust_findings(optimum, extra.get("robust")),
-            *_fragile_findings(maps, extra.get("refined") or {}),
+            *_fragile_findings(maps, extra.get("refined") or {},
+                               extra.get("fragile_margin", FRAGILE_MARGIN)),
             *_device_findings(extra.get("device"), extra.get("device_meta") or {}),
             *_map_findings(maps, points, paper_points),
             *_load_findings(load, base), *_si_findings(si),
@@ -138,16 +140,20 @@ def _robust_findings(optimum, profile) -> list[str]:
         f"{r['entry_margin']:.2g})."]
 
 
-def _fragile_findings(maps, refined) -> list[str]:
+def _fragile_findings(maps, refined, margin: float) -> list[str]:
     out = []
     for zone, df in maps.items():
         if "fragile" not in df:
             continue
         text = (f"<b>Fragile cells, {zone} zone.</b> {df['fragile'].mean():.1%} of the "
-                f"{len(df)} cells have a pass decided by less than 0.2 % of the overlap "
+                f"{len(df)} cells have a pass decided by less than {margin:.2g} of the overlap "
                 f"(|δ| at zone entry / w_d; the smallest margin "
                 f"{df['entry_margin'].min():.2g}): such a cell's pattern flips with a tiny "
                 "change of speed or phase.")
+        if "converged" in df:
+            text += (f" {int((~df['converged'].astype(bool)).sum())} cells are unconverged (an "
+                     "independent recomputation changes their plucked passes or their mean "
+                     "power by more than 1e-6).")
         r = refined.get(zone)
         if r is not None and len(r):
             best_grid = df["mean_power"].max()
