@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
+import sys
 import time
 from pathlib import Path
 
@@ -22,15 +22,8 @@ import pandas as pd
 import plectrum
 from plectrum import design
 
-
-def _cpu() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from compile import _cpu_name  # noqa: E402  (the machine's name, as B-compile reports it)
 
 
 def _time(fn, repeats):
@@ -66,7 +59,7 @@ def main(argv=None):
     df["ratio_to_nominal"] = df["median_s"] / nominal
     df["compile_or_load_s"] = compile_s
     df["threads"] = int(os.environ.get("NUMBA_NUM_THREADS", os.cpu_count() or 1))
-    df["machine"] = f"{_cpu()}, {os.cpu_count()} cores"
+    df["machine"] = f"{_cpu_name()}, {os.cpu_count()} cores"
     df["load_1min"] = os.getloadavg()[0]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

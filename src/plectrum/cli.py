@@ -341,7 +341,8 @@ def _add_design(subs):
     d.add_argument("--zone", default="rising", choices=ZONES,
                    help=_d("contact zone", "rising"))
     d.add_argument("--check", action="store_true", help="recompute every cell independently "
-                   "and report 'converged' (about 3x the time)")
+                   "and report 'converged' (a taylor run per cell: several times the map's "
+                   "own time)")
     d.add_argument("--no-progress", action="store_true", help="no progress bar")
     g = d.add_argument_group("output")
     g.add_argument("--json", action="store_true", help="print the summary as one JSON object")
