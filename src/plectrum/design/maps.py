@@ -46,11 +46,10 @@ __all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
            "PASS_KEYS", "PROGRESS_CHUNK", "TRANSIENT", "axis_values", "band_offsets",
            "band_summary", "cells_table", "check_convergence", "chunk_slice", "classify_pattern",
            "entry_margin", "evaluate_cells", "gamma_map", "gamma_single", "gather", "grid_cells",
-           "grid_map",
-           "load_coupling_map", "max_abs_displacement", "optimal_rho", "optimum_per_overlap",
-           "ordinal", "pattern_period", "pluck_map", "point_table", "refine_intervals",
-           "refine_map", "si_load_speed_map",
-           "simulate_cells", "single_energy", "write_gathered"]
+           "grid_map", "load_coupling_map", "max_abs_displacement", "optimal_rho",
+           "optimum_per_overlap", "ordinal", "pattern_period", "pluck_map", "point_table",
+           "refine_intervals", "refine_map", "si_load_speed_map", "simulate_cells",
+           "single_energy", "write_gathered"]
 
 PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force", "entry_delta")
 CELL_KEYS = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end")
@@ -181,13 +180,13 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     is within 3e-4 relative of the true max |x| (1.6e-4 measured over gamma 0.01-0.1, omega
     0.05-0.3, w_d 0.75-7.5: the largest |x| is often reached in contact, where the stiff
     contact spring, frequency sqrt(1 + kappa) ~ 18, bends x faster than a parabola through
-    samples 0.1 apart follows), within 1e-5 at dt_sample = 0.02; tests/test_design.py
-    checks both at gamma > 0. Sampling costs ~10 % of a cell's time at dt_sample = 0.1.
+    samples 0.1 apart follows), within 1e-5 at dt_sample = 0.02;
+    tests/test_robust_design.py checks both at gamma > 0. Sampling costs ~10 % of a cell's
+    time at dt_sample = 0.1.
     ``progress`` (True or a file) shows a tqdm bar (over chunks of PROGRESS_CHUNK cells;
     each cell is computed alone, so chunking does not change a bit). ``displacement=False``
     (a study that does not read ``max_displacement``, e.g. the Sobol model) runs the taylor
-    cells in the batch
-    kernel too, with ``max_displacement`` NaN there.
+    cells in the batch kernel too, with ``max_displacement`` NaN there.
     """
     arrays, n = _cell_arrays(cells)
     revolutions = int(revolutions)
