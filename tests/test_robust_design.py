@@ -322,3 +322,19 @@ def test_sampled_max_displacement_at_gamma_above_zero():
     fine = design.simulate_cells(b, cells, 30, method="taylor", dt_sample=0.02)
     np.testing.assert_allclose(used["max_displacement"], ref["max_displacement"], rtol=3e-4)
     np.testing.assert_allclose(fine["max_displacement"], ref["max_displacement"], rtol=1e-5)
+
+
+@pytest.mark.parametrize("passes_", [1, 4, 12, 30])
+def test_vectorised_patterns_equal_the_per_row_rules(passes_):
+    rng = np.random.default_rng(passes_)
+    P = rng.random((400, passes_)) < 0.5
+    P[:100] = np.resize([True, False, False], (100, passes_))
+    P[100:150] = True
+    P[150:200] = False
+    P[200:300] = np.resize([True, True, False, True, False], (100, passes_))
+    names, periods = design.classify_patterns(P, 10)
+    assert names == [design.classify_pattern(r, 10) for r in P]
+    tail = [design.pattern_period(r[design.maps.transient_passes(passes_, 10):]) for r in P]
+    assert periods.tolist() == tail
+    assert design.plucked_pass_strings(P) == [",".join(str(j + 1) for j in np.flatnonzero(r))
+                                              for r in P]

@@ -45,11 +45,11 @@ __all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
            "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "FIELDS", "FRAGILE_MARGIN", "MAP_COLUMNS",
            "PASS_KEYS", "PROGRESS_CHUNK", "TRANSIENT", "axis_values", "band_offsets",
            "band_summary", "cells_table", "check_convergence", "chunk_slice", "classify_pattern",
-           "entry_margin", "evaluate_cells", "gamma_map", "gamma_single", "gather", "grid_cells",
-           "grid_map", "load_coupling_map", "max_abs_displacement", "optimal_rho",
-           "optimum_per_overlap", "ordinal", "pattern_period", "pluck_map", "point_table",
-           "refine_intervals", "refine_map", "si_load_speed_map", "simulate_cells",
-           "single_energy", "write_gathered"]
+           "classify_patterns", "entry_margin", "evaluate_cells", "gamma_map", "gamma_single",
+           "gather", "grid_cells", "grid_map", "load_coupling_map", "max_abs_displacement",
+           "optimal_rho", "optimum_per_overlap", "ordinal", "pattern_period", "pluck_map",
+           "plucked_pass_strings", "point_table", "refine_intervals", "refine_map",
+           "si_load_speed_map", "simulate_cells", "single_energy", "write_gathered"]
 
 PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force", "entry_delta")
 CELL_KEYS = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end")
@@ -286,6 +286,49 @@ def classify_pattern(plucked, transient: int = TRANSIENT) -> str:
     return f"{m} in {k}"
 
 
+def classify_patterns(plucked, transient: int = TRANSIENT) -> tuple[list[str], np.ndarray]:
+    """:func:`classify_pattern` and the tail's :func:`pattern_period` of every row of a boolean
+    (cells x passes) array at once, vectorised over the rows (the same strings and periods)."""
+    P = np.asarray(plucked, dtype=bool)
+    n, m = P.shape
+    T = P[:, transient_passes(m, transient):]
+    period = np.where(T.any(axis=1), -1, 0)
+    open_ = period < 0
+    for k in range(1, T.shape[1] // 2 + 1):
+        if not open_.any():
+            break
+        ok = open_ & (T[:, k:] == T[:, :-k]).all(axis=1)
+        period[ok] = k
+        open_ &= ~ok
+    # plucks in one period: the running count at column k (k <= 0: not needed, 0)
+    counts = np.concatenate([np.zeros((n, 1), int), np.cumsum(T, axis=1)], axis=1)
+    ones = np.take_along_axis(counts, np.maximum(period, 0)[:, None], axis=1)[:, 0]
+    names: dict[tuple[int, int], str] = {}
+
+    def name(k: int, j: int) -> str:
+        if k == 0:
+            return "none"
+        if k < 0:
+            return "irregular"
+        if j == k:
+            return "every"
+        return f"every {ordinal(k)}" if j == 1 else f"{j} in {k}"
+
+    out = [names.setdefault((int(k), int(j)), name(int(k), int(j)))
+           for k, j in zip(period, ones, strict=True)]
+    return out, period
+
+
+def plucked_pass_strings(plucked) -> list[str]:
+    """The comma-separated plucked passes (from 1) of every row of a boolean array."""
+    P = np.asarray(plucked, dtype=bool)
+    if P.shape[0] == 0:
+        return []
+    rows, inverse = np.unique(P, axis=0, return_inverse=True)
+    text = [",".join(str(j + 1) for j in np.flatnonzero(r)) for r in rows]
+    return [text[i] for i in np.ravel(inverse)]
+
+
 def transient_passes(n: int, transient: int) -> int:
     """Passes a pattern skips as transient in a run of n: ``transient``, at most a third."""
     return min(int(transient), n // 3)
@@ -342,12 +385,12 @@ def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIE
     df = pd.DataFrame({k: np.asarray(v, dtype=np.float64) for k, v in columns.items()})
     df["zone"] = zone
     df["revolutions"] = revs
-    df["plucked_passes"] = [",".join(str(j + 1) for j in np.flatnonzero(row))
-                            for row in plucked]
+    df["plucked_passes"] = plucked_pass_strings(plucked)
     df["n_plucked"] = n_plucked.astype(int)
     df["pluck_fraction"] = n_plucked / revs
-    df["pattern"] = [classify_pattern(row, transient) for row in plucked]
-    df["pattern_period"] = [_tail_period(row, transient) for row in plucked]
+    patterns, periods = classify_patterns(plucked, transient)
+    df["pattern"] = patterns
+    df["pattern_period"] = periods.astype(int)
     df["energy_per_pass"] = harvested / revs
     df["energy_per_pluck"] = per_pluck
     df["mean_power"] = harvested / sim["t_end"]
