@@ -75,7 +75,7 @@ VOCABULARY = {
     "release_velocity": ("x' at the last separation (single pluck JSON)", "x/tau"),
     # batch and design maps
     "max_displacement": ("max |x| over the run", "x"),
-    "t_end": ("end time of the run (periodic: last zone exit + half a period)", "tau"),
+    "t_end": ("end time of the run (periodic: last zone exit + half a pass period)", "tau"),
     "ok": ("the batch kernel's run succeeded (else its per-pass rows are NaN)", "bool"),
     "method": ("the method that computed the row: rk, taylor, exact, mdtm", "name"),
     "zone": ("contact zone: rising or symmetric", "name"),
