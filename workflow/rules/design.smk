@@ -51,9 +51,11 @@ rule design_chunk:
     """One chunk of a grid map: periodic plucking from rest, one row per cell."""
     resources: **RESOURCES["design_chunk"]
     input:
+        # check: every cell again by taylor in the batch kernel (design.check_convergence)
         lambda w: warm(*map_families(DESIGN_GRID_SPECS[w.study]["method"],
                                         grid_gammas(DESIGN_GRID_SPECS[w.study]),
-                                        DESIGN_GRID_SPECS[w.study]["single_t_end"] is not None)),
+                                        DESIGN_GRID_SPECS[w.study]["single_t_end"] is not None),
+                       *(["batch_taylor"] if DESIGN_GRID_SPECS[w.study].get("check") else [])),
     output:
         f"{DESIGN_DIR}/chunks/{{study}}_{{zone}}/{{chunk}}.parquet",
     log:
@@ -146,8 +148,8 @@ rule design_optimum:
     """Best design under the limits (differential evolution + polish) and its grid check."""
     resources: **RESOURCES["design_optimum"]
     group: "simulations"
-    input:
-        warm(*map_families(DESIGN["method"], GAMMA0), "exact"),
+    input:  # the polish's convergence check runs taylor in the batch kernel
+        warm(*map_families(DESIGN["method"], GAMMA0), "exact", "batch_taylor"),
     output:
         optimum=DESIGN_TABLES["optimum"],
         grid=DESIGN_TABLES["optimum_grid"],
