@@ -765,9 +765,10 @@ def _design(args):
     feasible = df[df["feasible"]]
     summary = {"harvester": device.harvester.name, "cells": len(df),
                "feasible": int(df["feasible"].sum()), "fragile": int(df["fragile"].sum())}
-    if args.check:
-        summary["unconverged"] = int((~df["converged"]).sum())
-        feasible = feasible[feasible["converged"]]
+    if args.check:  # with a band: every band point converged
+        conv = df["band_converged" if args.speed_band else "converged"].astype(bool)
+        summary["unconverged"] = int((~conv).sum())
+        feasible = feasible[conv[feasible.index]]
     if len(feasible):
         best = feasible.loc[feasible[key].idxmax()]
         summary.update({"best_rpm": float(best["rpm"]), "best_overlap_mm":
