@@ -278,9 +278,10 @@ def test_design_command_end_to_end(tmp_path, capsys):
     assert main(["design", "--harvester", "pzt5h", "--rpm", "100:600:4", "--overlap-mm",
                  "0.05:0.3:3", "--speed-band", "0.05", "--band-points", "3",
                  "--revolutions", "8", "--out", str(out), "--plot", str(plot), "--json",
-                 "--no-progress"]) == 0
+                 "--no-progress", "--check"]) == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary["cells"] == 12 and out.exists() and plot.stat().st_size > 10_000
+    assert summary["unconverged"] == 0
     from plectrum.tables import read_table
 
     table, _ = read_table(out)
