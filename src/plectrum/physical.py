@@ -309,6 +309,7 @@ def stepped_beam(h: Harvester) -> SteppedBeam:
     return SteppedBeam(ei1, m1, h.piezo.length, ei2, m2, h.substrate.length - h.piezo.length)
 
 
+@lru_cache(maxsize=64)  # a determinant root search (~0.4 s); Harvester is frozen, hashable
 def natural_frequency(h: Harvester) -> float:
     """First bending natural frequency omega_n [rad/s] from the characteristic determinant."""
     return stepped_beam(h).natural_frequency()
@@ -376,6 +377,7 @@ class ModalModel:
         return asdict(self)
 
 
+@lru_cache(maxsize=64)  # ~0.8 s per harvester; every SI conversion asks for it again
 def modal_model(h: Harvester, n_quad: int = 4001) -> ModalModel:
     omega = natural_frequency(h)
     phi = mode_shape(h, omega)
