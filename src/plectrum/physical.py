@@ -30,15 +30,17 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import brentq
 
-from .parameters import ParameterError, Parameters
+from .parameters import ParameterError, Parameters, baseline
 
-__all__ = ["BUILTIN", "DEFAULT_LENGTH_SCALE", "EPS0", "HARVESTER_DIR", "HARVESTER_KEYS",
-           "Harvester", "HarvesterFileError", "LAYER_FIELDS", "Layer", "ModalModel", "ModeShape",
-           "PIEZO_COUPLING", "PIEZO_PERMITTIVITY", "Scales", "SteppedBeam", "TABLES", "TABLE_1",
-           "TABLE_A1", "UNIFORM_ROOT", "check_keys", "clamp_strain_per_tip", "dimensionless",
-           "harvester", "hermite_fe_frequency", "load_for_rho", "load_harvester", "modal_model",
-           "mode_shape", "natural_frequency", "parameter_report", "periodic_summary_si",
-           "positive_field", "read_yaml", "si_model", "single_summary_si", "stepped_beam"]
+__all__ = ["BUILTIN", "DEFAULT_LENGTH_SCALE", "Device", "EPS0", "HARVESTER_DIR",
+           "HARVESTER_KEYS", "Harvester", "HarvesterFileError", "LAYER_FIELDS", "LIMIT_KEYS",
+           "Layer", "Limits", "ModalModel", "ModeShape", "PIEZO_COUPLING", "PIEZO_PERMITTIVITY",
+           "ROTOR_KEYS", "Rotor", "Scales", "SteppedBeam", "TABLES", "TABLE_1", "TABLE_A1",
+           "UNIFORM_ROOT", "check_keys", "clamp_strain_per_tip", "dimensionless", "harvester",
+           "hermite_fe_frequency", "load_device", "load_for_rho", "load_harvester",
+           "modal_model", "mode_shape", "natural_frequency", "parameter_report",
+           "periodic_summary_si", "positive_field", "read_yaml", "si_model", "single_summary_si",
+           "stepped_beam"]
 
 UNIFORM_ROOT = 1.8751040687119611  # beta L of a uniform clamped-free beam, first mode
 
@@ -178,10 +180,12 @@ def read_yaml(source) -> tuple[dict, str]:
     return data, path.name
 
 
-def load_harvester(source) -> Harvester:
+def load_harvester(source, label: str | None = None) -> Harvester:
     """The Harvester of a harvester file (a path, a built-in name: 1, A1, pzt5h, or the parsed
-    mapping), validated field by field: an error names the file and the field."""
-    data, label = read_yaml(source)
+    mapping, named ``label`` in errors), validated field by field: an error names the file and
+    the field."""
+    data, name = read_yaml(source)
+    label = label or name
     check_keys(label, data, HARVESTER_KEYS, ("name", "layers", "substrate", "piezo",
                                              "damping_ratio"))
     if data["layers"] != 2 or isinstance(data["layers"], bool):
@@ -205,6 +209,89 @@ def load_harvester(source) -> Harvester:
         raise HarvesterFileError(f"{label}.damping_ratio", zeta, "must be a number in [0, 1)")
     return Harvester(str(data["name"]), substrate, piezo, e31, eps, str(data.get("source", "")),
                      float(zeta))
+
+
+# --- device files: the harvester with its rotor, load and limits ---------------------
+
+ROTOR_KEYS = ("radius_mm", "kappa", "contact_stiffness_n_m", "plectra", "rpm")
+LIMIT_KEYS = ("max_contact_force_n", "max_tip_displacement_mm", "max_strain")
+@dataclass(frozen=True)
+class Rotor:
+    radius_mm: float
+    kappa: float | None = None  # contact stiffness / modal stiffness
+    contact_stiffness_n_m: float | None = None
+    plectra: int = 1
+    rpm: tuple[float, float] = (100.0, 4500.0)
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_contact_force_n: float | None = None
+    max_tip_displacement_mm: float | None = None
+    max_strain: float | None = None
+
+
+@dataclass(frozen=True)
+class Device:
+    """A harvester with its rotor, load and limits (SI)."""
+
+    harvester: Harvester
+    rotor: Rotor
+    load_kohm: float | None
+    limits: Limits
+    label: str = ""
+
+    @property
+    def volume_cm3(self) -> float:
+        """The beam's volume: substrate plus both piezoelectric layers [cm^3]."""
+        s, p = self.harvester.substrate, self.harvester.piezo
+        return (s.length * s.width * s.thickness + 2 * p.length * p.width * p.thickness) * 1e6
+
+    def kappa(self) -> float:
+        if self.rotor.kappa is not None:
+            return self.rotor.kappa
+        return self.rotor.contact_stiffness_n_m / modal_model(
+            self.harvester).modal_stiffness_n_per_m
+
+
+def _rotor(label: str, data) -> Rotor:
+    where = f"{label}.rotor"
+    check_keys(where, data, ROTOR_KEYS, ("radius_mm", "rpm"))
+    given = [k for k in ("kappa", "contact_stiffness_n_m") if data.get(k) is not None]
+    if len(given) != 1:
+        raise HarvesterFileError(f"{where}.kappa|contact_stiffness_n_m", given or None,
+                                 "give exactly one of them")
+    plectra = data.get("plectra", 1)
+    if isinstance(plectra, bool) or not isinstance(plectra, int) or plectra < 1:
+        raise HarvesterFileError(f"{where}.plectra", plectra, "must be an integer >= 1")
+    rpm = data["rpm"]
+    if not (isinstance(rpm, list | tuple) and len(rpm) == 2):
+        raise HarvesterFileError(f"{where}.rpm", rpm, "must be [min, max]")
+    lo, hi = (positive_field(where, "rpm", v) for v in rpm)
+    if not lo < hi:
+        raise HarvesterFileError(f"{where}.rpm", rpm, "needs min < max")
+    return Rotor(positive_field(where, "radius_mm", data["radius_mm"]),
+                 positive_field(where, "kappa", data.get("kappa"), True),
+                 positive_field(where, "contact_stiffness_n_m",
+                                data.get("contact_stiffness_n_m"), True), plectra, (lo, hi))
+
+
+def load_device(source) -> Device:
+    """The Device of a device file (path, built-in name or mapping): a harvester file with the
+    optional ``rotor`` (radius_mm, kappa or contact_stiffness_n_m, plectra, rpm: [min, max]),
+    ``load_kohm`` and ``limits`` (max_contact_force_n, max_tip_displacement_mm, max_strain;
+    null: none), each field validated and named in errors.
+    A missing ``rotor`` is the paper's (R = 30 mm, kappa = 316.23, one plectrum)."""
+    data, label = read_yaml(source)
+    h = load_harvester(data, label)  # the harvester part, with the same field-named errors
+    rotor = _rotor(label, data["rotor"]) if data.get("rotor") is not None else Rotor(
+        30.0, kappa=baseline().kappa)
+    limits = data.get("limits") or {}
+    check_keys(f"{label}.limits", limits, LIMIT_KEYS)
+    lim = Limits(*(positive_field(f"{label}.limits", k, limits.get(k), True)
+                   for k in LIMIT_KEYS))
+    load = positive_field(label, "load_kohm", data.get("load_kohm"), True)
+    return Device(h, rotor, load, lim, label)
 
 
 TABLE_1 = load_harvester("1")

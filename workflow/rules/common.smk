@@ -34,9 +34,9 @@ def harvester_file(name):
 
 HARVESTER = harvester_file(config["harvester"])
 try:  # a bad device file stops the run before any job, naming the file and the field
-    from plectrum.design import devices as _devices
+    from plectrum.physical import load_device  # the schema, without the numba kernels
 
-    _devices.load_device(HARVESTER)
+    load_device(HARVESTER)
 except ValueError as exc:
     raise ValueError(f"config harvester={config['harvester']!r}: {exc}") from None
 

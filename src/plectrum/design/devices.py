@@ -1,6 +1,7 @@
 """Your own harvester: a device file (beam, rotor, load, limits in SI) and its design map.
 
-A device file is a harvester file (:func:`plectrum.physical.load_harvester`: layers, lengths,
+A device file (read by :func:`plectrum.physical.load_device`, re-exported here) is a
+harvester file (:func:`plectrum.physical.load_harvester`: layers, lengths,
 widths, thicknesses, moduli, densities, d31 or e31, eps33, damping) with three optional
 sections that complete the device (``config/harvesters/*.yaml`` are examples):
 
@@ -22,7 +23,6 @@ limits hold (at every speed of the band when a speed band is given). The beam is
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -30,103 +30,26 @@ import pandas as pd
 from ..parameters import baseline
 from ..physical import (
     DEFAULT_LENGTH_SCALE,
-    Harvester,
-    HarvesterFileError,
-    check_keys,
+    Device,
+    Limits,
+    Rotor,
     clamp_strain_per_tip,
     dimensionless,
+    load_device,
     load_for_rho,
-    load_harvester,
     modal_model,
-    positive_field,
-    read_yaml,
 )
 from .maps import DEFAULT_BAND_POINTS, evaluate_cells, grid_cells
 
-__all__ = ["Device", "Limits", "ROTOR_KEYS", "Rotor", "SI_COLUMNS", "device_model",
-           "load_device", "si_design_map"]
+# Device, Limits, Rotor and load_device live in plectrum.physical with the rest of the file
+# schema (light to import: the workflow checks a device file while it parses the Snakefile);
+# they are re-exported here, beside what runs a device
+__all__ = ["Device", "Limits", "Rotor", "SI_COLUMNS", "device_model", "load_device",
+           "si_design_map"]
 
-ROTOR_KEYS = ("radius_mm", "kappa", "contact_stiffness_n_m", "plectra", "rpm")
-LIMIT_KEYS = ("max_contact_force_n", "max_tip_displacement_mm", "max_strain")
 SI_COLUMNS = ("rpm", "overlap_mm", "load_kohm", "plectra", "mean_power_mw",
               "energy_per_pluck_uj", "power_density_mw_cm3", "max_contact_force_n",
               "max_tip_displacement_mm", "peak_strain", "feasible")
-
-
-@dataclass(frozen=True)
-class Rotor:
-    radius_mm: float
-    kappa: float | None = None  # contact stiffness / modal stiffness
-    contact_stiffness_n_m: float | None = None
-    plectra: int = 1
-    rpm: tuple[float, float] = (100.0, 4500.0)
-
-
-@dataclass(frozen=True)
-class Limits:
-    max_contact_force_n: float | None = None
-    max_tip_displacement_mm: float | None = None
-    max_strain: float | None = None
-
-
-@dataclass(frozen=True)
-class Device:
-    """A harvester with its rotor, load and limits (SI)."""
-
-    harvester: Harvester
-    rotor: Rotor
-    load_kohm: float | None
-    limits: Limits
-    label: str = ""
-
-    @property
-    def volume_cm3(self) -> float:
-        """The beam's volume: substrate plus both piezoelectric layers [cm^3]."""
-        s, p = self.harvester.substrate, self.harvester.piezo
-        return (s.length * s.width * s.thickness + 2 * p.length * p.width * p.thickness) * 1e6
-
-    def kappa(self) -> float:
-        if self.rotor.kappa is not None:
-            return self.rotor.kappa
-        return self.rotor.contact_stiffness_n_m / modal_model(
-            self.harvester).modal_stiffness_n_per_m
-
-
-def _rotor(label: str, data) -> Rotor:
-    where = f"{label}.rotor"
-    check_keys(where, data, ROTOR_KEYS, ("radius_mm", "rpm"))
-    given = [k for k in ("kappa", "contact_stiffness_n_m") if data.get(k) is not None]
-    if len(given) != 1:
-        raise HarvesterFileError(f"{where}.kappa|contact_stiffness_n_m", given or None,
-                                 "give exactly one of them")
-    plectra = data.get("plectra", 1)
-    if isinstance(plectra, bool) or not isinstance(plectra, int) or plectra < 1:
-        raise HarvesterFileError(f"{where}.plectra", plectra, "must be an integer >= 1")
-    rpm = data["rpm"]
-    if not (isinstance(rpm, list | tuple) and len(rpm) == 2):
-        raise HarvesterFileError(f"{where}.rpm", rpm, "must be [min, max]")
-    lo, hi = (positive_field(where, "rpm", v) for v in rpm)
-    if not lo < hi:
-        raise HarvesterFileError(f"{where}.rpm", rpm, "needs min < max")
-    return Rotor(positive_field(where, "radius_mm", data["radius_mm"]),
-                 positive_field(where, "kappa", data.get("kappa"), True),
-                 positive_field(where, "contact_stiffness_n_m",
-                                data.get("contact_stiffness_n_m"), True), plectra, (lo, hi))
-
-
-def load_device(source) -> Device:
-    """The Device of a device file (path, built-in name or mapping; see the module docstring).
-    A missing ``rotor`` is the paper's (R = 30 mm, kappa = 316.23, one plectrum)."""
-    data, label = read_yaml(source)
-    h = load_harvester(source)  # the harvester part, with the same field-named errors
-    rotor = _rotor(label, data["rotor"]) if data.get("rotor") is not None else Rotor(
-        30.0, kappa=baseline().kappa)
-    limits = data.get("limits") or {}
-    check_keys(f"{label}.limits", limits, LIMIT_KEYS)
-    lim = Limits(*(positive_field(f"{label}.limits", k, limits.get(k), True)
-                   for k in LIMIT_KEYS))
-    load = positive_field(label, "load_kohm", data.get("load_kohm"), True)
-    return Device(h, rotor, load, lim, label)
 
 
 def device_model(device: Device, rpm: float, overlap_mm: float, load_kohm=None, plectra=None,
