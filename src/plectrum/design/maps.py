@@ -37,7 +37,7 @@ from ..batch import periodic_cells
 from ..kernels.closedform import closed_form_accurate
 from ..kernels.columns import EV_X, S_X
 from ..kernels.model import I_WORK
-from ..options import FRAGILE_MARGIN
+from ..options import DEFAULT_ATOL, DEFAULT_RTOL, FRAGILE_MARGIN
 from ..parameters import ParameterError, Parameters
 from ..simulate import periodic_pluck, single_pluck
 
@@ -47,8 +47,8 @@ __all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
            "band_summary", "cells_table", "check_convergence", "chunk_slice", "classify_pattern",
            "classify_patterns", "entry_margin", "evaluate_cells", "gamma_map", "gamma_single",
            "gather", "grid_cells", "grid_map", "load_coupling_map", "max_abs_displacement",
-           "optimal_rho", "optimum_per_overlap", "ordinal", "pattern_period", "pluck_map",
-           "plucked_pass_strings", "point_table", "refine_intervals", "refine_map",
+           "optimal_rho", "optimum_per_overlap", "ordinal", "pattern_name", "pattern_period",
+           "pluck_map", "plucked_pass_strings", "point_table", "refine_intervals", "refine_map",
            "si_load_speed_map", "simulate_cells", "single_energy", "write_gathered"]
 
 PASS_KEYS = ("plucked", "impulse", "pass_harvested_energy", "max_contact_force", "entry_delta")
@@ -274,16 +274,19 @@ def classify_pattern(plucked, transient: int = TRANSIENT) -> str:
     seq = np.asarray(plucked, dtype=bool)
     seq = seq[transient_passes(seq.size, transient):]
     k = pattern_period(seq)
-    if k == 0:
+    return pattern_name(k, int(seq[:k].sum()) if k > 0 else 0)
+
+
+def pattern_name(period: int, plucks: int) -> str:
+    """The pattern's name from its period (0: nothing plucks, -1: irregular) and the plucks in
+    one period: every, every 2nd, ..., 'm in k', irregular, none."""
+    if period == 0:
         return "none"
-    if k < 0:
+    if period < 0:
         return "irregular"
-    m = int(seq[:k].sum())
-    if m == k:
+    if plucks == period:
         return "every"
-    if m == 1:
-        return f"every {ordinal(k)}"
-    return f"{m} in {k}"
+    return f"every {ordinal(period)}" if plucks == 1 else f"{plucks} in {period}"
 
 
 def classify_patterns(plucked, transient: int = TRANSIENT) -> tuple[list[str], np.ndarray]:
@@ -304,19 +307,9 @@ def classify_patterns(plucked, transient: int = TRANSIENT) -> tuple[list[str], n
     counts = np.concatenate([np.zeros((n, 1), int), np.cumsum(T, axis=1)], axis=1)
     ones = np.take_along_axis(counts, np.maximum(period, 0)[:, None], axis=1)[:, 0]
     names: dict[tuple[int, int], str] = {}
-
-    def name(k: int, j: int) -> str:
-        if k == 0:
-            return "none"
-        if k < 0:
-            return "irregular"
-        if j == k:
-            return "every"
-        return f"every {ordinal(k)}" if j == 1 else f"{j} in {k}"
-
-    out = [names.setdefault((int(k), int(j)), name(int(k), int(j)))
-           for k, j in zip(period, ones, strict=True)]
-    return out, period
+    for key in set(zip(period.tolist(), ones.tolist(), strict=True)):
+        names[key] = pattern_name(*key)
+    return [names[key] for key in zip(period.tolist(), ones.tolist(), strict=True)], period
 
 
 def plucked_pass_strings(plucked) -> list[str]:
@@ -332,11 +325,6 @@ def plucked_pass_strings(plucked) -> list[str]:
 def transient_passes(n: int, transient: int) -> int:
     """Passes a pattern skips as transient in a run of n: ``transient``, at most a third."""
     return min(int(transient), n // 3)
-
-
-def _tail_period(plucked, transient: int = TRANSIENT) -> int:
-    seq = np.asarray(plucked, dtype=bool)
-    return pattern_period(seq[transient_passes(seq.size, transient):])
 
 
 # --- the pluck map ---------------------------------------------------------------------------
@@ -448,7 +436,7 @@ def band_summary(df: pd.DataFrame, n_band: int) -> pd.DataFrame:
 
 
 def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: int,
-                      zone: str, rtol: float = 1e-10, atol: float = 1e-12) -> dict:
+                      zone: str, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL) -> dict:
     """Recompute every cell independently and compare: exact cells with taylor at rtol 1e-12
     (atol 1e-14), taylor cells with taylor at rtol/100 (atol/100), both in the batch kernel.
     Returns ``converged`` (the same plucked passes and mean_power within CONVERGED_RTOL
@@ -488,12 +476,12 @@ def evaluate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     """
     arrays, n = _cell_arrays(cells)
     cells = dict(arrays)
+    tol = {"rtol": kw.get("rtol", DEFAULT_RTOL), "atol": kw.get("atol", DEFAULT_ATOL)}
     if not speed_band:
         sim = simulate_cells(base, cells, revolutions, zone, **kw)
         df = cells_table(sim, cells, zone, transient, fragile_margin)
         if check:
-            df = df.assign(**check_convergence(base, cells, sim, revolutions, zone,
-                                               kw.get("rtol", 1e-10), kw.get("atol", 1e-12)))
+            df = df.assign(**check_convergence(base, cells, sim, revolutions, zone, **tol))
         return df
     s = band_offsets(speed_band, band_points)
     nb = s.size
@@ -512,15 +500,13 @@ def evaluate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
         nominal = cells_table(sim0, cells, zone, transient, fragile_margin)
     out = pd.concat([nominal, band_summary(rows, nb)], axis=1)
     if check:
-        ok = check_convergence(base, band, sim, revolutions, zone, kw.get("rtol", 1e-10),
-                               kw.get("atol", 1e-12))
+        ok = check_convergence(base, band, sim, revolutions, zone, **tol)
         conv = ok["converged"].reshape(n, nb)
         if nb % 2:
             out["converged"] = conv[:, nb // 2]
             out["check_mean_power"] = ok["check_mean_power"].reshape(n, nb)[:, nb // 2]
         else:
-            out = out.assign(**check_convergence(base, cells, sim0, revolutions, zone,
-                                                 kw.get("rtol", 1e-10), kw.get("atol", 1e-12)))
+            out = out.assign(**check_convergence(base, cells, sim0, revolutions, zone, **tol))
         out["band_converged"] = conv.all(axis=1)
     return out
 
