@@ -116,6 +116,16 @@ def _relative(a: float, b: float) -> str:
     return f"{abs(r):.0%} {'below' if r < 0 else 'above'}"
 
 
+def _band_converged(*rows) -> str:
+    """Whether every band point of the designs converged, from their band_converged column."""
+    ok = ["band_converged" in row and bool(row["band_converged"]) for row in rows]
+    if all(ok):
+        return ("Both are converged at every band point (an independent recomputation agrees "
+                "to 1e-6).")
+    return (f"{len(ok) - sum(ok)} of the {len(ok)} designs has a band point that is not "
+            "converged (or was not checked).")
+
+
 def _robust_findings(optimum, profile) -> list[str]:
     t = optimum.set_index("design")
     if "robust_optimum" not in t.index or profile is None:
@@ -133,9 +143,8 @@ def _robust_findings(optimum, profile) -> list[str]:
         f"ω = {r['omega']:.4g}, w_d = {r['w_d']:.4g}, ρ = {r['rho']:.4g}: band mean "
         f"{r['band_mean_power']:.4g} ({r['band_mean_power'] / o['band_mean_power']:.2f}× the "
         f"knife edge's), worst {r['band_min_power']:.3g}. Its band mean is "
-        f"{_relative(r['band_mean_power'], o['mean_power'])} the knife edge's nominal power, "
-        f"for a design whose power holds across the band; both are converged (an independent "
-        f"recomputation agrees to 1e-6). Its nominal cell is "
+        f"{_relative(r['band_mean_power'], o['mean_power'])} the knife edge's nominal power. "
+        f"{_band_converged(o, r)} Its nominal cell is "
         f"{'fragile' if r['fragile'] else 'not fragile'} (entry margin "
         f"{r['entry_margin']:.2g})."]
 
@@ -166,6 +175,15 @@ def _fragile_findings(maps, refined, margin: float) -> list[str]:
     return out
 
 
+def _limits_text(lim: dict) -> str:
+    """The device file's stated limits in words (a null limit is not stated)."""
+    parts = [f"{label} {lim[key]:g}{unit}" for key, label, unit in (
+        ("max_contact_force_n", "contact force", " N"),
+        ("max_tip_displacement_mm", "tip", " mm"), ("max_strain", "strain", ""))
+        if lim.get(key) is not None]
+    return ", ".join(parts) if parts else "none stated"
+
+
 def _device_findings(device, meta) -> list[str]:
     if device is None or not len(device):
         return []
@@ -176,13 +194,14 @@ def _device_findings(device, meta) -> list[str]:
             f"{len(device)} cells over {device['rpm'].min():.4g}–{device['rpm'].max():.4g} "
             f"rpm and {device['overlap_mm'].min():.3g}–{device['overlap_mm'].max():.3g} mm "
             f"overlap, {int(device['plectra'].iloc[0])} plectra, a "
-            f"{device['load_kohm'].iloc[0]:.3g} kΩ load; limits: contact force "
-            f"{lim.get('max_contact_force_n')} N, tip {lim.get('max_tip_displacement_mm')} mm, "
-            f"strain {lim.get('max_strain')}. {len(ok)} cells meet them, "
+            f"{device['load_kohm'].iloc[0]:.3g} kΩ load; limits: "
+            f"{_limits_text(lim)}. {len(ok)} cells meet them, "
             f"{device['fragile'].mean():.0%} are fragile.")
     if len(ok):
         b = ok.loc[ok[key].idxmax()]
-        text += (f" Best: {b[key]:.3g} mW (band mean; nominal {b['mean_power_mw']:.3g} mW, "
+        what = (f"band mean; nominal {b['mean_power_mw']:.3g} mW"
+                if key == "band_mean_power_mw" else "mean power")
+        text += (f" Best: {b[key]:.3g} mW ({what}, "
                  f"{b['power_density_mw_cm3']:.3g} mW/cm³, {b['energy_per_pluck_uj']:.3g} µJ "
                  f"per pluck) at {b['rpm']:.4g} rpm, {b['overlap_mm']:.3g} mm "
                  f"({b['pattern']}; peak strain {b['peak_strain']:.2g}, force "
