@@ -167,10 +167,12 @@ def _fragile_findings(maps, refined, margin: float) -> list[str]:
         if r is not None and len(r):
             best_grid = df["mean_power"].max()
             best = max(best_grid, r["mean_power"].max())
-            text += (f" The map's grid aliases its stripes: refining the ω intervals where "
-                     f"neighbours differ ({len(r)} extra cells) finds a best mean power "
-                     f"{best:.4g}, {best / best_grid - 1:.0%} above the grid's "
-                     f"{best_grid:.4g}.")
+            found = (f"finds a best mean power {best:.4g}, {best / best_grid - 1:.0%} above "
+                     f"the grid's {best_grid:.4g}: the grid aliases its stripes"
+                     if best > best_grid else
+                     f"finds nothing above the grid's best {best_grid:.4g}")
+            text += (f" Refining the ω intervals where neighbours differ ({len(r)} extra "
+                     f"cells) {found}.")
         out.append(text)
     return out
 
