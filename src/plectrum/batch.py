@@ -13,7 +13,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from . import circuits
 from .kernels import engine
+from .kernels.circuit import CS_FIELDS
 from .kernels.closedform import closed_form_accurate, min_overlap
 from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS
 from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
@@ -31,6 +33,7 @@ PER_PASS = PASS_COLUMNS  # the per-pass table of every driver (plectrum.kernels.
 PER_CELL = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end", "ok")
 PC_BEAM_WORK, PC_PLECTRUM_WORK, PC_HARVESTED, PC_MAX_X, PC_T_END, PC_OK = range(len(PER_CELL))
 EVENTS_PER_PASS = 16  # event rows per pass (2 zone + 2 per contact episode); more -> ok = 0
+CIRCUIT_EVENTS_PER_TIME = 2.0  # circuit event rows per unit time (about 3 per half period pi)
 
 
 @njit(cache=True)
@@ -59,16 +62,22 @@ def _exact_cells(start, step, P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, V
 
 
 @njit(**CELLS)
-def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, per_pass, per_cell):
-    """Cells start, start + step, ... by the Taylor stepper (workspace.over_cells)."""
+def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, per_pass,
+                  per_cell):
+    """Cells start, start + step, ... by the Taylor stepper (workspace.over_cells), the piezo
+    loaded by the circuit array ``circ`` (plectrum.circuits.circuit_array)."""
     for c in range(start, P.shape[0], step):
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
-        events = np.empty((EVENTS_PER_PASS * (revolutions + 1), N_EVENT_COLS))
+        rows = EVENTS_PER_PASS
+        if circ[0] != 0.0:  # a circuit's events: a few per half period of the beam
+            rows += int(CIRCUIT_EVENTS_PER_TIME * 2.0 * np.pi / (p[P_OMEGA] * p[P_NPLECTRA]))
+        events = np.empty((rows * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
-        status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, np.zeros(N_STATE), 0.0, t_end,
-                                             entries, exits, np.zeros(0),
-                                             np.zeros((0, N_SAMPLE_COLS)), events, final)
+        c_out = np.empty(len(CS_FIELDS))
+        status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, circ, np.zeros(N_STATE), 0.0,
+                                             t_end, entries, exits, np.zeros(0),
+                                             np.zeros((0, N_SAMPLE_COLS)), events, final, c_out)
         if status != engine.STATUS_OK:
             n_ev = events.shape[0] + 1  # flags the cell
         _finish_cell(events, n_ev, final, np.nan, t_end, p, per_pass[c], per_cell[c])
@@ -90,12 +99,13 @@ def _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass, per_cell):
 
 
 def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising",
-                   method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12) -> dict:
+                   method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12,
+                   circuit=None) -> dict:
     """Periodic plucking from rest for every cell (omega[c], w_d[c]) at the base's other
     parameters: :func:`periodic_cells` with those two fields."""
     omega = np.ravel(np.asarray(omega, dtype=float))
     return periodic_cells(base, {"omega": omega, "w_d": np.broadcast_to(w_d, omega.shape)},
-                          revolutions, zone, method, rtol, atol)
+                          revolutions, zone, method, rtol, atol, circuit=circuit)
 
 
 def _cell_rows(base: Parameters, cells: dict, n: int):
@@ -130,7 +140,8 @@ def _systems(rows):
 
 
 def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: str = "rising",
-                   method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12) -> dict:
+                   method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12,
+                   circuit=None) -> dict:
     """Periodic plucking from rest for every cell: cell c is ``base`` with the fields of
     ``cells`` (names of :class:`Parameters` -> arrays of one length, scalars broadcast) set to
     their c-th values, run for ``revolutions`` passes exactly as periodic_pluck does.
@@ -142,11 +153,19 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     (:data:`plectrum.kernels.closedform.MAX_CANCELLATION`), taylor elsewhere.
     ``max_displacement`` (max |x| over the run) comes from the exact method only (NaN for
     taylor cells); ``ok`` is False for a cell whose run failed or whose passes had too many
-    contacts (its per-pass rows are NaN).
+    contacts (its per-pass rows are NaN). ``circuit`` (:mod:`plectrum.circuits`; default the
+    resistor ``base.rho``) loads every cell; a circuit other than the resistor runs by taylor
+    (``auto`` picks it).
     """
     zone = check_zone(zone)
     if method not in BATCH_METHODS:
         raise ParameterError("method", method, f"must be one of {', '.join(BATCH_METHODS)}")
+    base, circuit = circuits.resolve(base, circuit)
+    with_circuit = circuit.name != "resistor"
+    if with_circuit and method == "exact":
+        raise ParameterError("method", method, f"solves the resistor's model only; the "
+                             f"{circuit.name} circuit runs with method auto or taylor")
+    circ = circuits.circuit_array(circuit)
     revolutions = int(revolutions)
     if revolutions < 1:
         raise ParameterError("revolutions", revolutions, "must be >= 1")
@@ -158,6 +177,8 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     closed_ok = np.array([closed_form_accurate(r.plucking_speed, r.kappa, r.w_d) for r in rows],
                          dtype=bool)
     exact = gamma0 & closed_ok if method == "auto" else np.full(n, method == "exact")
+    if with_circuit:
+        exact[:] = False
     if method == "exact" and not gamma0.all():
         raise ParameterError("gamma", base.gamma, "must be 0 in every cell for method exact")
     if method == "exact" and not closed_ok.all():
@@ -182,7 +203,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         else:
             opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, engine.MAX_STEPS)
             over_cells(_taylor_cells, sel.size, P[sel], w_d[sel], symmetric, revolutions,
-                       opts, pp, pc)
+                       opts, circ, pp, pc)
         per_pass[sel], per_cell[sel] = pp, pc
     passes = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
     passes["plucked"] = passes["plucked"] == 1.0

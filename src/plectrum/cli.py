@@ -8,6 +8,7 @@ parameter and exits with status 2, before anything is computed.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -198,6 +199,52 @@ def _si_options(sub):
                         "rho = 4.78, the paper's value)")
 
 
+# --circuit: the options of each circuit (plectrum.circuits) -> the circuit's field
+CIRCUIT_FIELDS = {
+    "resistor": {},
+    "battery": {"battery_voltage": "voltage", "diode_drop": "diode_drop"},
+    "storage": {"storage_capacitance": "capacitance_ratio", "storage_load": "load",
+                "storage_voltage": "voltage0", "diode_drop": "diode_drop"},
+    "sece": {"efficiency": "efficiency"},
+    "sshi": {"inversion": "inversion", "battery_voltage": "voltage", "diode_drop": "diode_drop"},
+}
+CIRCUIT_OPTION = {"battery_voltage": "--battery-voltage", "diode_drop": "--diode-drop",
+                  "storage_capacitance": "--storage-capacitance",
+                  "storage_load": "--storage-load", "storage_voltage": "--storage-voltage",
+                  "efficiency": "--efficiency", "inversion": "--inversion"}
+
+
+def _circuit_options(sub):
+    g = sub.add_argument_group("interface circuit (methods rk and taylor)")
+    g.add_argument("--circuit", default="resistor", choices=tuple(CIRCUIT_FIELDS),
+                   help=_d("what the piezo feeds: resistor (the load --rho, eq. 7); battery "
+                           "(a diode bridge into a constant voltage); storage (a bridge into "
+                           "a capacitor with a load across it); sece (synchronous charge "
+                           "extraction at each extremum of x); sshi (the battery bridge with "
+                           "a synchronised inversion y -> -q y)", "resistor"))
+    g.add_argument("--battery-voltage", type=_finite, metavar="YB",
+                   help="battery and sshi: the sink voltage y_b > 0 (V with --units si) "
+                   "(default: none; required by those circuits)")
+    g.add_argument("--diode-drop", type=_finite, metavar="YD",
+                   help="battery, storage, sshi: the bridge's diode drop y_d >= 0 (V with "
+                   "--units si) (default: 0, ideal diodes)")
+    g.add_argument("--storage-capacitance", type=_finite, metavar="CS",
+                   help="storage: c_s = C_s / C_p > 0 (uF with --units si) (default: none; "
+                   "required by storage)")
+    g.add_argument("--storage-load", type=_finite, metavar="RHOS",
+                   help="storage: the load across the capacitor, rho_s = 1/(R_s C_p omega_n) "
+                   ">= 0 (kOhm with --units si, 0 = none) (default: 0, no load)")
+    g.add_argument("--storage-voltage", type=_finite, metavar="YS0",
+                   help="storage: the capacitor's voltage at t = 0, >= 0 (V with --units si) "
+                   "(default: 0)")
+    g.add_argument("--efficiency", type=_finite, metavar="E",
+                   help="sece: the share of each extraction harvested, 0 < E <= 1 "
+                   "(default: 1)")
+    g.add_argument("--inversion", type=_finite, metavar="Q",
+                   help="sshi: the inversion factor q in [0, 1) (q = exp(-pi / (2 Q_L)) "
+                   "for an inductor of quality factor Q_L) (default: none; required by sshi)")
+
+
 def _version() -> str:
     from importlib.metadata import PackageNotFoundError, version
 
@@ -224,6 +271,7 @@ def _add_single(subs, base):
                         help=_d("samples of the time series on [0, T]", 5001))
     _model_options(single, base, phase=False)
     _solver_options(single)
+    _circuit_options(single)
     _si_options(single)
     _output_options(single, series=True)
 
@@ -247,6 +295,7 @@ def _add_periodic(subs, base):
                           help=_d("sample spacing of the time series", 0.1))
     _model_options(periodic, base, phase=True)
     _solver_options(periodic)
+    _circuit_options(periodic)
     _si_options(periodic)
     _output_options(periodic, series=True)
 
@@ -279,6 +328,7 @@ def _add_sweep(subs, base):
     sweep.add_argument("--no-progress", action="store_true", help="no progress bar")
     _model_options(sweep, base, phase=True)
     _solver_options(sweep, SWEEP_METHODS)
+    _circuit_options(sweep)
     _output_options(sweep, series=False)
 
 
@@ -344,6 +394,7 @@ def _add_design(subs):
                    "and report 'converged' (a taylor run per cell: several times the map's "
                    "own time)")
     d.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _circuit_options(d)
     g = d.add_argument_group("output")
     g.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     g.add_argument("--out", metavar="FILE", help="write the map to FILE.csv or FILE.parquet "
@@ -429,6 +480,46 @@ def _si(args, params):
     return physical.si_model(args.table, params, args.load)
 
 
+def _circuit(args, scales=None):
+    """The --circuit and its options as a plectrum.circuits circuit (None: the resistor of
+    --rho); SI values (``scales``: physical.circuit_scales) are converted. Checked before any
+    compute: an option of another circuit, a missing or out-of-range value, each names its
+    option."""
+    from . import circuits
+
+    name = getattr(args, "circuit", "resistor")
+    own = CIRCUIT_FIELDS[name]
+    for dest, option in CIRCUIT_OPTION.items():
+        if getattr(args, dest, None) is not None and dest not in own:
+            users = [c for c, f in CIRCUIT_FIELDS.items() if dest in f]
+            raise CliError(option, f"is an option of --circuit {' or '.join(users)}, not of "
+                           f"--circuit {name}")
+    if name == "resistor":
+        return None
+    values = {field: getattr(args, dest) for dest, field in own.items()
+              if getattr(args, dest) is not None}
+    if name == "storage":
+        values.setdefault("load", 0.0)  # the help's default: no resistor across it
+    option_of = {field: CIRCUIT_OPTION[dest] for dest, field in own.items()}
+    try:
+        if scales is None:
+            return circuits.make_circuit(name, **values)
+        si = dict(values)
+        no_load = si.get("load") == 0.0  # --storage-load 0: no resistor, rho_s = 0
+        if si.get("load", 0.0) < 0.0:
+            raise ParameterError(f"{name}.load", si["load"], "must be >= 0 kOhm")
+        for field, factor in (("capacitance_ratio", 1e-6), ("load", 1e3)):  # uF, kOhm
+            if field in si:
+                si[field] = si[field] * factor if not no_load or field != "load" else 1.0
+        if "inversion" in si:
+            si["inversion_q"] = si.pop("inversion")
+        made = circuits.from_si(name, scales, **si)
+        return dataclasses.replace(made, load=0.0) if no_load else made
+    except ParameterError as exc:
+        field = exc.name.split(".")[-1]
+        raise CliError(option_of.get(field, "--circuit"), str(exc)) from None
+
+
 def _print(summary: dict, as_json: bool):
     if as_json:
         print(json.dumps(summary))
@@ -443,6 +534,12 @@ def si_series(series, params, scales):
     import pandas as pd
 
     K = scales.modal.modal_stiffness_n_per_m
+    circuit = {}
+    if "circuit_loss" in series:  # a circuit other than the resistor: no load power
+        circuit = {"circuit_loss_uj": scales.energy(series["circuit_loss"], params.rho,
+                                                    params.theta_e) * 1e6,
+                   "storage_voltage_v": series["storage_voltage"] * scales.V}
+    power = {} if circuit else {"power_mw": scales.power(series["y"]) * 1e3}
     return pd.DataFrame({
         "t_s": series["t"] * scales.T,
         "x_mm": series["x"] * scales.W * 1e3,
@@ -450,10 +547,11 @@ def si_series(series, params, scales):
         "voltage_v": series["y"] * scales.V,
         "u_mm": series["u"] * scales.W * 1e3,
         "force_n": series["force"] * K * scales.W,
-        "power_mw": scales.power(series["y"]) * 1e3,
+        **power,
         "impulse_n_s": series["impulse"] * K * scales.W * scales.T,
         "harvested_energy_uj": scales.energy(series["harvested_energy"], params.rho,
                                              params.theta_e) * 1e6,
+        **circuit,
     })
 
 
@@ -475,7 +573,8 @@ def _run(args):
     out = check_output("--out", args.out, TABLE_SUFFIXES)
     plot = check_output("--plot", args.plot, PLOT_SUFFIXES)
     params, scales = _si(args, _params(args))
-    solver = {"rtol": args.rtol, "atol": args.atol}
+    circuit = _circuit(args, None if scales is None else physical.circuit_scales(scales))
+    solver = {"rtol": args.rtol, "atol": args.atol, "circuit": circuit}
     if args.command == "single":
         result = single_pluck(params, speed=args.speed, t_end=args.t_end,
                               n_samples=args.samples, method=args.method, **solver)
@@ -487,7 +586,10 @@ def _run(args):
     if scales is not None:
         convert = (physical.single_summary_si if args.command == "single"
                    else physical.periodic_summary_si)
-        summary = convert(summary, result.params, scales)
+        summary = convert(summary, result.params, scales) | physical.circuit_summary_si(
+            summary, result.params, scales)
+        if circuit is not None:  # the resistor's load_ohm did not run
+            summary.pop("load_ohm")
     estimate = result.stats.get("mdtm_error_estimate")
     series = result.series if scales is None else si_series(result.series, result.params,
                                                            scales)
@@ -507,11 +609,18 @@ def _run(args):
             title = (f"periodic, omega = {p.omega:g}, {args.zone} zone, plucked passes "
                      f"{result.plucked_passes}, {result.method}")
         zone_nd = (0.0 if getattr(args, "zone", "rising") == "rising" else -p.w_d, p.w_d)
+        if circuit is not None:
+            title += f", {circuit.name}"
         if scales is None:
-            fig = plotting.run_figure(series, title, zone=zone_nd)
+            columns = None if circuit is None else {
+                "power": ("harvested_energy", "harvested energy (ND)")}
+            fig = plotting.run_figure(series, title, columns, zone=zone_nd)
         else:
             mm = scales.W * 1e3
-            fig = plotting.run_figure(series, title, SI_PLOT_COLUMNS,
+            columns = dict(SI_PLOT_COLUMNS)
+            if circuit is not None:
+                columns["power"] = ("harvested_energy_uj", "harvested energy (uJ)")
+            fig = plotting.run_figure(series, title, columns,
                                       zone=(zone_nd[0] * mm, zone_nd[1] * mm))
         plotting.save_one(fig, plot)
     _print(summary, args.json)
@@ -682,7 +791,11 @@ def _sweep(args):
     if args.speed is not None:
         base = base.with_speed(args.speed)
     _check_grids_positive(args)
-    solver = {"rtol": args.rtol, "atol": args.atol}
+    from . import validation
+
+    circuit = _circuit(args)
+    validation.check_circuit(circuit, args.method)
+    solver = {"rtol": args.rtol, "atol": args.atol, "circuit": circuit}
     progress = not args.no_progress
     if args.omegas is not None and args.overlaps is not None:
         table, axis = _pluck_map(args, base, solver, progress)
@@ -757,13 +870,23 @@ def _design(args):
     except ParameterError as exc:
         opt = {"w_d": "--overlap-mm", "n_plectra": "--plectra", "omega": "--rpm"}.get(exc.name)
         raise CliError(opt or "--harvester", str(exc)) from None
+    _, scales = devices.device_model(device, float(args.rpm[0]), float(args.overlap_mm[0]),
+                                     args.load_kohm, args.plectra)
+    from .physical import circuit_scales
+
+    circuit = _circuit(args, circuit_scales(scales))
     df = devices.si_design_map(device, args.rpm, args.overlap_mm, args.load_kohm,
                                args.plectra, args.revolutions, args.zone,
                                speed_band=args.speed_band, band_points=args.band_points,
-                               check=args.check, progress=not args.no_progress)
+                               check=args.check, progress=not args.no_progress,
+                               circuit=circuit)
+    if circuit is not None:
+        summary_circuit = {"circuit": circuit.name}
+    else:
+        summary_circuit = {}
     key = "band_mean_power_mw" if args.speed_band else "mean_power_mw"
     feasible = df[df["feasible"]]
-    summary = {"harvester": device.harvester.name, "cells": len(df),
+    summary = {"harvester": device.harvester.name, **summary_circuit, "cells": len(df),
                "feasible": int(df["feasible"].sum()), "fragile": int(df["fragile"].sum())}
     if args.check:  # with a band: every band point converged
         conv = df["band_converged" if args.speed_band else "converged"].astype(bool)

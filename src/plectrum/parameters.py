@@ -11,8 +11,8 @@ from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
-__all__ = ["KERNEL_FIELDS", "MAX_PHASE", "MAX_PLECTRA", "ParameterError", "Parameters",
-           "SimulationError", "baseline"]
+__all__ = ["KERNEL_FIELDS", "MAX_PHASE", "MAX_PLECTRA", "PHASE_SLOTS", "ParameterError",
+           "Parameters", "SimulationError", "baseline"]
 
 
 class ParameterError(ValueError):
@@ -150,8 +150,10 @@ class Parameters:
         return asdict(self)
 
     def kernel_array(self) -> np.ndarray:
-        """Packed float64 array for the numba kernels (order fixed by ``KERNEL_FIELDS``)."""
-        return np.array([getattr(self, name) for name in KERNEL_FIELDS], dtype=np.float64)
+        """Packed float64 array for the numba kernels: ``KERNEL_FIELDS`` in order, then the
+        electrical phase's coefficients (``PHASE_SLOTS``) set for the resistive load, eq. (7)."""
+        values = [getattr(self, name) for name in KERNEL_FIELDS]
+        return np.array(values + [self.rho, self.theta_e, 0.0, self.rho, 0.0], dtype=np.float64)
 
 
 # Order of the packed array the numba kernels read (w_d is not needed inside: the contact
@@ -159,6 +161,12 @@ class Parameters:
 KERNEL_FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "rho", "theta_e", "n_plectra")
 (P_ETA, P_GAMMA, P_KAPPA, P_R, P_OMEGA, P_PHI0, P_RHO, P_THETA,
  P_NPLECTRA) = range(len(KERNEL_FIELDS))
+# The electrical law of the circuit phase the event loop is in (plectrum.kernels.circuit writes
+# them): y' = -e_rho y - e_theta x' + e_const, and the harvested power in the load quadrature
+# (q_rho / theta_e) (y - q_offset)^2. The resistor's phase is (rho, theta_e, 0, rho, 0).
+PHASE_SLOTS = ("e_rho", "e_theta", "e_const", "q_rho", "q_offset")
+P_E_RHO, P_E_THETA, P_E_CONST, P_Q_RHO, P_Q_OFFSET = range(
+    len(KERNEL_FIELDS), len(KERNEL_FIELDS) + len(PHASE_SLOTS))
 
 
 def baseline(**changes) -> Parameters:

@@ -625,6 +625,38 @@ def si_model(table, base: Parameters, load_ohm: float | None = None,
     return params.replace(gamma=base.gamma), scales
 
 
+def circuit_scales(scales: Scales) -> dict:
+    """The SI scales of an interface circuit (:func:`plectrum.circuits.from_si`): volts per
+    unit y, the piezo's capacitance C_p [F] and omega_n [rad/s]."""
+    return {"voltage": scales.V, "capacitance": scales.modal.capacitance_f,
+            "omega_n": 1.0 / scales.T}
+
+
+def circuit_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
+    """The circuit keys of a summary (:meth:`plectrum.results.CircuitResult.circuit_summary`)
+    in SI: energies in uJ (the energy scale C_p V^2 theta_e, that of the load energy),
+    voltages in V, the circuit's fields in SI (none for the resistor)."""
+    if "circuit" not in summary:
+        return {}
+    from .circuits import make_circuit, to_si
+
+    spec = dict(summary["circuit"])
+    circuit = make_circuit(spec.pop("circuit"), **spec)
+    uj = scales.energy(1.0, params.rho, params.theta_e) * 1e6
+    out = {"circuit": to_si(circuit, circuit_scales(scales)),
+           "circuit_loss_uj": summary["circuit_loss"] * uj,
+           "voltage_v": summary["y"] * scales.V, "circuit_phase": summary["circuit_phase"],
+           "circuit_events": summary["circuit_events"], "rms_voltage_v": None}
+    if "storage_voltage" in summary:
+        out["storage_voltage_v"] = summary["storage_voltage"] * scales.V
+        out["stored_energy_uj"] = summary["stored_energy"] * uj
+    return out
+
+
+def _v(value, scale):
+    return None if value is None else value * scale
+
+
 def single_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
     """The CLI's single-pluck keys in SI units (s, N s, mm, m/s, N, V, uJ)."""
     K = scales.modal.modal_stiffness_n_per_m
@@ -635,7 +667,7 @@ def single_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict
         "release_displacement_mm": summary["release_displacement"] * scales.W * 1e3,
         "release_velocity_m_per_s": summary["release_velocity"] * scales.W / scales.T,
         "max_contact_force_n": summary["max_contact_force"] * K * scales.W,
-        "rms_voltage_v": summary["rms_voltage"] * scales.V,
+        "rms_voltage_v": _v(summary["rms_voltage"], scales.V),
         "rms_window_s": [w * scales.T for w in summary["rms_window"]],
         "harvested_energy_uj": scales.energy(summary["harvested_energy"], params.rho,
                                              params.theta_e) * 1e6,
@@ -648,7 +680,7 @@ def periodic_summary_si(summary: dict, params: Parameters, scales: Scales) -> di
     return {
         "plucked_passes": summary["plucked_passes"],
         "impulses_n_s": [i * K * scales.W * scales.T for i in summary["impulses"]],
-        "rms_voltage_v": summary["rms_voltage"] * scales.V,
+        "rms_voltage_v": _v(summary["rms_voltage"], scales.V),
         "harvested_energy_uj": scales.energy(summary["harvested_energy"], params.rho,
                                              params.theta_e) * 1e6,
         "passes": summary["passes"],

@@ -26,7 +26,15 @@ from .kernels.columns import (
     EV_X,
     EV_Y,
 )
-from .kernels.contact import CONTACT_GEOMETRIC, CONTACT_LOSS, CONTACT_START, EVENT_NAMES
+from .kernels.contact import (
+    CONDUCTION_END,
+    CONDUCTION_START,
+    CONTACT_GEOMETRIC,
+    CONTACT_LOSS,
+    CONTACT_START,
+    EVENT_NAMES,
+    SWITCH,
+)
 from .kernels.passes import release_spring_energy
 from .kernels.trajectory import Trajectory, series_table
 from .parameters import Parameters
@@ -34,6 +42,8 @@ from .parameters import Parameters
 __all__ = ["EPISODE_COLUMNS", "PeriodicPluck", "SinglePluck", "Trajectory", "contact_episodes",
            "series_table"]
 
+
+CIRCUIT_EVENTS = (CONDUCTION_START, CONDUCTION_END, SWITCH)
 
 EPISODE_COLUMNS = ("pass", "contact_start", "separation_time", "contact_end", "impulse",
                    "max_contact_force", "beam_work", "plectrum_work", "release_x", "release_v",
@@ -70,8 +80,62 @@ def contact_episodes(events: np.ndarray, params: Parameters) -> dict:
     }
 
 
+class CircuitResult:
+    """What every result says about its circuit (:mod:`plectrum.circuits`)."""
+
+    @property
+    def circuit(self):
+        """The circuit that loaded the piezo (``Resistor(params.rho)`` unless one was given)."""
+        from .circuits import Resistor
+
+        c = self.trajectory.circuit
+        return Resistor(self.params.rho) if c is None else c
+
+    @property
+    def circuit_loss(self) -> float:
+        """Energy the circuit dissipated (diodes, the SSHI inversion, an SECE extraction's
+        inefficiency); 0 for the resistor, whose every joule is harvested."""
+        state = self.trajectory.circuit_state
+        return float(state["loss"]) if self.trajectory.with_circuit else 0.0
+
+    @property
+    def electrical_state(self) -> dict:
+        """The final electrical state: piezo voltage y, the circuit phase (0 blocked, +1 / -1
+        conducting on that side; 0 for the resistor) and, with a storage capacitor, its
+        voltage y_s (``storage_voltage``) and energy c_s y_s^2 / (2 theta_e)
+        (``stored_energy``)."""
+        from .circuits import stored_energy
+
+        y = float(self.trajectory.final_state[2])
+        state = self.trajectory.circuit_state or {}
+        out = {"y": y, "circuit_phase": int(state.get("phase", 0.0))
+               if self.trajectory.with_circuit else 0}
+        if self.circuit.name == "storage":
+            ys = float(state["ys0"])
+            out["storage_voltage"] = ys
+            out["stored_energy"] = float(stored_energy(self.circuit, ys, self.params.theta_e))
+        return out
+
+    @property
+    def circuit_events(self) -> pd.DataFrame:
+        """The circuit's event log: conduction starts and ends and switches, with the state,
+        the harvested energy and the circuit loss at each (empty for the resistor)."""
+        ev = self.trajectory.event_table
+        return ev[ev["kind"].isin(CIRCUIT_EVENTS)].reset_index(drop=True)
+
+    def circuit_summary(self) -> dict:
+        """The circuit's keys of ``summary()`` (none for the resistor: its summary is the
+        paper's model's, unchanged)."""
+        if self.circuit.name == "resistor":
+            return {}
+        out = {"circuit": self.circuit.as_dict(), "circuit_loss": self.circuit_loss}
+        out.update(self.electrical_state)
+        out["circuit_events"] = int(len(self.circuit_events))
+        return out
+
+
 @dataclass
-class SinglePluck:
+class SinglePluck(CircuitResult):
     """A single pluck from rest; tau = 0 at first contact (u = 0, rising)."""
 
     params: Parameters
@@ -113,11 +177,11 @@ class SinglePluck:
             "rms_voltage": self.rms_voltage,
             "rms_window": list(self.rms_window),
             "harvested_energy": self.harvested_energy,
-        }
+        } | _circuit_keys(self)
 
 
 @dataclass
-class PeriodicPluck:
+class PeriodicPluck(CircuitResult):
     """Periodic plucking from rest: series, the per-pass table (``passes``, one row per pass,
     numbered from 1; columns in docs/architecture.md, "Vocabulary") and contact episodes."""
 
@@ -166,4 +230,12 @@ class PeriodicPluck:
             "passes": int(len(self.passes)),
             "plucked_revolutions": self.plucked_passes,
             "revolutions": int(len(self.passes)),
-        }
+        } | _circuit_keys(self)
+
+
+def _circuit_keys(result) -> dict:
+    """A summary's circuit keys; a circuit other than the resistor has no load RMS voltage."""
+    keys = result.circuit_summary()
+    if result.circuit.name != "resistor":
+        keys["rms_voltage"] = None
+    return keys

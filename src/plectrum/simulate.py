@@ -13,8 +13,10 @@ import math
 import numpy as np
 import pandas as pd
 
-from . import validation
+from . import circuits, validation
+from .circuits import Circuit
 from .kernels import engine, steppers
+from .kernels.circuit import CS_FIELDS
 from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
 from .kernels.contact import (
     EVENT_NAMES,
@@ -58,8 +60,11 @@ def _check_positive(name, value):
 
 def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0=None,
               t0: float = 0.0, method: str = "rk", rtol: float = DEFAULT_RTOL,
-              atol: float = DEFAULT_ATOL, max_steps: int = engine.MAX_STEPS) -> Trajectory:
-    """Integrate through the given zone passes and sample at ``t_samples`` (sorted)."""
+              atol: float = DEFAULT_ATOL, max_steps: int = engine.MAX_STEPS,
+              circuit: Circuit | None = None) -> Trajectory:
+    """Integrate through the given zone passes and sample at ``t_samples`` (sorted), the piezo
+    loaded by ``circuit`` (default: the resistor ``params.rho``)."""
+    params, circuit = circuits.resolve(params, circuit)
     _check_method(method)
     if method not in STEPPERS:
         raise ParameterError("method", method,
@@ -68,6 +73,7 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     for name, tol in (("rtol", rtol), ("atol", atol)):
         _check_positive(name, tol)
     p = params.kernel_array()
+    c_arr = circuits.circuit_array(circuit)
     state = np.zeros(N_STATE)
     if s0 is not None:
         state[: len(s0)] = s0
@@ -79,9 +85,10 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     while True:
         events = np.zeros((capacity, N_EVENT_COLS))
         s_out = np.empty(N_STATE)
+        c_out = np.zeros(len(CS_FIELDS))
         status, n_events, n_steps, n_rej = engine.run(
-            STEPPERS[method], opts, p, state, float(t0), float(t_end), entries, exits, t_samples,
-            samples, events, s_out)
+            STEPPERS[method], opts, p, c_arr, state, float(t0), float(t_end), entries, exits,
+            t_samples, samples, events, s_out, c_out)
         if status != engine.STATUS_EVENT_CAPACITY:
             break
         capacity *= 4
@@ -90,19 +97,24 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
             params, engine.STATUS_MESSAGES[status], t_end, rtol, max_steps))
 
     return Trajectory(params, method, t_samples, samples, events[:n_events], s_out,
-                      float(t_end), n_steps, n_rej)
+                      float(t_end), n_steps, n_rej, circuit=circuit,
+                      circuit_state=dict(zip(CS_FIELDS, c_out.tolist(), strict=True)))
 
 
 def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float = 500.0,
                  n_samples: int = 5001, method: str = "rk", vary: str = "omega",
                  rms_window=None, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
-                 **method_options) -> SinglePluck:
+                 circuit: Circuit | None = None, **method_options) -> SinglePluck:
     """Pluck the beam at rest once. Time tau = 0 at first contact (u = x = 0, rising).
 
     ``speed`` is v_p = R omega (default: the params' own); ``vary`` says whether omega
     (default) or R is changed to reach it. ``rms_window`` defaults to (0, t_end).
+    ``circuit`` (:mod:`plectrum.circuits`, default ``Resistor(params.rho)``) loads the piezo;
+    rk and taylor run every circuit, exact and mdtm the resistor only.
     """
     _check_method(method)
+    params, circuit = circuits.resolve(params, circuit)
+    validation.check_circuit(circuit, method)
     p = params.with_speed(speed, vary) if speed is not None else params
     if p.phi0 != 0.0:
         p = p.replace(phi0=0.0)  # u(0) = 0 rising: first contact at tau = 0
@@ -120,7 +132,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         traj = exact_run(p, [0.0], [t_geo], t_end, t_samples)
     else:
         traj = integrate(p, [0.0], [t_geo], t_end, t_samples, method=method, rtol=rtol,
-                         atol=atol)
+                         atol=atol, circuit=circuit)
     eps = contact_episodes(traj.events, p)
     if len(eps["separation_time"]) == 0:  # cannot happen from rest (delta rises from 0)
         raise SimulationError("no contact in a single pluck")
@@ -137,7 +149,8 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         release_state=(float(eps["release_x"][-1]), float(eps["release_v"][-1]),
                        float(eps["release_y"][-1])),
         max_contact_force=float(eps["max_contact_force"].max()),
-        rms_voltage=rms_voltage(traj.t, traj.samples[:, S_HARVESTED], p, window),
+        rms_voltage=(rms_voltage(traj.t, traj.samples[:, S_HARVESTED], p, window)
+                     if isinstance(circuit, circuits.Resistor) else math.nan),
         rms_window=window,
         harvested_energy=float(traj.final_state[I_LOAD]),
         stats={"n_steps": traj.n_steps, "n_rejected": traj.n_rejected},
@@ -147,14 +160,16 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
 def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: int = 5, *,
                    zone: str = "rising", t_end: float | None = None, dt_sample: float = 0.1,
                    method: str = "rk", rtol: float = DEFAULT_RTOL,
-                   atol: float = DEFAULT_ATOL) -> PeriodicPluck:
+                   atol: float = DEFAULT_ATOL, circuit: Circuit | None = None) -> PeriodicPluck:
     """Beam at rest at t = 0, plectrum at phase phi0; simulate ``revolutions`` zone passes.
 
     Passes are numbered 1, 2, ... as the plectrum goes through the zone (one under way at
     t = 0 counts, from t = 0). The run ends half a period after the last pass's exit unless
-    ``t_end`` is given.
+    ``t_end`` is given. ``circuit`` as for :func:`single_pluck`.
     """
     _check_method(method)
+    params, circuit = circuits.resolve(params, circuit)
+    validation.check_circuit(circuit, method)
     zone = check_zone(zone)
     p = params.replace(omega=omega) if omega is not None else params
     validation.check_periodic(p, method, revolutions, zone, t_end, dt_sample, rtol, atol)
@@ -176,7 +191,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
         traj = exact_run(p, entries, exits, t_end, t_samples)
     else:
         traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol,
-                         atol=atol)
+                         atol=atol, circuit=circuit)
     eps = contact_episodes(traj.events, p)
     episodes = pd.DataFrame(eps, columns=list(EPISODE_COLUMNS))
     n_rows = int(np.count_nonzero(entries < t_end))  # passes that start inside the run
@@ -184,7 +199,8 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     pass_table(traj.events, len(traj.events), traj.final_state, p.kernel_array(), per_pass)
     table = pass_frame(per_pass[:n_rows], entries[:n_rows], exits[:n_rows])
     harvested = float(traj.final_state[I_LOAD])
-    rms = rms_from_load_energy(harvested, p.rho, p.theta_e, t_end)
+    rms = (rms_from_load_energy(harvested, p.rho, p.theta_e, t_end)
+           if isinstance(circuit, circuits.Resistor) else math.nan)
     return _finish(PeriodicPluck(p, zone, method, traj, table, episodes, rms,
                                            harvested, {"n_steps": traj.n_steps,
                                                        "n_rejected": traj.n_rejected,
@@ -216,7 +232,7 @@ def _finish(result):
 def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float = 500.0,
                 vary: str = "omega", method: str = "rk",
                 rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
-                progress: bool = False) -> pd.DataFrame:
+                progress: bool = False, circuit: Circuit | None = None) -> pd.DataFrame:
     """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its speed).
 
     One row per pluck, the columns of :data:`SWEEP_COLUMNS` (the same for every method and
@@ -235,7 +251,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
     rows = []
     for speed, w_d in cases:
         res = single_pluck(params.replace(w_d=w_d), speed, t_end=t_end, n_samples=2,
-                           vary=vary, method=method, rtol=rtol, atol=atol)
+                           vary=vary, method=method, rtol=rtol, atol=atol, circuit=circuit)
         rows.append({"speed": speed, "w_d": w_d, "separation_time": res.separation_time,
                      "contact_end": res.contact_end, "impulse": res.impulse,
                      "max_contact_force": res.max_contact_force,

@@ -194,6 +194,17 @@ def check_stiffness(params: Parameters, span: float, contact_span: float) -> Non
                              f"{contact[name]:.3g} from {name})")
 
 
+CIRCUIT_METHODS = ("rk", "taylor")  # the methods that run every interface circuit
+
+
+def check_circuit(circuit, method: str) -> None:
+    """A circuit other than the resistor runs with rk or taylor (their event loop locates
+    its conduction and switching events); exact and mdtm solve the resistor's model only."""
+    if circuit is not None and circuit.name != "resistor" and method not in CIRCUIT_METHODS:
+        raise ParameterError("method", method, f"solves the resistor's model only; the "
+                             f"{circuit.name} circuit runs with method rk or taylor")
+
+
 def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) -> None:
     """Everything a single pluck needs checked before it runs (``params`` at its speed)."""
     t_end = _real("t_end", t_end)

@@ -147,7 +147,8 @@ def _in_chunks(base, arrays, n, progress, *args, **kw) -> dict:
 def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
                    zone: str = "rising", *, method: str = DEFAULT_METHOD,
                    dt_sample: float = DEFAULT_DT_SAMPLE, rtol: float = 1e-10,
-                   atol: float = 1e-12, progress=False, displacement: bool = True) -> dict:
+                   atol: float = 1e-12, progress=False, displacement: bool = True,
+                   circuit=None) -> dict:
     """Periodic plucking from rest for a batch of independent cells.
 
     Contract (what a batch kernel must reproduce):
@@ -187,28 +188,26 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     each cell is computed alone, so chunking does not change a bit). ``displacement=False``
     (a study that does not read ``max_displacement``, e.g. the Sobol model) runs the taylor
     cells in the batch kernel too, with ``max_displacement`` NaN there.
+    ``circuit`` (:mod:`plectrum.circuits`; default the resistor ``base.rho``) loads every cell;
+    a circuit other than the resistor runs every cell by taylor (``auto``): in the batch kernel
+    with ``displacement=False``, else one ``periodic_pluck`` per cell (the batch kernel does
+    not sample, and ``max_displacement`` needs the samples).
     """
     arrays, n = _cell_arrays(cells)
     revolutions = int(revolutions)
     if progress and n > PROGRESS_CHUNK:  # the batch in chunks, so a bar can move
         return _in_chunks(base, arrays, n, progress, revolutions, zone, method=method,
-                          dt_sample=dt_sample, rtol=rtol, atol=atol, displacement=displacement)
+                          dt_sample=dt_sample, rtol=rtol, atol=atol, displacement=displacement,
+                          circuit=circuit)
     out = {k: np.zeros((n, revolutions)) for k in PASS_KEYS}
     out["plucked"] = np.zeros((n, revolutions), dtype=bool)
     out.update({k: np.zeros(n) for k in CELL_KEYS})
     out["w_d"] = np.array(arrays.get("w_d", np.full(n, base.w_d)), dtype=np.float64)
     out["exact"] = np.zeros(n, dtype=bool)
-    gamma = arrays.get("gamma", np.full(n, base.gamma))
-    linear = gamma == 0.0
-    if method == "auto":  # the closed form where it is accurate (an explicit exact refuses)
-        linear &= _closed_form_accurate(base, arrays, n)
-    fast = np.flatnonzero(linear) if method in ("auto", "exact") else np.zeros(0, int)
-    batch_method = "exact"
-    if not displacement and method in ("auto", "taylor"):
-        fast, batch_method = np.arange(n), method
+    fast, batch_method = _batch_cells(base, arrays, n, method, displacement, circuit)
     if fast.size:
         batch = periodic_cells(base, {k: a[fast] for k, a in arrays.items()}, revolutions,
-                               zone, method=batch_method, rtol=rtol, atol=atol)
+                               zone, method=batch_method, rtol=rtol, atol=atol, circuit=circuit)
         for key in PASS_KEYS:
             out[key][fast] = batch["passes"][key]
         for key in CELL_KEYS:
@@ -222,14 +221,30 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     out["exact"][slow] = loop_method == "exact"
     for i in _progress(slow, progress, slow.size, "cells"):
         _one_cell(base.replace(**{k: float(a[i]) for k, a in arrays.items()}), i, out,
-                  revolutions, zone, loop_method, dt_sample, rtol, atol)
+                  revolutions, zone, loop_method, dt_sample, rtol, atol, circuit)
     return out
 
 
-def _one_cell(p, i, out, revolutions, zone, method, dt_sample, rtol, atol):
+def _batch_cells(base, arrays, n, method, displacement, circuit):
+    """The cells :func:`simulate_cells` runs in the batch kernel, and its method there."""
+    with_circuit = circuit is not None and circuit.name != "resistor"
+    if with_circuit and method not in ("auto", "taylor", "rk"):
+        raise ParameterError("method", method, f"solves the resistor's model only; the "
+                             f"{circuit.name} circuit's maps run with method auto, taylor or rk")
+    if not displacement and method in ("auto", "taylor"):
+        return np.arange(n), method
+    if with_circuit:  # max_displacement needs samples: one run per cell
+        return np.zeros(0, int), "taylor"
+    linear = arrays.get("gamma", np.full(n, base.gamma)) == 0.0
+    if method == "auto":  # the closed form where it is accurate (an explicit exact refuses)
+        linear &= _closed_form_accurate(base, arrays, n)
+    return (np.flatnonzero(linear) if method in ("auto", "exact") else np.zeros(0, int)), "exact"
+
+
+def _one_cell(p, i, out, revolutions, zone, method, dt_sample, rtol, atol, circuit=None):
     """Cell i of :func:`simulate_cells` through periodic_pluck, into ``out``."""
     res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=method,
-                         dt_sample=dt_sample, rtol=rtol, atol=atol)
+                         dt_sample=dt_sample, rtol=rtol, atol=atol, circuit=circuit)
     rev = res.passes
     m = len(rev)
     for key in PASS_KEYS:
@@ -436,7 +451,8 @@ def band_summary(df: pd.DataFrame, n_band: int) -> pd.DataFrame:
 
 
 def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: int,
-                      zone: str, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL) -> dict:
+                      zone: str, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
+                      circuit=None) -> dict:
     """Recompute every cell independently and compare: exact cells with taylor at rtol 1e-12
     (atol 1e-14), taylor cells with taylor at rtol/100 (atol/100), both in the batch kernel.
     Returns ``converged`` (the same plucked passes and mean_power within CONVERGED_RTOL
@@ -450,7 +466,8 @@ def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: 
         if not idx.size:
             continue
         ref = simulate_cells(base, {k: v[idx] for k, v in arrays.items()}, revolutions, zone,
-                             method="taylor", rtol=r, atol=a, displacement=False)
+                             method="taylor", rtol=r, atol=a, displacement=False,
+                             circuit=circuit)
         check_power[idx] = ref["harvested_energy"] / ref["t_end"]
         same[idx] = (ref["plucked"] == sim["plucked"][idx]).all(axis=1)
     power = sim["harvested_energy"] / sim["t_end"]
@@ -476,7 +493,8 @@ def evaluate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     """
     arrays, n = _cell_arrays(cells)
     cells = dict(arrays)
-    tol = {"rtol": kw.get("rtol", DEFAULT_RTOL), "atol": kw.get("atol", DEFAULT_ATOL)}
+    tol = {"rtol": kw.get("rtol", DEFAULT_RTOL), "atol": kw.get("atol", DEFAULT_ATOL),
+           "circuit": kw.get("circuit")}
     if not speed_band:
         sim = simulate_cells(base, cells, revolutions, zone, **kw)
         df = cells_table(sim, cells, zone, transient, fragile_margin)

@@ -11,23 +11,32 @@ from __future__ import annotations
 from numba import njit
 
 __all__ = [
-    "EVENT_COLUMNS", "N_EVENT_COLS", "log_event", "N_SAMPLE_COLS", "SAMPLE_COLUMNS",
+    "CIRCUIT_EVENT_COLUMNS", "CIRCUIT_SAMPLE_COLUMNS", "EV_LOSS", "EV_STORAGE", "S_LOSS",
+    "S_STORAGE", "EVENT_COLUMNS", "N_EVENT_COLS", "log_event", "N_SAMPLE_COLS", "SAMPLE_COLUMNS",
     "EV_KIND", "EV_T", "EV_PASS", "EV_X", "EV_V", "EV_Y", "EV_IMPULSE", "EV_WORK",
     "EV_DISSIPATED", "EV_HARVESTED", "EV_MAX_FORCE",
     "S_X", "S_V", "S_Y", "S_FORCE", "S_IMPULSE", "S_HARVESTED",
 ]
 
 # Output samples: one row per requested sample time.
-SAMPLE_COLUMNS = ("x", "v", "y", "force", "impulse", "harvested_energy")
-S_X, S_V, S_Y, S_FORCE, S_IMPULSE, S_HARVESTED = range(len(SAMPLE_COLUMNS))
+# The last two are filled for a circuit other than the resistor (NaN otherwise):
+# the circuit's losses and its storage capacitor's voltage y_s.
+SAMPLE_COLUMNS = ("x", "v", "y", "force", "impulse", "harvested_energy", "circuit_loss",
+                  "storage_voltage")
+(S_X, S_V, S_Y, S_FORCE, S_IMPULSE, S_HARVESTED, S_LOSS,
+ S_STORAGE) = range(len(SAMPLE_COLUMNS))
+CIRCUIT_SAMPLE_COLUMNS = SAMPLE_COLUMNS[S_LOSS:]
 N_SAMPLE_COLS = len(SAMPLE_COLUMNS)
 
-# Event log: one row per zone entry/exit and contact start/end, with the state and the
-# running quadratures at that instant (max_force: the peak force of the episode that ends).
+# Event log: one row per zone entry/exit, contact start/end and circuit event, with the state
+# and the running quadratures at that instant (max_force: the peak force of the episode that
+# ends). With a circuit other than the resistor the event loop also fills circuit_loss and
+# storage_voltage (and harvested_energy includes the energies the circuit books in closed form).
 EVENT_COLUMNS = ("kind", "t", "pass_index", "x", "v", "y", "impulse", "work", "dissipated",
-                 "harvested_energy", "max_force")
+                 "harvested_energy", "max_force", "circuit_loss", "storage_voltage")
 (EV_KIND, EV_T, EV_PASS, EV_X, EV_V, EV_Y, EV_IMPULSE, EV_WORK, EV_DISSIPATED, EV_HARVESTED,
- EV_MAX_FORCE) = range(len(EVENT_COLUMNS))
+ EV_MAX_FORCE, EV_LOSS, EV_STORAGE) = range(len(EVENT_COLUMNS))
+CIRCUIT_EVENT_COLUMNS = EVENT_COLUMNS[EV_LOSS:]
 N_EVENT_COLS = len(EVENT_COLUMNS)
 
 

@@ -29,7 +29,8 @@ from ..options import ZONES
 from ..parameters import P_KAPPA, P_NPLECTRA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
 
 __all__ = [
-    "CONTACT_GEOMETRIC", "CONTACT_LOSS", "CONTACT_START", "ENTRY_TOL", "EVENT_NAMES", "ZONES",
+    "CONDUCTION_END", "CONDUCTION_START", "CONTACT_GEOMETRIC", "CONTACT_LOSS", "CONTACT_START",
+    "SWITCH", "ENTRY_TOL", "EVENT_NAMES", "ZONES",
     "ZONE_ENTRY", "ZONE_EXIT", "check_zone", "contact_force", "geometric_separation_time",
     "hidden_crossing", "indentation", "is_switch", "pass_times", "plectrum_displacement",
     "plectrum_du", "plectrum_phase", "plectrum_u", "run_horizon", "starts_at_entry", "zone_angle",
@@ -37,9 +38,12 @@ __all__ = [
 ]
 
 
-# Event kinds written by the event loop (one integer column of its event log).
-ZONE_ENTRY, ZONE_EXIT, CONTACT_START, CONTACT_LOSS, CONTACT_GEOMETRIC = range(5)
-EVENT_NAMES = ("zone_entry", "zone_exit", "contact_start", "loss", "geometric")
+# Event kinds written by the event loop (one integer column of its event log); the last three
+# are the interface circuit's (plectrum.kernels.circuit).
+(ZONE_ENTRY, ZONE_EXIT, CONTACT_START, CONTACT_LOSS, CONTACT_GEOMETRIC, CONDUCTION_START,
+ CONDUCTION_END, SWITCH) = range(8)
+EVENT_NAMES = ("zone_entry", "zone_exit", "contact_start", "loss", "geometric",
+               "conduction_start", "conduction_end", "switch")
 
 
 def plectrum_displacement(t, params: Parameters):

@@ -20,27 +20,51 @@ Nothing here calls back into Python.
 
 from __future__ import annotations
 
+import math
 from collections import namedtuple
 
 import numpy as np
 from numba import njit
 from numba.extending import overload
 
-from ..parameters import P_KAPPA
-from . import steppers
+from ..parameters import P_KAPPA, P_THETA
+from . import circuit, steppers
+from .circuit import (
+    C_KIND,
+    CS_BOUNDARY,
+    CS_FIELDS,
+    CS_HARVESTED,
+    CS_LOSS,
+    CS_PHASE,
+    CS_SREF,
+    CS_YS0,
+    G_DOWN,
+    G_END,
+    G_UP,
+    RESISTOR,
+    SSHI,
+)
 from .columns import (
+    EV_HARVESTED,
+    EV_LOSS,
+    EV_STORAGE,
     S_FORCE,
     S_HARVESTED,
     S_IMPULSE,
+    S_LOSS,
+    S_STORAGE,
     S_V,
     S_X,
     S_Y,
     log_event,
 )
 from .contact import (
+    CONDUCTION_END,
+    CONDUCTION_START,
     CONTACT_GEOMETRIC,
     CONTACT_LOSS,
     CONTACT_START,
+    SWITCH,
     ZONE_ENTRY,
     ZONE_EXIT,
     contact_force,
@@ -50,7 +74,7 @@ from .contact import (
     plectrum_du,
     starts_at_entry,
 )
-from .model import I_IMPULSE, I_LOAD, IV, IX, IY
+from .model import I_IMPULSE, I_LOAD, IV, IX, IY, rhs
 from .roots import (
     MAX_ITER,
     bracket_small,
@@ -134,20 +158,185 @@ def _max_on_poly(poly, n_coef, t, h, p, a, b):
 
 
 @njit(cache=True, inline="always")
-def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, samples):
+def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, samples, c, cs):
     n = t_samples.shape[0]
     while isamp < n and t_samples[isamp] <= t_new:
         ts = t_samples[isamp]
         theta = 0.0 if h == 0.0 else (ts - t) / h
         x = _poly_eval(poly, n_coef, IX, theta)
+        y = _poly_eval(poly, n_coef, IY, theta)
         samples[isamp, S_X] = x
         samples[isamp, S_V] = _poly_eval(poly, n_coef, IV, theta)
-        samples[isamp, S_Y] = _poly_eval(poly, n_coef, IY, theta)
+        samples[isamp, S_Y] = y
         samples[isamp, S_FORCE] = contact_force(ts, x, in_contact, p)
         samples[isamp, S_IMPULSE] = _poly_eval(poly, n_coef, I_IMPULSE, theta)
         samples[isamp, S_HARVESTED] = _poly_eval(poly, n_coef, I_LOAD, theta)
+        if c[C_KIND] != RESISTOR:
+            harvested, loss = circuit.running(c, cs, ts, x, y, p[P_THETA])
+            samples[isamp, S_HARVESTED] += harvested
+            samples[isamp, S_LOSS] = loss
+            samples[isamp, S_STORAGE] = circuit.storage_voltage(c, cs, ts, y)
         isamp += 1
     return isamp
+
+
+@njit(cache=True)
+def _patch_events(events, lo, hi, c, cs, t, s, theta_e):
+    """Event rows lo..hi-1 logged at (t, s): the circuit's energies and storage voltage."""
+    harvested, loss = circuit.running(c, cs, t, s[IX], s[IY], theta_e)
+    ys = circuit.storage_voltage(c, cs, t, s[IY])
+    for r in range(lo, min(hi, events.shape[0])):
+        events[r, EV_HARVESTED] += harvested
+        events[r, EV_LOSS] = loss
+        events[r, EV_STORAGE] = ys
+
+
+@njit(cache=True, inline="always")
+def _guard_on_poly(c, cs, which, poly, n_coef, t, h, theta, theta_e):
+    return circuit.guard(c, cs, which, t + theta * h, _poly_eval(poly, n_coef, IV, theta),
+                         _poly_eval(poly, n_coef, IY, theta), theta_e)
+
+
+@njit(cache=True)
+def _guard_root(c, cs, which, poly, n_coef, t, h, a, fa, b, fb, theta_e):
+    """theta of the guard's zero in [a, b] (fa > 0 >= fb), by Illinois."""
+    side = 0
+    for _ in range(MAX_ITER):
+        m = secant_point(a, fa, b, fb)
+        fm = _guard_on_poly(c, cs, which, poly, n_coef, t, h, m, theta_e)
+        if fm == 0.0:
+            return m
+        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, m, fm)
+        if bracket_small(a, b, 4e-16):
+            break
+    return secant_point(a, fa, b, fb)
+
+
+@njit(cache=True)
+def _circuit_scan(poly, n_coef, t, h, c, cs, theta_max, n_check, theta_e):
+    """The first of the phase's guards (circuit.guards) to fall to <= 0 on the step's dense
+    output before theta_max, checked at n_check points: (found, theta, which)."""
+    mask = circuit.guards(c, cs)
+    best, which_best = 2.0, -1
+    for which in range(4):
+        if not (mask >> which) & 1:
+            continue
+        g_prev = _guard_on_poly(c, cs, which, poly, n_coef, t, h, 0.0, theta_e)
+        boundary = cs[CS_BOUNDARY] != 0.0 and (which == G_UP or which == G_DOWN)
+        th_prev = 0.0
+        for i in range(1, n_check + 1):
+            th = i / n_check
+            if th_prev >= min(best, theta_max):
+                break
+            g = _guard_on_poly(c, cs, which, poly, n_coef, t, h, th, theta_e)
+            if boundary and g_prev == 0.0 and g < 0.0:
+                if 0.0 < best:
+                    best, which_best = 0.0, which
+                break
+            if g_prev > 0.0 and g <= 0.0:
+                root = _guard_root(c, cs, which, poly, n_coef, t, h, th_prev, g_prev, th, g,
+                                   theta_e)
+                if root < best:
+                    best, which_best = root, which
+                break
+            g_prev, th_prev = g, th
+    if which_best >= 0 and best <= theta_max:
+        return True, best, which_best
+    return False, 1.0, -1
+
+
+@njit(cache=True)
+def _polish_guard(stepper, t, s, h, theta, in_contact, p, ws, opts, c, cs, which):
+    """Newton on real steps from (t, s): the guard -> 0 to the integrator's accuracy, the
+    rate from the right-hand side. Leaves the step in the workspace; returns (h_ev, n_coef)."""
+    h_ev = theta * h
+    n_coef = 0
+    th = p[P_THETA]
+    for it in range(NEWTON_ITERS):
+        _, n_coef, h_ev, _ = steppers.step_call(stepper, t, s, h_ev, in_contact, p, ws,
+                                                opts.rtol, opts.atol)
+        if it == NEWTON_ITERS - 1:
+            break
+        sn = ws.s_new
+        g = circuit.guard(c, cs, which, t + h_ev, sn[IV], sn[IY], th)
+        rhs(t + h_ev, sn, in_contact, p, ws.f1)
+        rate = circuit.guard_rate(c, cs, which, t + h_ev, sn[IV], sn[IY], ws.f1[IV],
+                                  ws.f1[IY], th)
+        if rate == 0.0:
+            break
+        dh = -g / rate
+        if abs(dh) <= 1e-15 * max(1.0, abs(t + h_ev)) or h_ev + dh <= 0.0:
+            break
+        h_ev = min(h_ev + dh, h)
+    return h_ev, n_coef
+
+
+@njit(cache=True)
+def _scan_events(poly, n_coef, t, h, x_end, t_new, in_zone, in_contact, p, opts, c, cs,
+                 with_circuit, max_force):
+    """The first event of a step: a contact switch (in the zone) or a circuit guard, and the
+    episode's peak force up to it. Returns (switched, theta, which guard or -1, max_force)."""
+    switched = False
+    theta = 1.0
+    i_best = 0
+    if in_zone:
+        switched, theta, i_best = _scan_step(poly, n_coef, t, h, indentation(t_new, x_end, p),
+                                             in_contact, p, opts.n_check)
+    which = -1
+    if with_circuit:
+        found, theta_c, which_c = _circuit_scan(poly, n_coef, t, h, c, cs, theta,
+                                                opts.n_check, p[P_THETA])
+        if found and (not switched or theta_c < theta):
+            switched, theta, which = False, theta_c, which_c
+    if in_zone and in_contact:
+        peak = _peak_delta(poly, n_coef, t, h, p, opts.n_check, i_best, theta)
+        max_force = max(max_force, p[P_KAPPA] * peak)
+    return switched, theta, which, max_force
+
+
+@njit(cache=True)
+def _log_switch(switched, which, t, s, in_contact, p, ws, c, cs, events, n_events, zone,
+                max_force, with_circuit):
+    """Apply and log the step's event at (t, s): a contact switch (zone updated) or the
+    circuit event ``which``. Returns the new event count."""
+    if not switched:
+        return _circuit_event(which, t, s, in_contact, p, ws, c, cs, events, n_events, zone[2])
+    kind = CONTACT_LOSS if in_contact else CONTACT_START
+    n0 = n_events
+    n_events = log_event(events, n_events, kind, t, zone[2], s,
+                         max_force if in_contact else 0.0)
+    if with_circuit:
+        _patch_events(events, n0, n_events, c, cs, t, s, p[P_THETA])
+    zone[1] = 0 if in_contact else 1
+    return n_events
+
+
+@njit(cache=True)
+def _circuit_event(which, t, s, in_contact, p, ws, c, cs, events, n_events, pass_index):
+    """Apply the circuit event ``which`` at (t, s) (s updated in place) and log it."""
+    th = p[P_THETA]
+    if which == G_UP or which == G_DOWN:
+        s[IY] = circuit.start_conduction(p, c, cs, 1.0 if which == G_UP else -1.0, t, s[IX],
+                                         s[IY])
+        n0 = n_events
+        n_events = log_event(events, n_events, CONDUCTION_START, t, pass_index, s, 0.0)
+        _patch_events(events, n0, n_events, c, cs, t, s, th)
+        return n_events
+    if which == G_END or (c[C_KIND] == SSHI and cs[CS_PHASE] != 0.0):
+        circuit.end_conduction(p, c, cs, t, s[IX], s[IY])
+        n0 = n_events
+        n_events = log_event(events, n_events, CONDUCTION_END, t, pass_index, s, 0.0)
+        _patch_events(events, n0, n_events, c, cs, t, s, th)
+        if which == G_END:
+            return n_events
+    s[IY] = circuit.switch(p, c, cs, t, s[IX], s[IY])
+    rhs(t, s, in_contact, p, ws.f1)  # x' moves off zero in the direction of x'' now
+    a = ws.f1[IV]
+    cs[CS_SREF] = 0.0 if a == 0.0 else math.copysign(1.0, a)
+    n0 = n_events
+    n_events = log_event(events, n_events, SWITCH, t, pass_index, s, 0.0)
+    _patch_events(events, n0, n_events, c, cs, t, s, th)
+    return n_events
 
 
 @njit(cache=True, inline="always")
@@ -282,72 +471,100 @@ def _polish_event(stepper, t, s, h, theta, in_contact, p, ws, opts):
 
 
 @njit(cache=True)
-def run_with(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
+def run_with(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, events,
+             s_out, c_out):
     """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]] with
     the stepper number ``stepper`` (:mod:`plectrum.kernels.steppers`), a compile-time constant:
     jitted callers pass a name imported from it (``from .steppers import TAYLOR``; an attribute
-    read, ``steppers.TAYLOR``, is not a compile-time constant to numba). Returns (status, n_events,
-    n_steps, n_rejected); the final state is written to s_out, samples beyond the last reached time
-    stay as they were."""
+    read, ``steppers.TAYLOR``, is not a compile-time constant to numba), and the interface
+    circuit ``c`` (:func:`plectrum.circuits.circuit_array`). Returns (status, n_events,
+    n_steps, n_rejected); the final state is written to s_out (its load energy: the harvested
+    energy, circuit energies included) and the final circuit state to c_out
+    (:data:`plectrum.kernels.circuit.CS_FIELDS`; harvested and loss: the circuit's totals
+    outside the load quadrature, ys0: the final storage voltage); samples beyond the last
+    reached time stay as they were."""
     zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
-    return _loop(stepper, opts, p, s0.copy(), t0, t_end, entries, exits, t_samples, samples,
-                 events, s_out, new_workspace(), zone)
+    cs = np.zeros(len(CS_FIELDS))
+    return _loop(stepper, opts, p.copy(), c, s0.copy(), t0, t_end, entries, exits, t_samples,
+                 samples, events, s_out, c_out, cs, new_workspace(), zone)
 
 
 @njit(cache=True)
-def _run_dp5(opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
-    return run_with(DP5, opts, p, s0, t0, t_end, entries, exits, t_samples, samples,
-                    events, s_out)
+def _run_dp5(opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out,
+             c_out):
+    return run_with(DP5, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples,
+                    events, s_out, c_out)
 
 
 @njit(cache=True)
-def _run_taylor(opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
-    return run_with(TAYLOR, opts, p, s0, t0, t_end, entries, exits, t_samples,
-                    samples, events, s_out)
+def _run_taylor(opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out,
+                c_out):
+    return run_with(TAYLOR, opts, p, c, s0, t0, t_end, entries, exits, t_samples,
+                    samples, events, s_out, c_out)
 
 
 # stepper number -> its compiled entry point (one loop per stepper, compiled on first use)
 RUNNERS = {DP5: _run_dp5, TAYLOR: _run_taylor}
 
 
-def run(stepper, opts, p, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out):
+def run(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out,
+        c_out):
     """:func:`run_with` from Python, with the stepper number given at run time (a key of
     :data:`RUNNERS`): only the loop of that stepper is compiled."""
-    return RUNNERS[stepper](opts, p, s0, t0, t_end, entries, exits, t_samples, samples,
-                            events, s_out)
+    return RUNNERS[stepper](opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples,
+                            events, s_out, c_out)
 
 
-def _loop(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events, s_out,
-          ws, zone):
+def _loop(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samples, events, s_out,
+          c_out, cs, ws, zone):
     """run_with()'s loop, on arrays it allocated (no reference counts: workspace.KERNEL);
     jitted code only. Compiled once per stepper: see :func:`_loop_for`."""
     raise NotImplementedError("engine._loop is callable from jitted code only")
 
 
+@njit(cache=True)
+def _finish(c, cs, t, s, p, s_out, c_out):
+    """The final state and circuit state (the circuit's closed-form energies folded in)."""
+    for j in range(s.shape[0]):
+        s_out[j] = s[j]
+    for j in range(cs.shape[0]):
+        c_out[j] = cs[j]
+    if c[C_KIND] != RESISTOR:
+        harvested, loss = circuit.running(c, cs, t, s[IX], s[IY], p[P_THETA])
+        s_out[I_LOAD] += harvested
+        c_out[CS_HARVESTED], c_out[CS_LOSS] = harvested, loss
+        c_out[CS_YS0] = circuit.storage_voltage(c, cs, t, s[IY])
+
+
 @overload(_loop, prefer_literal=True, jit_options=KERNEL)
-def _loop_for(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events,
-              s_out, ws, zone):
-    """The loop for the stepper number ``stepper`` (a numba literal): its ``prepare`` and
-    ``step`` are free variables of the loop, which numba inlines like any ``inline="always"``
-    function (so the per-step path has no call), and a loop holds only its own stepper. (An
-    overload with ``inline="always"`` on the step itself compiled ~6 s slower: numba's typed
-    inlining re-types the whole Taylor step.)"""
+def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samples, events,
+              s_out, c_out, cs, ws, zone):
+    """The loop for the stepper number ``stepper`` (a numba literal), whose ``prepare`` and
+    ``step`` numba inlines as free variables (no call per step; an ``inline="always"``
+    overload on the step compiled ~6 s slower). A circuit's guards join every step's scan."""
     prepare, step = steppers.pair(stepper)
 
-    def impl(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples, events,
-             s_out, ws, zone):
+    def impl(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samples, events,
+             s_out, c_out, cs, ws, zone):
         poly, s_new, flags = ws.poly, ws.s_new, ws.flags
         t = t0
         n_events = n_steps = n_rejected = 0
         max_force = h = 0.0
         status = STATUS_OK
+        with_circuit = c[C_KIND] != RESISTOR
+        theta_e = p[P_THETA]
+        if with_circuit:
+            circuit.start_state(p, c, cs, t, s[IX], s[IV], s[IY])
         for j in range(s.shape[0]):  # (a slice assignment would need the runtime)
             poly[j, 0] = s[j]
-        isamp = _fill_samples(t_samples, 0, t, 0.0, t, poly, 1, False, p, samples)
+        isamp = _fill_samples(t_samples, 0, t, 0.0, t, poly, 1, False, p, samples, c, cs)
         flags[CARRY] = CARRY_NONE
         while True:
+            n0 = n_events
             n_events, changed = _cross_boundaries(t, s, p, t_end, entries, exits, zone, events,
                                                   n_events, max_force)
+            if with_circuit and n_events > n0:
+                _patch_events(events, n0, n_events, c, cs, t, s, theta_e)
             if changed:
                 flags[CARRY] = CARRY_NONE
                 max_force = 0.0
@@ -366,34 +583,37 @@ def _loop_for(stepper, opts, p, s, t0, t_end, entries, exits, t_samples, samples
             if status != STATUS_OK:
                 break
             t_new = t_b if landing else t + h_used
-            switched = False
-            if zone[0]:
-                d_end = indentation(t_new, s_new[IX], p)
-                switched, theta, i_best = _scan_step(poly, n_coef, t, h_used, d_end, in_contact,
-                                                     p, opts.n_check)
-                if in_contact:
-                    peak = _peak_delta(poly, n_coef, t, h_used, p, opts.n_check, i_best,
-                                       theta if switched else 1.0)
-                    max_force = max(max_force, p[P_KAPPA] * peak)
-                if switched:
-                    h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
-                                                   ws, opts)
-                    t_new = t + h_used
+            switched, theta, which, max_force = _scan_events(
+                poly, n_coef, t, h_used, s_new[IX], t_new, zone[0] == 1, in_contact, p, opts,
+                c, cs, with_circuit, max_force)
+            if switched:
+                h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
+                                               ws, opts)
+                t_new = t + h_used
+            elif which >= 0:
+                if theta > 0.0:
+                    h_used, n_coef = _polish_guard(stepper, t, s, h_used, theta, in_contact, p,
+                                                   ws, opts, c, cs, which)
+                else:  # on the boundary from the start: no step
+                    h_used = 0.0
+                    for j in range(s.shape[0]):
+                        s_new[j] = s[j]
+                t_new = t + h_used
             isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
-                                  p, samples)
+                                  p, samples, c, cs)
             t = t_new
             for j in range(s.shape[0]):
                 s[j] = s_new[j]
             flags[CARRY] = CARRY_PENDING
-            if switched:
+            if switched or which >= 0:
                 flags[CARRY] = CARRY_NONE
-                kind = CONTACT_LOSS if in_contact else CONTACT_START
-                n_events = log_event(events, n_events, kind, t, zone[2], s,
-                                      max_force if in_contact else 0.0)
-                zone[1] = 0 if in_contact else 1
-                max_force = 0.0
-        for j in range(s.shape[0]):
-            s_out[j] = s[j]
+                n_events = _log_switch(switched, which, t, s, in_contact, p, ws, c, cs,
+                                       events, n_events, zone, max_force, with_circuit)
+                if switched:
+                    max_force = 0.0
+            if with_circuit and which < 0 and cs[CS_SREF] == 0.0 and s[IV] != 0.0:
+                cs[CS_SREF] = math.copysign(1.0, s[IV])  # x' has left rest: the switch arms
+        _finish(c, cs, t, s, p, s_out, c_out)
         return status, min(n_events, events.shape[0]), n_steps, n_rejected
 
     return impl

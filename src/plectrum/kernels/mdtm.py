@@ -8,6 +8,8 @@ time (eqs. 23-25). Plucking times and separations follow the contact law of
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..parameters import Parameters
@@ -78,7 +80,7 @@ class _Run:
 
     def log(self, kind, t, k, state, max_force=0.0):
         self.events.append([kind, t, k, *state, self.impulse, self.work, self.dissipated,
-                            self.harvested, max_force])
+                            self.harvested, max_force, math.nan, math.nan])  # no circuit
 
 
 def _contact_episode(run: _Run, release, start, t_out, k, M, order):

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..parameters import P_ETA, P_GAMMA, P_RHO, P_THETA
+from ..parameters import P_E_CONST, P_E_RHO, P_E_THETA, P_ETA, P_GAMMA, P_Q_OFFSET, P_Q_RHO, P_THETA
 from .contact import contact_force
 
 __all__ = ["IV", "IX", "IY", "I_DISS", "I_IMPULSE", "I_LOAD", "I_WORK", "N_DYN", "N_STATE",
@@ -36,11 +36,13 @@ def rhs(t, s, in_contact, p, out):
     f = contact_force(t, x, in_contact, p)
     out[IX] = v
     out[IV] = -p[P_ETA] * v - x - p[P_GAMMA] * x * x * x + y + f
-    out[IY] = -p[P_RHO] * y - p[P_THETA] * v
+    # the circuit phase's electrical law (parameters.PHASE_SLOTS; the resistor: eq. 7)
+    out[IY] = -p[P_E_RHO] * y - p[P_E_THETA] * v + p[P_E_CONST]
     out[I_IMPULSE] = f
     out[I_WORK] = f * v
     out[I_DISS] = p[P_ETA] * v * v
-    out[I_LOAD] = p[P_RHO] / p[P_THETA] * y * y
+    yq = y - p[P_Q_OFFSET]
+    out[I_LOAD] = p[P_Q_RHO] / p[P_THETA] * yq * yq
 
 
 def stored_energy(x, v, y, gamma: float, theta_e: float):

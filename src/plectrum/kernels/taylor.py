@@ -22,7 +22,20 @@ import math
 import numpy as np
 from numba import njit
 
-from ..parameters import P_ETA, P_GAMMA, P_KAPPA, P_OMEGA, P_R, P_RHO, P_THETA
+from ..parameters import (
+    P_E_CONST,
+    P_E_RHO,
+    P_E_THETA,
+    P_ETA,
+    P_GAMMA,
+    P_KAPPA,
+    P_OMEGA,
+    P_Q_OFFSET,
+    P_Q_RHO,
+    P_R,
+    P_RHO,
+    P_THETA,
+)
 from .contact import plectrum_phase
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
 
@@ -113,7 +126,8 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
     Taylor pluck 1.8-2x slower; the recurrences are the same as _series_with_forcing's, which
     tests/test_kernels.py checks through the Taylor step against expm.)
     """
-    eta, gam, kap, rho, th = p[P_ETA], p[P_GAMMA], p[P_KAPPA], p[P_RHO], p[P_THETA]
+    eta, gam, kap = p[P_ETA], p[P_GAMMA], p[P_KAPPA]
+    rho, th, ec = p[P_E_RHO], p[P_E_THETA], p[P_E_CONST]  # the circuit phase's law
     U, Q, F = scratch[0], scratch[1], scratch[2]
     if in_contact:  # the plectrum acts only in contact
         plectrum_coefficients(t0, h, n + 2, p, U)
@@ -136,6 +150,8 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
         X[k + 2] = (-eta * h * (k + 1) * X[k + 1]
                     + h * h * (-X[k] + Y[k] - gam * c3 + f)) * INV[k] * INV[k + 1]
         Y[k + 1] = (-rho * h * Y[k] - th * (k + 1) * X[k + 1]) * INV[k]
+        if k == 0 and ec != 0.0:
+            Y[1] += ec * h
     inv_h = 1.0 / h
     V = poly[IV]
     for k in range(n + 1):
@@ -147,7 +163,9 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
     poly[I_WORK, 0] = s[I_WORK]
     poly[I_DISS, 0] = s[I_DISS]
     poly[I_LOAD, 0] = s[I_LOAD]
-    ratio = rho / th
+    ratio = p[P_Q_RHO] / p[P_THETA]
+    if p[P_Q_OFFSET] != 0.0:  # the load power's (y - q_offset)^2 (scratch Y: poly holds y)
+        Y[0] -= p[P_Q_OFFSET]
     for k in range(n):
         hk = h * INV[k]
         vv = 0.0

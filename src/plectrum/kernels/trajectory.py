@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from ..parameters import Parameters
-from .columns import EVENT_COLUMNS, SAMPLE_COLUMNS
+from .columns import CIRCUIT_EVENT_COLUMNS, CIRCUIT_SAMPLE_COLUMNS, EVENT_COLUMNS, SAMPLE_COLUMNS
 from .contact import EVENT_NAMES, plectrum_displacement
 from .metrics import load_power
 
@@ -35,18 +35,28 @@ class Trajectory:
     n_steps: int
     n_rejected: int
     closed_forms: dict | None = None  # mdtm only: the phases' ClosedForm objects
+    circuit: object = None  # the plectrum.circuits circuit (None: the resistor params.rho)
+    circuit_state: dict | None = None  # the final kernels.circuit state (event loop only)
+
+    @property
+    def with_circuit(self) -> bool:
+        """A circuit other than the resistor loaded the piezo."""
+        return self.circuit is not None and self.circuit.name != "resistor"
 
     @cached_property
     def series(self) -> pd.DataFrame:
         """t, x, v, y, u, force, power, impulse, harvested_energy (cumulative impulse and
-        load energy)."""
-        return series_table(self.params, self.t, self.samples)
+        harvested energy). With a circuit other than the resistor: no ``power`` (the sink's
+        power is not a function of y), and ``circuit_loss``, ``storage_voltage`` instead."""
+        return series_table(self.params, self.t, self.samples, self.with_circuit)
 
     @cached_property
     def event_table(self) -> pd.DataFrame:
         """One row per event: kind (code) and event (name), t, pass (from 1), the state and
         its running quadratures, and the peak force of the episode an end event closes."""
         ev = pd.DataFrame(self.events, columns=list(EVENT_COLUMNS))
+        if not self.with_circuit:
+            ev = ev.drop(columns=list(CIRCUIT_EVENT_COLUMNS))
         ev["kind"] = ev["kind"].astype(int)
         ev["pass_index"] = ev["pass_index"].astype(int) + 1
         ev = ev.rename(columns={"pass_index": "pass", "work": "beam_work",
@@ -55,8 +65,14 @@ class Trajectory:
         return ev
 
 
-def series_table(params: Parameters, t, samples) -> pd.DataFrame:
+def series_table(params: Parameters, t, samples, with_circuit: bool = False) -> pd.DataFrame:
     cols = dict(zip(SAMPLE_COLUMNS, samples.T, strict=True))
+    if with_circuit:
+        table = {"t": t, "x": cols["x"], "v": cols["v"], "y": cols["y"],
+                 "u": plectrum_displacement(t, params), "force": cols["force"],
+                 "impulse": cols["impulse"], "harvested_energy": cols["harvested_energy"]}
+        table.update({name: cols[name] for name in CIRCUIT_SAMPLE_COLUMNS})
+        return pd.DataFrame(table)
     return pd.DataFrame({
         "t": t,
         "x": cols["x"],
