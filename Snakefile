@@ -18,6 +18,7 @@ include: "workflow/rules/periodic.smk"
 include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/physical.smk"
 include: "workflow/rules/design.smk"
+include: "workflow/rules/circuits.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/figures.smk"
 
@@ -29,6 +30,7 @@ rule all:
         PARAMETER_TABLES,
         REPORT_PAGE,
         rules.design.input,
+        rules.circuits.input,
 
 
 for _fig in FIGURES:

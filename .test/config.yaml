@@ -64,4 +64,16 @@ design:
   fragile_margin: 2.0e-3
   device: {rpm: {min: 100.0, max: 600.0, n: 3}, overlap_mm: {min: 0.1, max: 0.3, n: 2},
            speed_band: 0.05, band_points: 3, revolutions: 4}
+circuits:
+  method: taylor
+  revolutions: 4
+  t_single: 100.0
+  diode_drop: 0.0
+  voltages: {min: 0.05, max: 1.0, n: 4, log: true}
+  storage: {capacitance_ratio: 10.0, load: 0.5}
+  sece: {efficiency: 1.0}
+  sshi: {inversion: 0.8}
+  speeds: {omega: {min: 0.05, max: 0.17, n: 3}}
+  gain: {omega: {min: 0.05, max: 0.17, n: 2}, w_d: {min: 1.0, max: 3.0, n: 2}}
+  charging: {harvester: "1", capacitance_uf: 10.0, target_v: 3.3, passes: 2, dt_sample: 0.05}
 harvester: config/harvesters/pzt5h_bimorph.yaml

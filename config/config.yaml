@@ -154,4 +154,26 @@ design:              # beyond the paper (issue 13): design maps, load, gamma, se
     speed_band: 0.05
     band_points: 9
     revolutions: 30
+circuits:            # interface circuits (issue 23): the baseline beam into a diode bridge (a
+                     # battery), a storage capacitor, SECE and SSHI; dimensionless, the paper's
+                     # scaling (docs/architecture.md, "Circuits")
+  method: taylor     # rk or taylor: the circuits' events are the event loop's
+  revolutions: 30    # passes of each periodic run (its mean power)
+  t_single: 500.0    # one baseline pluck from rest, harvested over [0, t_single]
+  diode_drop: 0.0    # y_d of every bridge (0: ideal diodes)
+  voltages: {min: 0.005, max: 3.0, n: 36, log: true} # the sink voltages y_b of the bridge and
+                     # SSHI; each is compared at its best y_b on this grid
+  storage: {capacitance_ratio: 10.0, load: 0.5}      # c_s = C_s / C_p, rho_s across it
+  sece: {efficiency: 1.0}
+  sshi: {inversion: 0.8}                             # q = exp(-pi / (2 Q_L)): Q_L ~ 7
+  speeds: {omega: {min: 0.02, max: 0.3, n: 15}}      # the bridge's best y_b for one pluck
+                                                     # from rest, per plucking speed R omega
+  gain: {omega: {min: 0.02, max: 0.3, n: 15}, w_d: {min: 0.5, max: 6.0, n: 12}}
+  charging:          # a harvester (table 1 or A1, or a file) charging a capacitor from 0 V,
+                     # with the baseline plectrum (its rotation rate omega)
+    harvester: "1"
+    capacitance_uf: 10.0
+    target_v: 3.3
+    passes: 20
+    dt_sample: 0.02
 harvester: config/harvesters/pzt5h_bimorph.yaml  # the device of the design study (a file)

@@ -205,6 +205,19 @@ def cross_field_cases():
         ("single.vary", "kappa", "single.vary"),
         ("parameters.tables", ["2"], "parameters.tables[0]"),
         ("parameters.tables", [], "parameters.tables"),
+        ("circuits.sshi.inversion", 1.0, "circuits.sshi.inversion"),
+        ("circuits.sece.efficiency", 0.0, "circuits.sece.efficiency"),
+        ("circuits.storage.capacitance_ratio", 0.0, "circuits.storage.capacitance_ratio"),
+        ("circuits.diode_drop", -0.1, "circuits.diode_drop"),
+        ("circuits.voltages", {"min": 3.0, "max": 0.1, "n": 4}, "circuits.voltages.max"),
+        ("circuits.gain.w_d", [400.0], "circuits.gain.w_d"),
+        ("circuits.gain.omega", {"min": 0.01, "max": 0.3, "n": 100000}, "circuits.gain"),
+        ("circuits.speeds.omega", [1e-9], "circuits.speeds.omega"),
+        ("circuits.charging.harvester", "nope", "circuits.charging.harvester"),
+        ("circuits.charging.harvester", "/nonexistent/device.yaml",
+         "circuits.charging.harvester"),
+        ("circuits.charging.dt_sample", 1e-7, "circuits.charging.dt_sample"),
+        ("circuits.method", "exact", "circuits.method"),
     ]
     cases = []
     for dotted, value, field in edits:

@@ -91,7 +91,8 @@ def _dry_run_jobs(*args, env=None, cwd=ROOT):
 
 @pytest.mark.parametrize(("target", "families"), [
     ("fig3", {"rk"}), ("fig8", {"rk"}), ("fig2", {"rk", "mdtm", "taylor"}),
-    ("design", {"batch_exact", "batch_taylor", "exact", "sweep_exact", "taylor"})])
+    ("design", {"batch_exact", "batch_taylor", "exact", "sweep_exact", "taylor"}),
+    ("circuits", {"batch_exact", "batch_taylor", "taylor"})])
 def test_a_target_warms_only_the_kernels_its_jobs_call(target, families, tmp_path):
     """One warm-up job per kernel family, each a dependency of the rules that call it: a
     fresh clone's `snakemake fig3` compiles the rk kernels only."""
@@ -233,8 +234,9 @@ def test_report_page_in_headless_chromium(small_run, tmp_path):
     body = re.search(r"<body([^>]*)>", out.stdout).group(1)
     attrs = dict(re.findall(r'data-([\w-]+)="(\d+)"', body))
     claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
-    design_figures = list((work / "results/figures").glob("design_*.png"))  # "Beyond the paper"
-    assert int(attrs["images-total"]) == len(FIGURES) + len(design_figures)
+    beyond = [*(work / "results/figures").glob("design_*.png"),  # "Beyond the paper"
+              *(work / "results/figures").glob("circuits_*.png")]
+    assert int(attrs["images-total"]) == len(FIGURES) + len(beyond)
     assert attrs["images-loaded"] == attrs["images-total"]
     assert int(attrs["scorecard-rows"]) == len(claims)
     text = re.sub(r"<(script|style)\b.*?</\1>", " ", out.stdout, flags=re.S)

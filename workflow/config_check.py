@@ -375,3 +375,65 @@ def _check_appendix_b(config):
     if n > MAX_SAMPLES:
         raise ConfigError("appendix_b.dt_ms", a["dt_ms"], f"gives {n:.3g} samples, more than "
                           f"the limit {MAX_SAMPLES}")
+
+
+def _axis(spec):
+    """A config axis' values (a list, or {min, max, n[, log]}), without numpy."""
+    if isinstance(spec, Mapping):
+        lo, hi, n = float(spec["min"]), float(spec["max"]), int(spec["n"])
+        if n == 1:
+            return [lo]
+        if spec.get("log", False):
+            return [lo * (hi / lo) ** (i / (n - 1)) for i in range(n)]
+        return [lo + (hi - lo) * i / (n - 1) for i in range(n)]
+    return [float(v) for v in spec]
+
+
+@config_check
+def _check_circuits(config):
+    """The circuit studies' circuits built by plectrum.circuits (each field named under
+    circuits.), their grids within the library's size limits, every rotation rate a valid
+    periodic run, and the charging harvester readable."""
+    from plectrum import circuits as C
+    from plectrum.physical import HarvesterFileError, harvester
+    from plectrum.validation import check_grid
+
+    c = config["circuits"]
+    yd = c["diode_drop"]
+    voltages = _axis(c["voltages"])
+    made = {"storage": lambda: C.Storage(diode_drop=yd, **c["storage"]),
+            "sece": lambda: C.SECE(**c["sece"]),
+            "sshi": lambda: C.SSHI(voltage=voltages[0], diode_drop=yd, **c["sshi"]),
+            "voltages": lambda: [C.Battery(v, yd) for v in voltages]}
+    for key, build in made.items():
+        try:
+            build()
+        except ParameterError as exc:
+            field = exc.name.split(".")[-1]
+            where = f"circuits.{key}" if key == "voltages" else f"circuits.{key}.{field}"
+            if field == "diode_drop":
+                where = "circuits.diode_drop"
+            raise ConfigError(where, exc.value, str(exc).split(": ", 1)[-1]) from None
+    for key in ("voltages",):
+        if isinstance(c[key], Mapping) and c[key]["n"] > 1:
+            _sweep_check(f"circuits.{key}", c[key])
+    n_cells = len(_axis(c["gain"]["omega"])) * len(_axis(c["gain"]["w_d"])) * len(voltages)
+    _guard("circuits.gain", check_grid, n_cells, "cells")
+    _guard("circuits.speeds.omega", check_grid, len(_axis(c["speeds"]["omega"])) * len(voltages),
+           "cells")
+    base = _baseline(config)
+    zone = config["periodic"]["zone"]
+    for where, omegas in (("circuits.speeds.omega", _axis(c["speeds"]["omega"])),
+                          ("circuits.gain.omega", _axis(c["gain"]["omega"]))):
+        for w in (min(omegas), max(omegas)):
+            _guard(where, check_periodic, base.replace(omega=w), c["method"], c["revolutions"],
+                   zone, None, 1e300, 1e-10, 1e-12)
+    for w_d in _axis(c["gain"]["w_d"]):
+        _overlap_check("circuits.gain.w_d", w_d, base.R)
+    ch = c["charging"]
+    try:
+        harvester(ch["harvester"])
+    except (HarvesterFileError, ParameterError, OSError) as exc:
+        raise ConfigError("circuits.charging.harvester", ch["harvester"], str(exc)) from None
+    _guard("circuits.charging.dt_sample", check_periodic, base, c["method"], ch["passes"],
+           zone, None, ch["dt_sample"], 1e-10, 1e-12)

@@ -212,8 +212,9 @@ SI_FIELDS = {"voltage": "V", "diode_drop": "V", "voltage0": "V", "capacitance_ra
 
 
 def from_si(name: str, scales: dict, **si) -> Circuit:
-    """A circuit from SI values: voltages in V, capacitance in F, resistances in ohm and the
-    inversion as the inductor's quality factor Q_L (``inversion_q`` gives q directly).
+    """A circuit from SI values: voltages in V, capacitance in F, resistances in ohm
+    (``math.inf``: none) and the inversion as the inductor's quality factor Q_L
+    (``inversion_q`` gives q directly).
     ``scales`` holds ``voltage`` (V per unit y), ``capacitance`` (C_p in F) and ``omega_n``
     (rad/s): :func:`plectrum.physical.circuit_scales`."""
     values = {}
@@ -224,6 +225,9 @@ def from_si(name: str, scales: dict, **si) -> Circuit:
         unit = SI_FIELDS.get(key)
         if unit is None:
             raise ParameterError(f"{name}.{key}", value, "is not an SI circuit field")
+        if unit == "ohm" and value == math.inf:  # no resistor: rho = 1 / (R C_p omega_n) = 0
+            values[key] = 0.0
+            continue
         value = _real(name, key, value)
         if unit == "V":
             values[key] = value / scales["voltage"]

@@ -8,7 +8,6 @@ parameter and exits with status 2, before anything is computed.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import math
 import os
@@ -505,16 +504,15 @@ def _circuit(args, scales=None):
         if scales is None:
             return circuits.make_circuit(name, **values)
         si = dict(values)
-        no_load = si.get("load") == 0.0  # --storage-load 0: no resistor, rho_s = 0
         if si.get("load", 0.0) < 0.0:
             raise ParameterError(f"{name}.load", si["load"], "must be >= 0 kOhm")
-        for field, factor in (("capacitance_ratio", 1e-6), ("load", 1e3)):  # uF, kOhm
-            if field in si:
-                si[field] = si[field] * factor if not no_load or field != "load" else 1.0
+        if "load" in si:  # kOhm; 0: no resistor across the capacitor
+            si["load"] = si["load"] * 1e3 if si["load"] > 0.0 else math.inf
+        if "capacitance_ratio" in si:
+            si["capacitance_ratio"] *= 1e-6  # uF
         if "inversion" in si:
             si["inversion_q"] = si.pop("inversion")
-        made = circuits.from_si(name, scales, **si)
-        return dataclasses.replace(made, load=0.0) if no_load else made
+        return circuits.from_si(name, scales, **si)
     except ParameterError as exc:
         field = exc.name.split(".")[-1]
         raise CliError(option_of.get(field, "--circuit"), str(exc)) from None

@@ -78,6 +78,7 @@ rule report:
                         c=list(config["error_study"]["cases"])),
         parameters=PARAMETER_TABLES,
         design=DESIGN_SECTION,  # "Beyond the paper" (design.smk)
+        circuits=CIRCUIT_SECTION,  # its interface circuits (circuits.smk)
     output:
         page=REPORT_PAGE,
         # wall times apart from the page, so two runs' pages compare byte for byte

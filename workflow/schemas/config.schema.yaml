@@ -351,6 +351,73 @@ properties:
         required: [rpm, overlap_mm, speed_band, band_points, revolutions]
     required: [method, dt_sample, chunks, zones, transient, map, paper_points, load, si,
                gamma, sensitivity, optimum, robust, refine, fragile_margin, device]
+  circuits:           # interface circuits (issue 23); the values are checked by plectrum.circuits
+    $defs:
+      circuit_axis:
+        oneOf:
+          - type: object
+            additionalProperties: false
+            properties:
+              min: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+              max: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+              n: {type: integer, minimum: 1, maximum: 100000}
+              log: {type: boolean}
+            required: [min, max, n]
+          - type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+    type: object
+    additionalProperties: false
+    properties:
+      method: {enum: [rk, taylor]}
+      revolutions: {type: integer, minimum: 1, maximum: 100000}
+      t_single: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      diode_drop: {type: number, minimum: 0, maximum: 1.0e+6}
+      voltages: {$ref: "#/properties/circuits/$defs/circuit_axis"}
+      storage:
+        type: object
+        additionalProperties: false
+        properties:
+          capacitance_ratio: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12}
+          load: {type: number, minimum: 0, maximum: 1.0e+6}
+        required: [capacitance_ratio, load]
+      sece:
+        type: object
+        additionalProperties: false
+        properties:
+          efficiency: {type: number, exclusiveMinimum: 0, maximum: 1}
+        required: [efficiency]
+      sshi:
+        type: object
+        additionalProperties: false
+        properties:
+          inversion: {type: number, minimum: 0, exclusiveMaximum: 1}
+        required: [inversion]
+      speeds:
+        type: object
+        additionalProperties: false
+        properties:
+          omega: {$ref: "#/properties/circuits/$defs/circuit_axis"}
+        required: [omega]
+      gain:
+        type: object
+        additionalProperties: false
+        properties:
+          omega: {$ref: "#/properties/circuits/$defs/circuit_axis"}
+          w_d: {$ref: "#/properties/circuits/$defs/circuit_axis"}
+        required: [omega, w_d]
+      charging:
+        type: object
+        additionalProperties: false
+        properties:
+          harvester: {type: string, minLength: 1}
+          capacitance_uf: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+          target_v: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+          passes: {type: integer, minimum: 1, maximum: 100000}
+          dt_sample: {type: number, exclusiveMinimum: 0, maximum: 1.0e+3}
+        required: [harvester, capacitance_uf, target_v, passes, dt_sample]
+    required: [method, revolutions, t_single, diode_drop, voltages, storage, sece, sshi,
+               speeds, gain, charging]
   harvester: {type: string, minLength: 1}
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
            error_study, parameters, appendix_b, errata, claims, harvester]

@@ -11,10 +11,10 @@ import pandas as pd
 
 from ..design.maps import FRAGILE_MARGIN, optimal_rho, optimum_per_overlap
 
-__all__ = ["findings", "section_html"]
+__all__ = ["findings", "img_html", "section_html", "table_html"]
 
 
-def _img(path: Path, alt: str) -> str:
+def img_html(path: Path, alt: str) -> str:
     data = base64.b64encode(Path(path).read_bytes()).decode()
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
 
@@ -25,7 +25,7 @@ def _fmt(v, digits=4):
     return html.escape(str(v))
 
 
-def _table(df: pd.DataFrame) -> str:
+def table_html(df: pd.DataFrame) -> str:
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
     body = "".join("<tr>" + "".join(f"<td>{_fmt(v)}</td>" for v in row) + "</tr>"
                    for row in df.itertuples(index=False))
@@ -318,18 +318,18 @@ def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, 
             "band_min_power", "gain_over_baseline", "pluck_fraction", "pattern",
             "max_contact_force", "max_displacement", "entry_margin", "converged",
             "nominal_feasible", "feasible"]
-    parts.append(_table(optimum[[c for c in cols if c in optimum]]))
+    parts.append(table_html(optimum[[c for c in cols if c in optimum]]))
     parts.append("<p>feasible: the limits hold at every speed of the band; nominal_feasible: "
                  "at the design's own speed with every pass plucking.</p>")
     if paper_points is not None:
         parts.append("<h3>The paper's rotation rates, exactly (30 passes from rest)</h3>")
         pp = paper_points.assign(plucked_passes=paper_points["plucked_passes"].map(_passes))
-        parts.append(_table(pp[["zone", "omega", "w_d", "plucked_passes", "pattern",
+        parts.append(table_html(pp[["zone", "omega", "w_d", "plucked_passes", "pattern",
                                 "pluck_fraction", "mean_power", "max_contact_force",
                                 "max_displacement"]]))
     parts.append("<h3>Sobol indices</h3>")
-    parts.append(_table(sobol))
+    parts.append(table_html(sobol))
     for name, path in figures.items():
-        parts.append(f"<figure id='{name}'>{_img(path, name)}<figcaption>"
+        parts.append(f"<figure id='{name}'>{img_html(path, name)}<figcaption>"
                      f"{html.escape(captions.get(name, ''))}</figcaption></figure>")
     return "\n".join(parts)

@@ -1,0 +1,199 @@
+"""Which interface circuit to build: the studies behind ``snakemake circuits``.
+
+Every number is a simulation of :mod:`plectrum.circuits` through the drivers (single plucks,
+periodic runs from rest, the batch kernel's cells); nothing here restates a circuit's law.
+
+* :func:`compare`: one pluck from rest and ``revolutions`` periodic passes per circuit: the
+  harvested energy, the circuit's losses and the mean power, beside the resistor's;
+* :func:`voltage_sweep`, :func:`pluck_voltage_sweep` and :func:`best_voltage`: the bridge's
+  (or SSHI's) mean power of periodic runs, or energy of one pluck, against its sink voltage
+  y_b, and the best y_b per plucking speed;
+* :func:`gain_map`: SECE and SSHI over the bridge at their best y_b, across v_p and w_d;
+* :func:`charging`: a harvester file or table charging a capacitor from 0 V, in SI.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+
+from ..circuits import SSHI, Battery, Circuit, from_si
+from ..parameters import ParameterError, Parameters
+from ..simulate import periodic_pluck, single_pluck
+from .maps import grid_cells, simulate_cells
+
+__all__ = ["COMPARE_COLUMNS", "best_voltage", "charging", "compare", "gain_map",
+           "pluck_voltage_sweep", "voltage_sweep"]
+
+COMPARE_COLUMNS = ("label", "circuit", "parameters", "single_pluck_energy", "single_pluck_loss",
+                   "harvested_energy", "circuit_loss", "mean_power", "t_end",
+                   "relative_to_resistor")
+
+
+def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: float = 500.0,
+            revolutions: int = 30, zone: str = "rising", method: str = "taylor",
+            rtol: float = 1e-10, atol: float = 1e-12) -> pd.DataFrame:
+    """One row per circuit (``circuits``: label -> circuit, the resistor among them): the
+    harvested energy and the circuit loss of one pluck from rest over [0, t_single] at base's
+    speed, and of a periodic run of ``revolutions`` passes (its ``mean_power`` = harvested
+    energy / t_end), with ``relative_to_resistor``: the mean power over the resistor's (the
+    first ``resistor`` row)."""
+    rows = []
+    tol = {"rtol": rtol, "atol": atol}
+    for label, circuit in circuits.items():
+        one = single_pluck(base, t_end=t_single, n_samples=2, method=method, circuit=circuit,
+                           **tol)
+        run = periodic_pluck(base, revolutions=revolutions, zone=zone, method=method,
+                             circuit=circuit, dt_sample=1e300, **tol)
+        fields = {k: v for k, v in circuit.as_dict().items() if k != "circuit"}
+        rows.append({"label": label, "circuit": circuit.name,
+                     "parameters": ", ".join(f"{k}={v:.6g}" for k, v in fields.items()),
+                     "single_pluck_energy": one.harvested_energy,
+                     "single_pluck_loss": one.circuit_loss,
+                     "harvested_energy": run.harvested_energy, "circuit_loss": run.circuit_loss,
+                     "mean_power": run.harvested_energy / run.stats["t_end"],
+                     "t_end": run.stats["t_end"]})
+    df = pd.DataFrame(rows)
+    resistor = df.index[df["circuit"] == "resistor"]
+    ref = df.loc[resistor[0], "mean_power"] if len(resistor) else math.nan
+    df["relative_to_resistor"] = df["mean_power"] / ref
+    return df[list(COMPARE_COLUMNS)]
+
+
+def _circuit(kind: str, voltage: float, diode_drop: float, inversion: float) -> Circuit:
+    if kind == "battery":
+        return Battery(voltage, diode_drop)
+    if kind == "sshi":
+        return SSHI(inversion, voltage, diode_drop)
+    raise ParameterError("kind", kind, "must be 'battery' or 'sshi'")
+
+
+def voltage_sweep(base: Parameters, cells: Mapping, voltages, revolutions: int = 30,
+                  zone: str = "rising", *, kind: str = "battery", diode_drop: float = 0.0,
+                  inversion: float = 0.0, **kw) -> pd.DataFrame:
+    """Mean power of periodic runs from rest for every cell (``cells``: Parameters fields ->
+    arrays, as :func:`plectrum.design.simulate_cells`) and every sink voltage y_b in
+    ``voltages`` (the bridge, ``kind="battery"``, or SSHI with ``inversion``): one row per
+    (cell, voltage), the cells' columns, ``voltage``, ``mean_power``, ``harvested_energy``,
+    ``n_plucked``, ``t_end``. The cells run in the batch kernel (taylor, no samples)."""
+    voltages = np.atleast_1d(np.asarray(voltages, dtype=np.float64))
+    parts = []
+    for v in voltages:
+        sim = simulate_cells(base, cells, revolutions, zone, displacement=False,
+                             circuit=_circuit(kind, float(v), diode_drop, inversion), **kw)
+        n = sim["t_end"].size
+        part = {k: np.broadcast_to(np.asarray(a, dtype=np.float64), (n,)) for k, a in
+                cells.items()}
+        part.update({"voltage": np.full(n, v), "harvested_energy": sim["harvested_energy"],
+                     "mean_power": sim["harvested_energy"] / sim["t_end"],
+                     "n_plucked": sim["plucked"].sum(axis=1), "t_end": sim["t_end"]})
+        parts.append(pd.DataFrame(part))
+    return pd.concat(parts, ignore_index=True)
+
+
+def pluck_voltage_sweep(base: Parameters, speeds, voltages, *, kind: str = "battery",
+                        diode_drop: float = 0.0, inversion: float = 0.0, t_end: float = 500.0,
+                        method: str = "taylor", rtol: float = 1e-10,
+                        atol: float = 1e-12) -> pd.DataFrame:
+    """Harvested energy of one pluck from rest over [0, t_end] (``single_pluck_energy``) and
+    the circuit's loss, for every plucking speed (through omega at base's R) and sink voltage
+    y_b of the bridge (``kind="battery"``) or SSHI: one row per (speed, voltage)."""
+    rows = []
+    for v_p in np.atleast_1d(np.asarray(speeds, dtype=np.float64)):
+        for v in np.atleast_1d(np.asarray(voltages, dtype=np.float64)):
+            r = single_pluck(base, float(v_p), t_end=t_end, n_samples=2, method=method,
+                             circuit=_circuit(kind, float(v), diode_drop, inversion),
+                             rtol=rtol, atol=atol)
+            rows.append({"speed": float(v_p), "omega": float(v_p) / base.R, "voltage": float(v),
+                         "single_pluck_energy": r.harvested_energy,
+                         "single_pluck_loss": r.circuit_loss})
+    return pd.DataFrame(rows)
+
+
+def best_voltage(sweep: pd.DataFrame, by=("omega",), quantity: str = "mean_power"
+                 ) -> pd.DataFrame:
+    """For each cell (the ``by`` columns) of a :func:`voltage_sweep` (or a
+    :func:`pluck_voltage_sweep`, ``quantity="single_pluck_energy"``), the voltage with the
+    largest ``quantity`` (``voltage_opt`` and the quantity) and whether it is an end of the
+    voltage grid (``at_grid_edge``: the optimum may lie beyond)."""
+    by = list(by)
+    idx = sweep.groupby(by, sort=False)[quantity].idxmax()
+    best = sweep.loc[idx.to_numpy(), [*by, "voltage", quantity]].reset_index(drop=True)
+    lo, hi = sweep["voltage"].min(), sweep["voltage"].max()
+    best["at_grid_edge"] = (best["voltage"] == lo) | (best["voltage"] == hi)
+    return best.rename(columns={"voltage": "voltage_opt"})
+
+
+def gain_map(base: Parameters, omega, w_d, voltages, revolutions: int = 30,
+             zone: str = "rising", *, diode_drop: float = 0.0, inversion: float = 0.8,
+             sece, **kw) -> pd.DataFrame:
+    """SECE and SSHI against the bridge over omega x w_d (omega outer): per cell the mean
+    power of the resistor (base.rho), of the bridge and of SSHI each at its best y_b on
+    ``voltages`` (with that y_b; ``*_at_edge``: the best is an end of the grid), of ``sece``
+    (an :class:`~plectrum.circuits.SECE`), and the gains ``sece_gain``, ``sshi_gain`` over
+    the bridge's best."""
+    om, wd = grid_cells(omega, w_d)
+    cells = {"omega": om, "w_d": wd}
+    by = ["omega", "w_d"]
+    bridge = best_voltage(voltage_sweep(base, cells, voltages, revolutions, zone,
+                                        diode_drop=diode_drop, **kw), by)
+    sshi = best_voltage(voltage_sweep(base, cells, voltages, revolutions, zone, kind="sshi",
+                                      diode_drop=diode_drop, inversion=inversion, **kw), by)
+    s = simulate_cells(base, cells, revolutions, zone, displacement=False, circuit=sece, **kw)
+    r = simulate_cells(base, cells, revolutions, zone, displacement=False, **kw)
+    out = pd.DataFrame({"omega": om, "w_d": wd, "speed": om * base.R,
+                        "resistor_power": r["harvested_energy"] / r["t_end"],
+                        "bridge_power": bridge["mean_power"].to_numpy(),
+                        "bridge_voltage": bridge["voltage_opt"].to_numpy(),
+                        "sshi_power": sshi["mean_power"].to_numpy(),
+                        "sshi_voltage": sshi["voltage_opt"].to_numpy(),
+                        "sece_power": s["harvested_energy"] / s["t_end"],
+                        "bridge_at_edge": bridge["at_grid_edge"].to_numpy(),
+                        "sshi_at_edge": sshi["at_grid_edge"].to_numpy()})
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out["sece_gain"] = out["sece_power"] / out["bridge_power"]
+        out["sshi_gain"] = out["sshi_power"] / out["bridge_power"]
+    return out
+
+
+def charging(harvester, base: Parameters, capacitance_f: float, target_v: float,
+             passes: int, *, diode_drop_v: float = 0.0, dt_sample: float = 0.05,
+             zone: str = "rising", method: str = "taylor", rtol: float = 1e-10,
+             atol: float = 1e-12) -> tuple[pd.DataFrame, dict]:
+    """A harvester (a table "1"/"A1" or a harvester file, :func:`plectrum.physical.si_model`)
+    with base's plectrum charging a capacitor of ``capacitance_f`` from 0 V through an ideal
+    (or ``diode_drop_v``) bridge, no load, over ``passes`` zone passes: the series in SI
+    (``t_s``, ``storage_voltage_v``, ``harvested_energy_uj``: the capacitor's energy) and a
+    summary with ``time_to_target_s`` (the first time the capacitor reaches ``target_v``,
+    linear between samples ``dt_sample`` apart; NaN if it never does) and the final voltage."""
+    from ..physical import circuit_scales, si_model
+
+    params, scales = si_model(harvester, base)
+    sc = circuit_scales(scales)
+    circuit = from_si("storage", sc, capacitance_ratio=capacitance_f, load=math.inf,
+                      diode_drop=diode_drop_v)
+    run = periodic_pluck(params, revolutions=passes, zone=zone, method=method,
+                         circuit=circuit, dt_sample=dt_sample, rtol=rtol, atol=atol)
+    s = run.series
+    volts = s["storage_voltage"].to_numpy() * scales.V
+    t_s = s["t"].to_numpy() * scales.T
+    energy_uj = 0.5 * capacitance_f * volts**2 * 1e6
+    series = pd.DataFrame({"t_s": t_s, "storage_voltage_v": volts, "stored_energy_uj": energy_uj,
+                           "piezo_voltage_v": s["y"].to_numpy() * scales.V})
+    above = np.flatnonzero(volts >= target_v)
+    t_hit = math.nan
+    if above.size:
+        i = int(above[0])
+        t_hit = float(t_s[0]) if i == 0 else float(np.interp(
+            target_v, volts[i - 1:i + 1], t_s[i - 1:i + 1]))
+    summary = {"harvester": str(harvester), "capacitance_f": capacitance_f,
+               "capacitance_ratio": circuit.capacitance_ratio, "target_v": target_v,
+               "time_to_target_s": t_hit, "passes": passes,
+               "pass_period_s": params.pass_period * scales.T,
+               "final_voltage_v": float(volts[-1]), "t_end_s": float(t_s[-1]),
+               "voltage_scale_v": scales.V, "plucked_passes": len(run.plucked_passes),
+               "rpm": params.omega / scales.T * 60.0 / (2.0 * math.pi)}
+    return series, summary

@@ -1,0 +1,93 @@
+"""The circuit studies (plectrum.design.circuit_study) against the drivers they stand on, and
+the SI mapping of the charging study against the circuit's own stored energy."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import plectrum
+from plectrum import circuits as C
+from plectrum import physical
+from plectrum.design import circuit_study as cs
+
+BASE = plectrum.baseline()
+TOL = {"rtol": 1e-10, "atol": 1e-12}
+
+
+def test_compare_rows_are_the_drivers_results():
+    circuits = {"r": C.Resistor(BASE.rho), "b": C.Battery(0.2), "s": C.SECE()}
+    df = cs.compare(BASE, circuits, t_single=100.0, revolutions=3, **TOL)
+    assert list(df.columns) == list(cs.COMPARE_COLUMNS)
+    assert df.loc[0, "relative_to_resistor"] == 1.0
+    for row, circuit in zip(df.itertuples(), circuits.values(), strict=True):
+        one = plectrum.single_pluck(BASE, t_end=100.0, n_samples=2, method="taylor",
+                                    circuit=circuit, **TOL)
+        run = plectrum.periodic_pluck(BASE, revolutions=3, method="taylor", circuit=circuit,
+                                      **TOL)
+        assert row.single_pluck_energy == one.harvested_energy
+        assert row.mean_power == run.harvested_energy / run.stats["t_end"]
+        assert row.circuit_loss == run.circuit_loss
+
+
+def test_voltage_sweep_cells_equal_periodic_runs():
+    omegas = [0.06, 0.12]
+    df = cs.voltage_sweep(BASE, {"omega": omegas}, [0.1, 0.4], revolutions=3, kind="sshi",
+                          inversion=0.6, **TOL)
+    assert len(df) == 4 and set(df["voltage"]) == {0.1, 0.4}
+    for r in df.itertuples():
+        ref = plectrum.periodic_pluck(BASE, omega=r.omega, revolutions=3, method="taylor",
+                                      circuit=C.SSHI(0.6, r.voltage), dt_sample=1e3, **TOL)
+        assert r.harvested_energy == pytest.approx(ref.harvested_energy, rel=1e-12)
+        assert r.mean_power == pytest.approx(ref.harvested_energy / ref.stats["t_end"],
+                                             rel=1e-12)
+
+
+def test_best_voltage_and_its_grid_edge():
+    sweep = pd.DataFrame({"omega": [1, 1, 1, 2, 2, 2], "voltage": [0.1, 0.2, 0.3] * 2,
+                          "mean_power": [1.0, 3.0, 2.0, 1.0, 2.0, 5.0]})
+    best = cs.best_voltage(sweep)
+    assert best["voltage_opt"].tolist() == [0.2, 0.3]
+    assert best["at_grid_edge"].tolist() == [False, True]
+
+
+def test_pluck_voltage_sweep_is_single_plucks():
+    df = cs.pluck_voltage_sweep(BASE, [20.0], [0.3], t_end=80.0, **TOL)
+    ref = plectrum.single_pluck(BASE, 20.0, t_end=80.0, n_samples=2, method="taylor",
+                                circuit=C.Battery(0.3), **TOL)
+    assert df["single_pluck_energy"].iloc[0] == ref.harvested_energy
+    assert df["omega"].iloc[0] == pytest.approx(20.0 / BASE.R)
+
+
+def test_gain_map_is_the_best_over_the_voltage_grid():
+    volts = [0.05, 0.2, 0.8]
+    df = cs.gain_map(BASE, [0.08, 0.15], [2.0, 3.0], volts, revolutions=3, inversion=0.7,
+                     sece=C.SECE(), **TOL)
+    assert len(df) == 4
+    sweep = cs.voltage_sweep(BASE, {"omega": df["omega"].to_numpy(),
+                                    "w_d": df["w_d"].to_numpy()}, volts, revolutions=3, **TOL)
+    best = sweep.groupby(["omega", "w_d"], sort=False)["mean_power"].max().to_numpy()
+    np.testing.assert_array_equal(df["bridge_power"].to_numpy(), best)
+    np.testing.assert_allclose(df["sece_gain"], df["sece_power"] / df["bridge_power"])
+    assert df["speed"].tolist() == (df["omega"] * BASE.R).tolist()
+
+
+def test_charging_in_si_matches_the_circuit_energy():
+    series, summary = cs.charging("1", BASE, 10e-6, 3.3, 2, dt_sample=0.05, **TOL)
+    params, scales = physical.si_model("1", BASE)
+    c = C.from_si("storage", physical.circuit_scales(scales), capacitance_ratio=10e-6,
+                  load=np.inf)
+    run = plectrum.periodic_pluck(params, revolutions=2, method="taylor", circuit=c,
+                                  dt_sample=0.05, **TOL)
+    stored = run.electrical_state["stored_energy"]  # c_s y_s^2 / (2 theta_e)
+    joules = scales.energy(stored, params.rho, params.theta_e)  # the load energy's scale
+    assert series["stored_energy_uj"].iloc[-1] == pytest.approx(joules * 1e6, rel=1e-12)
+    assert summary["final_voltage_v"] == pytest.approx(
+        run.electrical_state["storage_voltage"] * scales.V, rel=1e-12)
+    t = summary["time_to_target_s"]
+    assert np.isfinite(t)
+    assert np.interp(t, series["t_s"], series["storage_voltage_v"]) == pytest.approx(3.3,
+                                                                                    rel=1e-9)
+    assert summary["capacitance_ratio"] == pytest.approx(
+        10e-6 / scales.modal.capacitance_f, rel=1e-12)
