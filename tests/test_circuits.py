@@ -264,3 +264,15 @@ def test_si_mapping_round_trips():
     assert s.inversion == pytest.approx(math.exp(-math.pi / 10.0))
     with pytest.raises(ParameterError, match="sshi.inversion"):
         C.from_si("sshi", scales, inversion=-1.0, voltage=3.0)
+
+
+def test_circuit_outputs_use_the_vocabulary():
+    from plectrum.vocabulary import ALIASES, VOCABULARY
+
+    for circuit in (C.Storage(4.0, 0.3), C.SSHI(0.5, 0.1)):
+        res = plectrum.periodic_pluck(BASE, omega=0.1, revolutions=2, method="taylor",
+                                      circuit=circuit)
+        names = [*res.series.columns, *res.trajectory.event_table.columns,
+                 *res.summary(), *res.circuit_events.columns]
+        unknown = sorted({n for n in names if n not in VOCABULARY and n not in ALIASES})
+        assert not unknown, unknown

@@ -15,7 +15,7 @@ from numba import njit
 
 from . import circuits
 from .kernels import engine
-from .kernels.circuit import CS_FIELDS
+from .kernels.circuit import CS_FIELDS, EVENTS_PER_TIME
 from .kernels.closedform import closed_form_accurate, min_overlap
 from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS
 from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
@@ -33,7 +33,6 @@ PER_PASS = PASS_COLUMNS  # the per-pass table of every driver (plectrum.kernels.
 PER_CELL = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end", "ok")
 PC_BEAM_WORK, PC_PLECTRUM_WORK, PC_HARVESTED, PC_MAX_X, PC_T_END, PC_OK = range(len(PER_CELL))
 EVENTS_PER_PASS = 16  # event rows per pass (2 zone + 2 per contact episode); more -> ok = 0
-CIRCUIT_EVENTS_PER_TIME = 2.0  # circuit event rows per unit time (about 3 per half period pi)
 
 
 @njit(cache=True)
@@ -71,7 +70,7 @@ def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, per_p
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         rows = EVENTS_PER_PASS
         if circ[0] != 0.0:  # a circuit's events: a few per half period of the beam
-            rows += int(CIRCUIT_EVENTS_PER_TIME * 2.0 * np.pi / (p[P_OMEGA] * p[P_NPLECTRA]))
+            rows += int(EVENTS_PER_TIME * 2.0 * np.pi / (p[P_OMEGA] * p[P_NPLECTRA]))
         events = np.empty((rows * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
         c_out = np.empty(len(CS_FIELDS))

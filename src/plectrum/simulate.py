@@ -16,7 +16,7 @@ import pandas as pd
 from . import circuits, validation
 from .circuits import Circuit
 from .kernels import engine, steppers
-from .kernels.circuit import CS_FIELDS
+from .kernels.circuit import CS_FIELDS, EVENTS_PER_TIME
 from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS, S_HARVESTED
 from .kernels.contact import (
     EVENT_NAMES,
@@ -82,6 +82,8 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     t_samples = np.ascontiguousarray(t_samples, dtype=np.float64)
     samples = np.full((len(t_samples), N_SAMPLE_COLS), np.nan)
     capacity = 64 * (len(entries) + 1)
+    if circuit.name != "resistor":  # its events: a few per half period pi of the beam
+        capacity += int(EVENTS_PER_TIME * max(float(t_end) - float(t0), 0.0))
     while True:
         events = np.zeros((capacity, N_EVENT_COLS))
         s_out = np.empty(N_STATE)

@@ -31,12 +31,14 @@ VOCABULARY = {
     "power": ("load power (rho/theta_e) y^2", "power"),
     "impulse": ("integral of the contact force (cumulative in a series; over the row's "
                 "contacts elsewhere)", "force tau"),
-    "harvested_energy": ("load energy int (rho/theta_e) y^2 dt, from t = 0 (cumulative in a "
-                         "series; the whole run in a summary or map row)", "energy"),
+    "harvested_energy": ("energy into the circuit's sink from t = 0: the resistor's load "
+                         "energy int (rho/theta_e) y^2 dt, a battery's y_b int |dq|, a storage "
+                         "capacitor's load energy, SECE's extractions (cumulative in a series; "
+                         "the whole run in a summary or map row)", "energy"),
     # events
-    "kind": ("event kind code (plectrum.kernels.contact: ZONE_ENTRY ... CONTACT_GEOMETRIC)",
-             "code"),
-    "event": ("event name: zone_entry, zone_exit, contact_start, loss, geometric", "name"),
+    "kind": ("event kind code (plectrum.kernels.contact: ZONE_ENTRY ... SWITCH)", "code"),
+    "event": ("event name: zone_entry, zone_exit, contact_start, loss, geometric; a circuit's "
+              "conduction_start, conduction_end, switch", "name"),
     "pass": ("pass of the plectrum through the contact zone, numbered from 1", "count"),
     "dissipated": ("damping loss int eta x'^2 dt, from t = 0", "energy"),
     # episodes, passes, single plucks
@@ -110,6 +112,17 @@ VOCABULARY = {
                   "count"),
     "exact": ("the exact method computed the cell (else taylor or the given method)",
               "bool"),
+    # interface circuits (plectrum.circuits)
+    "circuit": ("the interface circuit and its fields (resistor, battery, storage, sece, "
+                "sshi)", "name"),
+    "circuit_loss": ("energy the circuit dissipated from t = 0: diode drops, SSHI "
+                     "inversions, SECE's inefficiency", "energy"),
+    "storage_voltage": ("the storage capacitor's voltage y_s", "y"),
+    "stored_energy": ("the storage capacitor's energy c_s y_s^2 / (2 theta_e)", "energy"),
+    "circuit_phase": ("the circuit's phase: 0 blocked, +1 / -1 conducting on that side",
+                      "code"),
+    "circuit_events": ("number of the circuit's events (conduction starts and ends, "
+                       "switches)", "count"),
 }
 
 # Former names of public keys, kept as aliases for one release: old -> new.

@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from plectrum import circuits as C
 from plectrum import design
+from plectrum.circuits import SECE
 from plectrum.design import circuit_study as cs
 from plectrum.parameters import Parameters
 from plectrum.tables import read_table, write_table
@@ -37,15 +37,8 @@ if study == "baseline_voltages":  # the bridge and SSHI against y_b at the basel
                 method=cfg["method"], extra=extra)
 elif study == "compare":  # every circuit at the baseline; bridge and SSHI at their best y_b
     sweep, _ = read_table(sm.input.voltages)
-    # each at the sink voltage best for one pluck (the periodic mean power against y_b
-    # jumps with the pluck pattern: its best is a spike, not a design)
-    best = {k: float(cs.best_voltage(g, quantity="single_pluck_energy")["voltage_opt"].iloc[0])
-            for k, g in sweep.groupby("circuit")}
-    circuits = {"resistor": C.Resistor(base.rho),
-                "bridge (battery)": C.Battery(best["battery"], yd),
-                "storage capacitor": C.Storage(diode_drop=yd, **cfg["storage"]),
-                "SECE": C.SECE(**cfg["sece"]),
-                "SSHI": C.SSHI(cfg["sshi"]["inversion"], best["sshi"], yd)}
+    circuits = cs.comparison_circuits(sweep, base, storage=cfg["storage"], sece=cfg["sece"],
+                                      inversion=cfg["sshi"]["inversion"], diode_drop=yd)
     df = cs.compare(base, circuits, t_single=cfg["t_single"], method=cfg["method"], **kw)
     write_table(df, sm.output[0], params=base, method=cfg["method"], extra=extra)
 elif study == "speeds":  # the bridge's (and SSHI's) best y_b for one pluck, per speed
@@ -58,7 +51,7 @@ elif study == "speeds":  # the bridge's (and SSHI's) best y_b for one pluck, per
 elif study == "gain":  # SECE and SSHI over the bridge across v_p and w_d
     df = cs.gain_map(base, design.axis_values(cfg["gain"]["omega"]),
                      design.axis_values(cfg["gain"]["w_d"]), voltages, diode_drop=yd,
-                     inversion=cfg["sshi"]["inversion"], sece=C.SECE(**cfg["sece"]), **kw)
+                     inversion=cfg["sshi"]["inversion"], sece=SECE(**cfg["sece"]), **kw)
     write_table(df, sm.output[0], params=base, method=cfg["method"], extra=extra)
 elif study == "charging":  # a harvester charging a capacitor from 0 V, in SI
     ch = cfg["charging"]

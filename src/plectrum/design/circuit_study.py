@@ -20,13 +20,13 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from ..circuits import SSHI, Battery, Circuit, from_si
+from ..circuits import SECE, SSHI, Battery, Circuit, Resistor, Storage, from_si
 from ..parameters import ParameterError, Parameters
 from ..simulate import periodic_pluck, single_pluck
 from .maps import grid_cells, simulate_cells
 
-__all__ = ["COMPARE_COLUMNS", "best_voltage", "charging", "compare", "gain_map",
-           "pluck_voltage_sweep", "voltage_sweep"]
+__all__ = ["COMPARE_COLUMNS", "best_voltage", "charging", "compare", "comparison_circuits",
+           "gain_map", "pluck_voltage_sweep", "voltage_sweep"]
 
 COMPARE_COLUMNS = ("label", "circuit", "parameters", "single_pluck_energy", "single_pluck_loss",
                    "harvested_energy", "circuit_loss", "mean_power", "t_end",
@@ -61,6 +61,24 @@ def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: floa
     ref = df.loc[resistor[0], "mean_power"] if len(resistor) else math.nan
     df["relative_to_resistor"] = df["mean_power"] / ref
     return df[list(COMPARE_COLUMNS)]
+
+
+def comparison_circuits(sweep: pd.DataFrame, base: Parameters, *, storage: Mapping,
+                        sece: Mapping, inversion: float, diode_drop: float = 0.0
+                        ) -> dict[str, Circuit]:
+    """The circuits :func:`compare` sets side by side (label -> circuit): the resistor
+    base.rho, the bridge (battery) and SSHI each at the sink voltage best for one pluck from
+    rest in ``sweep`` (a :func:`pluck_voltage_sweep` at base's speed, with a ``circuit``
+    column battery/sshi; their periodic mean power against y_b jumps with the pluck pattern,
+    so its maximum is a spike, not a design), the storage capacitor (``storage``: its
+    capacitance_ratio and load) and SECE (``sece``: its efficiency)."""
+    best = {k: float(best_voltage(g, quantity="single_pluck_energy")["voltage_opt"].iloc[0])
+            for k, g in sweep.groupby("circuit")}
+    return {"resistor": Resistor(base.rho),
+            "bridge (battery)": Battery(best["battery"], diode_drop),
+            "storage capacitor": Storage(diode_drop=diode_drop, **storage),
+            "SECE": SECE(**sece),
+            "SSHI": SSHI(inversion, best["sshi"], diode_drop)}
 
 
 def _circuit(kind: str, voltage: float, diode_drop: float, inversion: float) -> Circuit:

@@ -33,9 +33,10 @@ from numba import njit
 
 from ..parameters import P_E_CONST, P_E_RHO, P_E_THETA, P_Q_OFFSET, P_Q_RHO, P_RHO, P_THETA
 
-__all__ = ["BATTERY", "C_FIELDS", "CS_FIELDS", "G_DOWN", "G_END", "G_SWITCH", "G_UP", "RESISTOR",
-           "SECE", "SSHI", "STORAGE", "guard", "guard_rate", "guards", "running", "set_phase",
-           "start_state", "storage_voltage", "switch", "end_conduction", "start_conduction"]
+__all__ = ["BATTERY", "C_FIELDS", "CS_FIELDS", "EVENTS_PER_TIME", "G_DOWN", "G_END", "G_SWITCH",
+           "G_UP", "RESISTOR", "SECE", "SSHI", "STORAGE", "guard", "guard_rate", "guards",
+           "running", "set_phase", "start_state", "storage_voltage", "switch", "end_conduction",
+           "start_conduction"]
 
 RESISTOR, BATTERY, STORAGE, SECE, SSHI = range(5)
 
@@ -52,6 +53,10 @@ CS_FIELDS = ("phase", "t0", "x0", "y0", "ys0", "harvested", "loss", "sref", "bou
  CS_BOUNDARY) = range(len(CS_FIELDS))
 
 G_UP, G_DOWN, G_END, G_SWITCH = range(4)
+
+# event-log rows a circuit needs per unit time: up to 3 events (a conduction's start and
+# end, a switch) per half period pi of the beam, with room to spare
+EVENTS_PER_TIME = 2.0
 
 
 @njit(cache=True)

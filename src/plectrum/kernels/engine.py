@@ -30,7 +30,11 @@ from numba.extending import overload
 from ..parameters import P_KAPPA, P_THETA
 from . import circuit, steppers
 from .circuit import (
+    C_CAP,
+    C_DIODE,
     C_KIND,
+    C_LOAD,
+    C_VOLTAGE,
     CS_BOUNDARY,
     CS_FIELDS,
     CS_HARVESTED,
@@ -40,9 +44,11 @@ from .circuit import (
     CS_YS0,
     G_DOWN,
     G_END,
+    G_SWITCH,
     G_UP,
     RESISTOR,
     SSHI,
+    STORAGE,
 )
 from .columns import (
     EV_HARVESTED,
@@ -84,7 +90,7 @@ from .roots import (
     secant_point,
 )
 from .steppers import DP5, TAYLOR
-from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, KERNEL, new_workspace
+from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, CARRY_RESTART, KERNEL, new_workspace
 
 __all__ = ["MAX_STEPS", "N_CHECK", "RUNNERS", "STATUS_EVENT_CAPACITY", "STATUS_MESSAGES",
            "STATUS_OK", "Options", "run", "run_with"]
@@ -212,37 +218,145 @@ def _guard_root(c, cs, which, poly, n_coef, t, h, a, fa, b, fb, theta_e):
     return secant_point(a, fa, b, fb)
 
 
+@njit(cache=True, inline="always")
+def _crossed(g_prev, g, first, boundary):
+    """A guard positive while its phase lasts falls to <= 0 (or, on the boundary at rest,
+    leaves 0 downwards on the first interval): (crossed, at theta_prev exactly)."""
+    if g_prev > 0.0 and g <= 0.0:
+        return True, False
+    if boundary and first and g_prev == 0.0 and g < 0.0:
+        return True, True
+    return False, False
+
+
+@njit(cache=True, inline="always")
+def _guards_stay_positive(poly, n_coef, c, cs, up, down, end, sw, gu, gd, ge, gs, d_thr,
+                          theta_e):
+    """No active guard can reach 0 in the step: each guard's value at theta = 0 exceeds the
+    largest change the step's polynomials allow, |P(theta) - P(0)| <= sum_k>=1 |c_k| on
+    [0, 1] (d_thr <= 0: the storage threshold's fall over the step). Most steps away from
+    an event end here, without the n_check-point scan."""
+    ry = rv = 0.0
+    for k in range(1, n_coef):
+        ry += abs(poly[IY, k])
+        rv += abs(poly[IV, k])
+    if up and gu + d_thr - ry <= 0.0:
+        return False
+    if down and gd + d_thr - ry <= 0.0:
+        return False
+    if sw and gs - rv <= 0.0:
+        return False
+    if end:
+        change = rv
+        if c[C_KIND] == STORAGE:
+            change = c[C_CAP] * theta_e * rv + c[C_LOAD] * ry
+        if ge - change <= 0.0:
+            return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _poly_at_points(poly, n_coef, j, n_check, out):
+    """Component j of the dense output at theta = i / n_check, i = 0..n_check, into out: one
+    Horner recurrence for all points at once (independent chains the CPU overlaps)."""
+    top = poly[j, n_coef - 1]
+    for i in range(n_check + 1):
+        out[i] = top
+    for k in range(n_coef - 2, -1, -1):
+        ck = poly[j, k]
+        for i in range(n_check + 1):
+            out[i] = out[i] * (i / n_check) + ck
+
+
 @njit(cache=True)
-def _circuit_scan(poly, n_coef, t, h, c, cs, theta_max, n_check, theta_e):
+def _circuit_scan(poly, n_coef, t, h, c, cs, theta_max, n_check, theta_e, buf):
     """The first of the phase's guards (circuit.guards) to fall to <= 0 on the step's dense
-    output before theta_max, checked at n_check points: (found, theta, which)."""
+    output before theta_max, checked at n_check points: (found, theta, which). y and x' are
+    evaluated once per point for every guard (into the scratch rows ``buf``); a blocked
+    storage capacitor's decaying threshold by one exponential per step."""
     mask = circuit.guards(c, cs)
-    best, which_best = 2.0, -1
-    for which in range(4):
-        if not (mask >> which) & 1:
-            continue
-        g_prev = _guard_on_poly(c, cs, which, poly, n_coef, t, h, 0.0, theta_e)
-        boundary = cs[CS_BOUNDARY] != 0.0 and (which == G_UP or which == G_DOWN)
-        th_prev = 0.0
-        for i in range(1, n_check + 1):
-            th = i / n_check
-            if th_prev >= min(best, theta_max):
-                break
-            g = _guard_on_poly(c, cs, which, poly, n_coef, t, h, th, theta_e)
-            if boundary and g_prev == 0.0 and g < 0.0:
-                if 0.0 < best:
-                    best, which_best = 0.0, which
-                break
-            if g_prev > 0.0 and g <= 0.0:
-                root = _guard_root(c, cs, which, poly, n_coef, t, h, th_prev, g_prev, th, g,
-                                   theta_e)
+    up, down = (mask >> G_UP) & 1, (mask >> G_DOWN) & 1
+    end, sw = (mask >> G_END) & 1, (mask >> G_SWITCH) & 1
+    decay, ys = 1.0, 0.0
+    thr = c[C_VOLTAGE] + c[C_DIODE]
+    if c[C_KIND] == STORAGE and cs[CS_PHASE] == 0.0:
+        ys = circuit.storage_voltage(c, cs, t, 0.0)
+        if c[C_LOAD] != 0.0:
+            decay = math.exp(-c[C_LOAD] / c[C_CAP] * h / n_check)
+        thr = ys + c[C_DIODE]
+    y, v = poly[IY, 0], poly[IV, 0]
+    gu, gd = thr - y, thr + y
+    ge = circuit.guard(c, cs, G_END, t, v, y, theta_e) if end else 0.0
+    gs = cs[CS_SREF] * v
+    boundary = cs[CS_BOUNDARY] != 0.0
+    if not boundary and _guards_stay_positive(poly, n_coef, c, cs, up, down, end, sw, gu, gd,
+                                              ge, gs, thr * decay**n_check - thr, theta_e):
+        return False, 1.0, -1
+    ys_buf, vs_buf = buf[0], buf[1]
+    _poly_at_points(poly, n_coef, IY, n_check, ys_buf)
+    if end or sw:
+        _poly_at_points(poly, n_coef, IV, n_check, vs_buf)
+    th_prev = 0.0
+    for i in range(1, n_check + 1):
+        if th_prev >= theta_max:
+            break
+        th = i / n_check
+        y = ys_buf[i]
+        v = vs_buf[i] if end or sw else 0.0
+        if decay != 1.0:
+            ys *= decay
+            thr = ys + c[C_DIODE]
+        best, which = 2.0, -1
+        for w in range(4):
+            if w == G_UP and up:
+                g_prev, g = gu, thr - y
+                gu = g
+            elif w == G_DOWN and down:
+                g_prev, g = gd, thr + y
+                gd = g
+            elif w == G_END and end:
+                g_prev, g = ge, circuit.guard(c, cs, G_END, t + th * h, v, y, theta_e)
+                ge = g
+            elif w == G_SWITCH and sw:
+                g_prev, g = gs, cs[CS_SREF] * v
+                gs = g
+            else:
+                continue
+            hit, at_start = _crossed(g_prev, g, i == 1, boundary and w != G_END
+                                     and w != G_SWITCH)
+            if hit:
+                root = th_prev if at_start else _guard_root(c, cs, w, poly, n_coef, t, h,
+                                                            th_prev, g_prev, th, g, theta_e)
                 if root < best:
-                    best, which_best = root, which
-                break
-            g_prev, th_prev = g, th
-    if which_best >= 0 and best <= theta_max:
-        return True, best, which_best
+                    best, which = root, w
+        if which >= 0:
+            if best <= theta_max:
+                return True, best, which
+            return False, 1.0, -1
+        th_prev = th
     return False, 1.0, -1
+
+
+@njit(cache=True)
+def _locate_guard(stepper, t, s, h, theta, in_contact, p, ws, opts, c, cs, which, n_coef):
+    """The state at a circuit event theta of the step from (t, s) of size h into ws.s_new:
+    (event time, the step size ws.poly is scaled by, its coefficients). A Taylor step's
+    dense output is its own series, so the event state is the polynomial at theta (a real
+    step to it would recompute the same series); rk's dense output is of lower order than
+    its step, so its event is polished by Newton on real steps. theta = 0 (on the boundary
+    from the start): no step."""
+    s_new, poly = ws.s_new, ws.poly
+    if theta <= 0.0:
+        for j in range(s.shape[0]):
+            s_new[j] = s[j]
+        return t, 0.0, n_coef
+    if stepper == TAYLOR:
+        for j in range(s.shape[0]):
+            s_new[j] = _poly_eval(poly, n_coef, j, theta)
+        return t + theta * h, h, n_coef
+    h_ev, n_coef = _polish_guard(stepper, t, s, h, theta, in_contact, p, ws, opts, c, cs,
+                                 which)
+    return t + h_ev, h_ev, n_coef
 
 
 @njit(cache=True)
@@ -273,7 +387,7 @@ def _polish_guard(stepper, t, s, h, theta, in_contact, p, ws, opts, c, cs, which
 
 @njit(cache=True)
 def _scan_events(poly, n_coef, t, h, x_end, t_new, in_zone, in_contact, p, opts, c, cs,
-                 with_circuit, max_force):
+                 with_circuit, max_force, buf):
     """The first event of a step: a contact switch (in the zone) or a circuit guard, and the
     episode's peak force up to it. Returns (switched, theta, which guard or -1, max_force)."""
     switched = False
@@ -285,7 +399,7 @@ def _scan_events(poly, n_coef, t, h, x_end, t_new, in_zone, in_contact, p, opts,
     which = -1
     if with_circuit:
         found, theta_c, which_c = _circuit_scan(poly, n_coef, t, h, c, cs, theta,
-                                                opts.n_check, p[P_THETA])
+                                                opts.n_check, p[P_THETA], buf)
         if found and (not switched or theta_c < theta):
             switched, theta, which = False, theta_c, which_c
     if in_zone and in_contact:
@@ -585,20 +699,14 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
             t_new = t_b if landing else t + h_used
             switched, theta, which, max_force = _scan_events(
                 poly, n_coef, t, h_used, s_new[IX], t_new, zone[0] == 1, in_contact, p, opts,
-                c, cs, with_circuit, max_force)
+                c, cs, with_circuit, max_force, ws.series)
             if switched:
                 h_used, n_coef = _polish_event(stepper, t, s, h_used, theta, in_contact, p,
                                                ws, opts)
                 t_new = t + h_used
             elif which >= 0:
-                if theta > 0.0:
-                    h_used, n_coef = _polish_guard(stepper, t, s, h_used, theta, in_contact, p,
-                                                   ws, opts, c, cs, which)
-                else:  # on the boundary from the start: no step
-                    h_used = 0.0
-                    for j in range(s.shape[0]):
-                        s_new[j] = s[j]
-                t_new = t + h_used
+                t_new, h_used, n_coef = _locate_guard(stepper, t, s, h_used, theta, in_contact,
+                                                      p, ws, opts, c, cs, which, n_coef)
             isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
                                   p, samples, c, cs)
             t = t_new
@@ -606,7 +714,8 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
                 s[j] = s_new[j]
             flags[CARRY] = CARRY_PENDING
             if switched or which >= 0:
-                flags[CARRY] = CARRY_NONE
+                # a contact switch restarts the stepper; a circuit event keeps its step size
+                flags[CARRY] = CARRY_NONE if switched else CARRY_RESTART
                 n_events = _log_switch(switched, which, t, s, in_contact, p, ws, c, cs,
                                        events, n_events, zone, max_force, with_circuit)
                 if switched:

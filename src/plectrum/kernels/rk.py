@@ -13,7 +13,7 @@ import numpy as np
 from numba import njit
 
 from .model import N_DYN, N_STATE, rhs
-from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, CARRY_VALID, REJECTED
+from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, CARRY_RESTART, CARRY_VALID, REJECTED
 
 __all__ = ["dp_prepare", "dp_step", "dp_stepper_step"]
 
@@ -152,6 +152,8 @@ def dp_prepare(t, s, h, in_contact, p, ws, rtol, atol, h_max):
     elif ws.flags[CARRY] == CARRY_NONE:
         rhs(t, s, in_contact, p, ws.K[0])
         h = dp_initial_step(t, s, in_contact, p, ws.K[0], ws.tmp, ws.f1, rtol, atol, h_max)
+    elif ws.flags[CARRY] == CARRY_RESTART:  # a new circuit phase: stage 0 again, same h
+        rhs(t, s, in_contact, p, ws.K[0])
     ws.flags[CARRY] = CARRY_VALID
     return h
 

@@ -20,8 +20,9 @@ from numba import njit
 
 from .model import N_STATE
 
-__all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_VALID", "CELLS", "KERNEL", "MAX_POLY",
-           "N_STAGES", "REJECTED", "Workspace", "new_workspace", "over_cells"]
+__all__ = ["CARRY", "CARRY_NONE", "CARRY_PENDING", "CARRY_RESTART", "CARRY_VALID", "CELLS",
+           "KERNEL", "MAX_POLY", "N_STAGES", "REJECTED", "Workspace", "new_workspace",
+           "over_cells"]
 
 # Options of the kernels that allocate nothing: numba's runtime (NRT) off, so no reference
 # counts. Each count is an atomic operation, and in the event loop they were more than half of
@@ -71,6 +72,7 @@ CARRY, REJECTED = 0, 1
 CARRY_NONE = 0  # no: the right-hand side changed (start, contact switch) -> restart
 CARRY_VALID = 1  # yes: stage 0 holds rhs(t, s)
 CARRY_PENDING = 2  # the last accepted step's final stage is rhs at the new point (FSAL)
+CARRY_RESTART = 3  # no, but the step size carries on (a circuit event: a new phase's rhs)
 
 Workspace = namedtuple("Workspace", ["s_new", "tmp", "f1", "K", "poly", "X", "Y", "series",
                                      "flags"])
