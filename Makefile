@@ -46,6 +46,7 @@ bench: setup
 	$(BIN)/pip install --quiet -e ".[bench]"
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/bench_all.py
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/robust_map.py
+	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/circuits.py
 	$(BIN)/python benchmarks/compile.py
 
 # ruff, and snakemake's linter with its one piece of advice we decline (per-rule conda

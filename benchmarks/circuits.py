@@ -67,7 +67,7 @@ def main(argv=None):
     compile_s = time.perf_counter() - t0
     rows = []
     for case, fn in _cases(base, n_cells):
-        times = {name: _time(lambda c=c: fn(c), reps) for name, c in CIRCUITS.items()}
+        times = {name: _time(lambda c=c, f=fn: f(c), reps) for name, c in CIRCUITS.items()}
         for name, t in times.items():
             rows.append({"case": case, "circuit": name, "median_s": t,
                          "ratio": t / times["resistor"]})
