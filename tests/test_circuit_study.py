@@ -91,3 +91,48 @@ def test_charging_in_si_matches_the_circuit_energy():
                                                                                     rel=1e-9)
     assert summary["capacitance_ratio"] == pytest.approx(
         10e-6 / scales.modal.capacitance_f, rel=1e-12)
+
+
+def test_readme_states_the_baseline_circuit_comparison():
+    """The README's circuit finding, recomputed from config/config.yaml's circuits block the
+    way `snakemake circuits` computes it (each number to the digits quoted)."""
+    import re
+    from pathlib import Path
+
+    import yaml
+
+    from plectrum import design
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = yaml.safe_load((root / "config/config.yaml").read_text())
+    c, base = cfg["circuits"], plectrum.Parameters(**cfg["baseline"])
+    volts = design.axis_values(c["voltages"])
+    kw = {"method": c["method"], **cfg["solver"]}
+    sweep = pd.concat([cs.pluck_voltage_sweep(base, [base.plucking_speed], volts, kind=k,
+                                              diode_drop=c["diode_drop"], t_end=c["t_single"],
+                                              inversion=c["sshi"]["inversion"], **kw)
+                       .assign(circuit=k) for k in ("battery", "sshi")])
+    circuits = cs.comparison_circuits(sweep, base, storage=c["storage"], sece=c["sece"],
+                                      inversion=c["sshi"]["inversion"],
+                                      diode_drop=c["diode_drop"])
+    df = cs.compare(base, circuits, t_single=c["t_single"], revolutions=c["revolutions"],
+                    zone=cfg["periodic"]["zone"], **kw).set_index("circuit")
+    text = " ".join((root / "README.md").read_text().split("**Interface circuits**")[1]
+                    .split("## ")[0].split())
+    one = df["single_pluck_energy"] / df.loc["resistor", "single_pluck_energy"]
+    quoted = {f"{one['sece']:.2f}× the resistor's energy into SECE",
+              f"{one['sshi']:.2f}× into SSHI (q = {c['sshi']['inversion']:g})",
+              f"{one['battery']:.2f}× into a diode bridge",
+              f"{one['storage']:.2f}× into a storage capacitor (c_s = "
+              f"{c['storage']['capacitance_ratio']:g}, ρ_s = {c['storage']['load']:g})",
+              f"Over {c['revolutions']} passes from rest",
+              f"SSHI ({df.loc['sshi', 'relative_to_resistor']:.2f}×)",
+              f"SECE ({df.loc['sece', 'relative_to_resistor']:.2f}×)",
+              f"bridge ({df.loc['battery', 'relative_to_resistor']:.2f}×)",
+              f"capacitor ({df.loc['storage', 'relative_to_resistor']:.2f}×)",
+              f"({df.loc['resistor', 'n_plucked']} of {df.loc['resistor', 'passes']} with the "
+              "resistor", f"{df.loc['battery', 'n_plucked']} with the bridge",
+              f"{df.loc['sshi', 'n_plucked']} with SSHI"}
+    missing = sorted(q for q in quoted if q not in text)
+    assert not missing, (missing, text)
+    assert len(re.findall(r"\d+\.\d+×", text)) == 8  # no number the test does not check

@@ -29,8 +29,8 @@ __all__ = ["COMPARE_COLUMNS", "best_voltage", "charging", "compare", "comparison
            "gain_map", "pluck_voltage_sweep", "voltage_sweep"]
 
 COMPARE_COLUMNS = ("label", "circuit", "parameters", "single_pluck_energy", "single_pluck_loss",
-                   "harvested_energy", "circuit_loss", "mean_power", "t_end",
-                   "relative_to_resistor")
+                   "harvested_energy", "circuit_loss", "mean_power", "t_end", "passes",
+                   "n_plucked", "relative_to_resistor")
 
 
 def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: float = 500.0,
@@ -39,8 +39,8 @@ def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: floa
     """One row per circuit (``circuits``: label -> circuit, the resistor among them): the
     harvested energy and the circuit loss of one pluck from rest over [0, t_single] at base's
     speed, and of a periodic run of ``revolutions`` passes (its ``mean_power`` = harvested
-    energy / t_end), with ``relative_to_resistor``: the mean power over the resistor's (the
-    first ``resistor`` row)."""
+    energy / t_end; ``n_plucked``: its passes that plucked), with ``relative_to_resistor``:
+    the mean power over the resistor's (the first ``resistor`` row)."""
     rows = []
     tol = {"rtol": rtol, "atol": atol}
     for label, circuit in circuits.items():
@@ -55,7 +55,8 @@ def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: floa
                      "single_pluck_loss": one.circuit_loss,
                      "harvested_energy": run.harvested_energy, "circuit_loss": run.circuit_loss,
                      "mean_power": run.harvested_energy / run.stats["t_end"],
-                     "t_end": run.stats["t_end"]})
+                     "t_end": run.stats["t_end"], "passes": len(run.passes),
+                     "n_plucked": len(run.plucked_passes)})
     df = pd.DataFrame(rows)
     resistor = df.index[df["circuit"] == "resistor"]
     ref = df.loc[resistor[0], "mean_power"] if len(resistor) else math.nan

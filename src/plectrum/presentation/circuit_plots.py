@@ -140,6 +140,11 @@ def gain(df: pd.DataFrame) -> plt.Figure:
     return fig
 
 
+def _harvester_name(name) -> str:
+    name = str(name)
+    return f"the Table {name} harvester" if name in ("1", "A1") else f"harvester {name}"
+
+
 def charging(series: pd.DataFrame, summary: dict) -> plt.Figure:
     """The capacitor's voltage against time (SI), the target voltage and the time it is
     reached; the piezo voltage behind it."""
@@ -157,7 +162,7 @@ def charging(series: pd.DataFrame, summary: dict) -> plt.Figure:
             ax.axvline(t_hit * 1e3, color="tab:red", lw=0.8, ls=":",
                        label=f"reached after {t_hit * 1e3:.3g} ms")
         ax.set(xlabel="time (ms)", ylabel="voltage (V)",
-               title=f"harvester {summary['harvester']}, {summary['rpm']:.4g} rpm, "
+               title=f"{_harvester_name(summary['harvester'])}, {summary['rpm']:.4g} rpm, "
                      "ideal diode bridge, no load")
         ax.legend(fontsize=7, frameon=True, loc="upper center", bbox_to_anchor=(0.5, -0.18),
                   ncol=4)

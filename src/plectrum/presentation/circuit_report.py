@@ -28,16 +28,21 @@ def _compare_findings(compare: pd.DataFrame, sweep: pd.DataFrame, base: dict) ->
     out = [f"At the baseline (ω = {_g(base['omega'])}, v_p = {_g(base['omega'] * base['R'])}, "
            f"w_d = {_g(base['w_d'])}) the mean power over the periodic run ranks {ranked} "
            f"(× the resistor, ρ = {_g(base['rho'])}); the best is {html.escape(best.label)}."]
+    ratio = compare["single_pluck_energy"] / res.single_pluck_energy
     out.append("One pluck from rest: " + ", ".join(
-        f"{r.label} {_g(r.single_pluck_energy)}" for r in compare.itertuples())
-        + f" (harvested energy; the resistor's is {_g(res.single_pluck_energy)}).")
-    for kind, name in (("battery", "bridge"), ("sshi", "SSHI")):
+        f"{r.label} {_g(r.single_pluck_energy)} ({_g(q)}×)"
+        for r, q in zip(compare.itertuples(), ratio, strict=True))
+        + " (harvested energy, × the resistor's). The periodic ranking differs because the "
+        "circuit changes which passes pluck: " + ", ".join(
+            f"{r.label} {int(r.n_plucked)}" for r in compare.itertuples())
+        + f" of {int(res.passes)} passes plucked.")
+    for kind, name in (("battery", "the bridge"), ("sshi", "SSHI")):
         g = sweep[sweep["circuit"] == kind]
         one = best_voltage(g, quantity="single_pluck_energy").iloc[0]
         per = best_voltage(g).iloc[0]
         edge = " (at the end of the voltage grid: the optimum may lie beyond)" \
             if one["at_grid_edge"] else ""
-        out.append(f"The {name}'s energy of one pluck peaks at y_b = "
+        out.append(f"{name[0].upper()}{name[1:]}'s energy of one pluck peaks at y_b = "
                    f"{_g(one['voltage_opt'])}{edge} ({_g(one['single_pluck_energy'])}), the "
                    f"voltage used above. Its periodic mean power against y_b jumps with the "
                    f"pluck pattern ({_g(g['mean_power'].min())} to {_g(g['mean_power'].max())} "
@@ -45,10 +50,11 @@ def _compare_findings(compare: pd.DataFrame, sweep: pd.DataFrame, base: dict) ->
                    "of one pattern, not a design).")
     if "sece" in rows.index and "battery" in rows.index:
         sece, bridge = rows.loc["sece"], rows.loc["battery"]
-        out.append(f"SECE harvests {_g(sece.mean_power / bridge.mean_power)}× the bridge at "
+        out.append(f"From one pluck SECE harvests "
+                   f"{_g(sece.single_pluck_energy / bridge.single_pluck_energy)}× the bridge at "
                    "its best voltage; the classical factor, for a motion of fixed amplitude "
-                   "under weak coupling, is 4 (tests/test_circuits.py reproduces it), and a "
-                   "plucked beam's ringing decays between plucks instead.")
+                   "under weak coupling, is 4 (tests/test_circuits.py reproduces it), while a "
+                   "plucked beam's ringing decays, and decays faster the more is extracted.")
     lossy = compare[compare["circuit_loss"] > 0]
     if len(lossy):
         share = lossy["circuit_loss"] / (lossy["circuit_loss"] + lossy["harvested_energy"])
@@ -61,18 +67,18 @@ def _compare_findings(compare: pd.DataFrame, sweep: pd.DataFrame, base: dict) ->
 def _speed_findings(speeds: pd.DataFrame) -> list[str]:
     best = best_voltage(speeds, ("circuit", "omega", "speed"), "single_pluck_energy")
     out = []
-    for kind, name in (("battery", "bridge"), ("sshi", "SSHI")):
+    for kind, name in (("battery", "the bridge"), ("sshi", "SSHI")):
         g = best[best["circuit"] == kind].sort_values("speed")
         if not len(g):
             continue
         lo, hi = g.iloc[0], g.iloc[-1]
         edge = int(g["at_grid_edge"].sum())
-        out.append(f"One pluck from rest: the {name}'s best sink voltage runs from "
+        out.append(f"One pluck from rest: {name}'s best sink voltage runs from "
                    f"{_g(lo['voltage_opt'])} at "
                    f"v_p = {_g(lo['speed'])} to {_g(hi['voltage_opt'])} at v_p = "
                    f"{_g(hi['speed'])} (between {_g(g['voltage_opt'].min())} and "
-                   f"{_g(g['voltage_opt'].max())} over the {len(g)} speeds; {edge} at the end "
-                   "of the voltage grid).")
+                   f"{_g(g['voltage_opt'].max())} over the {len(g)} speeds; {edge or 'none'} "
+                   "at an end of the voltage grid).")
     return out
 
 
@@ -94,7 +100,9 @@ def _charging_findings(meta: dict) -> list[str]:
     t = s["time_to_target_s"]
     reach = (f"reaches {_g(s['target_v'])} V after {_g(t * 1e3)} ms" if math.isfinite(t)
              else f"does not reach {_g(s['target_v'])} V within {s['passes']} passes")
-    return [f"Harvester {html.escape(str(s['harvester']))} at {_g(s['rpm'], 4)} rpm (the "
+    name = str(s["harvester"])
+    name = f"The Table {name} harvester" if name in ("1", "A1") else f"Harvester {name}"
+    return [f"{html.escape(name)} at {_g(s['rpm'], 4)} rpm (the "
             f"baseline rotation rate) charging a {_g(s['capacitance_f'] * 1e6)} µF capacitor "
             f"(c_s = C_s/C_p = {_g(s['capacitance_ratio'])}) from 0 V through an ideal bridge: "
             f"it {reach}; after {s['passes']} passes ({_g(s['t_end_s'] * 1e3)} ms) it holds "
@@ -120,7 +128,7 @@ def section_html(compare, sweep, speeds, gain, charging_meta, base: dict, figure
                                                 base)]
     parts.append("</ul><h3>The circuits at the baseline speed</h3>")
     parts.append(table_html(compare[["label", "parameters", "mean_power",
-                                     "relative_to_resistor", "single_pluck_energy",
+                                     "relative_to_resistor", "n_plucked", "single_pluck_energy",
                                      "harvested_energy", "circuit_loss"]]))
     for name, path in figures.items():
         parts.append(f"<figure id='{name}'>{img_html(path, name)}<figcaption>"
