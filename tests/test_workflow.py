@@ -136,6 +136,11 @@ def test_small_run_produces_every_figure_and_table(small_run):
         if {"error_study", "figA1", "contact", "design"} & set(path.parts):
             continue  # not time series (design maps: tests/test_design.py)
         df, meta = read_table(path)
+        if "circuits" in path.parts:  # the capacitor's charging, an SI series
+            assert list(df.columns) == ["t_s", "storage_voltage_v", "stored_energy_uj",
+                                        "piezo_voltage_v"], path
+            assert {"params", "method", "summary"} <= set(meta), path
+            continue
         assert list(df.columns) == SERIES_COLUMNS, path
         assert {"params", "method", "summary"} <= set(meta), path
     for fig in ("fig3", "fig5"):
