@@ -276,3 +276,25 @@ def test_circuit_outputs_use_the_vocabulary():
                  *res.summary(), *res.circuit_events.columns]
         unknown = sorted({n for n in names if n not in VOCABULARY and n not in ALIASES})
         assert not unknown, unknown
+
+
+def test_circuit_map_cells_sample_x_in_the_batch_kernel():
+    """A design map with a circuit stays in the batch kernel with max_displacement: its
+    sampled taylor cells equal periodic_pluck's run and max |x| (the same samples, the same
+    parabola refinement) to round-off."""
+    from plectrum.design import max_abs_displacement, simulate_cells
+    from plectrum.kernels.columns import EV_X, S_X
+
+    base = BASE.replace(gamma=0.0)
+    circuit = C.SSHI(0.7, 0.3)
+    cells = {"omega": np.array([0.05, 0.12]), "w_d": np.array([2.0, 3.5])}
+    sim = simulate_cells(base, cells, 4, circuit=circuit, dt_sample=0.1)
+    assert not sim["exact"].any()
+    for i in range(2):
+        ref = plectrum.periodic_pluck(base.replace(omega=cells["omega"][i], w_d=cells["w_d"][i]),
+                                      revolutions=4, method="taylor", circuit=circuit,
+                                      dt_sample=0.1, rtol=1e-10, atol=1e-12)
+        t = ref.trajectory
+        want = max_abs_displacement(t.t, t.samples[:, S_X], t.events[:, EV_X])
+        assert sim["max_displacement"][i] == pytest.approx(want, rel=1e-12)
+        assert sim["harvested_energy"][i] == pytest.approx(ref.harvested_energy, rel=1e-12)

@@ -17,9 +17,10 @@ from . import circuits
 from .kernels import engine
 from .kernels.circuit import CS_FIELDS, EVENTS_PER_TIME
 from .kernels.closedform import closed_form_accurate, min_overlap
-from .kernels.columns import N_EVENT_COLS, N_SAMPLE_COLS
+from .kernels.columns import EV_X, N_EVENT_COLS, N_SAMPLE_COLS, S_X
 from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
 from .kernels.exact import System, exact_kernel, system
+from .kernels.metrics import max_abs_sampled
 from .kernels.model import I_LOAD, I_WORK, N_STATE
 from .kernels.passes import PASS_COLUMNS, pass_table
 from .kernels.steppers import TAYLOR
@@ -60,11 +61,22 @@ def _exact_cells(start, step, P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, V
         _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
 
 
+@njit(cache=True)
+def _sample_times(t_end, dt_sample):
+    """periodic_pluck's sample times: every dt_sample from 0, and t_end itself."""
+    n = int(np.floor(t_end / dt_sample + 1e-9)) + 1
+    t = np.linspace(0.0, dt_sample * (n - 1), n)
+    if t[-1] < t_end:
+        t = np.append(t, t_end)
+    return t
+
+
 @njit(**CELLS)
-def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, per_pass,
-                  per_cell):
+def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, dt_sample,
+                  per_pass, per_cell):
     """Cells start, start + step, ... by the Taylor stepper (workspace.over_cells), the piezo
-    loaded by the circuit array ``circ`` (plectrum.circuits.circuit_array)."""
+    loaded by the circuit array ``circ`` (plectrum.circuits.circuit_array). ``dt_sample`` > 0
+    samples x as periodic_pluck does and fills max |x| (kernels.metrics.max_abs_sampled)."""
     for c in range(start, P.shape[0], step):
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
@@ -74,12 +86,17 @@ def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, per_p
         events = np.empty((rows * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
         c_out = np.empty(len(CS_FIELDS))
+        t_s = _sample_times(t_end, dt_sample) if dt_sample > 0.0 else np.zeros(0)
+        samples = np.full((t_s.shape[0], N_SAMPLE_COLS), np.nan)
         status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, circ, np.zeros(N_STATE), 0.0,
-                                             t_end, entries, exits, np.zeros(0),
-                                             np.zeros((0, N_SAMPLE_COLS)), events, final, c_out)
+                                             t_end, entries, exits, t_s, samples, events,
+                                             final, c_out)
+        x_max = np.nan
         if status != engine.STATUS_OK:
             n_ev = events.shape[0] + 1  # flags the cell
-        _finish_cell(events, n_ev, final, np.nan, t_end, p, per_pass[c], per_cell[c])
+        elif dt_sample > 0.0 and n_ev <= events.shape[0]:
+            x_max = max_abs_sampled(t_s, samples[:, S_X], events[:n_ev, EV_X])
+        _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
 
 
 @njit(cache=True)
@@ -140,7 +157,7 @@ def _systems(rows):
 
 def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: str = "rising",
                    method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12,
-                   circuit=None) -> dict:
+                   circuit=None, dt_sample: float = 0.0) -> dict:
     """Periodic plucking from rest for every cell: cell c is ``base`` with the fields of
     ``cells`` (names of :class:`Parameters` -> arrays of one length, scalars broadcast) set to
     their c-th values, run for ``revolutions`` passes exactly as periodic_pluck does.
@@ -150,9 +167,11 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     per-pass table of :mod:`plectrum.kernels.passes` (``contact_end`` as its event-kind code).
     ``method="auto"`` runs the exact method where gamma = 0 and the closed form is accurate
     (:data:`plectrum.kernels.closedform.MAX_CANCELLATION`), taylor elsewhere.
-    ``max_displacement`` (max |x| over the run) comes from the exact method only (NaN for
-    taylor cells); ``ok`` is False for a cell whose run failed or whose passes had too many
-    contacts (its per-pass rows are NaN). ``circuit`` (:mod:`plectrum.circuits`; default the
+    ``max_displacement`` (max |x| over the run) comes from the exact method, and from taylor
+    cells with ``dt_sample`` > 0 (x sampled every dt_sample as periodic_pluck does, each peak
+    parabola-refined: :func:`plectrum.design.simulate_cells`' accuracy; else NaN); ``ok`` is
+    False for a cell whose run failed or whose passes had too many contacts (its per-pass rows
+    are NaN). ``circuit`` (:mod:`plectrum.circuits`; default the
     resistor ``base.rho``) loads every cell; a circuit other than the resistor runs by taylor
     (``auto`` picks it).
     """
@@ -202,7 +221,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         else:
             opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, engine.MAX_STEPS)
             over_cells(_taylor_cells, sel.size, P[sel], w_d[sel], symmetric, revolutions,
-                       opts, circ, pp, pc)
+                       opts, circ, float(dt_sample), pp, pc)
         per_pass[sel], per_cell[sel] = pp, pc
     passes = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
     passes["plucked"] = passes["plucked"] == 1.0

@@ -36,6 +36,7 @@ import pandas as pd
 from ..batch import periodic_cells
 from ..kernels.closedform import closed_form_accurate
 from ..kernels.columns import EV_X, S_X
+from ..kernels.metrics import max_abs_sampled
 from ..kernels.model import I_WORK
 from ..options import DEFAULT_ATOL, DEFAULT_RTOL, FRAGILE_MARGIN
 from ..parameters import ParameterError, Parameters
@@ -99,27 +100,11 @@ def max_abs_displacement(t, x, event_x=()) -> float:
     """max |x| from uniformly spaced samples, every local maximum of |x| refined by the
     parabola through it and its two neighbours (the global maximum may sit between the
     samples of a peak whose top sample is not the largest), and the exact event states
-    (contact starts/ends)."""
-    x = np.asarray(x, dtype=np.float64)
-    best = float(np.max(np.abs(event_x))) if len(event_x) else 0.0
-    if x.size == 0:
-        return best
-    a = np.abs(x)
-    best = max(best, float(a.max()))
-    if x.size < 3:
-        return best
-    t = np.asarray(t, dtype=np.float64)
-    k = np.flatnonzero((a[1:-1] >= a[:-2]) & (a[1:-1] >= a[2:])) + 1
-    uniform = np.isclose(t[k + 1] - t[k], t[k] - t[k - 1], rtol=1e-9, atol=0.0)
-    k = k[uniform]
-    s = np.sign(x[k])
-    ym, y0, yp = s * x[k - 1], s * x[k], s * x[k + 1]
-    curv = ym - 2.0 * y0 + yp
-    down = curv < 0.0
-    if down.any():
-        peak = y0[down] - (yp[down] - ym[down]) ** 2 / (8.0 * curv[down])
-        best = max(best, float(peak.max()))
-    return best
+    (contact starts/ends): :func:`plectrum.kernels.metrics.max_abs_sampled`, which the batch
+    kernel's sampled cells call too."""
+    return float(max_abs_sampled(np.ascontiguousarray(t, dtype=np.float64),
+                                 np.ascontiguousarray(x, dtype=np.float64),
+                                 np.ascontiguousarray(event_x, dtype=np.float64)))
 
 
 def _closed_form_accurate(base: Parameters, arrays: Mapping, n: int) -> np.ndarray:
@@ -189,9 +174,9 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     (a study that does not read ``max_displacement``, e.g. the Sobol model) runs the taylor
     cells in the batch kernel too, with ``max_displacement`` NaN there.
     ``circuit`` (:mod:`plectrum.circuits`; default the resistor ``base.rho``) loads every cell;
-    a circuit other than the resistor runs every cell by taylor (``auto``): in the batch kernel
-    with ``displacement=False``, else one ``periodic_pluck`` per cell (the batch kernel does
-    not sample, and ``max_displacement`` needs the samples).
+    a circuit other than the resistor runs every cell by taylor (``auto``) in the batch kernel,
+    which samples x every ``dt_sample`` for ``max_displacement`` as periodic_pluck does (rk:
+    one ``periodic_pluck`` per cell).
     """
     arrays, n = _cell_arrays(cells)
     revolutions = int(revolutions)
@@ -206,8 +191,10 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     out["exact"] = np.zeros(n, dtype=bool)
     fast, batch_method = _batch_cells(base, arrays, n, method, displacement, circuit)
     if fast.size:
+        sampled = displacement and circuit is not None and circuit.name != "resistor"
         batch = periodic_cells(base, {k: a[fast] for k, a in arrays.items()}, revolutions,
-                               zone, method=batch_method, rtol=rtol, atol=atol, circuit=circuit)
+                               zone, method=batch_method, rtol=rtol, atol=atol, circuit=circuit,
+                               dt_sample=dt_sample if sampled else 0.0)
         for key in PASS_KEYS:
             out[key][fast] = batch["passes"][key]
         for key in CELL_KEYS:
@@ -233,8 +220,10 @@ def _batch_cells(base, arrays, n, method, displacement, circuit):
                              f"{circuit.name} circuit's maps run with method auto, taylor or rk")
     if not displacement and method in ("auto", "taylor"):
         return np.arange(n), method
-    if with_circuit:  # max_displacement needs samples: one run per cell
-        return np.zeros(0, int), "taylor"
+    if with_circuit and method in ("auto", "taylor"):  # sampled taylor cells in the batch
+        return np.arange(n), "taylor"
+    if with_circuit:  # rk: one run per cell
+        return np.zeros(0, int), "rk"
     linear = arrays.get("gamma", np.full(n, base.gamma)) == 0.0
     if method == "auto":  # the closed form where it is accurate (an explicit exact refuses)
         linear &= _closed_form_accurate(base, arrays, n)

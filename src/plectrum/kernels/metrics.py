@@ -15,7 +15,8 @@ from numba import njit
 from ..parameters import P_KAPPA, P_NPLECTRA, P_OMEGA, P_PHI0, P_R, ParameterError
 from .contact import plectrum_phase
 
-__all__ = ["closed_form_impulse", "load_power", "rms_from_load_energy", "rms_voltage"]
+__all__ = ["closed_form_impulse", "load_power", "max_abs_sampled", "rms_from_load_energy",
+           "rms_voltage"]
 
 
 def load_power(y, rho: float, theta_e: float):
@@ -53,3 +54,30 @@ def rms_voltage(t, harvested, params, window) -> float:
         raise ParameterError("rms_window", window, f"must lie inside [{t[0]}, {t[-1]}]")
     dq = np.interp(b, t, harvested) - np.interp(a, t, harvested)
     return rms_from_load_energy(float(dq), params.rho, params.theta_e, b - a)
+
+
+@njit(cache=True)
+def max_abs_sampled(t, x, event_x):
+    """max |x| from samples x at times t and the exact event states event_x: every local
+    maximum of |x| among samples with uniform spacing on both sides (relative 1e-9) refined by
+    the parabola through it and its two neighbours (the global maximum may sit between the
+    samples of a peak whose top sample is not the largest)."""
+    best = 0.0
+    for e in event_x:
+        best = max(best, abs(e))
+    n = x.shape[0]
+    for i in range(n):
+        best = max(best, abs(x[i]))
+    for i in range(1, n - 1):
+        a0, a1, a2 = abs(x[i - 1]), abs(x[i]), abs(x[i + 1])
+        if not (a1 >= a0 and a1 >= a2):
+            continue
+        d_next, d_prev = t[i + 1] - t[i], t[i] - t[i - 1]
+        if not abs(d_next - d_prev) <= 1e-9 * abs(d_prev):
+            continue
+        s = 1.0 if x[i] > 0.0 else (-1.0 if x[i] < 0.0 else 0.0)
+        ym, y0, yp = s * x[i - 1], s * x[i], s * x[i + 1]
+        curv = ym - 2.0 * y0 + yp
+        if curv < 0.0:
+            best = max(best, y0 - (yp - ym) ** 2 / (8.0 * curv))
+    return best
