@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 from matplotlib.colors import LogNorm
-from matplotlib.ticker import FormatStrFormatter, NullFormatter
+from matplotlib.ticker import FormatStrFormatter, LogLocator, NullFormatter
 
 from .plotting import STYLE, plt
 
@@ -133,6 +133,7 @@ def gain(df: pd.DataFrame) -> plt.Figure:
                                (axes[1], "sshi_gain", "(b) SSHI / bridge")):
             mesh = _gain_panel(ax, df, key, "bridge_at_edge", title)
             bar = fig.colorbar(mesh, ax=ax, label="mean power ratio", extend="both")
+            bar.ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
             bar.ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
             bar.ax.yaxis.set_minor_formatter(NullFormatter())
         axes[1].set_ylabel("")
