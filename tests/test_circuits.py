@@ -262,8 +262,12 @@ def test_si_mapping_round_trips():
     assert back["load_ohm"] == pytest.approx(1e5)
     s = C.from_si("sshi", scales, inversion=5.0, voltage=3.0)
     assert s.inversion == pytest.approx(math.exp(-math.pi / 10.0))
-    with pytest.raises(ParameterError, match="sshi.inversion"):
+    with pytest.raises(ParameterError, match="SSHI.inversion"):
         C.from_si("sshi", scales, inversion=-1.0, voltage=3.0)
+    with pytest.raises(ParameterError) as err:  # the value as the user gave it, in V
+        C.from_si("battery", scales, voltage=-5.0)
+    assert err.value.name == "Battery.voltage" and err.value.value == "-5.0 V"
+    assert C.from_si("storage", scales, capacitance_ratio=1e-6, load=math.inf).load == 0.0
 
 
 def test_circuit_outputs_use_the_vocabulary():

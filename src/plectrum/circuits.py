@@ -217,6 +217,9 @@ def from_si(name: str, scales: dict, **si) -> Circuit:
     (``inversion_q`` gives q directly).
     ``scales`` holds ``voltage`` (V per unit y), ``capacitance`` (C_p in F) and ``omega_n``
     (rad/s): :func:`plectrum.physical.circuit_scales`."""
+    if name not in CIRCUITS:
+        raise ParameterError("circuit", name, f"must be one of {', '.join(CIRCUITS)}")
+    owner = CIRCUITS[name].__name__
     values = {}
     for key, value in si.items():
         if key == "inversion_q":
@@ -224,26 +227,33 @@ def from_si(name: str, scales: dict, **si) -> Circuit:
             continue
         unit = SI_FIELDS.get(key)
         if unit is None:
-            raise ParameterError(f"{name}.{key}", value, "is not an SI circuit field")
+            raise ParameterError(f"{owner}.{key}", value, "is not an SI circuit field")
         if unit == "ohm" and value == math.inf:  # no resistor: rho = 1 / (R C_p omega_n) = 0
             values[key] = 0.0
             continue
-        value = _real(name, key, value)
+        value = _real(owner, key, value)
         if unit == "V":
             values[key] = value / scales["voltage"]
         elif unit == "F":
             values[key] = value / scales["capacitance"]
         elif unit == "ohm":
             if value <= 0.0:
-                raise ParameterError(f"{name}.{key}", value, "must be > 0 ohm")
+                raise ParameterError(f"{owner}.{key}", value, "must be > 0 ohm")
             values[key] = 1.0 / (value * scales["capacitance"] * scales["omega_n"])
         elif unit == "Q_L":
             if value <= 0.0:
-                raise ParameterError(f"{name}.{key}", value, "(the quality factor) must be > 0")
+                raise ParameterError(f"{owner}.{key}", value, "(the quality factor) must be > 0")
             values[key] = math.exp(-math.pi / (2.0 * value))
         else:
             values[key] = value
-    return make_circuit(name, **values)
+    try:
+        return make_circuit(name, **values)
+    except ParameterError as exc:  # the value as given, in its SI unit (the scales are > 0)
+        field = exc.name.split(".")[-1]
+        if field in si and SI_FIELDS.get(field) in ("V", "F"):
+            raise ParameterError(exc.name, f"{si[field]} {SI_FIELDS[field]}",
+                                 str(exc).split(": ", 1)[-1]) from None
+        raise
 
 
 def to_si(circuit: Circuit, scales: dict) -> dict:

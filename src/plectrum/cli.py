@@ -213,28 +213,35 @@ CIRCUIT_OPTION = {"battery_voltage": "--battery-voltage", "diode_drop": "--diode
                   "efficiency": "--efficiency", "inversion": "--inversion"}
 
 
-def _circuit_options(sub):
-    g = sub.add_argument_group("interface circuit (methods rk and taylor)")
+def _circuit_options(sub, always_si: bool = False):
+    """The --circuit options; ``always_si``: the command works in SI (design), so the values
+    are volts, uF and kOhm without --units."""
+    def unit(si_unit, extra=""):
+        return f"({si_unit}{extra})" if always_si else f"({si_unit} with --units si{extra})"
+
+    title = "interface circuit (methods rk and taylor; values in V, uF, kOhm)" if always_si \
+        else "interface circuit (methods rk and taylor)"
+    g = sub.add_argument_group(title)
     g.add_argument("--circuit", default="resistor", choices=tuple(CIRCUIT_FIELDS),
-                   help=_d("what the piezo feeds: resistor (the load --rho, eq. 7); battery "
-                           "(a diode bridge into a constant voltage); storage (a bridge into "
-                           "a capacitor with a load across it); sece (synchronous charge "
+                   help=_d("what the piezo feeds: resistor (the load resistor, eq. 7); "
+                           "battery (a diode bridge into a constant voltage); storage (a bridge "
+                           "into a capacitor with a load across it); sece (synchronous charge "
                            "extraction at each extremum of x); sshi (the battery bridge with "
                            "a synchronised inversion y -> -q y)", "resistor"))
     g.add_argument("--battery-voltage", type=_finite, metavar="YB",
-                   help="battery and sshi: the sink voltage y_b > 0 (V with --units si) "
+                   help=f"battery and sshi: the sink voltage y_b > 0 {unit('V')} "
                    "(default: none; required by those circuits)")
     g.add_argument("--diode-drop", type=_finite, metavar="YD",
-                   help="battery, storage, sshi: the bridge's diode drop y_d >= 0 (V with "
-                   "--units si) (default: 0, ideal diodes)")
+                   help=f"battery, storage, sshi: the bridge's diode drop y_d >= 0 {unit('V')} "
+                   "(default: 0, ideal diodes)")
     g.add_argument("--storage-capacitance", type=_finite, metavar="CS",
-                   help="storage: c_s = C_s / C_p > 0 (uF with --units si) (default: none; "
-                   "required by storage)")
+                   help="storage: the capacitor, c_s = C_s / C_p > 0 " + unit("uF")
+                   + " (default: none; required by storage)")
     g.add_argument("--storage-load", type=_finite, metavar="RHOS",
                    help="storage: the load across the capacitor, rho_s = 1/(R_s C_p omega_n) "
-                   ">= 0 (kOhm with --units si, 0 = none) (default: 0, no load)")
+                   ">= 0 " + unit("kOhm", ", 0 = none") + " (default: 0, no load)")
     g.add_argument("--storage-voltage", type=_finite, metavar="YS0",
-                   help="storage: the capacitor's voltage at t = 0, >= 0 (V with --units si) "
+                   help=f"storage: the capacitor's voltage at t = 0, >= 0 {unit('V')} "
                    "(default: 0)")
     g.add_argument("--efficiency", type=_finite, metavar="E",
                    help="sece: the share of each extraction harvested, 0 < E <= 1 "
@@ -393,7 +400,7 @@ def _add_design(subs):
                    "and report 'converged' (a taylor run per cell: several times the map's "
                    "own time)")
     d.add_argument("--no-progress", action="store_true", help="no progress bar")
-    _circuit_options(d)
+    _circuit_options(d, always_si=True)
     g = d.add_argument_group("output")
     g.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     g.add_argument("--out", metavar="FILE", help="write the map to FILE.csv or FILE.parquet "
@@ -535,8 +542,9 @@ def si_series(series, params, scales):
     circuit = {}
     if "circuit_loss" in series:  # a circuit other than the resistor: no load power
         circuit = {"circuit_loss_uj": scales.energy(series["circuit_loss"], params.rho,
-                                                    params.theta_e) * 1e6,
-                   "storage_voltage_v": series["storage_voltage"] * scales.V}
+                                                    params.theta_e) * 1e6}
+        if "storage_voltage" in series:
+            circuit["storage_voltage_v"] = series["storage_voltage"] * scales.V
     power = {} if circuit else {"power_mw": scales.power(series["y"]) * 1e3}
     return pd.DataFrame({
         "t_s": series["t"] * scales.T,

@@ -156,19 +156,18 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
         ``entry_delta`` (delta = u - x at the zone entry);
       - per cell, shape (n,): ``beam_work`` (the integral of f x'), ``plectrum_work`` (the
         integral of f u', the drive's work), ``harvested_energy`` (the sum of
-        ``pass_harvested_energy``), ``max_displacement`` (max |x| over [0, t_end]), ``t_end``,
+        ``pass_harvested_energy``; with a pre-charged storage capacitor and a load, plus its
+        drain before pass 1), ``max_displacement`` (max |x| over [0, t_end]), ``t_end``,
         ``w_d`` (the cell's overlap), ``exact`` (bool: the exact method computed it).
 
     Accuracy: the integrator's (rtol/atol; exact cells: round-off), except
-    ``max_displacement`` of taylor/rk cells, which is the largest of the exact event states and
-    the samples every ``dt_sample``, each peak refined by a parabola
-    (:func:`max_abs_displacement`; exact cells: a closed-form search). At dt_sample = 0.1 it
-    is within 3e-4 relative of the true max |x| (1.6e-4 measured over gamma 0.01-0.1, omega
-    0.05-0.3, w_d 0.75-7.5: the largest |x| is often reached in contact, where the stiff
-    contact spring, frequency sqrt(1 + kappa) ~ 18, bends x faster than a parabola through
-    samples 0.1 apart follows), within 1e-5 at dt_sample = 0.02;
-    tests/test_robust_design.py checks both at gamma > 0. Sampling costs ~10 % of a cell's
-    time at dt_sample = 0.1.
+    ``max_displacement`` of taylor/rk cells: the largest of the exact event states and the
+    samples every ``dt_sample``, each peak parabola-refined (:func:`max_abs_displacement`):
+    within 3e-4 relative of the true max |x| at dt_sample = 0.1 (1.6e-4 measured over gamma
+    0.01-0.1, omega 0.05-0.3, w_d 0.75-7.5; the stiff contact spring, frequency
+    sqrt(1 + kappa) ~ 18, bends x faster than a parabola through samples 0.1 apart), within
+    1e-5 at 0.02; tests/test_robust_design.py checks both at gamma > 0. Sampling costs
+    ~10 % of a cell's time at dt_sample = 0.1.
     ``progress`` (True or a file) shows a tqdm bar (over chunks of PROGRESS_CHUNK cells;
     each cell is computed alone, so chunking does not change a bit). ``displacement=False``
     (a study that does not read ``max_displacement``, e.g. the Sobol model) runs the taylor
@@ -189,12 +188,12 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     out.update({k: np.zeros(n) for k in CELL_KEYS})
     out["w_d"] = np.array(arrays.get("w_d", np.full(n, base.w_d)), dtype=np.float64)
     out["exact"] = np.zeros(n, dtype=bool)
-    fast, batch_method = _batch_cells(base, arrays, n, method, displacement, circuit)
+    fast, batch_method, batch_dt = _batch_cells(base, arrays, n, method, displacement, circuit,
+                                                dt_sample)
     if fast.size:
-        sampled = displacement and circuit is not None and circuit.name != "resistor"
         batch = periodic_cells(base, {k: a[fast] for k, a in arrays.items()}, revolutions,
                                zone, method=batch_method, rtol=rtol, atol=atol, circuit=circuit,
-                               dt_sample=dt_sample if sampled else 0.0)
+                               dt_sample=batch_dt)
         for key in PASS_KEYS:
             out[key][fast] = batch["passes"][key]
         for key in CELL_KEYS:
@@ -212,22 +211,24 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     return out
 
 
-def _batch_cells(base, arrays, n, method, displacement, circuit):
-    """The cells :func:`simulate_cells` runs in the batch kernel, and its method there."""
+def _batch_cells(base, arrays, n, method, displacement, circuit, dt_sample):
+    """The cells :func:`simulate_cells` runs in the batch kernel, its method there and its
+    sampling of x (0: none)."""
     with_circuit = circuit is not None and circuit.name != "resistor"
     if with_circuit and method not in ("auto", "taylor", "rk"):
         raise ParameterError("method", method, f"solves the resistor's model only; the "
                              f"{circuit.name} circuit's maps run with method auto, taylor or rk")
     if not displacement and method in ("auto", "taylor"):
-        return np.arange(n), method
+        return np.arange(n), method, 0.0
     if with_circuit and method in ("auto", "taylor"):  # sampled taylor cells in the batch
-        return np.arange(n), "taylor"
+        return np.arange(n), "taylor", dt_sample
     if with_circuit:  # rk: one run per cell
-        return np.zeros(0, int), "rk"
+        return np.zeros(0, int), "rk", 0.0
     linear = arrays.get("gamma", np.full(n, base.gamma)) == 0.0
     if method == "auto":  # the closed form where it is accurate (an explicit exact refuses)
         linear &= _closed_form_accurate(base, arrays, n)
-    return (np.flatnonzero(linear) if method in ("auto", "exact") else np.zeros(0, int)), "exact"
+    fast = np.flatnonzero(linear) if method in ("auto", "exact") else np.zeros(0, int)
+    return fast, "exact", 0.0
 
 
 def _one_cell(p, i, out, revolutions, zone, method, dt_sample, rtol, atol, circuit=None):

@@ -99,7 +99,8 @@ def set_phase(p, c, cs, phase, t, x, y):
 
 @njit(cache=True, inline="always")
 def storage_voltage(c, cs, t, y):
-    """y_s at t: tied to y while conducting, decaying through rho_s while blocked."""
+    """A storage capacitor's y_s at t: tied to y while conducting, decaying through rho_s
+    while blocked (the storage circuit only)."""
     if cs[CS_PHASE] != 0.0:
         return cs[CS_PHASE] * y - c[C_DIODE]
     if c[C_LOAD] == 0.0:

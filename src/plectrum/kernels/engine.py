@@ -181,7 +181,8 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
             harvested, loss = circuit.running(c, cs, ts, x, y, p[P_THETA])
             samples[isamp, S_HARVESTED] += harvested
             samples[isamp, S_LOSS] = loss
-            samples[isamp, S_STORAGE] = circuit.storage_voltage(c, cs, ts, y)
+            if c[C_KIND] == STORAGE:
+                samples[isamp, S_STORAGE] = circuit.storage_voltage(c, cs, ts, y)
         isamp += 1
     return isamp
 
@@ -190,7 +191,7 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
 def _patch_events(events, lo, hi, c, cs, t, s, theta_e):
     """Event rows lo..hi-1 logged at (t, s): the circuit's energies and storage voltage."""
     harvested, loss = circuit.running(c, cs, t, s[IX], s[IY], theta_e)
-    ys = circuit.storage_voltage(c, cs, t, s[IY])
+    ys = circuit.storage_voltage(c, cs, t, s[IY]) if c[C_KIND] == STORAGE else np.nan
     for r in range(lo, min(hi, events.shape[0])):
         events[r, EV_HARVESTED] += harvested
         events[r, EV_LOSS] = loss
@@ -647,7 +648,8 @@ def _finish(c, cs, t, s, p, s_out, c_out):
         harvested, loss = circuit.running(c, cs, t, s[IX], s[IY], p[P_THETA])
         s_out[I_LOAD] += harvested
         c_out[CS_HARVESTED], c_out[CS_LOSS] = harvested, loss
-        c_out[CS_YS0] = circuit.storage_voltage(c, cs, t, s[IY])
+        c_out[CS_YS0] = (circuit.storage_voltage(c, cs, t, s[IY]) if c[C_KIND] == STORAGE
+                         else np.nan)
 
 
 @overload(_loop, prefer_literal=True, jit_options=KERNEL)

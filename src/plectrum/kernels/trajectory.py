@@ -43,12 +43,19 @@ class Trajectory:
         """A circuit other than the resistor loaded the piezo."""
         return self.circuit is not None and self.circuit.name != "resistor"
 
+    @property
+    def with_storage(self) -> bool:
+        """The circuit has a storage capacitor (its voltage is a column)."""
+        return self.circuit is not None and self.circuit.name == "storage"
+
     @cached_property
     def series(self) -> pd.DataFrame:
         """t, x, v, y, u, force, power, impulse, harvested_energy (cumulative impulse and
         harvested energy). With a circuit other than the resistor: no ``power`` (the sink's
-        power is not a function of y), and ``circuit_loss``, ``storage_voltage`` instead."""
-        return series_table(self.params, self.t, self.samples, self.with_circuit)
+        power is not a function of y), and ``circuit_loss`` instead (and ``storage_voltage``
+        with a storage capacitor)."""
+        return series_table(self.params, self.t, self.samples, self.with_circuit,
+                            self.with_storage)
 
     @cached_property
     def event_table(self) -> pd.DataFrame:
@@ -57,6 +64,8 @@ class Trajectory:
         ev = pd.DataFrame(self.events, columns=list(EVENT_COLUMNS))
         if not self.with_circuit:
             ev = ev.drop(columns=list(CIRCUIT_EVENT_COLUMNS))
+        elif not self.with_storage:
+            ev = ev.drop(columns=["storage_voltage"])
         ev["kind"] = ev["kind"].astype(int)
         ev["pass_index"] = ev["pass_index"].astype(int) + 1
         ev = ev.rename(columns={"pass_index": "pass", "work": "beam_work",
@@ -65,13 +74,15 @@ class Trajectory:
         return ev
 
 
-def series_table(params: Parameters, t, samples, with_circuit: bool = False) -> pd.DataFrame:
+def series_table(params: Parameters, t, samples, with_circuit: bool = False,
+                 with_storage: bool = False) -> pd.DataFrame:
     cols = dict(zip(SAMPLE_COLUMNS, samples.T, strict=True))
     if with_circuit:
         table = {"t": t, "x": cols["x"], "v": cols["v"], "y": cols["y"],
                  "u": plectrum_displacement(t, params), "force": cols["force"],
                  "impulse": cols["impulse"], "harvested_energy": cols["harvested_energy"]}
-        table.update({name: cols[name] for name in CIRCUIT_SAMPLE_COLUMNS})
+        table.update({name: cols[name] for name in CIRCUIT_SAMPLE_COLUMNS
+                      if with_storage or name != "storage_voltage"})
         return pd.DataFrame(table)
     return pd.DataFrame({
         "t": t,
