@@ -21,8 +21,13 @@ __all__ = ["FAMILIES", "warm"]
 
 
 def _single(method, gammas):
-    import plectrum
+    import numpy as np
 
+    import plectrum
+    from plectrum.kernels.metrics import max_abs_sampled
+
+    # a map's cells run by this method take their max |x| from the samples (from Python)
+    max_abs_sampled(np.linspace(0.0, 1.0, 5), np.zeros(5), np.zeros(1))
     base = plectrum.baseline()
     for gamma in gammas:
         b = base.replace(gamma=gamma)
