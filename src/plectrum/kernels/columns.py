@@ -19,8 +19,8 @@ __all__ = [
 ]
 
 # Output samples: one row per requested sample time.
-# The last two are filled for a circuit other than the resistor (NaN otherwise):
-# the circuit's losses and its storage capacitor's voltage y_s.
+# The last two are NaN for the resistor: the circuit's losses (any other circuit) and its
+# storage capacitor's voltage y_s (the storage circuit only).
 SAMPLE_COLUMNS = ("x", "v", "y", "force", "impulse", "harvested_energy", "circuit_loss",
                   "storage_voltage")
 (S_X, S_V, S_Y, S_FORCE, S_IMPULSE, S_HARVESTED, S_LOSS,
@@ -30,8 +30,8 @@ N_SAMPLE_COLS = len(SAMPLE_COLUMNS)
 
 # Event log: one row per zone entry/exit, contact start/end and circuit event, with the state
 # and the running quadratures at that instant (max_force: the peak force of the episode that
-# ends). With a circuit other than the resistor the event loop also fills circuit_loss and
-# storage_voltage (and harvested_energy includes the energies the circuit books in closed form).
+# ends). With a circuit other than the resistor the event loop also fills circuit_loss (and,
+# for storage, storage_voltage); harvested_energy includes the energies it books in closed form.
 EVENT_COLUMNS = ("kind", "t", "pass_index", "x", "v", "y", "impulse", "work", "dissipated",
                  "harvested_energy", "max_force", "circuit_loss", "storage_voltage")
 (EV_KIND, EV_T, EV_PASS, EV_X, EV_V, EV_Y, EV_IMPULSE, EV_WORK, EV_DISSIPATED, EV_HARVESTED,
