@@ -157,7 +157,7 @@ design:              # beyond the paper (issue 13): design maps, load, gamma, se
 circuits:            # interface circuits (issue 23): the baseline beam into a diode bridge (a
                      # battery), a storage capacitor, SECE and SSHI; dimensionless, the paper's
                      # scaling (docs/architecture.md, "Circuits")
-  method: taylor     # rk or taylor: the circuits' events are the event loop's
+  method: taylor     # rk or taylor (the gain maps' batch cells run circuits by taylor)
   revolutions: 30    # passes of each periodic run (its mean power)
   t_single: 500.0    # one baseline pluck from rest, harvested over [0, t_single]
   diode_drop: 0.0    # y_d of every bridge (0: ideal diodes)

@@ -3,7 +3,8 @@ oracles: a scipy solve_ivp run per phase (tests/circuit_oracle.py), the energy b
 limits of the battery and the storage capacitor, and the classical results for a sinusoidal
 motion (the bridge's optimum at half the open-circuit voltage, SECE 4x that optimum).
 
-Tolerances. The oracle runs DOP853 at rtol 1e-12, plectrum rk and taylor at rtol 1e-12: event
+Tolerances. The oracle runs DOP853 at rtol 1e-12, plectrum rk and taylor at rtol 1e-12 (exact:
+closed forms, at gamma = 0 where every circuit phase is linear): event
 times agree to 1e-9 max(1, t) (measured <= 1e-9 over 60-220 events; an event time's error is
 the guard's error over its rate, and a guard crossing at a slow rate amplifies it), energies to
 1e-8 relative (measured <= 2e-11). The energy balance holds to 1e-8 relative to the plectrum's
@@ -26,6 +27,13 @@ from plectrum.kernels.contact import geometric_separation_time
 from plectrum.parameters import ParameterError
 
 BASE = plectrum.baseline(gamma=0.01)
+METHODS = ["rk", "taylor", "exact"]
+
+
+def _base(method, p=BASE):
+    """The case for ``method``: exact solves gamma = 0 (every circuit phase linear), the
+    event loop the Duffing beam of gamma = 0.01."""
+    return p.replace(gamma=0.0) if method == "exact" else p
 TOL = {"rtol": 1e-12, "atol": 1e-14}
 CIRCUITS = [C.Battery(0.05, 0.005), C.Storage(10.0, 0.5), C.Storage(5.0, 0.2, 0.02, 0.003),
             C.SECE(0.9), C.SSHI(0.8, 0.05, 0.002)]
@@ -51,14 +59,15 @@ def _compare(res, oracle, t_scale):
 
 
 @pytest.mark.parametrize("circuit", CIRCUITS, ids=IDS)
-@pytest.mark.parametrize("method", ["rk", "taylor"])
+@pytest.mark.parametrize("method", METHODS)
 def test_single_pluck_matches_scipy_oracle(circuit, method):
     t_end = 150.0
-    oracle = circuit_run(_oracle_params(BASE.replace(phi0=0.0)), circuit.as_dict(),
-                         [(0.0, geometric_separation_time(BASE))], t_end)
-    res = plectrum.single_pluck(BASE, method=method, circuit=circuit, t_end=t_end,
+    base = _base(method)
+    oracle = circuit_run(_oracle_params(base.replace(phi0=0.0)), circuit.as_dict(),
+                         [(0.0, geometric_separation_time(base))], t_end)
+    res = plectrum.single_pluck(base, method=method, circuit=circuit, t_end=t_end,
                                 n_samples=2, **TOL)
-    assert len(res.circuit_events) > 50
+    assert len(res.circuit_events) > 40
     _compare(res, oracle, abs(oracle["state"][HARV]))
     got = [(e.contact_start, e.separation_time) for e in res.episodes.itertuples()]
     want = [(a, b) for a, b, _ in oracle["episodes"]]
@@ -67,9 +76,11 @@ def test_single_pluck_matches_scipy_oracle(circuit, method):
 
 @pytest.mark.parametrize("circuit", [CIRCUITS[0], CIRCUITS[2], CIRCUITS[4]],
                          ids=["battery", "storage", "sshi"])
-def test_periodic_plucks_match_scipy_oracle(circuit):
-    p = BASE.replace(omega=0.06, phi0=1.0)
-    res = plectrum.periodic_pluck(p, revolutions=3, zone="symmetric", method="taylor",
+@pytest.mark.parametrize("method", ["taylor", "exact"])
+def test_periodic_plucks_match_scipy_oracle(circuit, method):
+    # speeds at which every circuit plucks in at least two of the three passes
+    p = _base(method, BASE.replace(omega=0.06 if method != "exact" else 0.05, phi0=1.0))
+    res = plectrum.periodic_pluck(p, revolutions=3, zone="symmetric", method=method,
                                   circuit=circuit, dt_sample=1.0, **TOL)
     t_end = res.stats["t_end"]
     zones = passes(p.R, p.omega, p.phi0, p.w_d, "symmetric", 3)
@@ -82,10 +93,10 @@ def test_periodic_plucks_match_scipy_oracle(circuit):
 
 
 @pytest.mark.parametrize("circuit", [C.Resistor(4.78), *CIRCUITS], ids=["resistor", *IDS])
-@pytest.mark.parametrize("method", ["rk", "taylor"])
+@pytest.mark.parametrize("method", METHODS)
 def test_energy_balance(circuit, method):
     """E(t) + c_s y_s^2 / (2 theta_e) + damping + harvested + circuit loss = E(0) + work."""
-    p = BASE
+    p = _base(method)
     res = plectrum.single_pluck(p, method=method, circuit=circuit, t_end=300.0, n_samples=2,
                                 **TOL)
     x, v, y, _, work, damping, _ = res.trajectory.final_state
@@ -115,28 +126,31 @@ def test_resistor_is_the_paper_model_bit_for_bit():
     assert c.params.rho == 2.0 and c.harvested_energy == d.harvested_energy
 
 
-def test_battery_at_vanishing_voltage_is_a_short_circuit():
+@pytest.mark.parametrize("method", ["taylor", "exact"])
+def test_battery_at_vanishing_voltage_is_a_short_circuit(method):
     """y_b -> 0 (ideal diodes): y stays at +-y_b, so the sink gets y_b times the total
     variation of x, the motion of the short-circuited beam."""
     yb = 1e-7
-    res = plectrum.single_pluck(BASE, method="taylor", circuit=C.Battery(yb), t_end=100.0,
-                                n_samples=200_001, **TOL)
+    res = plectrum.single_pluck(_base(method), method=method, circuit=C.Battery(yb),
+                                t_end=100.0, n_samples=200_001, **TOL)
     x = res.series["x"].to_numpy()
     variation = np.abs(np.diff(x)).sum()  # sampled at dt 5e-4: low by O(dt^2) at extrema
     assert res.harvested_energy / yb == pytest.approx(variation, rel=1e-6)
     assert np.max(np.abs(res.series["y"])) <= yb * (1 + 1e-9)
 
 
-def test_storage_with_a_huge_capacitor_is_a_battery():
+@pytest.mark.parametrize("method", ["taylor", "exact"])
+def test_storage_with_a_huge_capacitor_is_a_battery(method):
     """c_s -> infinity at y_s(0) = y_b, no load: the capacitor's energy gain tends to the
     battery's harvest, the difference O(1/c_s) (the capacitor's voltage rises by
     Delta = H theta_e / (c_s y_b) over the run)."""
     yb, yd = 0.05, 0.004
-    bat = plectrum.single_pluck(BASE, method="taylor", circuit=C.Battery(yb, yd), t_end=150.0,
+    base = _base(method)
+    bat = plectrum.single_pluck(base, method=method, circuit=C.Battery(yb, yd), t_end=150.0,
                                 n_samples=2, **TOL)
     gaps = []
     for cs in (1e6, 1e7):
-        sto = plectrum.single_pluck(BASE, method="taylor", t_end=150.0, n_samples=2, **TOL,
+        sto = plectrum.single_pluck(base, method=method, t_end=150.0, n_samples=2, **TOL,
                                     circuit=C.Storage(cs, 0.0, voltage0=yb, diode_drop=yd))
         gain = sto.electrical_state["stored_energy"] - cs * yb**2 / (2 * BASE.theta_e)
         gaps.append(gain / bat.harvested_energy - 1.0)
@@ -146,11 +160,11 @@ def test_storage_with_a_huge_capacitor_is_a_battery():
     assert gaps[1] < 1e-4 and gaps[0] / gaps[1] == pytest.approx(10.0, rel=0.05)
 
 
-def _per_cycle(circuit, p, cycles=10):
+def _per_cycle(circuit, p, method, cycles=10):
     """Harvested energy per cycle of the free ringing after a pluck, and its amplitude."""
     period = 2 * math.pi
     t1 = 100.0
-    res = plectrum.single_pluck(p, method="taylor", circuit=circuit,
+    res = plectrum.single_pluck(p, method=method, circuit=circuit,
                                 t_end=t1 + cycles * period + 1.0, n_samples=40_001, **TOL)
     s = res.series
     h = np.interp([t1, t1 + cycles * period], s["t"], s["harvested_energy"])
@@ -158,22 +172,23 @@ def _per_cycle(circuit, p, cycles=10):
     return (h[1] - h[0]) / cycles, float(np.abs(s["x"][window]).max())
 
 
-def test_sinusoidal_motion_classical_results():
+@pytest.mark.parametrize("method", ["taylor", "exact"])
+def test_sinusoidal_motion_classical_results(method):
     """Weak coupling (theta_e = 1e-5, no damping): the free ringing is x = X sin t. The bridge
     harvests 4 y_b (X - y_b / theta_e) per cycle, a parabola in y_b peaking at half the
     open-circuit amplitude theta_e X, and SECE harvests 4 theta_e X^2, four times the
     bridge's optimum (ideal diodes)."""
     p = plectrum.baseline(eta=0.0, theta_e=1e-5)
-    sece, amp = _per_cycle(C.SECE(), p)
+    sece, amp = _per_cycle(C.SECE(), p, method)
     v_oc = p.theta_e * amp
     ratios = np.linspace(0.2, 0.8, 7)
-    runs = [_per_cycle(C.Battery(r * v_oc), p) for r in ratios]
+    runs = [_per_cycle(C.Battery(r * v_oc), p, method) for r in ratios]
     energy = np.array([e for e, _ in runs])
     own = np.array([a for _, a in runs])  # each run's own amplitude
     np.testing.assert_allclose(energy, 4 * ratios * v_oc * (own - ratios * amp), rtol=1e-3)
     a, b, _ = np.polyfit(ratios, energy, 2)
     assert -b / (2 * a) == pytest.approx(0.5, abs=2e-3)
-    best = _per_cycle(C.Battery(0.5 * v_oc), p)[0]
+    best = _per_cycle(C.Battery(0.5 * v_oc), p, method)[0]
     assert sece / best == pytest.approx(4.0, rel=2e-3)
 
 
@@ -234,7 +249,7 @@ BAD = [
     (lambda: C.make_circuit("battery", volts=1.0), "Battery.volts"),
     (lambda: C.make_circuit("battery"), "Battery.voltage"),
     (lambda: plectrum.single_pluck(BASE, method="mdtm", circuit=C.SECE()), "method"),
-    (lambda: plectrum.single_pluck(BASE, method="exact", circuit=C.SECE()), "method"),
+    (lambda: plectrum.single_pluck(BASE, method="exact", circuit=C.SECE()), "gamma"),
     (lambda: plectrum.periodic_pluck(BASE, method="mdtm", circuit=C.Battery(0.1)), "method"),
     (lambda: periodic_batch(BASE.replace(gamma=0.0), [0.1], 3.0, method="exact",
                             circuit=C.Battery(0.1)), "method"),

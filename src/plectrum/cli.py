@@ -219,8 +219,8 @@ def _circuit_options(sub, always_si: bool = False):
     def unit(si_unit, extra=""):
         return f"({si_unit}{extra})" if always_si else f"({si_unit} with --units si{extra})"
 
-    title = "interface circuit (methods rk and taylor; values in V, uF, kOhm)" if always_si \
-        else "interface circuit (methods rk and taylor)"
+    title = "interface circuit (methods rk, taylor, exact; values in V, uF, kOhm)" \
+        if always_si else "interface circuit (methods rk, taylor, exact)"
     g = sub.add_argument_group(title)
     g.add_argument("--circuit", default="resistor", choices=tuple(CIRCUIT_FIELDS),
                    help=_d("what the piezo feeds: resistor (the load resistor, eq. 7); "
@@ -807,7 +807,7 @@ def _sweep(args):
         table, axis = _pluck_map(args, base, solver, progress)
     elif args.omegas is not None:
         table, axis = _periodic_grid(args, base, solver, progress)
-    elif args.method == "exact":
+    elif args.method == "exact" and circuit is None:  # the resistor's one-kernel grid
         table, axis = _exact_grid(args, base)
     else:
         table, axis = _per_pluck_grid(args, base, solver, progress)

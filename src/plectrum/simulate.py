@@ -26,6 +26,7 @@ from .kernels.contact import (
     zone_passes,
 )
 from .kernels.exact import SUMMARY_COLUMNS, exact_run
+from .kernels.exact_circuit import exact_circuit_run
 from .kernels.mdtm import mdtm_run, mdtm_single_pluck
 from .kernels.metrics import rms_from_load_energy, rms_voltage
 from .kernels.model import I_LOAD, N_STATE
@@ -112,7 +113,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     ``speed`` is v_p = R omega (default: the params' own); ``vary`` says whether omega
     (default) or R is changed to reach it. ``rms_window`` defaults to (0, t_end).
     ``circuit`` (:mod:`plectrum.circuits`, default ``Resistor(params.rho)``) loads the piezo;
-    rk and taylor run every circuit, exact and mdtm the resistor only.
+    rk, taylor and exact (gamma = 0) run every circuit, mdtm the resistor only.
     """
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
@@ -131,7 +132,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     if method == "mdtm":
         traj = mdtm_single_pluck(p, t_end, t_samples, **method_options)
     elif method == "exact":
-        traj = exact_run(p, [0.0], [t_geo], t_end, t_samples)
+        traj = _exact(p, [0.0], [t_geo], t_end, t_samples, circuit)
     else:
         traj = integrate(p, [0.0], [t_geo], t_end, t_samples, method=method, rtol=rtol,
                          atol=atol, circuit=circuit)
@@ -190,7 +191,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     if method == "mdtm":
         traj = mdtm_run(p, entries, exits, t_end, t_samples)
     elif method == "exact":
-        traj = exact_run(p, entries, exits, t_end, t_samples)
+        traj = _exact(p, entries, exits, t_end, t_samples, circuit)
     else:
         traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol,
                          atol=atol, circuit=circuit)
@@ -207,6 +208,14 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
                                            harvested, {"n_steps": traj.n_steps,
                                                        "n_rejected": traj.n_rejected,
                                                        "t_end": t_end}))
+
+
+def _exact(p, entries, exits, t_end, t_samples, circuit):
+    """The exact kernel: the resistor's (:mod:`plectrum.kernels.exact`) or, for any other
+    circuit, the closed form per circuit phase (:mod:`plectrum.kernels.exact_circuit`)."""
+    if isinstance(circuit, circuits.Resistor):
+        return exact_run(p, entries, exits, t_end, t_samples)
+    return exact_circuit_run(p, circuit, entries, exits, t_end, t_samples)
 
 
 def _finish(result):

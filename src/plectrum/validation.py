@@ -194,15 +194,16 @@ def check_stiffness(params: Parameters, span: float, contact_span: float) -> Non
                              f"{contact[name]:.3g} from {name})")
 
 
-CIRCUIT_METHODS = ("rk", "taylor")  # the methods that run every interface circuit
+CIRCUIT_METHODS = ("rk", "taylor", "exact")  # the methods that run every interface circuit
 
 
 def check_circuit(circuit, method: str) -> None:
     """A circuit other than the resistor runs with rk or taylor (their event loop locates
-    its conduction and switching events); exact and mdtm solve the resistor's model only."""
+    its conduction and switching events) or exact (a closed form per circuit phase, gamma =
+    0); mdtm solves the resistor's model only."""
     if circuit is not None and circuit.name != "resistor" and method not in CIRCUIT_METHODS:
         raise ParameterError("method", method, f"solves the resistor's model only; the "
-                             f"{circuit.name} circuit runs with method rk or taylor")
+                             f"{circuit.name} circuit runs with method rk, taylor or exact")
 
 
 def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) -> None:

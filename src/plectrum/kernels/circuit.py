@@ -29,12 +29,17 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 from ..parameters import P_E_CONST, P_E_RHO, P_E_THETA, P_Q_OFFSET, P_Q_RHO, P_RHO, P_THETA
+from .columns import EV_HARVESTED, EV_LOSS, EV_STORAGE, log_event
+from .contact import CONDUCTION_END, CONDUCTION_START, SWITCH
+from .model import I_LOAD, IV, IX, IY, rhs
 
 __all__ = ["BATTERY", "C_FIELDS", "CS_FIELDS", "EVENTS_PER_TIME", "G_DOWN", "G_END", "G_SWITCH",
-           "G_UP", "RESISTOR", "SECE", "SSHI", "STORAGE", "guard", "guard_rate", "guards",
+           "G_UP", "RESISTOR", "SECE", "SSHI", "STORAGE", "apply_event", "finish", "guard",
+           "guard_rate", "guards", "patch_events",
            "running", "set_phase", "start_state", "storage_voltage", "switch", "end_conduction",
            "start_conduction"]
 
@@ -223,3 +228,57 @@ def switch(p, c, cs, t, x, y):
         y_new = -q * y
     set_phase(p, c, cs, 0.0, t, x, y_new)
     return y_new
+
+
+@njit(cache=True)
+def patch_events(events, lo, hi, c, cs, t, s, theta_e):
+    """Event rows lo..hi-1 logged at (t, s): the circuit's energies and storage voltage."""
+    harvested, loss = running(c, cs, t, s[IX], s[IY], theta_e)
+    ys = storage_voltage(c, cs, t, s[IY]) if c[C_KIND] == STORAGE else np.nan
+    for r in range(lo, min(hi, events.shape[0])):
+        events[r, EV_HARVESTED] += harvested
+        events[r, EV_LOSS] = loss
+        events[r, EV_STORAGE] = ys
+
+
+@njit(cache=True)
+def apply_event(which, t, s, in_contact, p, f, c, cs, events, n_events, pass_index):
+    """Apply the circuit event ``which`` (a guard G_*) at (t, s) (s updated in place) and log
+    it; ``f`` is scratch for the right-hand side. Returns the new event count."""
+    th = p[P_THETA]
+    if which == G_UP or which == G_DOWN:
+        s[IY] = start_conduction(p, c, cs, 1.0 if which == G_UP else -1.0, t, s[IX], s[IY])
+        n0 = n_events
+        n_events = log_event(events, n_events, CONDUCTION_START, t, pass_index, s, 0.0)
+        patch_events(events, n0, n_events, c, cs, t, s, th)
+        return n_events
+    if which == G_END or (c[C_KIND] == SSHI and cs[CS_PHASE] != 0.0):
+        end_conduction(p, c, cs, t, s[IX], s[IY])
+        n0 = n_events
+        n_events = log_event(events, n_events, CONDUCTION_END, t, pass_index, s, 0.0)
+        patch_events(events, n0, n_events, c, cs, t, s, th)
+        if which == G_END:
+            return n_events
+    s[IY] = switch(p, c, cs, t, s[IX], s[IY])
+    rhs(t, s, in_contact, p, f)  # x' moves off zero in the direction of x'' now
+    a = f[IV]
+    cs[CS_SREF] = 0.0 if a == 0.0 else math.copysign(1.0, a)
+    n0 = n_events
+    n_events = log_event(events, n_events, SWITCH, t, pass_index, s, 0.0)
+    patch_events(events, n0, n_events, c, cs, t, s, th)
+    return n_events
+
+
+@njit(cache=True)
+def finish(c, cs, t, s, p, s_out, c_out):
+    """The final state and circuit state (the circuit's closed-form energies folded in)."""
+    for j in range(s.shape[0]):
+        s_out[j] = s[j]
+    for j in range(cs.shape[0]):
+        c_out[j] = cs[j]
+    if c[C_KIND] != RESISTOR:
+        harvested, loss = running(c, cs, t, s[IX], s[IY], p[P_THETA])
+        s_out[I_LOAD] += harvested
+        c_out[CS_HARVESTED], c_out[CS_LOSS] = harvested, loss
+        c_out[CS_YS0] = (storage_voltage(c, cs, t, s[IY]) if c[C_KIND] == STORAGE
+                         else np.nan)

@@ -37,7 +37,8 @@ from .workspace import KERNEL
 
 __all__ = ["ClosedForm", "MAX_CANCELLATION", "REANCHOR", "SCAN_CHUNK", "Scratch",
            "cancellation_measure", "cf_value", "closed_form_accurate", "e_integral",
-           "exp_integral", "exp_mode", "exp_sum_integrals", "first_switch", "first_switch_kernel",
+           "exp_integral", "exp_mode", "exp_sum_integrals", "first_fall_kernel", "first_switch",
+           "first_switch_kernel",
            "gauss_legendre", "grid_cells", "integral_at", "max_abs", "max_abs_kernel",
            "max_indentation", "max_indentation_kernel", "min_overlap", "new_scratch",
            "sample_rows", "sample_rows_kernel", "sample_simple", "sample_simple_kernel",
@@ -547,14 +548,16 @@ def grid_cells(poles, a, b):
                int(math.ceil((b - a) * fastest / (2 * math.pi) * CELLS_PER_PERIOD)))
 
 
-SCAN_DELTA, SCAN_DELTA_SLOPE, SCAN_ABS = 0, 1, 2  # what _scan_chunk evaluates
+# what _scan_chunk evaluates: delta (and its slope), |x|, or x and its slope
+SCAN_DELTA, SCAN_DELTA_SLOPE, SCAN_ABS, SCAN_VALUE_SLOPE = 0, 1, 2, 3
 
 
 @njit(**KERNEL)
 def _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw):
     """Points c0..c1 of the scan of [a, b] at a + i (b - a)/n_grid, i = 0..n_grid (the last
     exactly b), into columns 0..c1-c0 of cw.scan: rows (delta, delta') for SCAN_DELTA_SLOPE,
-    delta for SCAN_DELTA, |x| for SCAN_ABS. c0 and, below n_grid, c1 are multiples of the
+    delta for SCAN_DELTA, |x| for SCAN_ABS, (x, x') for SCAN_VALUE_SLOPE (these two read no
+    plectrum: p may be any array). c0 and, below n_grid, c1 are multiples of the
     block of the recurrence, so a chunked scan computes the same points as one pass.
 
     The points are a uniform grid, so the exponentials follow the recurrence of
@@ -573,21 +576,26 @@ def _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw):
         step, z = cw.step[:n], cw.z[:n]
         _steps(poles, h, step)
         R, om = 0.0, 0.0
-        if mode != SCAN_ABS:
+        plain = mode == SCAN_ABS or mode == SCAN_VALUE_SLOPE  # no plectrum
+        if not plain:
             R, om = p[P_R], p[P_OMEGA]
         rot = complex(math.cos(om * h), math.sin(om * h))
         for k0 in range(c0, last + 1, block):
             ta = a + k0 * h
             _anchor(z, poles, ta - t0)
-            ph = plectrum_phase(ta, p) if mode != SCAN_ABS else 0.0
+            ph = plectrum_phase(ta, p) if not plain else 0.0
             w = complex(math.cos(ph), math.sin(ph))
             for k in range(k0, min(k0 + block, last + 1)):
                 if k > k0:
                     w *= rot
                 _next(z, step, k > k0)
-                x, dx = _terms(residues, poles, z, mode == SCAN_DELTA_SLOPE)
+                x, dx = _terms(residues, poles, z,
+                               mode == SCAN_DELTA_SLOPE or mode == SCAN_VALUE_SLOPE)
                 if mode == SCAN_ABS:
                     out[0, k - c0] = abs(x)
+                elif mode == SCAN_VALUE_SLOPE:
+                    out[0, k - c0] = x
+                    out[1, k - c0] = dx
                 else:
                     out[0, k - c0] = R * w.imag - x
                     out[1, k - c0] = R * om * w.real - dx
@@ -595,6 +603,9 @@ def _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw):
         t = a + k * h if k < n_grid else b
         if mode == SCAN_ABS:
             out[0, k - c0] = _abs_value(t, t0, poles, residues, powers)
+        elif mode == SCAN_VALUE_SLOPE:
+            out[0, k - c0] = cf_value(t0, poles, residues, powers, t, 0)
+            out[1, k - c0] = cf_value(t0, poles, residues, powers, t, 1)
         else:
             out[0, k - c0] = _delta(t, t0, poles, residues, powers, p)
             if mode == SCAN_DELTA_SLOPE:
@@ -656,6 +667,59 @@ def first_switch_kernel(t0, poles, residues, powers, p, a, b, in_contact, cw):
                     return _root(t0, poles, residues, powers, p, tm, dm, tb, db)
                 if hump and dm >= 0.0:
                     return _root(t0, poles, residues, powers, p, ta, da, tm, dm)
+    return np.nan
+
+
+@njit(**KERNEL)
+def _value_root(t0, poles, residues, powers, a, fa, b, fb, deriv):
+    """The zero of x (deriv = 0) or of x' (deriv = 1) in [a, b] (fa, fb of opposite sign),
+    by Illinois."""
+    side = 0
+    for _ in range(MAX_ITER):
+        c = secant_point(a, fa, b, fb)
+        fc = cf_value(t0, poles, residues, powers, c, deriv)
+        if fc == 0.0:
+            return c
+        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
+        if bracket_small(a, b, 4e-16):
+            break
+    return secant_point(a, fa, b, fb)
+
+
+@njit(**KERNEL)
+def first_fall_kernel(t0, poles, residues, powers, a, b, first_dip, cw):
+    """The first t on (a, b] where x = Re sum r (t-t0)^m e^{p (t-t0)} falls from > 0 to <= 0
+    (an interface circuit's guard, :mod:`plectrum.kernels.circuit`); NaN if none.
+
+    The sign scan and the dip check of :func:`first_switch_kernel` on x itself: a dip below
+    zero between two non-negative cell ends is located by the root of x' and bracketed by
+    it. ``first_dip`` False skips that check in the first cell, for a guard that starts on
+    zero at a (just reached by the event that began the phase) and moves up: its value there
+    is rounding, whose sign must not count as a crossing."""
+    no_p = cw.scan[1]  # SCAN_VALUE_SLOPE reads no plectrum
+    n_grid = grid_cells(poles, a, b)
+    h = (b - a) / n_grid
+    chunk = _chunk(poles, h, powers)
+    scan = cw.scan
+    for c0 in range(0, n_grid, chunk):
+        c1 = min(c0 + chunk, n_grid)
+        _scan_chunk(t0, poles, residues, powers, no_p, a, b, n_grid, c0, c1, SCAN_VALUE_SLOPE,
+                    cw)
+        for i in range(c0 + 1, c1 + 1):
+            ta = a + (i - 1) * h
+            tb = a + i * h if i < n_grid else b
+            ga, gb = scan[0, i - 1 - c0], scan[0, i - c0]
+            sa, sb = scan[1, i - 1 - c0], scan[1, i - c0]
+            if ga > 0.0 and gb <= 0.0:
+                if gb == 0.0:
+                    return tb
+                return _value_root(t0, poles, residues, powers, ta, ga, tb, gb, 0)
+            if (i > 1 or first_dip) and ga >= 0.0 and gb >= 0.0 and sa < 0.0 < sb:
+                tm = _value_root(t0, poles, residues, powers, ta, sa, tb, sb, 1)
+                gm = cf_value(t0, poles, residues, powers, tm, 0)
+                if gm < 0.0:
+                    return _value_root(t0, poles, residues, powers, ta, max(ga, 1e-300), tm,
+                                       gm, 0)
     return np.nan
 
 

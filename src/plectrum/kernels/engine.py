@@ -7,7 +7,7 @@ output in the workspace as a polynomial in theta = (t' - t)/h. The loop never as
 runs. It
 
 * lands exactly on the closed-form zone entry and exit times (never detects them) and applies
-  the contact law of :mod:`plectrum.kernels.contact` there (:func:`_cross_boundaries`);
+  the contact law of :mod:`plectrum.kernels.contact` there (:func:`cross_boundaries`);
 * inside a zone, checks the sign of delta at ``n_check`` interior points of every step (so two
   crossings inside one step are not missed, cf. scipy issue 9228), brackets the first switching
   crossing and finds it on the interpolant (:func:`_scan_step`), then polishes it by Newton on
@@ -37,23 +37,16 @@ from .circuit import (
     C_VOLTAGE,
     CS_BOUNDARY,
     CS_FIELDS,
-    CS_HARVESTED,
-    CS_LOSS,
     CS_PHASE,
     CS_SREF,
-    CS_YS0,
     G_DOWN,
     G_END,
     G_SWITCH,
     G_UP,
     RESISTOR,
-    SSHI,
     STORAGE,
 )
 from .columns import (
-    EV_HARVESTED,
-    EV_LOSS,
-    EV_STORAGE,
     S_FORCE,
     S_HARVESTED,
     S_IMPULSE,
@@ -65,12 +58,9 @@ from .columns import (
     log_event,
 )
 from .contact import (
-    CONDUCTION_END,
-    CONDUCTION_START,
     CONTACT_GEOMETRIC,
     CONTACT_LOSS,
     CONTACT_START,
-    SWITCH,
     ZONE_ENTRY,
     ZONE_EXIT,
     contact_force,
@@ -93,7 +83,7 @@ from .steppers import DP5, TAYLOR
 from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, CARRY_RESTART, KERNEL, new_workspace
 
 __all__ = ["MAX_STEPS", "N_CHECK", "RUNNERS", "STATUS_EVENT_CAPACITY", "STATUS_MESSAGES",
-           "STATUS_OK", "Options", "run", "run_with"]
+           "STATUS_OK", "Options", "cross_boundaries", "next_boundary", "run", "run_with"]
 
 STATUS_OK, STATUS_MAX_STEPS, STATUS_EVENT_CAPACITY, STATUS_STEP_TOO_SMALL = range(4)
 STATUS_MESSAGES = ("ok", "maximum number of steps reached", "event log full",
@@ -185,17 +175,6 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
                 samples[isamp, S_STORAGE] = circuit.storage_voltage(c, cs, ts, y)
         isamp += 1
     return isamp
-
-
-@njit(cache=True)
-def _patch_events(events, lo, hi, c, cs, t, s, theta_e):
-    """Event rows lo..hi-1 logged at (t, s): the circuit's energies and storage voltage."""
-    harvested, loss = circuit.running(c, cs, t, s[IX], s[IY], theta_e)
-    ys = circuit.storage_voltage(c, cs, t, s[IY]) if c[C_KIND] == STORAGE else np.nan
-    for r in range(lo, min(hi, events.shape[0])):
-        events[r, EV_HARVESTED] += harvested
-        events[r, EV_LOSS] = loss
-        events[r, EV_STORAGE] = ys
 
 
 @njit(cache=True, inline="always")
@@ -415,47 +394,20 @@ def _log_switch(switched, which, t, s, in_contact, p, ws, c, cs, events, n_event
     """Apply and log the step's event at (t, s): a contact switch (zone updated) or the
     circuit event ``which``. Returns the new event count."""
     if not switched:
-        return _circuit_event(which, t, s, in_contact, p, ws, c, cs, events, n_events, zone[2])
+        return circuit.apply_event(which, t, s, in_contact, p, ws.f1, c, cs, events, n_events,
+                                   zone[2])
     kind = CONTACT_LOSS if in_contact else CONTACT_START
     n0 = n_events
     n_events = log_event(events, n_events, kind, t, zone[2], s,
                          max_force if in_contact else 0.0)
     if with_circuit:
-        _patch_events(events, n0, n_events, c, cs, t, s, p[P_THETA])
+        circuit.patch_events(events, n0, n_events, c, cs, t, s, p[P_THETA])
     zone[1] = 0 if in_contact else 1
     return n_events
 
 
-@njit(cache=True)
-def _circuit_event(which, t, s, in_contact, p, ws, c, cs, events, n_events, pass_index):
-    """Apply the circuit event ``which`` at (t, s) (s updated in place) and log it."""
-    th = p[P_THETA]
-    if which == G_UP or which == G_DOWN:
-        s[IY] = circuit.start_conduction(p, c, cs, 1.0 if which == G_UP else -1.0, t, s[IX],
-                                         s[IY])
-        n0 = n_events
-        n_events = log_event(events, n_events, CONDUCTION_START, t, pass_index, s, 0.0)
-        _patch_events(events, n0, n_events, c, cs, t, s, th)
-        return n_events
-    if which == G_END or (c[C_KIND] == SSHI and cs[CS_PHASE] != 0.0):
-        circuit.end_conduction(p, c, cs, t, s[IX], s[IY])
-        n0 = n_events
-        n_events = log_event(events, n_events, CONDUCTION_END, t, pass_index, s, 0.0)
-        _patch_events(events, n0, n_events, c, cs, t, s, th)
-        if which == G_END:
-            return n_events
-    s[IY] = circuit.switch(p, c, cs, t, s[IX], s[IY])
-    rhs(t, s, in_contact, p, ws.f1)  # x' moves off zero in the direction of x'' now
-    a = ws.f1[IV]
-    cs[CS_SREF] = 0.0 if a == 0.0 else math.copysign(1.0, a)
-    n0 = n_events
-    n_events = log_event(events, n_events, SWITCH, t, pass_index, s, 0.0)
-    _patch_events(events, n0, n_events, c, cs, t, s, th)
-    return n_events
-
-
 @njit(cache=True, inline="always")
-def _cross_boundaries(t, s, p, t_end, entries, exits, zone, events, n_events, max_force):
+def cross_boundaries(t, s, p, t_end, entries, exits, zone, events, n_events, max_force):
     """Apply the zone boundaries that sit at t. ``zone`` = [in_zone, in_contact, cur, nxt]
     (updated in place). Returns (n_events, contact state changed)."""
     changed = False
@@ -480,7 +432,8 @@ def _cross_boundaries(t, s, p, t_end, entries, exits, zone, events, n_events, ma
 
 
 @njit(cache=True, inline="always")
-def _next_boundary(zone, entries, exits, t_end):
+def next_boundary(zone, entries, exits, t_end):
+    """The next zone boundary (or t_end) the integration lands on."""
     if zone[0]:
         return min(exits[zone[2]], t_end)
     if zone[3] < entries.shape[0]:
@@ -637,21 +590,6 @@ def _loop(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samples,
     raise NotImplementedError("engine._loop is callable from jitted code only")
 
 
-@njit(cache=True)
-def _finish(c, cs, t, s, p, s_out, c_out):
-    """The final state and circuit state (the circuit's closed-form energies folded in)."""
-    for j in range(s.shape[0]):
-        s_out[j] = s[j]
-    for j in range(cs.shape[0]):
-        c_out[j] = cs[j]
-    if c[C_KIND] != RESISTOR:
-        harvested, loss = circuit.running(c, cs, t, s[IX], s[IY], p[P_THETA])
-        s_out[I_LOAD] += harvested
-        c_out[CS_HARVESTED], c_out[CS_LOSS] = harvested, loss
-        c_out[CS_YS0] = (circuit.storage_voltage(c, cs, t, s[IY]) if c[C_KIND] == STORAGE
-                         else np.nan)
-
-
 @overload(_loop, prefer_literal=True, jit_options=KERNEL)
 def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samples, events,
               s_out, c_out, cs, ws, zone):
@@ -677,10 +615,10 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
         flags[CARRY] = CARRY_NONE
         while True:
             n0 = n_events
-            n_events, changed = _cross_boundaries(t, s, p, t_end, entries, exits, zone, events,
+            n_events, changed = cross_boundaries(t, s, p, t_end, entries, exits, zone, events,
                                                   n_events, max_force)
             if with_circuit and n_events > n0:
-                _patch_events(events, n0, n_events, c, cs, t, s, theta_e)
+                circuit.patch_events(events, n0, n_events, c, cs, t, s, theta_e)
             if changed:
                 flags[CARRY] = CARRY_NONE
                 max_force = 0.0
@@ -690,7 +628,7 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
             if t >= t_end:
                 break
             in_contact = zone[1] == 1
-            t_b = _next_boundary(zone, entries, exits, t_end)
+            t_b = next_boundary(zone, entries, exits, t_end)
             h = prepare(t, s, h, in_contact, p, ws, opts.rtol, opts.atol, t_end - t0)
             status, h_used, h, landing, n_coef, n_acc, n_rej = _attempt(
                 step, t, s, h, t_b, in_contact, p, ws, opts, n_steps + n_rejected)
@@ -724,7 +662,7 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
                     max_force = 0.0
             if with_circuit and which < 0 and cs[CS_SREF] == 0.0 and s[IV] != 0.0:
                 cs[CS_SREF] = math.copysign(1.0, s[IV])  # x' has left rest: the switch arms
-        _finish(c, cs, t, s, p, s_out, c_out)
+        circuit.finish(c, cs, t, s, p, s_out, c_out)
         return status, min(n_events, events.shape[0]), n_steps, n_rejected
 
     return impl
