@@ -3,10 +3,13 @@ method and the same run, in one process.
 
     python benchmarks/circuits.py [--quick] [--out results/benchmarks]
 
-For rk and taylor: a single pluck from rest (t_end 500, summary only) and a periodic run of 30
-passes at omega 0.05; for the batch kernel (taylor cells, numba's threads): 200 periodic cells
-of 30 passes. The circuits are the ones the workflow compares (the bridge and SSHI at y_b 0.3
-and 1.0, a storage capacitor c_s 10 with rho_s 0.5, SECE). Times are wall-clock medians of warm
+For rk, taylor and exact (the baseline has gamma = 0, so exact runs every circuit in closed
+form): a single pluck from rest (t_end 500, summary only) and a periodic run of 30 passes at
+omega 0.05; for the batch kernel (taylor cells, numba's threads): 200 periodic cells of 30
+passes. ``events`` is the run's event count (exact's cost grows with it: the resistor's
+ringing is one closed form, a circuit's one per conduction or switch). The circuits are the
+ones the workflow compares (the bridge and SSHI at y_b 0.3 and 1.0, a storage capacitor c_s 10
+with rho_s 0.5, SECE). Times are wall-clock medians of warm
 runs (kernels compiled or loaded first, reported apart); ``ratio`` is each circuit's time over
 the resistor's of the same case (issue 23's target: <= 2). Writes b7.csv.
 """
@@ -45,11 +48,12 @@ def _time(fn, repeats):
 def _cases(base, n_cells):
     omegas = np.linspace(0.03, 0.3, n_cells)
     tol = {"rtol": 1e-10, "atol": 1e-12}
-    for method in ("rk", "taylor"):
-        yield f"single {method}", lambda c, m=method: plectrum.single_pluck(
-            base, method=m, circuit=c, n_samples=2, **tol)
-        yield f"periodic {method}", lambda c, m=method: plectrum.periodic_pluck(
-            base, omega=0.05, revolutions=30, method=m, circuit=c, dt_sample=1e3, **tol)
+    for method in ("rk", "taylor", "exact"):
+        opts = tol if method != "exact" else {}
+        yield f"single {method}", lambda c, m=method, o=opts: plectrum.single_pluck(
+            base, method=m, circuit=c, n_samples=2, **o)
+        yield f"periodic {method}", lambda c, m=method, o=opts: plectrum.periodic_pluck(
+            base, omega=0.05, revolutions=30, method=m, circuit=c, dt_sample=1e3, **o)
     yield f"batch taylor ({n_cells} cells)", lambda c: periodic_batch(
         base, omegas, 3.0, revolutions=30, method="taylor", circuit=c, **tol)
 
@@ -69,8 +73,10 @@ def main(argv=None):
     for case, fn in _cases(base, n_cells):
         times = {name: _time(lambda c=c, f=fn: f(c), reps) for name, c in CIRCUITS.items()}
         for name, t in times.items():
+            run = fn(CIRCUITS[name]) if not case.startswith("batch") else None
             rows.append({"case": case, "circuit": name, "median_s": t,
-                         "ratio": t / times["resistor"]})
+                         "ratio": t / times["resistor"],
+                         "events": len(run.trajectory.events) if run is not None else -1})
     df = pd.DataFrame(rows)
     df["compile_or_load_s"] = compile_s
     df["threads"] = int(os.environ.get("NUMBA_NUM_THREADS", os.cpu_count() or 1))
@@ -80,9 +86,13 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     df.to_csv(out / "b7.csv", index=False)
     print(df.to_string(index=False))
-    worst = df[df["circuit"] != "resistor"].sort_values("ratio").iloc[-1]
-    print(f"B7 circuits: the costliest circuit run is {worst['ratio']:.2f}x the resistor's "
-          f"({worst['circuit']}, {worst['case']}; target <= 2)")
+    for label, which in (("event loop and batch", ~df["case"].str.contains("exact")),
+                         ("exact", df["case"].str.contains("exact"))):
+        part = df[which & (df["circuit"] != "resistor")]
+        worst = part.sort_values("ratio").iloc[-1]
+        print(f"B7 circuits, {label}: the costliest circuit run is {worst['ratio']:.2f}x the "
+              f"resistor's ({worst['circuit']}, {worst['case']}, {worst['events']} events; "
+              "target <= 2)")
 
 
 if __name__ == "__main__":

@@ -166,7 +166,7 @@ def test_forced_amplitude_solves_the_forced_system():
     for om in (0.01, 0.17, 1.3):
         A = sys_.A_c
         ref = np.linalg.solve(1j * om * np.eye(3) - A, np.array([0, 2.5, 0], complex))
-        got = exact._forced_amplitude(A, om, 2.5)
+        got = exact.forced_amplitude(A, om, 2.5)
         np.testing.assert_allclose(got, ref, rtol=1e-13, atol=0)
 
 
@@ -214,7 +214,7 @@ def test_hot_kernels_run_without_numba_runtime():
     """The event loop, the exact run and the closed-form searches and samplers are compiled
     with workspace.KERNEL (no reference counts; docs/architecture.md, speed rules); their
     allocating wrappers are not (they must allocate)."""
-    from plectrum.kernels import closedform, engine, exact
+    from plectrum.kernels import closedform, engine, exact, exact_circuit
     from plectrum.kernels.workspace import KERNEL
 
     assert KERNEL == {"cache": True, "_nrt": False}
@@ -223,8 +223,10 @@ def test_hot_kernels_run_without_numba_runtime():
                closedform.first_switch_kernel, closedform.max_indentation_kernel,
                closedform.max_abs_kernel, closedform.sample_rows_kernel,
                closedform.sample_simple_kernel, closedform._sample_small,
-               closedform._scan_chunk, closedform._root, closedform.cf_value]
+               closedform._scan_chunk, closedform._root, closedform.cf_value,
+               closedform.first_fall_kernel, exact_circuit._loop, exact_circuit._first_event]
     wrappers = [engine.run_with, exact.exact_kernel, closedform.first_switch,
+                exact_circuit.run_kernel,
                 closedform.sample_rows, closedform.new_scratch, exact.new_exact_work]
     assert all(k.targetoptions.get("_nrt") is False for k in kernels)
     # the event loop is an overload compiled per stepper (engine._loop_for), with KERNEL
@@ -232,6 +234,33 @@ def test_hot_kernels_run_without_numba_runtime():
 
     assert "@overload(_loop, prefer_literal=True, jit_options=KERNEL)" in inspect.getsource(engine)
     assert all(w.targetoptions.get("_nrt", True) is not False for w in wrappers)
+
+
+def test_first_fall_finds_a_fall_a_dip_and_no_fall():
+    """closedform.first_fall_kernel on g = A + cos(t) = Re(A e^{0 t} + e^{i t}) from t = 0:
+    the first fall at arccos(-A) (A = 0.5: a plain sign change; A = 0.9999: a dip 0.028 wide
+    between two positive ends of a 0.39-wide scan cell, found by the slope's sign change),
+    none for A = 1.01. A guard that starts at rounding level, g = 4e-16 - 1e-7 sin t +
+    (1 - cos t) (a dip to -5e-15 within 2e-7 of the start, then up), is a fall with the
+    first cell's dip check and none without it (first_dip False: the phase's own guard
+    just reached)."""
+    from plectrum.kernels import closedform
+
+    poles = np.array([0.0, 1j])
+    powers = np.zeros(2, np.int64)
+    cw = closedform.new_scratch(2)
+    for A in (0.5, 0.9999):
+        t = closedform.first_fall_kernel(0.0, poles, np.array([A, 1.0 + 0j]), powers, 0.0,
+                                         10.0, False, cw)
+        assert t == pytest.approx(np.arccos(-A), abs=1e-13)
+    assert np.isnan(closedform.first_fall_kernel(0.0, poles, np.array([1.01, 1.0 + 0j]),
+                                                 powers, 0.0, 10.0, False, cw))
+    # Re(a0 + a1 e^{it}), a0 = 1 + 4e-16, a1 = -1 + 1e-7 i: a0 - cos t - 1e-7 sin t
+    start = np.array([1.0 + 4e-16, -1.0 + 1e-7j])
+    with_dip = closedform.first_fall_kernel(0.0, poles, start, powers, 0.0, 3.0, True, cw)
+    assert 0.0 < with_dip < 1e-7
+    assert np.isnan(closedform.first_fall_kernel(0.0, poles, start, powers, 0.0, 3.0, False,
+                                                 cw))
 
 
 def test_mode_weights_refuse_an_eigenvalue_without_its_conjugate():

@@ -78,8 +78,8 @@ from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, N_STATE
 from .trajectory import Trajectory
 from .workspace import CELLS, KERNEL, over_cells
 
-__all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_kernel", "exact_run", "sweep",
-           "system"]
+__all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_kernel", "exact_run",
+           "forced_amplitude", "mode_weights", "plectrum_work", "sweep", "system"]
 
 # the sweep's columns after speed and w_d: the same as pluck_sweep's (docs/architecture.md,
 # "Vocabulary"); contact_end is an event kind in the kernel, its name in the table
@@ -157,7 +157,7 @@ def _system(eta, kappa, rho, theta_e) -> System:
 
 
 @njit(**KERNEL, inline="always")
-def _forced_amplitude(A, om, f):
+def forced_amplitude(A, om, f):
     """w solving (i omega I - A) w = (0, f, 0), by Cramer's rule (a 3 x 3 system: LAPACK's
     call overhead is ~20x the arithmetic); its three entries."""
     m00, m01, m02 = 1j * om - A[0, 0], -A[0, 1], -A[0, 2]
@@ -181,7 +181,7 @@ def _contact_phase(p, sys, t_c, z_c, q, Rz):
     (t_c, z_c[:3]), into q and Rz (3 x len(q))."""
     om = p[P_OMEGA]
     rot = np.exp(1j * plectrum_phase(t_c, p))
-    w0, w1, w2 = _forced_amplitude(sys.A_c, om, p[P_KAPPA] * p[P_R])
+    w0, w1, w2 = forced_amplitude(sys.A_c, om, p[P_KAPPA] * p[P_R])
     w0, w1, w2 = w0 * rot, w1 * rot, w2 * rot
     # the homogeneous part takes what forcing misses: c = Vc^-1 (z_c - Im w)
     a0, a1, a2 = z_c[0] - w0.imag + 0j, z_c[1] - w1.imag + 0j, z_c[2] - w2.imag + 0j
@@ -227,7 +227,7 @@ def _state_at(t0, q, Rz, t, z):
 
 
 @njit(**KERNEL)
-def _plectrum_work(p, t0, q, Rz, z, tau, x0, x1):
+def plectrum_work(p, t0, q, Rz, z, tau, x0, x1):
     """int f v dt over a contact phase: kappa int u v dt - kappa (x1^2 - x0^2)/2, with
     u = Re(U e^{i omega tau}) and v = Re sum r_v e^{q tau}: Re(a) Re(b) = Re(ab + a conj b)/2;
     z_k = e^{q_k tau}, so e^{(i omega + q_k) tau} = e^{i omega tau} z_k."""
@@ -261,7 +261,7 @@ def _close_phase(p, t0, q, Rz, t1, s, contact, ws):
     if contact:
         ix = integral_at(q, Rz[0], z, tau)
         s[I_IMPULSE] += closed_form_impulse(p, t0, t1, ix)
-        s[I_WORK] += _plectrum_work(p, t0, q, Rz, z, tau, s[0], z1[0])
+        s[I_WORK] += plectrum_work(p, t0, q, Rz, z, tau, s[0], z1[0])
     square_integrals_at(q, Rz[1:], z, tau, sq)  # int v^2, int y^2
     s[I_DISS] += p[P_ETA] * sq[0]
     s[I_LOAD] += p[P_RHO] / p[P_THETA] * sq[1]

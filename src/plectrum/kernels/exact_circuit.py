@@ -95,16 +95,18 @@ from .columns import (
 )
 from .contact import CONTACT_LOSS, CONTACT_START, plectrum_phase, plectrum_u
 from .engine import cross_boundaries, next_boundary
-from .exact import _forced_amplitude, _plectrum_work, mode_weights
+from .exact import forced_amplitude, mode_weights, plectrum_work
 from .metrics import closed_form_impulse
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_STATE
 from .trajectory import Trajectory
+from .workspace import KERNEL
 
 __all__ = ["CircuitSystems", "circuit_systems", "exact_circuit_run", "run_kernel"]
 
 # The eigensystems of the four (circuit phase, contact) pairs, index 2 * conducting + contact:
-# eigenvalues, eigenvectors, their inverses, the pair weights of exact.mode_weights, and A.
-CircuitSystems = namedtuple("CircuitSystems", ["lam", "V", "V_inv", "w", "A"])
+# eigenvalues, eigenvectors, their inverses, the pair weights of exact.mode_weights, A, and
+# each phase's number of exponential terms.
+CircuitSystems = namedtuple("CircuitSystems", ["lam", "V", "V_inv", "w", "A", "n_terms"])
 
 ZERO_EIG = 1e-13  # |lambda| below this (relative to the largest) is the exact 0 it stands for
 MAX_TERMS = 4  # exponential terms of one phase: a pair, a real mode, i omega, the constant
@@ -113,30 +115,31 @@ GUARD_TERMS = MAX_TERMS + 1  # a guard adds the storage capacitor's decay
 
 def circuit_systems(params, circ) -> CircuitSystems:
     """The eigensystems of ``circ``'s blocked and conducting phases, out of and in contact
-    (gamma must be 0). Each phase's (e_rho, e_theta) is read from
-    :func:`plectrum.kernels.circuit.set_phase`, the one home of the circuit laws."""
+    (gamma must be 0). Kept for the last 256 (eta, kappa, theta_e, circuit); the arrays are
+    shared and no kernel writes to them."""
     if params.gamma != 0.0:
         raise ParameterError("gamma", params.gamma, "the exact method needs gamma = 0")
-    from ..circuits import circuit_array
-
-    p = params.kernel_array()
-    c = circuit_array(circ)
-    cs = np.zeros(len(CS_FIELDS))
-    coefficients = []
-    for phase in (0.0, 1.0):
-        circuit.set_phase(p, c, cs, phase, 0.0, 0.0, 0.0)
-        coefficients.append((float(p[P_E_RHO]), float(p[P_E_THETA])))
-    return _systems(float(params.eta), float(params.kappa), tuple(coefficients))
+    return _systems(float(params.eta), float(params.kappa), float(params.theta_e), circ)
 
 
 @functools.lru_cache(maxsize=256)
-def _systems(eta, kappa, coefficients) -> CircuitSystems:
+def _systems(eta, kappa, theta_e, circ) -> CircuitSystems:
+    from ..circuits import circuit_array
+
+    # each phase's (e_rho, e_theta) as circuit.set_phase writes them: the one home of the laws
+    p = np.zeros(P_Q_OFFSET + 1)
+    p[P_THETA] = theta_e
+    c = circuit_array(circ)
+    cs = np.zeros(len(CS_FIELDS))
     lam = np.zeros((4, 3), np.complex128)
     V = np.zeros((4, 3, 3), np.complex128)
     V_inv = np.zeros((4, 3, 3), np.complex128)
     w = np.zeros((4, 3))
     A = np.zeros((4, 3, 3), np.complex128)
-    for conducting, (e_rho, e_theta) in enumerate(coefficients):
+    n_terms = np.zeros(4, np.int64)
+    for conducting in (0, 1):
+        circuit.set_phase(p, c, cs, float(conducting), 0.0, 0.0, 0.0)
+        e_rho, e_theta = float(p[P_E_RHO]), float(p[P_E_THETA])
         for contact in (0, 1):
             k = 2 * conducting + contact
             A[k] = [[0, 1, 0], [-1 - kappa * contact, -eta, 1], [0, -e_theta, -e_rho]]
@@ -148,23 +151,16 @@ def _systems(eta, kappa, coefficients) -> CircuitSystems:
             ev = np.where(np.abs(ev) <= ZERO_EIG * scale, 0.0, ev)
             lam[k], V[k], w[k] = mode_weights(ev, vec)
             V_inv[k] = np.linalg.inv(V[k])
-    for a in (lam, V, V_inv, w, A):
-        a.setflags(write=True)
-    return CircuitSystems(lam, V, V_inv, w, A)
-
-
-def _n_terms(sys, k):
-    """Exponential terms of phase k: its modes (a pair counts once), i omega in contact, and
-    a constant unless a mode is one."""
-    modes = int(np.count_nonzero(sys.w[k]))
-    has_zero = bool(np.any((sys.w[k] != 0.0) & (sys.lam[k] == 0.0)))
-    return modes + (k % 2) + (0 if has_zero else 1)
+            # the modes (a pair counts once), i omega in contact, a constant unless a mode is
+            has_zero = bool(np.any((w[k] != 0.0) & (lam[k] == 0.0)))
+            n_terms[k] = np.count_nonzero(w[k]) + contact + (0 if has_zero else 1)
+    return CircuitSystems(lam, V, V_inv, w, A, n_terms)
 
 
 # --- one phase --------------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _build_phase(p, sys, k, t0, z, q, R, E):
     """Poles q and residue rows R (x, v, y) of phase k from the state z at t0, and E's rows
     (v, y - q_y): the damping's and the load's integrands. Returns the constant's slot."""
@@ -176,7 +172,7 @@ def _build_phase(p, sys, k, t0, z, q, R, E):
     w0 = w1 = w2 = 0j
     if contact:
         rot = np.exp(1j * plectrum_phase(t0, p))
-        w0, w1, w2 = _forced_amplitude(sys.A[k], p[P_OMEGA], p[P_KAPPA] * p[P_R])
+        w0, w1, w2 = forced_amplitude(sys.A[k], p[P_OMEGA], p[P_KAPPA] * p[P_R])
         w0, w1, w2 = w0 * rot, w1 * rot, w2 * rot
     a0 = z[IX] - w0.imag - zp0 + 0j
     a1 = z[IV] - w1.imag + 0j
@@ -210,7 +206,7 @@ def _build_phase(p, sys, k, t0, z, q, R, E):
     return zero
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _guard_terms(c, cs, which, p, t0, q, R, zero, y_now, gq, gr):
     """The guard ``which`` of the current phase as an exponential sum on q (and the storage
     decay): poles into gq, residues into gr; returns their number."""
@@ -247,7 +243,7 @@ def _guard_terms(c, cs, which, p, t0, q, R, zero, y_now, gq, gr):
     return n + 1
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _value(t0, q, r, t):
     acc = 0.0
     for i in range(q.shape[0]):
@@ -255,7 +251,7 @@ def _value(t0, q, r, t):
     return acc
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _sample(p, c, cs, t0, q, R, E, contact, s0, t_samples, lo, hi, out, cw):
     """Samples lo..hi-1 of the phase from (t0, s0) (the event loop's columns)."""
     if hi <= lo:
@@ -286,7 +282,7 @@ def _sample(p, c, cs, t0, q, R, E, contact, s0, t_samples, lo, hi, out, cw):
             out[r, S_STORAGE] = circuit.storage_voltage(c, cs, ts, out[r, S_Y])
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _close(p, t0, q, R, E, contact, t1, s, z, sq):
     """Add the phase's quadratures over [t0, t1] to s (whose x, v, y are the state at t0)
     and set x, v, y to the state at t1."""
@@ -303,7 +299,7 @@ def _close(p, t0, q, R, E, contact, t1, s, z, sq):
         y1 += (R[2, i] * z[i]).real
     if contact:
         s[I_IMPULSE] += closed_form_impulse(p, t0, t1, integral_at(q, R[0], z, tau))
-        s[I_WORK] += _plectrum_work(p, t0, q, R, z, tau, s[IX], x1)
+        s[I_WORK] += plectrum_work(p, t0, q, R, z, tau, s[IX], x1)
     square_integrals_at(q, E, z, tau, sq)  # int v^2, int (y - q_y)^2
     s[I_DISS] += p[P_ETA] * sq[0]
     s[I_LOAD] += p[P_Q_RHO] / p[P_THETA] * sq[1]
@@ -319,7 +315,24 @@ WINDOW = 2.0 * math.pi
 NEXT_BOUNDARY, NEXT_CONTACT = -1, -2  # what ends a phase besides a guard G_*
 
 
-@njit(cache=True)
+@njit(**KERNEL)
+def _stays_positive(gq, gr):
+    """A guard that cannot fall to 0 in the phase: its constant exceeds what every other term
+    can take away, |Re r e^{q tau}| <= |r| for Re q <= 0 (a positive decaying real term, the
+    storage capacitor's voltage, takes nothing). No bound with a growing term."""
+    bound = 0.0
+    for i in range(gq.shape[0]):
+        qi, ri = gq[i], gr[i]
+        if qi.real > 0.0:
+            return False
+        if qi == 0.0:
+            bound += ri.real
+        elif not (qi.imag == 0.0 and ri.imag == 0.0 and ri.real >= 0.0):
+            bound -= abs(ri)
+    return bound > 0.0
+
+
+@njit(**KERNEL)
 def _first_event(p, c, cs, t, q, R, zero, y, contact, in_zone, t_b, h0, gq, gr, n_g, powers,
                  cw):
     """The first event of the phase that starts at t: (time, what), what a guard G_*,
@@ -329,8 +342,9 @@ def _first_event(p, c, cs, t, q, R, zero, y, contact, in_zone, t_b, h0, gq, gr, 
     for which in range(4):
         n_g[which] = 0
         if (mask >> which) & 1:
-            n_g[which] = _guard_terms(c, cs, which, p, t, q, R, zero, y, gq[which],
-                                      gr[which])
+            n = _guard_terms(c, cs, which, p, t, q, R, zero, y, gq[which], gr[which])
+            if not _stays_positive(gq[which, :n], gr[which, :n]):
+                n_g[which] = n
     if cs[CS_BOUNDARY] != 0.0:
         # an empty capacitor with ideal diodes: both thresholds at 0, and the side whose
         # guard goes negative conducts at once (the event loop's rule)
@@ -364,31 +378,42 @@ def _first_event(p, c, cs, t, q, R, zero, y, contact, in_zone, t_b, h0, gq, gr, 
     return t_b, NEXT_BOUNDARY
 
 
+# The arrays of one run (run_kernel allocates them, its loop allocates nothing): per phase kind
+# the poles, residue rows (x, v, y) and integrand rows (v, y - q_y); the guards as exponential
+# sums; the run's state, circuit state, zone state and scratch.
+CircuitWork = namedtuple("CircuitWork", ["qs", "Rs", "Es", "gq", "gr", "n_g", "powers", "z",
+                                         "sq", "cw", "zone", "cs", "s", "f"])
+
+
 @njit(cache=True)
-def run_kernel(p_in, c, sys, n_terms, entries, exits, t_end, t_samples, samples, events,
-               s_out, c_out):
+def run_kernel(p_in, c, sys, entries, exits, t_end, t_samples, samples, events, s_out, c_out):
     """From rest at t = 0 through the zone passes to t_end, the piezo loaded by the circuit
     ``c``; the final state (harvested energy with the circuit's closed-form energies) into
     s_out, the final circuit state into c_out. Returns the number of events (more than the
     log holds: the caller retries with more room)."""
-    p = p_in.copy()
-    cs = np.zeros(len(CS_FIELDS))
-    s = np.zeros(N_STATE)
-    f = np.zeros(N_STATE)
-    qs = (np.empty(n_terms[0], np.complex128), np.empty(n_terms[1], np.complex128),
-          np.empty(n_terms[2], np.complex128), np.empty(n_terms[3], np.complex128))
-    Rs = (np.empty((3, n_terms[0]), np.complex128), np.empty((3, n_terms[1]), np.complex128),
-          np.empty((3, n_terms[2]), np.complex128), np.empty((3, n_terms[3]), np.complex128))
-    Es = (np.empty((2, n_terms[0]), np.complex128), np.empty((2, n_terms[1]), np.complex128),
-          np.empty((2, n_terms[2]), np.complex128), np.empty((2, n_terms[3]), np.complex128))
-    gq = np.zeros((4, GUARD_TERMS), np.complex128)  # the guards G_* as exponential sums
-    gr = np.zeros((4, GUARD_TERMS), np.complex128)
-    n_g = np.zeros(4, np.int64)
-    powers = np.zeros(GUARD_TERMS, np.int64)
-    z = np.empty(GUARD_TERMS, np.complex128)
-    sq = np.empty(2)
-    cw = new_scratch(GUARD_TERMS)
-    zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
+    n = sys.n_terms
+    c128 = np.complex128
+    ws = CircuitWork(
+        (np.empty(n[0], c128), np.empty(n[1], c128), np.empty(n[2], c128),
+         np.empty(n[3], c128)),
+        (np.empty((3, n[0]), c128), np.empty((3, n[1]), c128), np.empty((3, n[2]), c128),
+         np.empty((3, n[3]), c128)),
+        (np.empty((2, n[0]), c128), np.empty((2, n[1]), c128), np.empty((2, n[2]), c128),
+         np.empty((2, n[3]), c128)),
+        np.zeros((4, GUARD_TERMS), c128), np.zeros((4, GUARD_TERMS), c128),
+        np.zeros(4, np.int64), np.zeros(GUARD_TERMS, np.int64), np.empty(GUARD_TERMS, c128),
+        np.empty(2), new_scratch(GUARD_TERMS), np.array([0, 0, -1, 0]),
+        np.zeros(len(CS_FIELDS)), np.zeros(N_STATE), np.zeros(N_STATE))
+    return _loop(p_in.copy(), c, sys, entries, exits, t_end, t_samples, samples, events, s_out,
+                 c_out, ws)
+
+
+@njit(**KERNEL)
+def _loop(p, c, sys, entries, exits, t_end, t_samples, samples, events, s_out, c_out, ws):
+    """run_kernel's loop on the arrays of ``ws`` (no reference counts: workspace.KERNEL)."""
+    qs, Rs, Es, gq, gr, n_g = ws.qs, ws.Rs, ws.Es, ws.gq, ws.gr, ws.n_g
+    powers, z, sq, cw, zone, cs, s, f = (ws.powers, ws.z, ws.sq, ws.cw, ws.zone, ws.cs, ws.s,
+                                         ws.f)
     kind = int(c[C_KIND])
     switching = kind == SECE or kind == SSHI
     circuit.start_state(p, c, cs, 0.0, 0.0, 0.0, 0.0)
@@ -449,7 +474,6 @@ def exact_circuit_run(params, circ, entries, exits, t_end, t_samples) -> Traject
     from .circuit import EVENTS_PER_TIME
 
     sys = circuit_systems(params, circ)
-    n_terms = np.array([_n_terms(sys, k) for k in range(4)], dtype=np.int64)
     entries = np.ascontiguousarray(entries, dtype=np.float64)
     exits = np.ascontiguousarray(exits, dtype=np.float64)
     t_samples = np.ascontiguousarray(t_samples, dtype=np.float64)
@@ -460,8 +484,8 @@ def exact_circuit_run(params, circ, entries, exits, t_end, t_samples) -> Traject
         events = np.zeros((capacity, N_EVENT_COLS))
         s_out = np.empty(N_STATE)
         c_out = np.zeros(len(CS_FIELDS))
-        n_ev = run_kernel(params.kernel_array(), c_arr, sys, n_terms, entries, exits,
-                          float(t_end), t_samples, samples, events, s_out, c_out)
+        n_ev = run_kernel(params.kernel_array(), c_arr, sys, entries, exits, float(t_end),
+                          t_samples, samples, events, s_out, c_out)
         if n_ev <= capacity:
             break
         capacity = 2 * n_ev
