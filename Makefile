@@ -1,17 +1,17 @@
 # Two entry points for a fresh machine (README "Quick start"):
 #   make replicate   set up .venv and run the full Snakemake replication
-#   make test        set up .venv and run the test suite
+#   make test        set up .venv and run the test suite (and build the docs, strictly)
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 
-.PHONY: setup test test-portable replicate bench lint clean
+.PHONY: setup test test-portable replicate bench docs lint clean
 
 $(BIN)/activate: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e ".[test,workflow]"
+	$(BIN)/pip install --quiet -e ".[test,workflow,docs]"
 	touch $(BIN)/activate
 
 setup: $(BIN)/activate
@@ -28,6 +28,13 @@ test: setup
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 	OPENBLAS_CORETYPE=Prescott $(BIN)/python -m pytest -q -p no:cacheprovider $(BLAS_SENSITIVE)
+	$(MAKE) --no-print-directory docs
+
+# the documentation site into site/ (mkdocs.yml): strict, so a warning, a broken internal link
+# or anchor, a page left out of the nav or a tutorial cell that fails stops the build; the
+# tutorials execute here (their outputs are not kept in git)
+docs: setup
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
 
 # the numeric suite as another x86-64 CPU would run it: numba compiling for a generic x86-64
 # (no AVX-512 or FMA) and OpenBLAS forced to two other kernel families
@@ -58,5 +65,5 @@ lint: setup
 
 # generated files and every numba cache (the checkout's, and any numba wrote beside the code)
 clean:
-	rm -rf results .snakemake .numba_cache report.html
+	rm -rf results .snakemake .numba_cache report.html site
 	find src -name '*.nbi' -delete -o -name '*.nbc' -delete
