@@ -104,11 +104,21 @@ def test_no_import_cycles():
             visit(name, [])
 
 
+def _code_lines(node):
+    """A function's lines without its docstring (a numpydoc docstring is documentation, not
+    length)."""
+    first = node.body[0]
+    doc = (isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant)
+           and isinstance(first.value.value, str))
+    lines = node.end_lineno - node.lineno + 1
+    return lines - (first.end_lineno - first.lineno + 1 if doc else 0)
+
+
 def test_no_function_longer_than_the_limit():
-    long = [f"{name}.{node.name} ({node.end_lineno - node.lineno + 1} lines)"
+    long = [f"{name}.{node.name} ({_code_lines(node)} lines)"
             for name, (_, tree) in MODULES.items() for node in ast.walk(tree)
             if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef)
-            and node.end_lineno - node.lineno + 1 > MAX_FUNCTION_LINES]
+            and _code_lines(node) > MAX_FUNCTION_LINES]
     assert not long, long
 
 

@@ -1,7 +1,7 @@
 """The public API's docstrings are numpydoc with units (docs/architecture.md, "Docstrings"):
 every name in ``__all__`` of the documented modules that is a function or a class has a
 summary line, a Parameters section (a class: Parameters or Attributes) naming every argument
-of its signature, each with a type and a unit in square brackets ([-] for counts, flags, names
+of its signature, each with a type and a unit in square brackets ([ND] for counts, flags, names
 and objects), and a Returns section (a function) whose entries carry units too. The API
 reference of the docs site is generated from these docstrings (mkdocs.yml)."""
 
@@ -56,7 +56,7 @@ def test_public_api_has_numpydoc_with_units(name, obj):
     missing = [a for a in _arguments(obj) if a not in documented]
     assert not missing, f"{name}: arguments not in its Parameters section: {missing}"
     for n, p in documented.items():
-        assert p.type, f"{name}: parameter {n} has no type"
+        assert p.type or p.name.startswith("*"), f"{name}: parameter {n} has no type"
         assert UNIT.search(" ".join(p.desc) + " " + p.type), \
             f"{name}: parameter {n} states no unit ([...])"
     if inspect.isfunction(obj):

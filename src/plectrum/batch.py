@@ -158,22 +158,44 @@ def _systems(rows):
 def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: str = "rising",
                    method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12,
                    circuit=None, dt_sample: float = 0.0) -> dict:
-    """Periodic plucking from rest for every cell: cell c is ``base`` with the fields of
-    ``cells`` (names of :class:`Parameters` -> arrays of one length, scalars broadcast) set to
-    their c-th values, run for ``revolutions`` passes exactly as periodic_pluck does.
+    """Periodic plucking from rest for many parameter sets in one numba call.
 
-    Returns a dict of arrays: PER_CELL names -> (n_cells,), ``method`` (per cell: "exact"
-    or "taylor"), and ``passes``: a dict PER_PASS names -> (n_cells, revolutions), the
-    per-pass table of :mod:`plectrum.kernels.passes` (``contact_end`` as its event-kind code).
-    ``method="auto"`` runs the exact method where gamma = 0 and the closed form is accurate
-    (:data:`plectrum.kernels.closedform.MAX_CANCELLATION`), taylor elsewhere.
-    ``max_displacement`` (max |x| over the run) comes from the exact method, and from taylor
-    cells with ``dt_sample`` > 0 (x sampled every dt_sample as periodic_pluck does, each peak
-    parabola-refined: :func:`plectrum.design.simulate_cells`' accuracy; else NaN); ``ok`` is
-    False for a cell whose run failed or whose passes had too many contacts (its per-pass rows
-    are NaN). ``circuit`` (:mod:`plectrum.circuits`; default the
-    resistor ``base.rho``) loads every cell; a circuit other than the resistor runs by taylor
-    (``auto`` picks it).
+    Cell c is ``base`` with the fields of ``cells`` set to their c-th values, run for
+    ``revolutions`` passes exactly as :func:`plectrum.periodic_pluck` does; cells run on
+    numba's threads, each alone (results do not depend on the thread count).
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    cells : dict
+        Names of :class:`Parameters` -> arrays of one length (scalars broadcast), in the
+        fields' units [W, 1/T, rad, ND].
+    revolutions : int, default 30
+        Zone passes per cell [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    method : {"auto", "exact", "taylor"}
+        The solver [ND]; ``auto``: exact where gamma = 0 and the closed form is accurate
+        (:data:`plectrum.kernels.closedform.MAX_CANCELLATION`), taylor elsewhere.
+    rtol, atol : float
+        Tolerances of taylor cells [ND] (relative) and [W, W/T, V] (absolute).
+    circuit : plectrum.circuits.Circuit, optional
+        What the piezo feeds in every cell [ND]; default the resistor ``base.rho``. A circuit
+        other than the resistor runs by taylor (``auto`` picks it).
+    dt_sample : float, default 0
+        Sample step of x for taylor cells' ``max_displacement`` [T] (0: NaN there).
+
+    Returns
+    -------
+    dict
+        PER_CELL names -> arrays (n_cells,): beam_work and plectrum_work [E],
+        harvested_energy [E], max_displacement [W] (exact cells: a closed-form search;
+        taylor cells: sampled every dt_sample and parabola-refined), t_end [T], ok [ND] (False:
+        the run failed or a pass had too many contacts; its per-pass rows are NaN);
+        ``method`` per cell [ND]; ``passes``: PER_PASS names -> (n_cells, revolutions), the
+        per-pass table of :mod:`plectrum.kernels.passes` [ND, T, W/T, E] (``contact_end`` as
+        its event-kind code).
     """
     zone = check_zone(zone)
     if method not in BATCH_METHODS:

@@ -82,7 +82,13 @@ def _nonnegative(v):
 
 @dataclass(frozen=True)
 class Resistor(Circuit):
-    """A resistive load: j = rho y, rho = 1 / (R_load C_p omega_n) (> 0)."""
+    """A resistive load across the piezo: j = rho y (eq. 7).
+
+    Parameters
+    ----------
+    rho : float
+        rho = 1 / (R_load C_p omega_n) [ND] (> 0).
+    """
 
     rho: float
     kind = 0
@@ -92,8 +98,16 @@ class Resistor(Circuit):
 
 @dataclass(frozen=True)
 class Battery(Circuit):
-    """A full-wave diode bridge into a constant-voltage sink y_b (> 0) through diodes of drop
-    y_d (>= 0) each way: power into the sink y_b |x'|, diode loss y_d |x'| while conducting."""
+    """A full-wave diode bridge into a constant-voltage sink (a battery): power into the sink
+    y_b |x'|, diode loss y_d |x'| while conducting.
+
+    Parameters
+    ----------
+    voltage : float
+        The sink's voltage y_b [V] (> 0).
+    diode_drop : float, default 0
+        The bridge's drop y_d [V] (>= 0), two diodes in series.
+    """
 
     voltage: float
     diode_drop: float = 0.0
@@ -105,8 +119,20 @@ class Battery(Circuit):
 
 @dataclass(frozen=True)
 class Storage(Circuit):
-    """A full-wave diode bridge into a capacitor c_s = C_s / C_p (> 0) starting at
-    voltage0 = y_s(0) (>= 0), with a load rho_s = 1 / (R_s C_p omega_n) (>= 0) across it."""
+    """A full-wave diode bridge into a storage capacitor with a load across it; the
+    harvested energy is the load's, the capacitor's c_s y_s^2 / (2 theta_e) is reported apart.
+
+    Parameters
+    ----------
+    capacitance_ratio : float
+        c_s = C_s / C_p [ND] (> 0).
+    load : float
+        rho_s = 1 / (R_s C_p omega_n) [ND] (>= 0; 0: no load).
+    voltage0 : float, default 0
+        The capacitor's voltage y_s at t = 0 [V] (>= 0).
+    diode_drop : float, default 0
+        The bridge's drop y_d [V] (>= 0).
+    """
 
     capacitance_ratio: float
     load: float
@@ -122,8 +148,14 @@ class Storage(Circuit):
 
 @dataclass(frozen=True)
 class SECE(Circuit):
-    """Synchronous electric charge extraction: at every zero of x' the piezo's energy
-    y^2 / (2 theta_e) is taken, ``efficiency`` (0 < e <= 1) of it harvested, and y set to 0."""
+    """Synchronous electric charge extraction: open circuit, except at every zero of x',
+    where the piezo's energy y^2 / (2 theta_e) is taken and y set to 0.
+
+    Parameters
+    ----------
+    efficiency : float, default 1
+        The share of each extraction that is harvested [ND] (0 < e <= 1; the rest is lost).
+    """
 
     efficiency: float = 1.0
     kind = 3
@@ -134,7 +166,17 @@ class SECE(Circuit):
 @dataclass(frozen=True)
 class SSHI(Circuit):
     """Parallel SSHI: the :class:`Battery` circuit, plus y -> -q y at every zero of x'
-    (``inversion`` q in [0, 1); the energy (1 - q^2) y^2 / (2 theta_e) is dissipated)."""
+    (the energy (1 - q^2) y^2 / (2 theta_e) is dissipated in the inductor's loop).
+
+    Parameters
+    ----------
+    inversion : float
+        q in [0, 1) [ND]; q = exp(-pi / (2 Q_L)) for an inductor of quality factor Q_L.
+    voltage : float
+        The sink's voltage y_b [V] (> 0).
+    diode_drop : float, default 0
+        The bridge's drop y_d [V] (>= 0).
+    """
 
     inversion: float
     voltage: float
@@ -154,7 +196,19 @@ _SLOTS = {"voltage": 1, "diode_drop": 2, "capacitance_ratio": 3, "load": 4, "vol
 
 
 def circuit_array(circuit: Circuit) -> np.ndarray:
-    """The float64 array the kernels read (layout :data:`plectrum.kernels.circuit.C_FIELDS`)."""
+    """The circuit packed for the kernels.
+
+    Parameters
+    ----------
+    circuit : Circuit
+        Any circuit [ND].
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, layout :data:`plectrum.kernels.circuit.C_FIELDS` [ND]: the kind code, then
+        each field in its own unit ([V] voltages, [ND] ratios).
+    """
     out = np.zeros(9)
     out[0] = circuit.kind
     for f in fields(circuit):
@@ -163,8 +217,25 @@ def circuit_array(circuit: Circuit) -> np.ndarray:
 
 
 def make_circuit(name: str, **values) -> Circuit:
-    """A circuit by name (``resistor``, ``battery``, ``storage``, ``sece``, ``sshi``) and its
-    fields; an unknown name or field is a ParameterError naming it."""
+    """A circuit by name and its fields.
+
+    Parameters
+    ----------
+    name : {"resistor", "battery", "storage", "sece", "sshi"}
+        The circuit [ND].
+    **values
+        Its fields, in the units of its class [V, ND].
+
+    Returns
+    -------
+    Circuit
+        The circuit, validated [ND].
+
+    Raises
+    ------
+    ParameterError
+        An unknown name or field, a missing or bad value, naming it.
+    """
     if name not in CIRCUITS:
         raise ParameterError("circuit", name, f"must be one of {', '.join(CIRCUITS)}")
     cls = CIRCUITS[name]
@@ -181,8 +252,21 @@ def make_circuit(name: str, **values) -> Circuit:
 
 
 def resolve(params, circuit):
-    """(params, circuit) for a driver: ``None`` is ``Resistor(params.rho)``; a Resistor sets
-    the params' rho (so the result's parameters say which load ran)."""
+    """The (params, circuit) a driver runs.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    circuit : Circuit or None
+        The circuit [ND]; None is ``Resistor(params.rho)``.
+
+    Returns
+    -------
+    tuple of (Parameters, Circuit)
+        The model and the circuit [ND]; a Resistor sets the params' rho, so the result's
+        parameters say which load ran.
+    """
     if circuit is None:
         return params, Resistor(params.rho)
     if not isinstance(circuit, Circuit):
@@ -194,7 +278,22 @@ def resolve(params, circuit):
 
 
 def stored_energy(circuit: Circuit, storage_voltage, theta_e: float):
-    """Energy held by the circuit's own capacitor, c_s y_s^2 / (2 theta_e) (0 without one)."""
+    """Energy held by the circuit's own capacitor, c_s y_s^2 / (2 theta_e).
+
+    Parameters
+    ----------
+    circuit : Circuit
+        The circuit [ND].
+    storage_voltage : float or array_like
+        The capacitor's voltage y_s [V].
+    theta_e : float
+        Electromechanical coupling [ND].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The stored energy [E] (0 without a storage capacitor).
+    """
     if not isinstance(circuit, Storage):
         return 0.0 * np.asarray(storage_voltage, dtype=float)
     ys = np.asarray(storage_voltage, dtype=float)
@@ -212,11 +311,30 @@ SI_FIELDS = {"voltage": "V", "diode_drop": "V", "voltage0": "V", "capacitance_ra
 
 
 def from_si(name: str, scales: dict, **si) -> Circuit:
-    """A circuit from SI values: voltages in V, capacitance in F, resistances in ohm
-    (``math.inf``: none) and the inversion as the inductor's quality factor Q_L
-    (``inversion_q`` gives q directly).
-    ``scales`` holds ``voltage`` (V per unit y), ``capacitance`` (C_p in F) and ``omega_n``
-    (rad/s): :func:`plectrum.physical.circuit_scales`."""
+    """A circuit from SI values.
+
+    Parameters
+    ----------
+    name : {"resistor", "battery", "storage", "sece", "sshi"}
+        The circuit [ND].
+    scales : dict
+        ``voltage`` [V per unit y], ``capacitance`` (C_p) [F] and ``omega_n`` [rad/s], from
+        :func:`plectrum.physical.circuit_scales`.
+    **si
+        Its fields in SI: voltages [V], capacitance [F], resistances [ohm] (``math.inf``:
+        none), the inversion as the inductor's quality factor Q_L [ND] (``inversion_q`` gives
+        q directly).
+
+    Returns
+    -------
+    Circuit
+        The dimensionless circuit [ND].
+
+    Raises
+    ------
+    ParameterError
+        A bad value, quoted in the unit it was given, naming its field.
+    """
     if name not in CIRCUITS:
         raise ParameterError("circuit", name, f"must be one of {', '.join(CIRCUITS)}")
     owner = CIRCUITS[name].__name__
@@ -257,7 +375,22 @@ def from_si(name: str, scales: dict, **si) -> Circuit:
 
 
 def to_si(circuit: Circuit, scales: dict) -> dict:
-    """The circuit's fields in SI (the inverse of :func:`from_si`; ``inversion`` stays q)."""
+    """The circuit's fields in SI, the inverse of :func:`from_si`.
+
+    Parameters
+    ----------
+    circuit : Circuit
+        The circuit [ND].
+    scales : dict
+        As for :func:`from_si` [V, F, rad/s].
+
+    Returns
+    -------
+    dict
+        ``circuit`` [ND] and each field with its unit in the key: ``voltage_V`` [V],
+        ``capacitance_F`` [F], ``load_ohm`` / ``rho_ohm`` [ohm] (None: no load); ``inversion``
+        stays q [ND].
+    """
     out = {"circuit": circuit.name}
     for f in fields(circuit):
         value, unit = getattr(circuit, f.name), SI_FIELDS[f.name]

@@ -36,22 +36,36 @@ MAX_PLECTRA = 64  # plectra on one rotor (more leave zones narrower than pi/64 r
 
 @dataclass(frozen=True)
 class Parameters:
-    """Dimensionless model parameters (all floats).
+    """Dimensionless model parameters of eqs. (6)-(9), validated when built.
 
-    eta      viscous damping, eta = 2 zeta                      (>= 0)
-    gamma    cubic (Duffing) stiffness                          (any finite value)
-    kappa    linear contact stiffness                           (> 0)
-    R        plectrum radius of the circular motion             (> 0)
-    omega    plectrum angular frequency                         (> 0)
-    phi0     plectrum phase at t = 0 [rad]                      (|phi0| <= MAX_PHASE;
-                                                                 reduced mod 2 pi when
-                                                                 |phi0| >= 2 pi)
-    w_d      overlap length (contact zone half-height)          (0 < w_d < R)
-    rho      circuit time constant ratio 1/(R_load C_p omega_n) (> 0)
-    theta_e  electromechanical coupling                         (> 0)
-    n_plectra  plectra evenly spaced on the rotor (an integer; N = 1 is the paper's model):
-             N zone passes per revolution, each plectrum's own u = R sin(psi - 2 pi k / N)
-             (asin(w_d / R) < pi / N, so zones do not overlap)
+    The model: x'' + eta x' + x + gamma x^3 - y = f, y' + rho y + theta_e x' = 0,
+    f = kappa (u - x) in contact, u = R sin(omega t + phi0).
+
+    Attributes
+    ----------
+    eta : float
+        Viscous damping eta = 2 zeta [ND] (>= 0).
+    gamma : float
+        Cubic (Duffing) stiffness [1/W^2] (any finite value).
+    kappa : float
+        Linear contact stiffness [ND] (in units of the beam's modal stiffness; > 0).
+    R : float
+        Radius of the plectrum's circular motion [W] (> 0).
+    omega : float
+        Plectrum angular frequency [1/T] (> 0).
+    phi0 : float
+        Plectrum phase at t = 0 [rad] (|phi0| <= MAX_PHASE; reduced mod 2 pi when
+        |phi0| >= 2 pi).
+    w_d : float
+        Overlap length, the contact zone's half-height [W] (0 < w_d < R).
+    rho : float
+        Circuit time-constant ratio 1 / (R_load C_p omega_n) [ND] (> 0).
+    theta_e : float
+        Electromechanical coupling [ND] (> 0).
+    n_plectra : int, default 1
+        Plectra evenly spaced on the rotor [ND] (N = 1 is the paper's model): N zone passes
+        per revolution, each plectrum's own u = R sin(psi - 2 pi k / N) (asin(w_d / R) <
+        pi / N, so zones do not overlap).
     """
 
     eta: float
@@ -174,6 +188,17 @@ def baseline(**changes) -> Parameters:
 
     phi0 = 0: the paper's text uses 2 pi/3 for Fig. 2 but its caption says 0; the phase only
     shifts the time origin of a pluck from rest (see the report's errata).
+
+    Parameters
+    ----------
+    **changes
+        Fields of :class:`Parameters` to change, in its units [W, 1/T, rad, ND].
+
+    Returns
+    -------
+    Parameters
+        eta 0.0146, gamma 0, kappa 316.23, R 300, omega 0.1, phi0 0, w_d 3, rho 4.78,
+        theta_e 0.035 [ND], with ``changes`` applied (validated).
     """
     base = Parameters(
         eta=0.0146,

@@ -136,7 +136,39 @@ class CircuitResult:
 
 @dataclass
 class SinglePluck(CircuitResult):
-    """A single pluck from rest; tau = 0 at first contact (u = 0, rising)."""
+    """A single pluck from rest; tau = 0 at first contact (u = 0, rising).
+
+    Attributes
+    ----------
+    params : Parameters
+        The model at the pluck's speed [ND].
+    speed : float
+        Plucking speed v_p = R omega [W/T].
+    method : str
+        The solver that ran it [ND].
+    trajectory : Trajectory
+        The kernel's raw arrays [ND]: samples, events, final state.
+    episode_columns : dict
+        The contact episodes as columns [ND] (:attr:`episodes` as a table).
+    separation_time : float
+        End of the last contact episode [T].
+    contact_end : str
+        How it ended [ND]: ``"loss"`` (delta fell to 0) or ``"geometric"`` (zone exit).
+    impulse : float
+        Linear impulse of the plectrum, int f dt [W/T] (force in units of k W times T).
+    release_state : tuple of float
+        (x [W], x' [W/T], y [V]) when the last contact ended.
+    max_contact_force : float
+        Peak contact force kappa delta [W] (in units of the modal stiffness times W).
+    rms_voltage : float
+        RMS of y over ``rms_window`` [V]; NaN with a circuit other than the resistor.
+    rms_window : tuple of float
+        (a, b) of the RMS [T].
+    harvested_energy : float
+        Energy into the circuit's sink over the run [E].
+    stats : dict
+        Solver statistics [ND] (steps, rejected steps; mdtm's error estimate).
+    """
 
     params: Parameters
     speed: float
@@ -182,8 +214,30 @@ class SinglePluck(CircuitResult):
 
 @dataclass
 class PeriodicPluck(CircuitResult):
-    """Periodic plucking from rest: series, the per-pass table (``passes``, one row per pass,
-    numbered from 1; columns in docs/architecture.md, "Vocabulary") and contact episodes."""
+    """Periodic plucking from rest: series, the per-pass table and the contact episodes.
+
+    Attributes
+    ----------
+    params : Parameters
+        The model [ND].
+    zone : str
+        The contact zone [ND]: ``"rising"`` (eq. 24) or ``"symmetric"`` (eq. 25).
+    method : str
+        The solver that ran it [ND].
+    trajectory : Trajectory
+        The kernel's raw arrays [ND].
+    passes : pandas.DataFrame
+        One row per pass, numbered from 1 [ND]: plucked, impulse [W/T], harvested energy [E]
+        and the rest of docs/architecture.md, "Vocabulary".
+    episodes : pandas.DataFrame
+        One row per contact episode [ND]: start and separation time [T], impulse [W/T].
+    rms_voltage : float
+        RMS of y over the run [V]; NaN with a circuit other than the resistor.
+    harvested_energy : float
+        Energy into the circuit's sink over the run [E].
+    stats : dict
+        Solver statistics and the run's end ``t_end`` [T].
+    """
 
     params: Parameters
     zone: str

@@ -108,12 +108,46 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
                  n_samples: int = 5001, method: str = "rk", vary: str = "omega",
                  rms_window=None, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
                  circuit: Circuit | None = None, **method_options) -> SinglePluck:
-    """Pluck the beam at rest once. Time tau = 0 at first contact (u = x = 0, rising).
+    """Pluck the beam at rest once; time tau = 0 at first contact (u = x = 0, rising).
 
-    ``speed`` is v_p = R omega (default: the params' own); ``vary`` says whether omega
-    (default) or R is changed to reach it. ``rms_window`` defaults to (0, t_end).
-    ``circuit`` (:mod:`plectrum.circuits`, default ``Resistor(params.rho)``) loads the piezo;
-    rk, taylor and exact (gamma = 0) run every circuit, mdtm the resistor only.
+    Units in brackets are the model's scales: W length, T = 1/omega_n time, V voltage, E
+    energy, ND a ratio, count, flag, name or object (docs/architecture.md, "Docstrings").
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND]; its phi0 is set to 0 (first contact at tau = 0).
+    speed : float, optional
+        Plucking speed v_p = R omega [W/T]; default the params' own.
+    t_end : float, default 500
+        End of the run [T]; must exceed the zone exit.
+    n_samples : int, default 5001
+        Samples of the series, evenly spaced over 0 <= tau <= t_end [ND], at least 2.
+    method : {"rk", "taylor", "exact", "mdtm"}
+        The solver [ND]: Dormand-Prince, multistage DTM, the closed form (gamma = 0) or the
+        paper's Laplace-Pade closed form.
+    vary : {"omega", "radius"}
+        Which of omega and R changes to reach ``speed`` [ND].
+    rms_window : tuple of float, optional
+        (a, b) of the RMS voltage [T]; default (0, t_end).
+    rtol, atol : float
+        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute, per component).
+    circuit : plectrum.circuits.Circuit, optional
+        What the piezo feeds [ND]; default ``Resistor(params.rho)`` (eq. 7). rk, taylor and
+        exact (gamma = 0) run every circuit, mdtm the resistor only.
+    **method_options
+        Options of the mdtm chain (Pade order, steps) [ND].
+
+    Returns
+    -------
+    SinglePluck
+        The pluck [ND]: separation time [T], impulse [W/T], harvested energy [E], the
+        series (``.series``), events and episodes; a ``CircuitResult`` with a circuit.
+
+    Raises
+    ------
+    ParameterError
+        A bad value, naming its field, before any compute.
     """
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
@@ -164,11 +198,39 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
                    zone: str = "rising", t_end: float | None = None, dt_sample: float = 0.1,
                    method: str = "rk", rtol: float = DEFAULT_RTOL,
                    atol: float = DEFAULT_ATOL, circuit: Circuit | None = None) -> PeriodicPluck:
-    """Beam at rest at t = 0, plectrum at phase phi0; simulate ``revolutions`` zone passes.
+    """Periodic plucking from rest: the plectrum at phase phi0 at t = 0, ``revolutions``
+    zone passes.
 
     Passes are numbered 1, 2, ... as the plectrum goes through the zone (one under way at
     t = 0 counts, from t = 0). The run ends half a period after the last pass's exit unless
-    ``t_end`` is given. ``circuit`` as for :func:`single_pluck`.
+    ``t_end`` is given.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    omega : float, optional
+        Rotation rate [1/T]; default the params' own.
+    revolutions : int, default 5
+        Zone passes to simulate [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND]: 0 <= u <= w_d (eq. 24) or |u| <= w_d (eq. 25).
+    t_end : float, optional
+        End of the run [T]; default half a period after the last pass.
+    dt_sample : float, default 0.1
+        Sample step of the series [T].
+    method : {"rk", "taylor", "exact", "mdtm"}
+        The solver [ND], as for :func:`single_pluck`.
+    rtol, atol : float
+        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute).
+    circuit : plectrum.circuits.Circuit, optional
+        What the piezo feeds [ND], as for :func:`single_pluck`.
+
+    Returns
+    -------
+    PeriodicPluck
+        The run [ND]: one row per pass (``.passes``: plucked, impulse [W/T], harvested
+        energy [E]), the series, events and episodes, the RMS voltage [V].
     """
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
@@ -244,11 +306,37 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
                 vary: str = "omega", method: str = "rk",
                 rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
                 progress: bool = False, circuit: Circuit | None = None) -> pd.DataFrame:
-    """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its speed).
+    """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its
+    speed): :func:`single_pluck` per point, summaries only.
 
-    One row per pluck, the columns of :data:`SWEEP_COLUMNS` (the same for every method and
-    for the exact kernel's :func:`plectrum.kernels.exact.sweep`). No series is sampled: the RMS
-    voltage over (0, t_end) comes from the exact load-energy quadrature at the two ends.
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    speeds : array_like, optional
+        Plucking speeds v_p [W/T]; give exactly one of ``speeds`` and ``overlaps``.
+    overlaps : array_like, optional
+        Overlaps w_d [W].
+    t_end : float, default 500
+        End of each pluck [T].
+    vary : {"omega", "radius"}
+        Which of omega and R changes to reach a speed [ND].
+    method : {"rk", "taylor", "exact", "mdtm"}
+        The solver [ND].
+    rtol, atol : float
+        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute).
+    progress : bool, default False
+        A progress bar on stderr [ND].
+    circuit : plectrum.circuits.Circuit, optional
+        What the piezo feeds [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per pluck [ND], the columns of :data:`SWEEP_COLUMNS` (the same for every
+        method and for :func:`plectrum.kernels.exact.sweep`): speed [W/T], w_d [W],
+        separation_time [T], impulse [W/T], max_contact_force, release state, rms_voltage [V]
+        (from the load-energy quadrature over (0, t_end)), harvested_energy [E].
     """
     if (speeds is None) == (overlaps is None):
         raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")

@@ -489,9 +489,27 @@ def _sweep(start, step, p_base, sys, speeds, overlaps, t_end, out):
 
 
 def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
-    """Exact single plucks (gamma = 0) on the grid speeds x overlaps; speed through omega at
-    the base's R. One row per pluck: speed, w_d and SUMMARY_COLUMNS (the whole pluck,
-    re-contacts included: separation_time is the end of the last contact)."""
+    """Exact single plucks (gamma = 0) on the grid speeds x overlaps, in one numba call.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND] (gamma = 0); the speed changes through omega at the base's R.
+    speeds : array_like
+        Plucking speeds v_p [W/T] (> 0).
+    overlaps : array_like
+        Overlaps w_d [W] (0 < w_d < R, and within the closed form's cancellation limit).
+    t_end : float, default 500
+        End of each pluck [T].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per pluck, speed-major [ND]: speed [W/T], w_d [W] and SUMMARY_COLUMNS (the
+        whole pluck, re-contacts included): separation_time [T] (the end of the last
+        contact), contact_end, impulse [W/T], max_contact_force, release_x [W], release_v
+        [W/T], release_y [V], rms_voltage [V] over (0, t_end), harvested_energy [E].
+    """
     speeds = np.ascontiguousarray(speeds, dtype=np.float64)
     overlaps = np.ascontiguousarray(overlaps, dtype=np.float64)
     if np.any(~np.isfinite(speeds)) or np.any(speeds <= 0):
