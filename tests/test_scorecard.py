@@ -158,3 +158,29 @@ def test_critical_and_optimum_points_have_one_definition():
     overlap["contact_end"] = ["geometric", "geometric", "loss", "loss", "loss"]
     assert analysis.critical_point(overlap, "w_d").value == 5.0
     assert analysis.critical_point(speed.assign(contact_end="geometric"), "speed") is None
+
+
+def test_critical_point_is_the_exact_boundary_e6_computes():
+    """The critical overlap of a sweep (the figure's marker and the scorecard's measure) is
+    the boundary between its grid points, R sin(v_p tau_loss / R): the same number as
+    errata E6 computes with the overlap out of the way (to the solvers' 1e-9), inside the
+    bracket of the last geometric and the first loss-ended grid point; likewise the critical
+    speed R asin(w_d / R) / tau_loss."""
+
+    import plectrum
+    from plectrum.presentation import analysis
+    from plectrum.replication.errata import critical_overlap
+
+    base = plectrum.baseline()
+    sweep = plectrum.exact_sweep(base, [30.0], np.linspace(4.0, 7.0, 31))
+    point = analysis.critical_point(sweep, "w_d", R=base.R)
+    e6 = float(critical_overlap(base, [30.0], method="exact")["critical_overlap"].iloc[0])
+    assert point.value == pytest.approx(e6, rel=1e-9)
+    loss = sweep[sweep["contact_end"] == "loss"]["w_d"]
+    geo = sweep[sweep["contact_end"] == "geometric"]["w_d"]
+    assert geo.max() < point.value <= loss.min()
+    assert analysis.critical_point(sweep, "w_d").value == loss.min()  # no R: the grid point
+    speeds = plectrum.exact_sweep(base, np.linspace(10.0, 25.0, 31), [base.w_d])
+    crit = analysis.critical_point(speeds, "speed", R=base.R)
+    lost = speeds[speeds["contact_end"] == "loss"]["speed"]
+    assert lost.max() <= crit.value < speeds[speeds["contact_end"] == "geometric"]["speed"].min()

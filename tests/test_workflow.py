@@ -220,6 +220,43 @@ def _chromium():
     return exe
 
 
+def _render(page, tmp_path, width):
+    """The page's DOM after load in headless Chromium at a ``width`` px wide window, and the
+    data attributes its load check (report.LOAD_CHECK) set on the body."""
+    import re
+
+    out = subprocess.run(
+        [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", f"--user-data-dir={tmp_path / f'profile-{width}'}",
+         f"--window-size={width},900", "--virtual-time-budget=20000", "--dump-dom",
+         page.as_uri()],
+        capture_output=True, text=True, timeout=180)
+    assert out.returncode == 0, out.stderr[-2000:]
+    body = re.search(r"<body([^>]*)>", out.stdout).group(1)
+    return out.stdout, dict(re.findall(r'data-([\w-]+)="([^"]*)"', body))
+
+
+@pytest.mark.parametrize("width", [1024, 1440])
+def test_report_layout_fits_the_window(small_run, tmp_path, width):
+    """At 1024 and 1440 px nothing reaches past the viewport (wide tables scroll inside their
+    own box), the page does not scroll sideways, and the table of contents lists every
+    section, each collapsible."""
+    import re
+
+    work, _ = small_run
+    page = work / "results/report/index.html"
+    dom, attrs = _render(page, tmp_path, width)
+    assert int(attrs["viewport-width"]) <= width
+    assert int(attrs["viewport-width"]) > 0.9 * width  # the window size took effect
+    assert attrs["page-overflow"] == "0", attrs
+    assert attrs["overflowing"] == "0", attrs
+    sections = re.findall(r"<details open=\"\" class=\"section\"><summary><h2 id=\"([^\"]+)\"",
+                          dom)
+    toc = re.findall(r'<nav id="toc">.*?</nav>', dom, flags=re.S)[0]
+    assert len(sections) >= 6 and sections == re.findall(r'href="#([^"]+)"', toc)
+
+
 def test_report_page_in_headless_chromium(small_run, tmp_path):
     """The page loads, every image decodes, the scorecard has one row per claim."""
     import re
@@ -229,15 +266,8 @@ def test_report_page_in_headless_chromium(small_run, tmp_path):
     work, _ = small_run
     page = work / "results/report/index.html"
     assert page.exists()
-    out = subprocess.run(
-        [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-         "--no-first-run", "--disable-background-networking", "--disable-component-update",
-         "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
-         "--virtual-time-budget=20000", "--dump-dom", page.as_uri()],
-        capture_output=True, text=True, timeout=180)
-    assert out.returncode == 0, out.stderr[-2000:]
-    body = re.search(r"<body([^>]*)>", out.stdout).group(1)
-    attrs = dict(re.findall(r'data-([\w-]+)="(\d+)"', body))
+    dom, attrs = _render(page, tmp_path, 1280)
+    out = subprocess.CompletedProcess([], 0, stdout=dom)
     claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
     beyond = [*(work / "results/figures").glob("design_*.png"),  # "Beyond the paper"
               *(work / "results/figures").glob("circuits_*.png")]

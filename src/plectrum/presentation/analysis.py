@@ -8,6 +8,7 @@ swept column (``speed`` or ``w_d``), ``separation_time``, ``contact_end`` ("loss
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import pandas as pd
@@ -31,12 +32,15 @@ def _point(row) -> SweepPoint:
     return SweepPoint(float(row.iloc[0]), float(row["separation_time"]), float(row["impulse"]))
 
 
-def critical_point(sweep: pd.DataFrame, axis: str) -> SweepPoint | None:
+def critical_point(sweep: pd.DataFrame, axis: str,
+                   R: float | None = None) -> SweepPoint | None:
     """The loss-of-contact pluck next to the geometric ones: beyond it (towards the loss side)
-    the separation time saturates. For the plucking speed the loss side is the slow end (the
-    critical speed is the largest loss-ended speed, Fig. 3b); for the overlap it is the large
-    end (the critical overlap is the smallest loss-ended overlap, Fig. 5b). None when the sweep
-    has no loss-ended pluck or no geometric one."""
+    the separation time saturates. For the plucking speed the loss side is the slow end
+    (Fig. 3b); for the overlap it is the large end (Fig. 5b). The point's separation time and
+    impulse are that pluck's; its value is the exact boundary between the grid points
+    (:func:`_boundary`) when R is given or the table's metadata records it, else the
+    pluck's own grid value. None when
+    the sweep has no loss-ended pluck or no geometric one."""
     col = AXIS_COLUMNS[axis]
     s = sweep.sort_values(col)
     loss = s[s["contact_end"] == "loss"]
@@ -45,7 +49,24 @@ def critical_point(sweep: pd.DataFrame, axis: str) -> SweepPoint | None:
         return None
     # the loss side is the side of the geometric plucks' opposite end
     row = loss.iloc[-1] if loss[col].max() < geo[col].max() else loss.iloc[0]
-    return _point(row[[col, "separation_time", "impulse"]])
+    point = _point(row[[col, "separation_time", "impulse"]])
+    if R is None:
+        R = sweep.attrs.get("meta", {}).get("params", {}).get("R")
+    if R is None:
+        return point
+    return point._replace(value=_boundary(axis, float(R), row, point.separation_time))
+
+
+def _boundary(axis: str, R: float, row, t_loss: float) -> float:
+    """The exact critical value between the sweep's grid points. Contact is lost at the same
+    tau_loss whatever the speed or overlap (the contact phase does not depend on them until
+    it ends), and it ends by loss iff tau_loss precedes the geometric exit
+    asin(w_d / R) R / v_p: the critical overlap is R sin(v_p tau_loss / R), the critical speed
+    R asin(w_d / R) / tau_loss (the same number as errata E6, which computes tau_loss with
+    the overlap out of the way)."""
+    if axis == "w_d":
+        return R * math.sin(float(row["speed"]) * t_loss / R)
+    return R * math.asin(min(1.0, float(row["w_d"]) / R)) / t_loss
 
 
 def optimum_point(sweep: pd.DataFrame, axis: str) -> SweepPoint:

@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from ..design.maps import FRAGILE_MARGIN, optimal_rho, optimum_per_overlap
+from . import numbers
 
 __all__ = ["findings", "img_html", "section_html", "table_html"]
 
@@ -47,7 +48,10 @@ def _passes(s: str, n: int = 8) -> str:
 def _violations(row, limits: dict) -> str:
     bad = []
     if row["pluck_fraction"] < 1.0:
-        bad.append(f"plucks {int(row['n_plucked'])} of {int(row['revolutions'])} passes")
+        missed = f"plucks {int(row['n_plucked'])} of {int(row['revolutions'])} passes"
+        if row.get("pattern") == "every":  # the pattern is read after the transient
+            missed += " (every pass after the transient, hence its pattern 'every')"
+        bad.append(missed)
     if limits and row["max_contact_force"] > limits["max_contact_force"]:
         bad.append(f"max force {row['max_contact_force']:.4g} > {limits['max_contact_force']:g}")
     if limits and row["max_displacement"] > limits["max_displacement"]:
@@ -267,8 +271,9 @@ def _si_findings(si) -> list[str]:
     s = si.loc[si["mean_power_uw"].idxmax()]
     out.append(
         f"<b>Table 1 harvester (SI).</b> With R = {s['radius_mm']:g} mm and overlap "
-        f"{s['overlap_mm']:g} mm the mean power peaks at {s['mean_power_uw']:.4g} µW for a "
-        f"{s['load_kohm']:.3g} kΩ load at {s['rpm']:.4g} rpm ({s['pattern']}).")
+        f"{s['overlap_mm']:g} mm the mean power peaks at "
+        f"{numbers.si(s['mean_power_uw'] * 1e-6, 'W')} for a {s['load_kohm']:.3g} kΩ load at "
+        f"{s['rpm']:.4g} rpm ({s['pattern']}).")
     return out
 
 
@@ -278,10 +283,12 @@ def _gamma_findings(gamma_single, gamma_map) -> list[str]:
     ref = gamma_map[gamma_map["gamma"] == gamma_map["gamma"].min()].set_index("omega")
     top = gamma_map[gamma_map["gamma"] == gamma_map["gamma"].max()].set_index("omega")
     changed = float((ref["pattern"] != top.loc[ref.index, "pattern"]).mean())
+    e0, e1 = numbers.pair(g0["energy_per_pluck"], g1["energy_per_pluck"])
+    s0, s1 = numbers.pair(g0["separation_time"], g1["separation_time"])
     out.append(
         f"<b>Nonlinearity.</b> From γ = {g0['gamma']:g} to {g1['gamma']:g} the energy of one "
-        f"pluck goes from {g0['energy_per_pluck']:.4g} to {g1['energy_per_pluck']:.4g} and the "
-        f"separation time from {g0['separation_time']:.4g} to {g1['separation_time']:.4g}; "
+        f"pluck goes from {e0} to {e1} and the separation time "
+        + (f"from {s0} to {s1}; " if s0 != s1 else f"stays {s0}; ") +
         f"the pluck pattern differs from γ = 0 at {changed:.0%} of the ω values at "
         f"γ = {g1['gamma']:g}.")
     return out

@@ -177,9 +177,11 @@ def _force_panel(a, points, values, sym, axis):
     order_back = sorted(range(len(labels)), key=lambda k: labels[k])
     handles = [handles[k] for k in order_back]
     labels = [labels[k] for k in order_back]
-    handles += [Line2D([], [], color="k", ls="--", lw=1.2),
-                Line2D([], [], ls="none", marker="s", mfc="white", mec="k")]
-    labels += ["loss of contact", "separation point"]
+    if any(p.attrs.get("contact_end") == "loss" for p in points):  # a dashed curve is shown
+        handles.append(Line2D([], [], color="k", ls="--", lw=1.2))
+        labels.append("loss of contact (dashed)")
+    handles.append(Line2D([], [], ls="none", marker="s", mfc="white", mec="k"))
+    labels.append("separation point")
     a.legend(handles, labels, loc="upper left", fontsize=7)
     a.set(xlabel=r"$\tau$ (ND)", ylabel=r"contact force $f$ (ND)",
           title="(a) contact force")
@@ -312,7 +314,9 @@ def _zone_inset(ax, df, rev, zone, w_d, t="t", x="x", u="u", unit="ND"):
     t1 = t0 + span
     pad = 1.5 * span
     win = df[(df[t] >= t0 - pad) & (df[t] <= t1 + pad)]
-    ins = ax.inset_axes([0.66, 0.15, 0.28, 0.36])  # room on its right for the band labels
+    # above the plectrum's swing (the panels leave their top 45 % free for it, see
+    # INSET_TOP), room on its right for the band labels
+    ins = ax.inset_axes([0.52, 0.53, 0.36, 0.36])
     lo = 0.0 if zone == "rising" else -w_d
     ins.axhspan(lo, w_d, color=ZONE_COLOR, alpha=0.35, lw=0)
     ins.plot(win[t], win[u], color="tab:gray", lw=1.0)
@@ -327,11 +331,16 @@ def _zone_inset(ax, df, rev, zone, w_d, t="t", x="x", u="u", unit="ND"):
     ins.set_title(f"pass {int(row['pass'])}: beam x (blue), plectrum u (gray)",
                   fontsize=6, pad=2)
     ins.grid(False)
-    for level, text in ((w_d, "$w_d$"), (lo, "0" if zone == "rising" else "$-w_d$")):
+    # the upper label above its line, the lower below its own: apart however thin the band
+    for level, text, va in ((w_d, "$w_d$", "bottom"),
+                            (lo, "0" if zone == "rising" else "$-w_d$", "top")):
         ins.axhline(level, color=ZONE_COLOR, lw=0.7, ls="--")
         ins.text(1.01, level, text, transform=ins.get_yaxis_transform(), fontsize=6,
-                 va="center", color="k")
+                 va=va, color="k")
     return ins
+
+
+INSET_TOP = 3.3  # the plectrum panels' upper limit in units of R: the inset sits above u
 
 
 def _zone_span(p, zone):
@@ -376,7 +385,7 @@ def periodic(series, passes):
             ax_p.plot(df["t"], df["power"], lw=0.5, color="tab:green")
             T = 2 * np.pi / omega
             R = float(p["R"])
-            ax_u.set_ylim(-1.25 * R, 1.75 * R)
+            ax_u.set_ylim(-1.25 * R, INSET_TOP * R)
             if len(rev) >= 2:
                 t0 = float(rev["zone_entry"].iloc[0])
                 y = 1.2 * R
@@ -391,13 +400,14 @@ def periodic(series, passes):
                      title=f"{title}$\\omega$ = {omega:g}, {ZONE_TEXT[zone]}")
             ax_u.set(ylabel=r"$u=R\sin(\omega t+\phi_0)$ (ND)")
             ax_p.set(ylabel=r"$P=(\rho/\theta_e)\,y^2$ (ND)", xlabel=r"$t$ (ND)")
-            ax_x.legend(handles=PASS_HANDLES, loc="lower right", fontsize=7, ncol=2)
             ax_u.legend(handles=[Patch(color=ZONE_COLOR, alpha=0.35,
                                        label=f"contact zone ({'0' if zone == 'rising' else '-w_d'}"
-                                       f" ≤ u ≤ w_d = {w_d:g}), magnified in the inset")],
-                        loc="upper right", fontsize=7)
+                                       f" ≤ u ≤ w_d = {w_d:g}),\nmagnified in the inset")],
+                        loc="upper left", fontsize=7)
             cases.append({"letter": letters[j], "omega": omega, "T": T, "zone": zone,
                           "revolutions": len(rev), "passes": describe_passes(rev)})
+        # one legend for the pass lines of every column, outside the traces
+        fig.legend(handles=PASS_HANDLES, loc="outside lower center", ncol=2, fontsize=8)
     zones = sorted({c["zone"] for c in cases})
     facts = {
         "zone": " and ".join(ZONE_TEXT[z] for z in zones),
@@ -434,7 +444,7 @@ def appendix_b(series, passes):
                           *PASS_HANDLES], loc="upper right", fontsize=7)
         b.plot(series["t_ms"], series["u_mm"], lw=0.8, color="tab:gray")
         _zone_band(b, zone, w_d_mm)
-        b.set_ylim(-1.25 * R_mm, 1.6 * R_mm)
+        b.set_ylim(-1.25 * R_mm, INSET_TOP * R_mm)
         _zone_inset(b, series, rev, zone, w_d_mm, t="t_ms", x="x_mm", u="u_mm")
         b.legend(handles=[Patch(color=ZONE_COLOR, alpha=0.35,
                                 label=f"contact zone (w_d = {w_d_mm:.2g} mm), magnified")],
@@ -503,7 +513,7 @@ def error_study(errors, horizons, pade_order=5):
             dt = float(np.diff(np.unique(err["t"]))[0])
             b.set(xlabel=r"$\gamma$", ylabel=r"usable horizon $\tau$ (ND)",
                   title=f"{title}: first $\\tau$ with error > 1 % of max |x| "
-                  f"(step {dt:g})", yscale="log")
+                  f"(errors sampled every $\\Delta\\tau$ = {dt:g})", yscale="log")
             b.set_ylim(0.5, 3 * t_max)
             b.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     facts = {"cases": _and(_case_title(e) for e, _ in cases), "pade_order": str(pade_order),
@@ -531,16 +541,21 @@ def run_figure(series, title, columns=None, zone=None):
         fig, axes = plt.subplots(3, 1, figsize=(7.0, 6.0), sharex=True)
         ax_x, ax_y, ax_p = axes
         ax_x.plot(t, series[names["x"][0]], lw=0.7, color="tab:blue", label="beam tip x")
-        ax_x.plot(t, series[names["u"][0]], lw=0.7, color="tab:gray", ls="--",
-                  label="plectrum u")
         if zone is not None:
             ax_x.axhspan(*zone, color="tab:orange", alpha=0.3, lw=0, label="contact zone")
-        x = np.asarray(series[names["x"][0]], dtype=float)
-        if x.size and np.all(np.isfinite(x)):  # keep the beam visible under a large plectrum
-            span = max(float(np.max(np.abs(x))), 1e-12)
-            ax_x.set_ylim(-1.5 * span, 1.5 * span)
+        # the plectrum on its own axis (its swing R is far larger than the beam's): drawn
+        # whole, never clipped across the beam's scale
+        ax_u = ax_x.twinx()
+        ax_u.plot(t, series[names["u"][0]], lw=0.6, color="tab:gray", ls="--",
+                  label="plectrum u (right axis)")
+        ax_u.set_ylabel("plectrum " + names["u"][1], color="tab:gray")
+        ax_u.tick_params(axis="y", colors="tab:gray")
+        ax_u.grid(False)
+        ax_x.set_zorder(ax_u.get_zorder() + 1)  # the beam above the plectrum
+        ax_x.patch.set_visible(False)
         ax_x.set(ylabel=names["x"][1], title=title)
-        ax_x.legend(loc="upper right", fontsize=7, frameon=True)
+        handles = ax_x.get_legend_handles_labels()[0] + ax_u.get_legend_handles_labels()[0]
+        ax_x.legend(handles=handles, loc="upper right", fontsize=7, frameon=True)
         ax_y.plot(t, series[names["y"][0]], lw=0.7, color="tab:purple")
         ax_y.set(ylabel=names["y"][1])
         ax_p.plot(t, series[names["power"][0]], lw=0.7, color="tab:green")

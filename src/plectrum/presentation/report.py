@@ -13,6 +13,7 @@ import html
 import json
 import math
 import platform
+import re
 import subprocess
 from importlib import metadata
 from pathlib import Path
@@ -20,16 +21,31 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .numbers import fmt, si
 from .scorecard import STATUSES
 
 __all__ = ["CSS", "LOAD_CHECK", "PRECISION", "SCORECARD_COLUMNS", "VERDICT_RULES", "build",
-           "errata_items", "extra_sections", "format_quantity", "provenance", "stage_times",
-           "timings_page"]
+           "errata_items", "extra_sections", "format_quantity", "page_layout", "provenance",
+           "stage_times", "timings_page"]
 
 CSS = """
-body{font-family:system-ui,-apple-system,Segoe UI,sans-serif;max-width:1100px;margin:2em auto;
-padding:0 1em;color:#222;line-height:1.45}
-h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
+body{font-family:system-ui,-apple-system,Segoe UI,sans-serif;margin:0;color:#222;
+line-height:1.45}
+.layout{display:grid;grid-template-columns:minmax(0,15em) minmax(0,1fr);gap:2em;
+max-width:1400px;margin:0 auto;padding:1em 1.5em;box-sizing:border-box}
+main{min-width:0}
+#toc{position:sticky;top:0;align-self:start;max-height:100vh;overflow-y:auto;
+font-size:.85em;padding:.5em 0;box-sizing:border-box}
+#toc ul{list-style:none;padding-left:0;margin:.3em 0}#toc li{margin:.25em 0}
+#toc a{color:#234;text-decoration:none}#toc a:hover{text-decoration:underline}
+@media (max-width:800px){.layout{grid-template-columns:minmax(0,1fr)}
+#toc{position:static;max-height:none}}
+details.section>summary{cursor:pointer;list-style-position:outside}
+details.section>summary h2{display:inline-block;margin:0;border:0}
+details.section{border-bottom:1px solid #ccc;margin-top:1.6em;padding-bottom:.6em}
+.table-wrap{overflow-x:auto;max-width:100%}
+p,li,figcaption,td{overflow-wrap:break-word}
+h1{font-size:1.6em}h2{padding-bottom:.2em}
 table{border-collapse:collapse;margin:.6em 0;font-size:.86em}
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:left;vertical-align:top}
 th{background:#f3f3f3}
@@ -38,7 +54,7 @@ tr.not-reproduced td.verdict{background:#fbe0e0}tr.not-evaluated td.verdict{back
 .counts span{display:inline-block;margin-right:1.2em;padding:.3em .7em;border-radius:4px}
 .c-reproduced{background:#e3f5e1}.c-explained{background:#fff4d6}
 .c-not-reproduced{background:#fbe0e0}.c-not-evaluated{background:#e8e8e8}
-figure{margin:1.2em 0}figure img{max-width:100%;border:1px solid #eee}
+figure{margin:1.2em 0}img{max-width:100%;height:auto}figure img{border:1px solid #eee}
 figcaption{font-size:.9em;color:#444}
 .claims{font-size:.85em;background:#fafafa;border-left:3px solid #999;padding:.3em .8em}
 code{background:#f4f4f4;padding:0 .2em}
@@ -52,6 +68,18 @@ window.addEventListener('load', function () {
     imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length);
   document.body.setAttribute('data-scorecard-rows',
     document.querySelectorAll('#scorecard tbody tr').length);
+  // the layout: nothing may reach past the viewport but inside a table's own scroll box
+  var vw = document.documentElement.clientWidth, over = [];
+  Array.prototype.forEach.call(document.querySelectorAll('body *'), function (el) {
+    var r = el.getBoundingClientRect();
+    var inner = el.parentElement && el.parentElement.closest('.table-wrap');
+    if (r.width > 0 && r.right > vw + 1 && !inner) { over.push(el.tagName); }
+  });
+  document.body.setAttribute('data-viewport-width', vw);
+  document.body.setAttribute('data-page-overflow',
+    Math.max(0, document.documentElement.scrollWidth - vw));
+  document.body.setAttribute('data-overflowing', over.length);
+  document.body.setAttribute('data-overflowing-tags', over.slice(0, 5).join(','));
 });
 </script>"""
 
@@ -61,14 +89,23 @@ window.addEventListener('load', function () {
 PRECISION = {"fe_relative_difference": 1e-6}
 
 
+#: a parameter name's unit suffix -> the SI unit its value is printed in, with a prefix
+SI_SUFFIXES = {"_f": "F", "_v": "V", "_ohm": "Ω", "_w": "W", "_j": "J", "_s": "s"}
+
+
 def format_quantity(name: str, value) -> str:
-    """One quantity of a parameter table as the report and the CLI print it."""
+    """One quantity of a parameter table as the report prints it: six significant digits
+    (:func:`plectrum.presentation.numbers.fmt`), with an SI prefix where the name ends in a
+    plain SI unit (``capacitance_f`` 7.59524e-09 -> ``7.59524 nF``)."""
     if isinstance(value, bool) or not isinstance(value, int | float | np.floating):
         return str(value)
     bound = PRECISION.get(name)
     if bound is not None:
         return f"< {bound:g}" if abs(value) < bound else f"{value:.1e}"
-    return f"{value:.6g}"
+    for suffix, unit in SI_SUFFIXES.items():
+        if name.endswith(suffix) and not 1.0 <= abs(value) < 1000.0:
+            return si(value, unit, 6)
+    return fmt(value, 6)
 
 
 def _img(path: Path, alt: str) -> str:
@@ -76,15 +113,17 @@ def _img(path: Path, alt: str) -> str:
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
 
 
-def _cell(v, floatfmt="{:.4g}", nan_text="–") -> str:
+def _cell(v, floatfmt=None, nan_text="–") -> str:
     if isinstance(v, float | np.floating):
-        return nan_text if math.isnan(v) else floatfmt.format(v)
+        if math.isnan(v):
+            return nan_text
+        return fmt(v) if floatfmt is None else floatfmt.format(v)
     if v is None:
         return nan_text
     return html.escape(str(v))
 
 
-def _table(df: pd.DataFrame, table_id: str | None = None, floatfmt="{:.4g}",
+def _table(df: pd.DataFrame, table_id: str | None = None, floatfmt=None,
            nan_text="–") -> str:
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
     body = "".join("<tr>" + "".join(f"<td>{_cell(v, floatfmt, nan_text)}</td>" for v in row)
@@ -269,10 +308,11 @@ def build(scorecard: pd.DataFrame, figures: dict[str, Path], captions: dict[str,
     text = [c for c in scorecard.columns if c != "error"]  # CSV reads empty cells as NaN
     scorecard = scorecard.astype({c: object for c in text}).fillna({c: "" for c in text})
     counts = scorecard["verdict"].value_counts()
-    parts = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
-             "<title>plectrum: replication report</title>",
-             f"<style>{CSS}</style></head><body>",
-             "<h1>Replication of Sensors 2023, 23(13), 5978 — plucked piezoelectric "
+    head = ["<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
+            "<meta name='viewport' content='width=device-width, initial-scale=1'>",
+            "<title>plectrum: replication report</title>",
+            f"<style>{CSS}</style></head><body>"]
+    parts = ["<h1>Replication of Sensors 2023, 23(13), 5978 — plucked piezoelectric "
              "harvester</h1>",
              "<p>Every claim of the paper that can be checked, set beside what the "
              "<code>plectrum</code> workflow reproduced. Verdicts are computed from the "
@@ -336,9 +376,32 @@ def build(scorecard: pd.DataFrame, figures: dict[str, Path], captions: dict[str,
     parts.append(_table(provenance_table))
     parts.append("<p>Wall time per stage: <a href='timings.html'>timings.html</a> (kept apart "
                  "so that two runs' pages can be compared byte for byte).</p>")
-    parts.append(LOAD_CHECK)
-    parts.append("</body></html>")
-    return "\n".join(parts) + "\n"
+    return "\n".join([*head, page_layout("\n".join(parts)), LOAD_CHECK,
+                      "</body></html>"]) + "\n"
+
+
+def _slug(text: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", re.sub(r"<[^>]+>", "", text).lower()).strip("-")
+
+
+def page_layout(body: str) -> str:
+    """The page's body laid out: each h2 section collapsible (``<details open>``), a sticky
+    table of contents of the sections beside it, every table in its own horizontal scroll
+    box (the page itself never scrolls sideways)."""
+    body = re.sub(r"(<table\b.*?</table>)", r"<div class='table-wrap'>\1</div>", body,
+                  flags=re.S)
+    pieces = re.split(r"(?=<h2[\s>])", body)
+    out, toc = [pieces[0]], []
+    for piece in pieces[1:]:
+        m = re.match(r"<h2([^>]*)>(.*?)</h2>", piece, flags=re.S)
+        attrs, title = m.group(1), m.group(2)
+        found = re.search(r"id=['\"]([^'\"]+)['\"]", attrs)
+        ident = found.group(1) if found else _slug(title)
+        toc.append(f"<li><a href='#{ident}'>{re.sub(r'<[^>]+>', '', title)}</a></li>")
+        out.append(f"<details open class='section'><summary><h2 id='{ident}'>{title}</h2>"
+                   f"</summary>{piece[m.end():]}</details>")
+    nav = f"<nav id='toc'><b>Contents</b><ul>{''.join(toc)}</ul></nav>"
+    return f"<div class='layout'>{nav}<main>{''.join(out)}</main></div>"
 
 
 #: hooks that add sections after the figures: functions config -> list of HTML strings
@@ -359,8 +422,9 @@ def timings_page(bench_dir: Path) -> str:
     body = (_table(times, floatfmt="{:.2f}") if len(times)
             else "<p>No Snakemake benchmark files yet.</p>")
     return ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>plectrum: "
-            f"wall times</title><style>{CSS}</style></head><body><h1>Wall time per stage "
-            "(Snakemake benchmarks, the last run of each job)</h1>" + body + "</body></html>\n")
+            f"wall times</title><style>{CSS}</style></head><body><main class='layout' "
+            "style='display:block'><h1>Wall time per stage (Snakemake benchmarks, the last "
+            "run of each job)</h1>" + body + "</main></body></html>\n")
 
 
 # --- the errata: one function per item, each (root, config, claims, scorecard) -> ----------

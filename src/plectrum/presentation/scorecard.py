@@ -177,15 +177,19 @@ def _axis(t: Tables, table):
     return t.meta(table).get("axis", "speed")
 
 
+def _radius(t: Tables, table):
+    return t.meta(table).get("params", {}).get("R")
+
+
 def critical_speed(t: Tables, table):
     """The critical speed of :func:`plectrum.presentation.analysis.critical_point`."""
-    p = analysis.critical_point(t.frame(table), _axis(t, table))
+    p = analysis.critical_point(t.frame(table), _axis(t, table), R=_radius(t, table))
     return p.value if p else float("nan")
 
 
 def critical_overlap(t: Tables, table):
     """The critical overlap of :func:`plectrum.presentation.analysis.critical_point` (Fig. 5b)."""
-    p = analysis.critical_point(t.frame(table), _axis(t, table))
+    p = analysis.critical_point(t.frame(table), _axis(t, table), R=_radius(t, table))
     return p.value if p else float("nan")
 
 
