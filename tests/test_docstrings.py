@@ -17,7 +17,8 @@ from numpydoc.docscrape import ClassDoc, FunctionDoc
 import plectrum
 
 # the modules whose __all__ is the documented API (docs/reference/)
-DOCUMENTED = ["plectrum", "plectrum.circuits"]
+DOCUMENTED = ["plectrum", "plectrum.circuits", "plectrum.design.devices", "plectrum.design.optimum",
+              "plectrum.design.sensitivity", "plectrum.design.circuit_study"]
 UNIT = re.compile(r"\[[^\]]+\]")
 
 
@@ -25,6 +26,9 @@ def _public(module_name):
     module = importlib.import_module(module_name)
     for name in module.__all__:
         obj = getattr(module, name)
+        if module_name != "plectrum" and getattr(obj, "__module__", "") != module_name:
+            continue  # a re-export, documented at its own home (the package's API is all
+            # re-exports, so it is walked whole)
         if inspect.isfunction(obj) or inspect.isclass(obj):
             if inspect.isclass(obj) and issubclass(obj, BaseException):
                 continue  # exceptions: a summary is their documentation

@@ -36,11 +36,33 @@ COMPARE_COLUMNS = ("label", "circuit", "parameters", "single_pluck_energy", "sin
 def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: float = 500.0,
             revolutions: int = 30, zone: str = "rising", method: str = "taylor",
             rtol: float = 1e-10, atol: float = 1e-12) -> pd.DataFrame:
-    """One row per circuit (``circuits``: label -> circuit, the resistor among them): the
-    harvested energy and the circuit loss of one pluck from rest over [0, t_single] at base's
-    speed, and of a periodic run of ``revolutions`` passes (its ``mean_power`` = harvested
-    energy / t_end; ``n_plucked``: its passes that plucked), with ``relative_to_resistor``:
-    the mean power over the resistor's (the first ``resistor`` row)."""
+    """The circuits side by side: one pluck from rest and a periodic run each.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model at the compared speed [ND].
+    circuits : Mapping
+        Label -> :class:`plectrum.circuits.Circuit` [ND], the resistor among them.
+    t_single : float, default 500
+        End of the single pluck [T].
+    revolutions : int, default 30
+        Zone passes of the periodic run [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    method : {"taylor", "rk", "exact"}
+        The solver [ND].
+    rtol, atol : float
+        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per circuit [ND]: label, circuit, parameters, single_pluck_energy [E] and
+        single_pluck_loss [E] over [0, t_single], the periodic run's harvested_energy [E],
+        circuit_loss [E], mean_power [E/T] (harvested energy / t_end), t_end [T], passes and
+        n_plucked [ND], relative_to_resistor [ND] (mean power over the resistor row's).
+    """
     rows = []
     tol = {"rtol": rtol, "atol": atol}
     for label, circuit in circuits.items():
@@ -67,12 +89,34 @@ def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: floa
 def comparison_circuits(sweep: pd.DataFrame, base: Parameters, *, storage: Mapping,
                         sece: Mapping, inversion: float, diode_drop: float = 0.0
                         ) -> dict[str, Circuit]:
-    """The circuits :func:`compare` sets side by side (label -> circuit): the resistor
-    base.rho, the bridge (battery) and SSHI each at the sink voltage best for one pluck from
-    rest in ``sweep`` (a :func:`pluck_voltage_sweep` at base's speed, with a ``circuit``
-    column battery/sshi; their periodic mean power against y_b jumps with the pluck pattern,
-    so its maximum is a spike, not a design), the storage capacitor (``storage``: its
-    capacitance_ratio and load) and SECE (``sece``: its efficiency)."""
+    """The circuits :func:`compare` sets side by side.
+
+    The bridge and SSHI each sit at the sink voltage best for one pluck from rest in
+    ``sweep`` (their periodic mean power against y_b jumps with the pluck pattern, so its
+    maximum is a spike, not a design).
+
+    Parameters
+    ----------
+    sweep : pandas.DataFrame
+        A :func:`pluck_voltage_sweep` at base's speed with a ``circuit`` column battery/sshi
+        [ND].
+    base : Parameters
+        The model [ND] (the resistor is ``base.rho``).
+    storage : Mapping
+        The storage capacitor's capacitance_ratio and load [ND].
+    sece : Mapping
+        SECE's efficiency [ND].
+    inversion : float
+        SSHI's q [ND].
+    diode_drop : float, default 0
+        The bridges' drop y_d [V].
+
+    Returns
+    -------
+    dict
+        Label -> :class:`plectrum.circuits.Circuit` [ND]: resistor, bridge, storage, sece,
+        sshi.
+    """
     best = {k: float(best_voltage(g, quantity="single_pluck_energy")["voltage_opt"].iloc[0])
             for k, g in sweep.groupby("circuit")}
     return {"resistor": Resistor(base.rho),
@@ -93,11 +137,36 @@ def _circuit(kind: str, voltage: float, diode_drop: float, inversion: float) -> 
 def voltage_sweep(base: Parameters, cells: Mapping, voltages, revolutions: int = 30,
                   zone: str = "rising", *, kind: str = "battery", diode_drop: float = 0.0,
                   inversion: float = 0.0, **kw) -> pd.DataFrame:
-    """Mean power of periodic runs from rest for every cell (``cells``: Parameters fields ->
-    arrays, as :func:`plectrum.design.simulate_cells`) and every sink voltage y_b in
-    ``voltages`` (the bridge, ``kind="battery"``, or SSHI with ``inversion``): one row per
-    (cell, voltage), the cells' columns, ``voltage``, ``mean_power``, ``harvested_energy``,
-    ``n_plucked``, ``t_end``. The cells run in the batch kernel (taylor, no samples)."""
+    """Periodic runs from rest for every cell and sink voltage, in the batch kernel.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    cells : Mapping
+        Parameters fields -> arrays, as :func:`plectrum.design.simulate_cells`, in the fields'
+        units [1/T, W, ND].
+    voltages : array_like
+        Sink voltages y_b [V].
+    revolutions : int, default 30
+        Zone passes per run [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    kind : {"battery", "sshi"}
+        The circuit [ND].
+    diode_drop : float, default 0
+        The bridge's drop y_d [V].
+    inversion : float, default 0
+        SSHI's q [ND].
+    **kw
+        Options of the batch (rtol, atol) [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (cell, voltage) [ND]: the cells' columns, voltage [V], mean_power [E/T],
+        harvested_energy [E], n_plucked [ND], t_end [T].
+    """
     voltages = np.atleast_1d(np.asarray(voltages, dtype=np.float64))
     parts = []
     for v in voltages:
@@ -117,9 +186,35 @@ def pluck_voltage_sweep(base: Parameters, speeds, voltages, *, kind: str = "batt
                         diode_drop: float = 0.0, inversion: float = 0.0, t_end: float = 500.0,
                         method: str = "taylor", rtol: float = 1e-10,
                         atol: float = 1e-12) -> pd.DataFrame:
-    """Harvested energy of one pluck from rest over [0, t_end] (``single_pluck_energy``) and
-    the circuit's loss, for every plucking speed (through omega at base's R) and sink voltage
-    y_b of the bridge (``kind="battery"``) or SSHI: one row per (speed, voltage)."""
+    """One pluck from rest into the bridge (or SSHI) for every speed and sink voltage.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; speeds change omega at its R.
+    speeds : array_like
+        Plucking speeds v_p [W/T].
+    voltages : array_like
+        Sink voltages y_b [V].
+    kind : {"battery", "sshi"}
+        The circuit [ND].
+    diode_drop : float, default 0
+        The bridge's drop y_d [V].
+    inversion : float, default 0
+        SSHI's q [ND].
+    t_end : float, default 500
+        End of each pluck [T].
+    method : {"taylor", "rk", "exact"}
+        The solver [ND].
+    rtol, atol : float
+        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (speed, voltage) [ND]: speed [W/T], omega [1/T], voltage [V],
+        single_pluck_energy [E], circuit_loss [E].
+    """
     rows = []
     for v_p in np.atleast_1d(np.asarray(speeds, dtype=np.float64)):
         for v in np.atleast_1d(np.asarray(voltages, dtype=np.float64)):
@@ -134,10 +229,24 @@ def pluck_voltage_sweep(base: Parameters, speeds, voltages, *, kind: str = "batt
 
 def best_voltage(sweep: pd.DataFrame, by=("omega",), quantity: str = "mean_power"
                  ) -> pd.DataFrame:
-    """For each cell (the ``by`` columns) of a :func:`voltage_sweep` (or a
-    :func:`pluck_voltage_sweep`, ``quantity="single_pluck_energy"``), the voltage with the
-    largest ``quantity`` (``voltage_opt`` and the quantity) and whether it is an end of the
-    voltage grid (``at_grid_edge``: the optimum may lie beyond)."""
+    """The best sink voltage of each cell of a voltage sweep.
+
+    Parameters
+    ----------
+    sweep : pandas.DataFrame
+        A :func:`voltage_sweep` or :func:`pluck_voltage_sweep` table [ND].
+    by : sequence of str, default ("omega",)
+        The columns that make a cell [ND].
+    quantity : str, default "mean_power"
+        What to maximise [ND] (``single_pluck_energy`` for a pluck sweep).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per cell [ND]: the ``by`` columns, voltage_opt [V], the quantity at it [E/T or
+        E], at_grid_edge [ND] (the best is an end of the voltage grid: the optimum may lie
+        beyond).
+    """
     by = list(by)
     idx = sweep.groupby(by, sort=False)[quantity].idxmax()
     best = sweep.loc[idx.to_numpy(), [*by, "voltage", quantity]].reset_index(drop=True)
@@ -149,11 +258,38 @@ def best_voltage(sweep: pd.DataFrame, by=("omega",), quantity: str = "mean_power
 def gain_map(base: Parameters, omega, w_d, voltages, revolutions: int = 30,
              zone: str = "rising", *, diode_drop: float = 0.0, inversion: float = 0.8,
              sece, **kw) -> pd.DataFrame:
-    """SECE and SSHI against the bridge over omega x w_d (omega outer): per cell the mean
-    power of the resistor (base.rho), of the bridge and of SSHI each at its best y_b on
-    ``voltages`` (with that y_b; ``*_at_edge``: the best is an end of the grid), of ``sece``
-    (an :class:`~plectrum.circuits.SECE`), and the gains ``sece_gain``, ``sshi_gain`` over
-    the bridge's best."""
+    """SECE and SSHI against the bridge over omega × w_d (omega outer).
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    omega : array_like
+        Rotation rates [1/T].
+    w_d : array_like
+        Overlaps [W].
+    voltages : array_like
+        Sink voltages y_b searched for the bridge and SSHI [V].
+    revolutions : int, default 30
+        Zone passes per run [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    diode_drop : float, default 0
+        The bridges' drop y_d [V].
+    inversion : float, default 0.8
+        SSHI's q [ND].
+    sece : plectrum.circuits.SECE
+        The SECE circuit [ND].
+    **kw
+        Options of the batch (rtol, atol) [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per cell [ND]: omega [1/T], w_d [W], the mean power [E/T] of the resistor,
+        of the bridge and of SSHI each at its best y_b [V] (``*_at_edge``: the best is an end
+        of the grid), of SECE, and the gains sece_gain, sshi_gain over the bridge's best [ND].
+    """
     om, wd = grid_cells(omega, w_d)
     cells = {"omega": om, "w_d": wd}
     by = ["omega", "w_d"]
@@ -182,12 +318,39 @@ def charging(harvester, base: Parameters, capacitance_f: float, target_v: float,
              passes: int, *, diode_drop_v: float = 0.0, dt_sample: float = 0.05,
              zone: str = "rising", method: str = "taylor", rtol: float = 1e-10,
              atol: float = 1e-12) -> tuple[pd.DataFrame, dict]:
-    """A harvester (a table "1"/"A1" or a harvester file, :func:`plectrum.physical.si_model`)
-    with base's plectrum charging a capacitor of ``capacitance_f`` from 0 V through an ideal
-    (or ``diode_drop_v``) bridge, no load, over ``passes`` zone passes: the series in SI
-    (``t_s``, ``storage_voltage_v``, ``harvested_energy_uj``: the capacitor's energy) and a
-    summary with ``time_to_target_s`` (the first time the capacitor reaches ``target_v``,
-    linear between samples ``dt_sample`` apart; NaN if it never does) and the final voltage."""
+    """A harvester charging a capacitor from 0 V through a diode bridge, in SI.
+
+    Parameters
+    ----------
+    harvester : str or Harvester
+        Table "1" or "A1", or a harvester file [ND] (:func:`plectrum.physical.si_model`).
+    base : Parameters
+        The plectrum (its omega [1/T], R [W], w_d [W]) [ND].
+    capacitance_f : float
+        The capacitor [F].
+    target_v : float
+        The voltage to reach [V].
+    passes : int
+        Zone passes [ND].
+    diode_drop_v : float, default 0
+        The bridge's drop [V].
+    dt_sample : float, default 0.05
+        Sample step of the series [T].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    method : {"taylor", "rk", "exact"}
+        The solver [ND].
+    rtol, atol : float
+        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute).
+
+    Returns
+    -------
+    tuple of (pandas.DataFrame, dict)
+        The series in SI (t_s [s], storage_voltage_v [V], harvested_energy_uj [µJ]: the
+        capacitor's energy) and a summary: time_to_target_s [s] (linear between samples; NaN
+        if never reached), final_voltage_v [V], t_end_s [s], pass_period_s [s], rpm [rpm],
+        capacitance_ratio [ND], plucked_passes [ND] and voltage_scale_v [V].
+    """
     from ..physical import circuit_scales, si_model
 
     params, scales = si_model(harvester, base)

@@ -54,8 +54,28 @@ SI_COLUMNS = ("rpm", "overlap_mm", "load_kohm", "plectra", "mean_power_mw",
 
 def device_model(device: Device, rpm: float, overlap_mm: float, load_kohm=None, plectra=None,
                  length_scale: float = DEFAULT_LENGTH_SCALE):
-    """(Parameters, Scales) of a device at one speed [rpm], overlap [mm], load [kOhm] and
-    number of plectra (defaults: the device file's)."""
+    """The dimensionless model of a device file at one operating point.
+
+    Parameters
+    ----------
+    device : Device
+        The device file's contents [ND] (:func:`load_device`).
+    rpm : float
+        Rotor speed [rpm].
+    overlap_mm : float
+        Overlap of plectrum and beam tip [mm].
+    load_kohm : float, optional
+        Load resistance [kΩ]; default the file's (or the baseline's rho).
+    plectra : int, optional
+        Plectra on the rotor [ND]; default the file's.
+    length_scale : float, default 1e-4
+        The length scale W [m].
+
+    Returns
+    -------
+    tuple of (Parameters, Scales)
+        The model [ND] and its SI scales [s, m, V, Ω] (:class:`plectrum.physical.Scales`).
+    """
     h = device.harvester
     load = load_kohm if load_kohm is not None else device.load_kohm
     load_ohm = load * 1e3 if load is not None else load_for_rho(h, baseline().rho)
@@ -73,11 +93,46 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
                   band_points: int = DEFAULT_BAND_POINTS, check: bool = False,
                   length_scale: float = DEFAULT_LENGTH_SCALE, progress=False,
                   **kw) -> pd.DataFrame:
-    """The pluck map of a device over rpm x overlap [mm] (rpm outer), in SI (SI_COLUMNS first,
-    then the dimensionless map columns of :func:`plectrum.design.maps.evaluate_cells`).
+    """The pluck map of a device over rpm × overlap, in SI.
 
-    ``feasible``: every stated limit holds (with a speed band: at every band point). The power
-    density is per cm^3 of the beam (substrate and both layers)."""
+    Parameters
+    ----------
+    device : Device
+        The device file's contents [ND] (:func:`load_device`).
+    rpm : array_like
+        Rotor speeds [rpm] (the outer axis).
+    overlap_mm : array_like
+        Overlaps [mm] (the inner axis).
+    load_kohm : float, optional
+        Load resistance [kΩ]; default the file's.
+    plectra : int, optional
+        Plectra on the rotor [ND]; default the file's.
+    revolutions : int, default 30
+        Zone passes per cell [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    speed_band : float, default 0
+        Relative speed drift b [ND]: with b > 0 each cell is also run at rpm (1 + s),
+        s in linspace(-b, b, band_points), and ``feasible`` must hold at every band point.
+    band_points : int, default 9
+        Points of the speed band [ND].
+    check : bool, default False
+        Recompute every cell independently (the ``converged`` column) [ND].
+    length_scale : float, default 1e-4
+        The length scale W [m].
+    progress : bool, default False
+        A progress bar on stderr [ND].
+    **kw
+        Options of :func:`plectrum.design.maps.evaluate_cells` (method, dt_sample, ...) [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per cell [ND], rpm outer: SI_COLUMNS first (rpm [rpm], overlap [mm], mean power
+        [µW], power density [µW/cm³] per beam volume, contact force [N], tip displacement [mm],
+        clamp strain, ``feasible``: every stated limit holds), then the dimensionless map columns
+        of :func:`plectrum.design.maps.evaluate_cells`.
+    """
     rpm = np.atleast_1d(np.asarray(rpm, dtype=np.float64))
     overlap_mm = np.atleast_1d(np.asarray(overlap_mm, dtype=np.float64))
     base, sc = device_model(device, float(rpm[0]), float(overlap_mm[0]), load_kohm, plectra,

@@ -34,13 +34,43 @@ def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: 
                  zone: str, *, speed_band: float = 0.0,
                  band_points: int = DEFAULT_BAND_POINTS, check: bool = True,
                  **kw) -> pd.DataFrame:
-    """Map columns for the designs X (rows: omega, w_d, rho) with their feasibility:
-    pluck_fraction >= limits['min_pluck_fraction'] (default 1: every pass plucks), max
-    contact force <= limits['max_contact_force'], max |x| <= limits['max_displacement'] (with
-    a speed band: at every band point), and with ``check``
+    """The map columns of the designs X with their feasibility and objective.
+
+    A design is feasible when pluck_fraction >= limits['min_pluck_fraction'] (default 1: every
+    pass plucks), max contact force <= limits['max_contact_force'], max |x| <=
+    limits['max_displacement'] (with a speed band: at every band point) and, with ``check``,
     the design converged (at every band point). The violation is the sum of the relative
-    excesses (+1 if unconverged); ``objective`` is ``band_mean_power`` with a band, else
-    ``mean_power``."""
+    excesses (+1 if unconverged).
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    X : numpy.ndarray
+        Designs, one per row: omega [1/T], w_d [W], rho [ND].
+    limits : Mapping
+        ``max_contact_force`` [W] (in units of the modal stiffness times W),
+        ``max_displacement`` [W], optional ``min_pluck_fraction`` [ND].
+    revolutions : int
+        Zone passes per design [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    speed_band : float, default 0
+        Relative speed drift [ND]; > 0: the robust objective ``band_mean_power``.
+    band_points : int, default 9
+        Points of the speed band [ND].
+    check : bool, default True
+        Recompute each design independently (convergence) [ND].
+    **kw
+        Options of :func:`plectrum.design.maps.simulate_cells` [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per design [ND]: the map columns (mean_power [E/T], pattern, ...),
+        ``feasible``, ``violation`` [ND] and ``objective`` [E/T] (``band_mean_power`` with a
+        band, else ``mean_power``).
+    """
     X = np.atleast_2d(np.asarray(X, dtype=np.float64))
     cells = dict(zip(DESIGN_VARS, X.T, strict=True))
     df = evaluate_cells(base, cells, revolutions, zone, speed_band=speed_band,
@@ -69,16 +99,47 @@ def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
                    revolutions: int = 30, zone: str = "rising", step: float = 0.01,
                    min_step: float = 1e-4, max_iter: int = 150, check: bool = True,
                    **kw) -> tuple[np.ndarray, int]:
-    """Deterministic pattern search from x0: each iteration evaluates, as one batch, the 26
-    neighbours x * (1 + h d), d in {-1, 0, 1}^3 without 0, moves to the best if it improves
-    (and doubles h, up to MAX_STEP) and halves h otherwise; when h falls below ``min_step``
-    after a round that moved, it starts again at ``step``, so the result beats all its
-    neighbours at every scale
-    step, step/2, ..., min_step (the polish after differential evolution: the power landscape
-    has edges where a pass stops plucking, which gradient polishers cannot handle).
-    With ``check`` a move needs the candidate to be converged too: the improving candidates
-    are checked best first (:func:`plectrum.design.maps.check_convergence`), so a round costs
-    one check, not 26. Returns (x, evaluations)."""
+    """Deterministic pattern search from x0, the polish after differential evolution.
+
+    Each iteration evaluates, as one batch, the 26 neighbours x (1 + h d), d in {-1, 0, 1}^3
+    without 0, moves to the best if it improves (and doubles h, up to MAX_STEP) and halves h
+    otherwise; when h falls below ``min_step`` after a round that moved, it starts again at
+    ``step``, so the result beats all its neighbours at every scale step, step/2, ...,
+    min_step (the power landscape has edges where a pass stops plucking, which gradient
+    polishers cannot handle). With ``check`` a move needs the candidate to be converged too:
+    the improving candidates are checked best first
+    (:func:`plectrum.design.maps.check_convergence`), so a round costs one check, not 26.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    x0 : array_like
+        The start (omega [1/T], w_d [W], rho [ND]).
+    bounds : Mapping
+        ``omega``, ``w_d``, ``rho`` -> (low, high), in their units [1/T, W, ND].
+    limits : Mapping
+        As for :func:`design_table` [W, ND].
+    revolutions : int, default 30
+        Zone passes per design [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    step : float, default 0.01
+        Starting relative step h [ND].
+    min_step : float, default 1e-4
+        Smallest relative step [ND].
+    max_iter : int, default 150
+        Iterations at most [ND].
+    check : bool, default True
+        Moves need converged candidates [ND].
+    **kw
+        Options of :func:`design_table` [ND].
+
+    Returns
+    -------
+    tuple of (numpy.ndarray, int)
+        The polished design (omega [1/T], w_d [W], rho [ND]) and the designs evaluated [ND].
+    """
     lo = np.array([float(bounds[k][0]) for k in DESIGN_VARS])
     hi = np.array([float(bounds[k][1]) for k in DESIGN_VARS])
     dirs = np.array([d for d in np.ndindex(3, 3, 3) if d != (1, 1, 1)], dtype=float) - 1.0
@@ -118,20 +179,50 @@ def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions:
                 zone: str = "rising", seed: int = 1, popsize: int = 15, maxiter: int = 40,
                 tol: float = 1e-6, polish_step: float = 0.01, polish_iter: int = 150,
                 polish_min_step: float = 1e-4, check: bool = True, **kw) -> dict:
-    """Maximise the mean power over (omega, w_d, rho) within ``bounds`` subject to ``limits``
-    with scipy's differential evolution (seeded, deterministic: the population is evaluated as
-    one batch per generation through simulate_cells, ``updating='deferred'``), then polish with
-    :func:`pattern_search` (deterministic too).
+    """The best design: maximise the mean power over (omega, w_d, rho) under limits.
 
-    Infeasible designs score their constraint violation (> 0), feasible ones -mean_power (< 0),
-    so any feasible design beats any infeasible one. Returns the optimum's row, the baseline's
-    row (base's omega, w_d, rho), the DE result before polishing and the evaluation counts
-    (``nfev``: designs DE evaluated, ``polish_nfev``: designs the polish evaluated).
-    ``kw`` reaches :func:`design_table`: ``speed_band``/``band_points`` make it the robust
-    optimum; method, dt_sample, rtol, atol. ``check`` (default True): the polish moves only
-    to converged designs and the returned rows are checked, so an optimum that is not
-    feasible and converged raises SimulationError (differential evolution explores without
-    the check; it only seeds the polish).
+    scipy's differential evolution (seeded, deterministic: the population is evaluated as one
+    batch per generation through simulate_cells, ``updating='deferred'``), then
+    :func:`pattern_search` (deterministic too). Infeasible designs score their constraint
+    violation (> 0), feasible ones -mean_power (< 0), so any feasible design beats any
+    infeasible one. With ``speed_band`` (in ``kw``) it is the robust optimum: the band's mean
+    power, the limits at every band point.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; its omega, w_d, rho are the baseline design.
+    bounds : Mapping
+        ``omega``, ``w_d``, ``rho`` -> (low, high) [1/T, W, ND].
+    limits : Mapping
+        ``max_contact_force`` [W], ``max_displacement`` [W], optional
+        ``min_pluck_fraction`` [ND].
+    revolutions : int, default 30
+        Zone passes per design [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    seed : int, default 1
+        Differential evolution's seed [ND].
+    popsize : int, default 15
+        Its population per dimension [ND].
+    maxiter : int, default 40
+        Its generations at most [ND].
+    tol : float, default 1e-6
+        Its relative convergence tolerance [ND].
+    polish_step, polish_iter, polish_min_step : float, int, float
+        :func:`pattern_search`'s step [ND], iterations [ND] and smallest step [ND].
+    check : bool, default True
+        The polish moves only to converged designs and the returned rows are checked [ND]:
+        an optimum that is not feasible and converged raises SimulationError.
+    **kw
+        Options of :func:`design_table` [ND]: speed_band, band_points, method, dt_sample,
+        rtol, atol.
+
+    Returns
+    -------
+    dict
+        ``optimum``, ``de`` (before the polish) and ``baseline`` rows of :func:`design_table`
+        [ND, 1/T, W, E/T]; ``nfev``, ``nit``, ``polish_nfev`` [ND] and DE's ``message`` [ND].
     """
     from scipy.optimize import differential_evolution
 
@@ -162,12 +253,38 @@ def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions:
 def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapping,
                revolutions: int = 30, zone: str = "rising", rel_width: float = 0.05,
                n: int = 5, rel_tol: float = GRID_REL_TOL, **kw) -> pd.DataFrame:
-    """Brute force around the optimum: an n x n x n grid over +-rel_width (relative, clipped to
-    the bounds) of omega, w_d and rho, each with its feasibility and objective (``kw`` as for
-    :func:`design_table`); the column
-    ``better`` marks feasible points whose objective exceeds the optimum's by more than
-    ``rel_tol`` (relative; the optimum is a local one to that accuracy: near it the power
-    surface is flat to ~1e-5 along a ridge the compass search follows slowly)."""
+    """Brute force around the optimum: an n × n × n grid over ±rel_width of omega, w_d and rho.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    optimum : Mapping
+        The optimum's row (omega [1/T], w_d [W], rho [ND], objective [E/T]).
+    bounds : Mapping
+        As for :func:`best_design` [1/T, W, ND]; the grid is clipped to them.
+    limits : Mapping
+        As for :func:`design_table` [W, ND].
+    revolutions : int, default 30
+        Zone passes per design [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    rel_width : float, default 0.05
+        Half-width of the grid, relative [ND].
+    n : int, default 5
+        Points per axis [ND].
+    rel_tol : float, default 1e-4
+        How much better a point must be to count as ``better`` [ND] (relative: the optimum is
+        a local one to that accuracy; near it the power surface is flat to ~1e-5 along a
+        ridge the compass search follows slowly).
+    **kw
+        Options of :func:`design_table` [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per grid point [ND]: the :func:`design_table` columns and ``better``.
+    """
     axes = []
     for k in DESIGN_VARS:
         c = float(optimum[k])
@@ -183,9 +300,31 @@ def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapp
 
 def band_profile(base: Parameters, designs: Mapping, speed_band: float, revolutions: int = 30,
                  zone: str = "rising", n: int = 41, **kw) -> pd.DataFrame:
-    """Mean power of each design (name -> row with omega, w_d, rho) at omega (1 + s), s on
-    ``n`` points of [-speed_band, speed_band]: the power across the band (the robust-design
-    figure). Columns: design, s, omega, mean_power, pluck_fraction, pattern."""
+    """The power across the speed band for each design (the robust-design figure).
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    designs : Mapping
+        Name -> row with omega [1/T], w_d [W], rho [ND].
+    speed_band : float
+        Relative speed drift b [ND]: omega (1 + s), s on ``n`` points of [-b, b].
+    revolutions : int, default 30
+        Zone passes per run [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    n : int, default 41
+        Points across the band [ND].
+    **kw
+        Options of :func:`plectrum.design.maps.simulate_cells` [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns design [ND], s [ND], omega [1/T], mean_power [E/T], pluck_fraction [ND],
+        pattern [ND].
+    """
     s = band_offsets(speed_band, n)
     frames = []
     for name, row in designs.items():
