@@ -249,18 +249,20 @@ def test_first_fall_finds_a_fall_a_dip_and_no_fall():
     poles = np.array([0.0, 1j])
     powers = np.zeros(2, np.int64)
     cw = closedform.new_scratch(2)
+    p0 = 0.0 * plectrum.baseline().kernel_array()  # no plectrum
     for A in (0.5, 0.9999):
-        t = closedform.first_fall_kernel(0.0, poles, np.array([A, 1.0 + 0j]), powers, 0.0,
-                                         10.0, False, cw)
+        t = closedform.first_fall_kernel(0.0, poles, np.array([A, 1.0 + 0j]), powers, p0,
+                                         0.0, 10.0, False, cw)
         assert t == pytest.approx(np.arccos(-A), abs=1e-13)
     assert np.isnan(closedform.first_fall_kernel(0.0, poles, np.array([1.01, 1.0 + 0j]),
-                                                 powers, 0.0, 10.0, False, cw))
+                                                 powers, p0, 0.0, 10.0, False, cw))
     # Re(a0 + a1 e^{it}), a0 = 1 + 4e-16, a1 = -1 + 1e-7 i: a0 - cos t - 1e-7 sin t
     start = np.array([1.0 + 4e-16, -1.0 + 1e-7j])
-    with_dip = closedform.first_fall_kernel(0.0, poles, start, powers, 0.0, 3.0, True, cw)
+    with_dip = closedform.first_fall_kernel(0.0, poles, start, powers, p0, 0.0, 3.0, True,
+                                             cw)
     assert 0.0 < with_dip < 1e-7
-    assert np.isnan(closedform.first_fall_kernel(0.0, poles, start, powers, 0.0, 3.0, False,
-                                                 cw))
+    assert np.isnan(closedform.first_fall_kernel(0.0, poles, start, powers, p0, 0.0, 3.0,
+                                                 False, cw))
 
 
 def test_mode_weights_refuse_an_eigenvalue_without_its_conjugate():

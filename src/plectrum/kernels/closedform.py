@@ -671,23 +671,7 @@ def first_switch_kernel(t0, poles, residues, powers, p, a, b, in_contact, cw):
 
 
 @njit(**KERNEL)
-def _value_root(t0, poles, residues, powers, a, fa, b, fb, deriv):
-    """The zero of x (deriv = 0) or of x' (deriv = 1) in [a, b] (fa, fb of opposite sign),
-    by Illinois."""
-    side = 0
-    for _ in range(MAX_ITER):
-        c = secant_point(a, fa, b, fb)
-        fc = cf_value(t0, poles, residues, powers, c, deriv)
-        if fc == 0.0:
-            return c
-        a, fa, b, fb, side = illinois_update(a, fa, b, fb, side, c, fc)
-        if bracket_small(a, b, 4e-16):
-            break
-    return secant_point(a, fa, b, fb)
-
-
-@njit(**KERNEL)
-def first_fall_kernel(t0, poles, residues, powers, a, b, first_dip, cw):
+def first_fall_kernel(t0, poles, residues, powers, p0, a, b, first_dip, cw):
     """The first t on (a, b] where x = Re sum r (t-t0)^m e^{p (t-t0)} falls from > 0 to <= 0
     (an interface circuit's guard, :mod:`plectrum.kernels.circuit`); NaN if none.
 
@@ -695,15 +679,16 @@ def first_fall_kernel(t0, poles, residues, powers, a, b, first_dip, cw):
     zero between two non-negative cell ends is located by the root of x' and bracketed by
     it. ``first_dip`` False skips that check in the first cell, for a guard that starts on
     zero at a (just reached by the event that began the phase) and moves up: its value there
-    is rounding, whose sign must not count as a crossing."""
-    no_p = cw.scan[1]  # SCAN_VALUE_SLOPE reads no plectrum
+    is rounding, whose sign must not count as a crossing. ``p0``: a parameter array with
+    R = 0, so that the contact search's root finder :func:`_root`, whose delta = u - x is
+    then -x, finds x's roots (its bracket values are -x's)."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
     chunk = _chunk(poles, h, powers)
     scan = cw.scan
     for c0 in range(0, n_grid, chunk):
         c1 = min(c0 + chunk, n_grid)
-        _scan_chunk(t0, poles, residues, powers, no_p, a, b, n_grid, c0, c1, SCAN_VALUE_SLOPE,
+        _scan_chunk(t0, poles, residues, powers, p0, a, b, n_grid, c0, c1, SCAN_VALUE_SLOPE,
                     cw)
         for i in range(c0 + 1, c1 + 1):
             ta = a + (i - 1) * h
@@ -713,13 +698,13 @@ def first_fall_kernel(t0, poles, residues, powers, a, b, first_dip, cw):
             if ga > 0.0 and gb <= 0.0:
                 if gb == 0.0:
                     return tb
-                return _value_root(t0, poles, residues, powers, ta, ga, tb, gb, 0)
+                return _root(t0, poles, residues, powers, p0, ta, -ga, tb, -gb)
             if (i > 1 or first_dip) and ga >= 0.0 and gb >= 0.0 and sa < 0.0 < sb:
-                tm = _value_root(t0, poles, residues, powers, ta, sa, tb, sb, 1)
+                tm = _root(t0, poles, residues, powers, p0, ta, -sa, tb, -sb, True)
                 gm = cf_value(t0, poles, residues, powers, tm, 0)
                 if gm < 0.0:
-                    return _value_root(t0, poles, residues, powers, ta, max(ga, 1e-300), tm,
-                                       gm, 0)
+                    return _root(t0, poles, residues, powers, p0, ta, -max(ga, 1e-300), tm,
+                                 -gm)
     return np.nan
 
 

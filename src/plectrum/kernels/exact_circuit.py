@@ -334,7 +334,7 @@ def _stays_positive(gq, gr):
 
 @njit(**KERNEL)
 def _first_event(p, c, cs, t, q, R, zero, y, contact, in_zone, t_b, h0, gq, gr, n_g, powers,
-                 cw):
+                 p0, cw):
     """The first event of the phase that starts at t: (time, what), what a guard G_*,
     NEXT_CONTACT or NEXT_BOUNDARY (at t_b). Every candidate is searched one window at a
     time, so the search ends in the window of the first event."""
@@ -368,8 +368,8 @@ def _first_event(p, c, cs, t, q, R, zero, y, contact, in_zone, t_b, h0, gq, gr, 
                 continue
             # a guard starts at t (just reached, for the event that began the phase): no
             # dip check in its first cell
-            tg = first_fall_kernel(t, gq[which, :n], gr[which, :n], powers[:n], a, t_next,
-                                   a > t, cw)
+            tg = first_fall_kernel(t, gq[which, :n], gr[which, :n], powers[:n], p0, a,
+                                   t_next, a > t, cw)
             if not math.isnan(tg) and tg < t_next:
                 t_next, what = tg, which
         if what != NEXT_BOUNDARY:
@@ -382,7 +382,7 @@ def _first_event(p, c, cs, t, q, R, zero, y, contact, in_zone, t_b, h0, gq, gr, 
 # the poles, residue rows (x, v, y) and integrand rows (v, y - q_y); the guards as exponential
 # sums; the run's state, circuit state, zone state and scratch.
 CircuitWork = namedtuple("CircuitWork", ["qs", "Rs", "Es", "gq", "gr", "n_g", "powers", "z",
-                                         "sq", "cw", "zone", "cs", "s", "f"])
+                                         "sq", "cw", "zone", "cs", "s", "f", "p0"])
 
 
 @njit(cache=True)
@@ -403,7 +403,8 @@ def run_kernel(p_in, c, sys, entries, exits, t_end, t_samples, samples, events, 
         np.zeros((4, GUARD_TERMS), c128), np.zeros((4, GUARD_TERMS), c128),
         np.zeros(4, np.int64), np.zeros(GUARD_TERMS, np.int64), np.empty(GUARD_TERMS, c128),
         np.empty(2), new_scratch(GUARD_TERMS), np.array([0, 0, -1, 0]),
-        np.zeros(len(CS_FIELDS)), np.zeros(N_STATE), np.zeros(N_STATE))
+        np.zeros(len(CS_FIELDS)), np.zeros(N_STATE), np.zeros(N_STATE),
+        np.zeros(p_in.shape[0]))  # p0: no plectrum, for the guards' root finder
     return _loop(p_in.copy(), c, sys, entries, exits, t_end, t_samples, samples, events, s_out,
                  c_out, ws)
 
@@ -442,7 +443,7 @@ def _loop(p, c, sys, entries, exits, t_end, t_samples, samples, events, s_out, c
             if v_next != 0.0:
                 cs[CS_SREF] = math.copysign(1.0, v_next)
         t_next, what = _first_event(p, c, cs, t, q, R, zero, s[IY], contact, zone[0] == 1,
-                                    t_b, h0, gq, gr, n_g, powers, cw)
+                                    t_b, h0, gq, gr, n_g, powers, ws.p0, cw)
         # the phase up to t_next: samples, peak force, quadratures and state
         hi = isamp
         while hi < t_samples.shape[0] and t_samples[hi] <= t_next:
