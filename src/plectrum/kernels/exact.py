@@ -79,7 +79,8 @@ from .trajectory import Trajectory
 from .workspace import CELLS, KERNEL, over_cells
 
 __all__ = ["ExactPluck", "System", "SUMMARY_COLUMNS", "exact_kernel", "exact_run",
-           "forced_amplitude", "mode_weights", "plectrum_work", "sweep", "system"]
+           "forced_amplitude", "modal_terms", "mode_weights", "plectrum_work", "sweep",
+           "system"]
 
 # the sweep's columns after speed and w_d: the same as pluck_sweep's (docs/architecture.md,
 # "Vocabulary"); contact_end is an event kind in the kernel, its name in the table
@@ -185,7 +186,7 @@ def _contact_phase(p, sys, t_c, z_c, q, Rz):
     w0, w1, w2 = w0 * rot, w1 * rot, w2 * rot
     # the homogeneous part takes what forcing misses: c = Vc^-1 (z_c - Im w)
     a0, a1, a2 = z_c[0] - w0.imag + 0j, z_c[1] - w1.imag + 0j, z_c[2] - w2.imag + 0j
-    m = _modal_terms(sys.lam, sys.Vc, sys.Vc_inv, sys.w_c, a0, a1, a2, q, Rz)
+    m = modal_terms(sys.lam, sys.Vc, sys.Vc_inv, sys.w_c, a0, a1, a2, q, Rz)
     q[m] = 1j * om
     Rz[0, m] = -1j * w0  # Im(a e^{i om tau}) = Re(-i a e^{i om tau})
     Rz[1, m] = -1j * w1
@@ -196,12 +197,12 @@ def _contact_phase(p, sys, t_c, z_c, q, Rz):
 def _release_phase(sys, z_s, q, Rf):
     """Poles and residue rows of x, v, y of a free vibration from the state z_s[:3], into
     q and Rf (3 x len(q)): one term per real mode and per conjugate pair."""
-    _modal_terms(sys.mu, sys.Vf, sys.Vf_inv, sys.w_f, z_s[0] + 0j, z_s[1] + 0j, z_s[2] + 0j,
+    modal_terms(sys.mu, sys.Vf, sys.Vf_inv, sys.w_f, z_s[0] + 0j, z_s[1] + 0j, z_s[2] + 0j,
                  q, Rf)
 
 
 @njit(**KERNEL, inline="always")
-def _modal_terms(lam, V, V_inv, w, a0, a1, a2, q, R):
+def modal_terms(lam, V, V_inv, w, a0, a1, a2, q, R):
     """The modes' terms of z = V e^{Lambda tau} V^-1 a into q and the first columns of R: one
     per real mode and per conjugate pair (weights w, :func:`mode_weights`). Returns their
     number."""

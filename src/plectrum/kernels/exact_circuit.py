@@ -69,6 +69,7 @@ from .circuit import (
     STORAGE,
 )
 from .closedform import (
+    cf_value,
     exp_integral,
     exp_mode,
     first_fall_kernel,
@@ -95,7 +96,7 @@ from .columns import (
 )
 from .contact import CONTACT_LOSS, CONTACT_START, plectrum_phase, plectrum_u
 from .engine import cross_boundaries, next_boundary
-from .exact import forced_amplitude, mode_weights, plectrum_work
+from .exact import forced_amplitude, modal_terms, mode_weights, plectrum_work
 from .metrics import closed_form_impulse
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_STATE
 from .trajectory import Trajectory
@@ -177,18 +178,11 @@ def _build_phase(p, sys, k, t0, z, q, R, E):
     a0 = z[IX] - w0.imag - zp0 + 0j
     a1 = z[IV] - w1.imag + 0j
     a2 = z[IY] - w2.imag - y_p + 0j
-    m = 0
+    m = modal_terms(lam, V, V_inv, w, a0, a1, a2, q, R)
     zero = -1
-    for j in range(3):
-        if w[j] == 0.0:
-            continue
-        q[m] = lam[j]
-        cj = (V_inv[j, 0] * a0 + V_inv[j, 1] * a1 + V_inv[j, 2] * a2) * w[j]
-        for row in range(3):
-            R[row, m] = V[row, j] * cj
-        if lam[j] == 0.0:
-            zero = m
-        m += 1
+    for i in range(m):
+        if q[i] == 0.0:  # a mode that is a constant (exact 0 eigenvalue): the constant's slot
+            zero = i
     if contact:
         q[m] = 1j * p[P_OMEGA]
         R[0, m], R[1, m], R[2, m] = -1j * w0, -1j * w1, -1j * w2
@@ -241,14 +235,6 @@ def _guard_terms(c, cs, which, p, t0, q, R, zero, y_now, gq, gr):
     gq[n] = -c[C_LOAD] / c[C_CAP]
     gr[n] = ys
     return n + 1
-
-
-@njit(**KERNEL)
-def _value(t0, q, r, t):
-    acc = 0.0
-    for i in range(q.shape[0]):
-        acc += (r[i] * exp_mode(q[i] * (t - t0))).real
-    return acc
 
 
 @njit(**KERNEL)
@@ -350,7 +336,7 @@ def _first_event(p, c, cs, t, q, R, zero, y, contact, in_zone, t_b, h0, gq, gr, 
         # guard goes negative conducts at once (the event loop's rule)
         for which in (G_UP, G_DOWN):
             n = n_g[which]
-            if n > 0 and _value(t, gq[which, :n], gr[which, :n], t + h0) < 0.0:
+            if n > 0 and cf_value(t, gq[which, :n], gr[which, :n], powers[:n], t + h0, 0) < 0.0:
                 return t, which
             n_g[which] = 0
     n_q = q.shape[0]
@@ -437,9 +423,10 @@ def _loop(p, c, sys, entries, exits, t_end, t_samples, samples, events, s_out, c
         q, R, E = qs[k], Rs[k], Es[k]
         zero = _build_phase(p, sys, k, t, s, q, R, E)
         t_b = next_boundary(zone, entries, exits, t_end)
-        h0 = min((t_b - t) / grid_cells(q, t, t_b), t_b - t)  # the scans' first cell
+        h0 = (t_b - t) / grid_cells(q, t, t_b)  # the scans' first cell
         if switching and cs[CS_SREF] == 0.0:  # the switch arms once x' leaves rest
-            v_next = s[IV] if s[IV] != 0.0 else _value(t, q, R[1], t + h0)
+            v_next = s[IV] if s[IV] != 0.0 else cf_value(t, q, R[1], powers[:q.shape[0]], t + h0,
+                                                             0)
             if v_next != 0.0:
                 cs[CS_SREF] = math.copysign(1.0, v_next)
         t_next, what = _first_event(p, c, cs, t, q, R, zero, s[IY], contact, zone[0] == 1,
