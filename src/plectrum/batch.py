@@ -203,8 +203,9 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     base, circuit = circuits.resolve(base, circuit)
     with_circuit = circuit.name != "resistor"
     if with_circuit and method == "exact":
-        raise ParameterError("method", method, f"solves the resistor's model only; the "
-                             f"{circuit.name} circuit runs with method auto or taylor")
+        raise ParameterError("method", method, f"cells of the batch kernel solve the "
+                             f"resistor's model only; the {circuit.name} circuit's cells run "
+                             "with method auto or taylor")
     circ = circuits.circuit_array(circuit)
     revolutions = int(revolutions)
     if revolutions < 1:

@@ -213,7 +213,7 @@ def pluck_voltage_sweep(base: Parameters, speeds, voltages, *, kind: str = "batt
     -------
     pandas.DataFrame
         One row per (speed, voltage) [ND]: speed [W/T], omega [1/T], voltage [V],
-        single_pluck_energy [E], circuit_loss [E].
+        single_pluck_energy [E], single_pluck_loss [E].
     """
     rows = []
     for v_p in np.atleast_1d(np.asarray(speeds, dtype=np.float64)):

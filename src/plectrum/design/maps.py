@@ -216,8 +216,9 @@ def _batch_cells(base, arrays, n, method, displacement, circuit, dt_sample):
     sampling of x (0: none)."""
     with_circuit = circuit is not None and circuit.name != "resistor"
     if with_circuit and method not in ("auto", "taylor", "rk"):
-        raise ParameterError("method", method, f"solves the resistor's model only; the "
-                             f"{circuit.name} circuit's maps run with method auto, taylor or rk")
+        raise ParameterError("method", method, f"cells of a map solve the resistor's model "
+                             f"only; the {circuit.name} circuit's maps run with method auto, "
+                             "taylor or rk")
     if not displacement and method in ("auto", "taylor"):
         return np.arange(n), method, 0.0
     if with_circuit and method in ("auto", "taylor"):  # sampled taylor cells in the batch
