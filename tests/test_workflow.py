@@ -267,14 +267,13 @@ def test_report_page_in_headless_chromium(small_run, tmp_path):
     page = work / "results/report/index.html"
     assert page.exists()
     dom, attrs = _render(page, tmp_path, 1280)
-    out = subprocess.CompletedProcess([], 0, stdout=dom)
     claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
     beyond = [*(work / "results/figures").glob("design_*.png"),  # "Beyond the paper"
               *(work / "results/figures").glob("circuits_*.png")]
     assert int(attrs["images-total"]) == len(FIGURES) + len(beyond)
     assert attrs["images-loaded"] == attrs["images-total"]
     assert int(attrs["scorecard-rows"]) == len(claims)
-    text = re.sub(r"<(script|style)\b.*?</\1>", " ", out.stdout, flags=re.S)
+    text = re.sub(r"<(script|style)\b.*?</\1>", " ", dom, flags=re.S)
     text = re.sub(r"<[^>]+>", " ", text)  # the text a reader sees (no image data, no tags)
     for word in ("ERROR", "NaN", "Undefined substitution"):
         assert word not in text, word
