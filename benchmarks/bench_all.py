@@ -12,15 +12,22 @@ B1 single pluck: v_p = 24, w_d = 3, t in [0, contact + 450] from first contact, 
    Equal-error table: each contender's time interpolated (log-log) to error 1e-10.
 B2 periodic: omega = 0.05, 20 revolutions, both zones, plectrum vs heyoka with events vs scipy;
    and 30 revolutions (rising) with no samples but the two ends (the issue's target case).
-B3 sweep: plucks per second, exact.sweep vs per-pluck drivers and heyoka per pluck.
-B5 periodic batch: cells x revolutions per second per core, if the library has the batch API.
+B3 sweep: 20 x 20 single plucks (gamma = 0), exact.sweep against heyoka in batch mode
+   (taylor_adaptive_batch, one thread) and, on 2 cores, against heyoka's
+   ensemble_propagate_until (threads) and its batch mode on a 2-thread pool
+   (heyoka_batch.py); each contender's per-cell outputs checked against exact.sweep's. Also
+   the per-pluck drivers and scalar heyoka pluck by pluck, for context.
+B5 periodic batch: 20 x 20 cells x 30 revolutions, plectrum.batch.periodic_batch (exact at
+   gamma = 0, taylor at 0.01) against the same heyoka contenders, per core and on 2 cores.
+Targets: the ratios of issue 25 (TARGETS), printed last and written to targets.csv.
 B4 workflow: cold snakemake run (fresh results and numba cache), warm (fresh results), no-op.
 
 Times (``median_s``) are medians of the CPU time of warm runs, contenders interleaved round
 by round (timing.py; ``wall_s`` = the wall-clock medians, inflated on a loaded machine); JIT
 compile/build times are separate columns. Ratios (``*_ratio`` = contender time / other time)
 are computed from times of the same run. Writes b1.csv, b1_summary.csv, b1_equal_error.csv,
-b2.csv, b3.csv, b4.csv, b5.csv, reference.csv and work_precision.png/pdf under --out.
+b2.csv, b3.csv, b4.csv, b5.csv, reference.csv, targets.csv, machine.txt and
+work_precision.png/pdf under --out.
 """
 
 from __future__ import annotations
@@ -36,8 +43,12 @@ import tempfile
 import time
 from pathlib import Path
 
-os.environ.setdefault("NUMBA_NUM_THREADS", "1")  # per-pluck figures are single-thread
+os.environ.setdefault("NUMBA_NUM_THREADS", "2")  # 2 for the 2-core rows of B3/B5;
+# every other figure runs on one (numba.set_num_threads(1) below)
 
+from concurrent.futures import ThreadPoolExecutor  # noqa: E402
+
+import numba  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
@@ -48,6 +59,7 @@ from plectrum.kernels.contact import geometric_separation_time, zone_passes  # n
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import scipy_pluck  # noqa: E402
+from heyoka_batch import PhaseChain, SwitchedCells  # noqa: E402
 from heyoka_pluck import HeyokaPeriodic, HeyokaPluck  # noqa: E402
 from timing import interleaved, once, rounds_for  # noqa: E402
 
@@ -58,6 +70,9 @@ HEYOKA_TOLS = (*TOLS, 1e-15)
 REF_TOL = 1e-14  # rk at 1e-13 is 1.9e-10 off at gamma = 0.01 (reference.csv)
 EQUAL_ERROR = 1e-10
 ATOL_RATIO = 1e-2  # atol = rtol * ATOL_RATIO for plectrum and scipy
+HEYOKA_THROUGHPUT_TOL = 1e-10  # heyoka's tol in B3 and B5 (plectrum taylor: rtol 1e-10)
+CELL_TOL = 1e-6  # B3/B5 per-cell check: relative deviation from the reference
+numba.set_num_threads(1)
 
 
 def b1_params(gamma):
@@ -376,87 +391,160 @@ def b2_zone(zone, revs, gamma, quick, sampled):
 # --- B3 sweep, B5 batch ------------------------------------------------------------------------
 
 
-def b3(quick):
-    base = plectrum.baseline()
-    speeds = np.linspace(5.0, 60.0, 100)
-    overlaps = np.linspace(0.1, 6.0, 100)
+def _cells_error(out, ref, keys):
+    """Per-cell relative deviation of a contender's outputs from the reference's: the
+    largest over ``keys``; returns (median, max, fraction of cells within CELL_TOL)."""
+    dev = np.max([np.abs(np.asarray(out[k]) - np.asarray(ref[k])) / np.abs(np.asarray(ref[k]))
+                  for k in keys], axis=0)
+    return float(np.median(dev)), float(dev.max()), float(np.mean(dev <= CELL_TOL))
+
+
+def _throughput(problem, fns, cells, revs, ref, keys, quick, two_core=()):
+    """Time ``fns`` (name -> callable returning per-cell outputs) interleaved; rows with the
+    per-cell check against ``ref``. Contenders in ``two_core`` run on 2 threads: their
+    figure is the wall time (a CPU-time total would add the two threads up)."""
+    errs = {name: _cells_error(fn(), ref, keys) for name, fn in fns.items()}
+    wall = {}
+    med = interleaved(fns, 3 if quick else 7, wall)
     rows = []
-    w = {}
-    t = interleaved({"s": lambda: exact.sweep(base, speeds, overlaps)}, 3 if quick else 7,
-                    w)["s"]
-    rows.append({"problem": "B3 sweep gamma=0", "method": "plectrum exact exact.sweep",
-                 "plucks": 10000, "median_s": t, "wall_s": w["s"], "plucks_per_s": 10000 / t})
-    sub_s, sub_w = speeds[::10], overlaps[::20]  # 50 plucks for the per-pluck paths
-    cases = [(v, w) for v in sub_s for w in sub_w]
-    fns = {}
-    for method, tol in (("exact", 1.0), ("mdtm", 1.0), ("taylor", 1e-10), ("rk", 1e-10)):
+    for name in fns:
+        t = wall[name] if name in two_core else med[name]
+        e_med, e_max, frac = errs[name]
+        rows.append({"problem": problem, "method": name, "cores": 2 if name in two_core else 1,
+                     "cells": cells, "revolutions": revs, "median_s": t, "cpu_s": med[name],
+                     "wall_s": wall[name], "cells_per_s": cells / t,
+                     "cell_revs_per_s": cells * revs / t, "median_rel_dev": e_med,
+                     "max_rel_dev": e_max, f"within_{CELL_TOL:g}": frac})
+    return rows
+
+
+def _two_core(name):
+    return "2 threads" in name or "2-thread" in name
+
+
+def _with_threads(n, fn):
+    def run():
+        numba.set_num_threads(n)
+        try:
+            return fn()
+        finally:
+            numba.set_num_threads(1)
+    return run
+
+
+def b3(quick):
+    """Single plucks (gamma = 0, t_end = 500 from first contact) on a speeds x overlaps grid:
+    exact.sweep against heyoka in batch mode (the phase chain, one thread) and, on 2 cores,
+    exact.sweep on 2 numba threads against heyoka's ensemble_propagate_until (threads) and the
+    batch chain on a 2-thread pool (heyoka_batch.py). Every contender's per-cell separation
+    time, impulse and harvested energy are checked against exact.sweep's."""
+    base = plectrum.baseline()
+    speeds, overlaps = np.linspace(5.0, 60.0, 20), np.linspace(0.1, 6.0, 20)
+    ref = exact.sweep(base, speeds, overlaps)
+    om, wd = ref["speed"].to_numpy() / base.R, ref["w_d"].to_numpy()
+    t_exit = np.arcsin(wd / base.R) / om
+    chain = PhaseChain(base, HEYOKA_THROUGHPUT_TOL)
+    ens = SwitchedCells(base, HEYOKA_THROUGHPUT_TOL, "ensemble", workers=2)
+    pool = ThreadPoolExecutor(2)
+    args = (om, wd, np.zeros((len(om), 1)), t_exit[:, None], 500.0)
+    sweep = lambda: exact.sweep(base, speeds, overlaps)  # noqa: E731
+    fns = {"plectrum exact exact.sweep": sweep,
+           "heyoka batch (taylor_adaptive_batch)": lambda: chain.run(*args),
+           "plectrum exact exact.sweep, 2 threads": _with_threads(2, sweep),
+           "heyoka ensemble_propagate_until, 2 threads": lambda: ens.run(om, wd, 500.0),
+           "heyoka batch, 2-thread pool": lambda: chain.run(*args, pool=pool)}
+    two = [n for n in fns if _two_core(n)]
+    keys = ("separation_time", "impulse", "harvested_energy")
+    rows = _throughput("B3 sweep gamma=0", fns, len(om), 1, ref, keys, quick, two)
+    # the per-pluck drivers and scalar heyoka, 50 plucks of the grid (context, not a target)
+    cases = [(v, w) for v in speeds[::4] for w in overlaps[::2]]
+    drivers = {}
+    for method, tol in (("exact", 1.0), ("taylor", 1e-10), ("rk", 1e-10)):
         def run(method=method, tol=tol):
             for v, w in cases:
                 plectrum.single_pluck(base.replace(w_d=w), v, n_samples=2, method=method,
                                       rtol=tol, atol=tol * ATOL_RATIO)
-        fns[f"plectrum {method} single_pluck"] = run
-    h = HeyokaPluck(base, 1e-10, "pars", quadratures=True)
+        drivers[f"plectrum {method} single_pluck"] = run
+    h = HeyokaPluck(base, HEYOKA_THROUGHPUT_TOL, "pars", quadratures=True)
 
-    def run_heyoka():
+    def run_scalar():
         for v, w in cases:
-            q = base.replace(w_d=w).with_speed(v).replace(phi0=0.0)
-            h.summary(q, 500.0)
-    fns["heyoka pars 1e-10 summary"] = run_heyoka
+            h.summary(base.replace(w_d=w).with_speed(v).replace(phi0=0.0), 500.0)
+    drivers["heyoka scalar taylor_adaptive, pluck by pluck"] = run_scalar
     wall = {}
-    med = interleaved(fns, 3 if quick else 7, wall)
+    med = interleaved(drivers, 3 if quick else 7, wall)
     for name, t in med.items():
-        rows.append({"problem": "B3 sweep gamma=0", "method": name, "plucks": len(cases),
-                     "median_s": t, "wall_s": wall[name], "plucks_per_s": len(cases) / t})
-    df = pd.DataFrame(rows)
-    df["heyoka_ratio"] = df["plucks_per_s"] / df.loc[df["method"].str.startswith("heyoka"),
-                                                     "plucks_per_s"].iloc[0]
-    return df
+        rows.append({"problem": "B3 sweep gamma=0", "method": name, "cores": 1,
+                     "cells": len(cases), "revolutions": 1, "median_s": t, "cpu_s": t,
+                     "wall_s": wall[name], "cells_per_s": len(cases) / t,
+                     "cell_revs_per_s": len(cases) / t})
+    return _ratios(pd.DataFrame(rows))
+
+
+def _ratios(df):
+    """heyoka_batch_ratio: this contender's throughput / heyoka batch mode's (one core);
+    heyoka_ensemble_ratio: / heyoka ensemble_propagate_until's (2 threads);
+    heyoka_2core_ratio: / the faster of heyoka's two 2-core contenders (same problem)."""
+    out = []
+    for _, g in df.groupby("problem", sort=False):
+        rate = g.set_index("method")["cell_revs_per_s"]
+        batch = rate[[m for m in rate.index if m.startswith("heyoka batch (")]].iloc[0]
+        two = rate[[m for m in rate.index if m.startswith("heyoka") and _two_core(m)]].max()
+        ens = rate[[m for m in rate.index if m.startswith("heyoka ensemble")]].iloc[0]
+        g = g.assign(heyoka_batch_ratio=g["cell_revs_per_s"] / batch,
+                     heyoka_2core_ratio=g["cell_revs_per_s"] / two,
+                     heyoka_ensemble_ratio=g["cell_revs_per_s"] / ens)
+        out.append(g)
+    return pd.concat(out, ignore_index=True)
 
 
 def b5(quick):
     """plectrum.batch.periodic_batch: a grid of (omega, w_d) cells, 30 revolutions each, from
-    rest; cells x revolutions per second on one core (NUMBA_NUM_THREADS=1), against heyoka
-    running the same cells one by one (HeyokaPeriodic, pars variant: one build for all)."""
+    rest; cells x revolutions per second, on one core against heyoka in batch mode (the phase
+    chain of heyoka_batch.py) and on 2 cores against heyoka's ensemble_propagate_until and the
+    batch chain on a 2-thread pool. Per-cell check: harvested energy and contact count.
+    gamma = 0: against periodic_batch exact; gamma = 0.01 (taylor, rtol 1e-10): against
+    periodic_batch taylor at rtol 1e-13 (some cells are sensitive to the tolerance in both
+    codes: within_* counts the cells that agree)."""
     revs = 30
     omega_grid = np.linspace(0.02, 0.2, 10 if quick else 20)
     w_grid = np.linspace(0.5, 5.0, 10 if quick else 20)
     om, wd = (a.ravel() for a in np.meshgrid(omega_grid, w_grid, indexing="ij"))
-    sub = np.sort(np.random.default_rng(0).choice(len(om), 20, replace=False))  # heyoka:
-    # 20 cells drawn from the grid (a fixed stride of n_w would fix w_d)
+    pool = ThreadPoolExecutor(2)
     rows = []
     for gamma, method in ((0.0, "exact"), (0.01, "taylor")):
         base = plectrum.baseline(gamma=gamma)
-        fns = {f"plectrum periodic_batch {method}": lambda base=base, method=method:
-               plectrum.batch.periodic_batch(base, om, wd, revolutions=revs, method=method)}
-        cells = {f"plectrum periodic_batch {method}": len(om)}
-        hs = {}
-        for o, w in zip(om[sub], wd[sub], strict=True):
-            q = base.replace(omega=float(o), w_d=float(w))
-            hs[(o, w)] = q
-        h = HeyokaPeriodic(base.replace(omega=0.05), 1e-10, "pars")
+        run = lambda base=base, method=method, tol=1e-10: plectrum.batch.periodic_batch(  # noqa: E731
+            base, om, wd, revolutions=revs, method=method, rtol=tol, atol=tol * ATOL_RATIO)
+        ref = run() if gamma == 0.0 else run(tol=1e-13)
+        ref = {"harvested_energy": ref["harvested_energy"], "t_end": ref["t_end"],
+               "n_contacts": ref["passes"]["n_contacts"].sum(axis=1)}
+        en, ex = np.empty((len(om), revs)), np.empty((len(om), revs))
+        for c in range(len(om)):
+            en[c], ex[c] = zone_passes(base.replace(omega=float(om[c]), w_d=float(wd[c])),
+                                       "rising", 0.0, revs)
+        chain = PhaseChain(base, HEYOKA_THROUGHPUT_TOL)
+        ens = SwitchedCells(base, HEYOKA_THROUGHPUT_TOL, "ensemble", periodic=True, workers=2)
+        t_end = ref["t_end"]
 
-        def run_heyoka(base=base, hs=hs, h=h):
-            from heyoka_pluck import _pars
-            for q in hs.values():
-                h.ta_out.pars[:] = h.ta_in.pars[:] = h.ta_c.pars[:] = _pars(q)
-                h.p = q
-                en, ex = zone_passes(q, "rising", 0.0, revs)
-                t_end = ex[-1] + 0.5 * q.period
-                h.run(en, ex, t_end, np.array([0.0, t_end]))
-        fns["heyoka pars 1e-10 (cell by cell)"] = run_heyoka
-        cells["heyoka pars 1e-10 (cell by cell)"] = len(hs)
-        wall = {}
-        med = interleaved(fns, 3 if quick else 5, wall)
-        for name, t in med.items():
-            rows.append({"problem": f"B5 periodic batch gamma={gamma:g}", "method": name,
-                         "cells": cells[name], "revolutions": revs, "median_s": t,
-                         "wall_s": wall[name],
-                         "cell_revs_per_s": cells[name] * revs / t})
-    df = pd.DataFrame(rows)
-    hy_rate = df[df["method"].str.startswith("heyoka")].set_index("problem")["cell_revs_per_s"]
-    df["heyoka_ratio"] = [r / hy_rate[p] for p, r in
-                          zip(df["problem"], df["cell_revs_per_s"], strict=True)]
-    return df
+        def ours(run=run):
+            r = run()
+            return {"harvested_energy": r["harvested_energy"],
+                    "n_contacts": r["passes"]["n_contacts"].sum(axis=1)}
+        name = f"plectrum periodic_batch {method}"
+        fns = {name: ours,
+               "heyoka batch (taylor_adaptive_batch)":
+                   lambda chain=chain, en=en, ex=ex, t_end=t_end: chain.run(om, wd, en, ex, t_end),
+               f"{name}, 2 threads": _with_threads(2, ours),
+               "heyoka ensemble_propagate_until, 2 threads":
+                   lambda ens=ens, t_end=t_end: ens.run(om, wd, t_end),
+               "heyoka batch, 2-thread pool":
+                   lambda chain=chain, en=en, ex=ex, t_end=t_end:
+                   chain.run(om, wd, en, ex, t_end, pool=pool)}
+        two = [n for n in fns if _two_core(n)]
+        rows += _throughput(f"B5 periodic batch gamma={gamma:g}", fns, len(om), revs, ref,
+                            ("harvested_energy",), quick, two)
+    return _ratios(pd.DataFrame(rows))
 
 
 # --- B4 workflow -------------------------------------------------------------------------------
@@ -528,6 +616,47 @@ def machine():
     return f"{model}, {os.cpu_count()} logical CPUs, {platform.system()} {platform.release()}"
 
 
+# issue 25's targets: (name, table, problem, method, column, ratio target, "ge"/"le")
+TARGETS = (
+    ("B1 taylor, 4501 samples, gamma = 0.01, time at error 1e-10 / heyoka const",
+     "b1_equal_error", "B1 gamma=0.01", "plectrum taylor", "heyoka_const_ratio", 1.0, "le"),
+    ("B1 taylor, summary only, gamma = 0.01, time at error 1e-10 / heyoka const",
+     "b1_equal_error", "B1 gamma=0.01 summary", "plectrum taylor", "heyoka_const_ratio", 1.0,
+     "le"),
+    ("B3 exact.sweep / heyoka batch mode, throughput per core", "b3", "B3 sweep gamma=0",
+     "plectrum exact exact.sweep", "heyoka_batch_ratio", None, "ge"),
+    ("B3 exact.sweep on 2 threads / heyoka's best on 2 cores", "b3", "B3 sweep gamma=0",
+     "plectrum exact exact.sweep, 2 threads", "heyoka_2core_ratio", None, "ge"),
+    ("B5 exact batch / heyoka batch mode, throughput per core", "b5",
+     "B5 periodic batch gamma=0", "plectrum periodic_batch exact", "heyoka_batch_ratio", 3.0,
+     "ge"),
+    ("B5 exact batch on 2 threads / heyoka ensemble on 2 cores", "b5",
+     "B5 periodic batch gamma=0", "plectrum periodic_batch exact, 2 threads",
+     "heyoka_ensemble_ratio", 3.0, "ge"),
+    ("B5 exact batch on 2 threads / heyoka's best on 2 cores", "b5",
+     "B5 periodic batch gamma=0", "plectrum periodic_batch exact, 2 threads",
+     "heyoka_2core_ratio", None, "ge"),
+    ("B5 taylor batch / heyoka batch mode, throughput per core", "b5",
+     "B5 periodic batch gamma=0.01", "plectrum periodic_batch taylor", "heyoka_batch_ratio",
+     1.0, "ge"),
+)
+
+
+def targets(results):
+    """One row per ratio of TARGETS, read from this run's tables."""
+    rows = []
+    for name, table, problem, method, col, goal, sense in TARGETS:
+        df = results[table]
+        hit = df[(df["problem"] == problem) & (df["method"] == method)]
+        value = float(hit[col].iloc[0]) if len(hit) else np.nan
+        met = "" if goal is None or np.isnan(value) else \
+            ("met" if (value >= goal if sense == "ge" else value <= goal) else "missed")
+        rows.append({"ratio": name, "value": value,
+                     "target": "" if goal is None else f"{'>=' if sense == 'ge' else '<='} "
+                     f"{goal:g}", "verdict": met})
+    return pd.DataFrame(rows)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "results/benchmarks"))
@@ -564,6 +693,10 @@ def main(argv=None):
     results["b5"] = b5(args.quick)
     if not args.no_workflow:
         results["b4"] = b4()
+    results["targets"] = targets(results)
+    load = os.getloadavg()
+    (out / "machine.txt").write_text(f"{machine()}\nload average at the end: {load[0]:.2f} "
+                                     f"{load[1]:.2f} {load[2]:.2f}\n")
     for name, df in results.items():
         df.to_csv(out / f"{name}.csv", index=False)
         print(f"\n== {name} ==\n{df.to_string(index=False, float_format=lambda v: f'{v:.3g}')}")

@@ -5,7 +5,9 @@ alike, and each call is timed by the CPU time of this process (``time.process_ti
 as the wall clock. On a machine with more runnable processes than cores the wall time of a
 call is inflated by the time it waits descheduled, and more so the longer the call (a 2 ms
 call is preempted more often than a 0.5 ms one), so the CPU time is the figure reported and
-compared; every contender is single-threaded, so CPU time = the time an idle core would take.
+compared: for a single-threaded contender CPU time = the time an idle core would take. A
+contender on two threads is compared by its wall time (bench_all's 2-core rows), since its CPU
+time adds both threads up.
 """
 
 from __future__ import annotations
