@@ -399,11 +399,16 @@ def _cells_error(out, ref, keys):
     return float(np.median(dev)), float(dev.max()), float(np.mean(dev <= CELL_TOL))
 
 
-def _throughput(problem, fns, cells, revs, ref, keys, quick, two_core=()):
+def _throughput(problem, fns, cells, revs, ref, keys, quick, two_core=(), strict=True):
     """Time ``fns`` (name -> callable returning per-cell outputs) interleaved; rows with the
-    per-cell check against ``ref``. Contenders in ``two_core`` run on 2 threads: their
+    per-cell check against ``ref`` (``strict``: every cell of every contender within
+    CELL_TOL, or the benchmark stops). Contenders in ``two_core`` run on 2 threads: their
     figure is the wall time (a CPU-time total would add the two threads up)."""
     errs = {name: _cells_error(fn(), ref, keys) for name, fn in fns.items()}
+    bad = {name: e[1] for name, e in errs.items() if strict and e[1] > CELL_TOL}
+    if bad:
+        raise RuntimeError(f"{problem}: contenders off the reference by more than {CELL_TOL:g}"
+                           f" (relative): {bad}")
     wall = {}
     med = interleaved(fns, 3 if quick else 7, wall)
     rows = []
@@ -543,7 +548,7 @@ def b5(quick):
                    chain.run(om, wd, en, ex, t_end, pool=pool)}
         two = [n for n in fns if _two_core(n)]
         rows += _throughput(f"B5 periodic batch gamma={gamma:g}", fns, len(om), revs, ref,
-                            ("harvested_energy",), quick, two)
+                            ("harvested_energy",), quick, two, strict=gamma == 0.0)
     return _ratios(pd.DataFrame(rows))
 
 
