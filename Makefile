@@ -48,13 +48,16 @@ replicate: setup
 	$(BIN)/snakemake --cores 2
 
 # bench: run-time benchmarks in their own numba cache, then the compile cost of each kernel
-# family into empty caches (benchmarks/compile.py: one fresh process per family)
+# family into empty caches (benchmarks/compile.py: one fresh process per family), then
+# benchmarks/publish.py (docs/benchmarks.md's tables and the README's speed paragraph from
+# this run)
 bench: setup
 	$(BIN)/pip install --quiet -e ".[bench]"
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/bench_all.py
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/robust_map.py
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/circuits.py
 	$(BIN)/python benchmarks/compile.py
+	$(BIN)/python benchmarks/publish.py
 
 # ruff, and snakemake's linter with its one piece of advice we decline (per-rule conda
 # environments: every rule runs in the package's own environment, see docs/workflow.md)

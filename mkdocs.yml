@@ -33,7 +33,9 @@ validation:
   anchors: warn
 hooks:
   - docs/hooks/claims.py
+  - docs/hooks/bench.py
 exclude_docs: |
+  bench/
   hooks/
   img/*.py
 plugins:
