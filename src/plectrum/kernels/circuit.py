@@ -1,9 +1,9 @@
 """The interface circuits' law, in numba: phases, their guards and their events.
 
 The one home of the circuit rules (docs/architecture.md, "Circuits"; the parameter objects are
-:mod:`plectrum.circuits`). Every circuit phase is linear in (x', y): the event loop
-(:mod:`plectrum.kernels.engine`) integrates it with the phase's coefficients written into the
-parameter array (:data:`plectrum.parameters.PHASE_SLOTS`, by :func:`set_phase`), watches the
+`plectrum.circuits`). Every circuit phase is linear in (x', y): the event loop
+(`plectrum.kernels.engine`) integrates it with the phase's coefficients written into the
+parameter array (`plectrum.parameters.PHASE_SLOTS`, by `set_phase`), watches the
 phase's guards on each step's dense output and applies the events here:
 
 * blocked (j = 0, y' = -theta_e x'): ``G_UP`` / ``G_DOWN`` = (y_b + y_d) - (+-y), or with a
@@ -171,7 +171,7 @@ def guard(c, cs, which, t, v, y, theta_e):
 
 @njit(cache=True, inline="always")
 def guard_rate(c, cs, which, t, v, y, dv, dy, theta_e):
-    """d/dt of :func:`guard` given x'' = dv and y' = dy (Newton's polish of an event)."""
+    """d/dt of `guard` given x'' = dv and y' = dy (Newton's polish of an event)."""
     kind = int(c[C_KIND])
     if which == G_SWITCH:
         return cs[CS_SREF] * dv

@@ -20,7 +20,22 @@ __all__ = ["closed_form_impulse", "load_power", "max_abs_sampled", "rms_from_loa
 
 
 def load_power(y, rho: float, theta_e: float):
-    """Load power P = (rho/theta_e) y^2 (dimensionless)."""
+    """Load power P = (rho/theta_e) y^2 (dimensionless).
+
+    Parameters
+    ----------
+    y : float or array_like
+        Piezo voltage [V].
+    rho : float
+        Circuit time-constant ratio 1 / (R_load C_p omega_n) [ND].
+    theta_e : float
+        Electromechanical coupling [ND].
+
+    Returns
+    -------
+    numpy.ndarray
+        The power into the resistive load, elementwise [E/T].
+    """
     return rho / theta_e * np.asarray(y, dtype=float) ** 2
 
 
@@ -46,6 +61,27 @@ def rms_voltage(t, harvested, params, window) -> float:
 
     Q is an exact quadrature of the integrator; it is interpolated linearly between samples
     at the window's ends.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Sample times, increasing [T].
+    harvested : numpy.ndarray
+        Cumulative load energy Q at t [E].
+    params : Parameters
+        The model [ND]; its rho and theta_e convert Q to int y^2 dt.
+    window : tuple of float
+        (a, b), the window of the RMS [T]; b > a, inside [t[0], t[-1]] (1e-12 slack).
+
+    Returns
+    -------
+    float
+        The RMS voltage over the window [V].
+
+    Raises
+    ------
+    ParameterError
+        ``rms_window``: b <= a, or the window leaves the sampled times.
     """
     a, b = (float(w) for w in window)
     if not b > a:

@@ -9,7 +9,7 @@ State s = (x, v, y, I, W, D, Q):
 
 With E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e) the model gives
 dE/dt = f v - eta v^2 - (rho/theta_e) y^2, i.e. E(t) - E(0) = W - D - Q (docs/architecture.md).
-The load power P and the harvested energy Q live in :mod:`plectrum.kernels.metrics`.
+The load power P and the harvested energy Q live in `plectrum.kernels.metrics`.
 """
 
 from __future__ import annotations
@@ -46,6 +46,25 @@ def rhs(t, s, in_contact, p, out):
 
 
 def stored_energy(x, v, y, gamma: float, theta_e: float):
-    """Stored energy E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e)."""
+    """Stored energy E = v^2/2 + x^2/2 + gamma x^4/4 + y^2/(2 theta_e).
+
+    Parameters
+    ----------
+    x : float or array_like
+        Tip displacement [W].
+    v : float or array_like
+        Tip velocity [W/T].
+    y : float or array_like
+        Piezo voltage [V].
+    gamma : float
+        Cubic (Duffing) stiffness [1/W^2].
+    theta_e : float
+        Electromechanical coupling [ND].
+
+    Returns
+    -------
+    numpy.ndarray
+        The stored energy, elementwise over the broadcast inputs [E].
+    """
     x, v, y = (np.asarray(a, dtype=float) for a in (x, v, y))
     return 0.5 * v**2 + 0.5 * x**2 + 0.25 * gamma * x**4 + y**2 / (2.0 * theta_e)

@@ -1,7 +1,7 @@
 """The per-pass table: one row per pass of the plectrum through the zone, from an event log.
 
 Every driver (``periodic_pluck`` for all four methods) and the batch kernel behind the design
-maps build their per-pass summaries with :func:`pass_table`, so a pass means the same thing
+maps build their per-pass summaries with `pass_table`, so a pass means the same thing
 everywhere. The columns (``PASS_COLUMNS``; docs/architecture.md, "Vocabulary"):
 
 * ``plucked`` (1/0), ``n_contacts``: contact episodes that started in the pass;
@@ -60,7 +60,7 @@ def release_spring_energy(t, x, p):
 def pass_table(events, n_ev, final, p, per_pass):
     """Fill ``per_pass`` (n_passes x PASS_COLUMNS) from the first ``n_ev`` rows of an event
     log whose run ended in the state ``final``; returns the run's total plectrum work minus
-    its beam work (the sum of :func:`release_spring_energy` over geometric releases)."""
+    its beam work (the sum of `release_spring_energy` over geometric releases)."""
     n_pass = per_pass.shape[0]
     entry_q = np.full(n_pass, np.nan)
     per_pass[:, :] = 0.0

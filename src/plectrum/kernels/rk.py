@@ -2,7 +2,7 @@
 
 One small unit, as in scipy.integrate._ivp.rk: the tableau as constants, a step function, and
 the dense output written as a polynomial in theta = (t - t_n)/h so that the event loop
-(:mod:`plectrum.kernels.engine`) can root-find and sample on it without knowing the method.
+(`plectrum.kernels.engine`) can root-find and sample on it without knowing the method.
 """
 
 from __future__ import annotations

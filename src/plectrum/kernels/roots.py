@@ -6,10 +6,10 @@ delta on a sum of exponentials). numba could take the function as an argument, b
 cache a kernel that does so with array data, and the kernels must load from the cache.
 
 * Illinois (Dowell & Jarratt 1971), regula falsi that halves the weight of an end point that
-  stays twice: superlinear, never leaves the bracket. :func:`secant_point` is the next point,
-  :func:`illinois_update` the new bracket, :func:`bracket_small` the stopping test.
-* Golden section for the maximum of a unimodal function: :func:`golden_start` gives the two
-  interior points, :func:`golden_update` shrinks the bracket and names the one new point.
+  stays twice: superlinear, never leaves the bracket. `secant_point` is the next point,
+  `illinois_update` the new bracket, `bracket_small` the stopping test.
+* Golden section for the maximum of a unimodal function: `golden_start` gives the two
+  interior points, `golden_update` shrinks the bracket and names the one new point.
 """
 
 from __future__ import annotations

@@ -11,8 +11,8 @@ with C = X~*X~*X~ computed as two Cauchy products (O(N^2), not the triple sum pr
 Table 2), F~(k) = kappa (U~(k) - X~(k)) in contact and 0 in release (eq. 16), and the plectrum
 U~(k) = R (omega h)^k / k! sin(omega t0 + phi0 + k pi/2) (Table 2).
 
-The multistage variant (``taylor``) restarts this series every step: :func:`taylor_prepare` and
-:func:`taylor_stepper_step` are the stepper the event loop of :mod:`plectrum.kernels.engine` calls.
+The multistage variant (``taylor``) restarts this series every step: `taylor_prepare` and
+`taylor_stepper_step` are the stepper the event loop of `plectrum.kernels.engine` calls.
 """
 
 from __future__ import annotations

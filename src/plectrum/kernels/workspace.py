@@ -1,8 +1,8 @@
 """Scratch arrays of one integration, allocated once per run and shared by its pieces.
 
-A stepper (:mod:`plectrum.kernels.rk`, :mod:`plectrum.kernels.taylor`) writes its new state to
+A stepper (`plectrum.kernels.rk`, `plectrum.kernels.taylor`) writes its new state to
 ``s_new`` and the step's dense output to ``poly`` (a polynomial in theta = (t' - t)/h per state
-component); the event loop (:mod:`plectrum.kernels.engine`) reads them. ``X``, ``Y`` and ``series``
+component); the event loop (`plectrum.kernels.engine`) reads them. ``X``, ``Y`` and ``series``
 are the Taylor stepper's series (x, y; the plectrum, x^2 and the contact force). ``flags`` carries
 the little state a stepper keeps between steps (whether its first stage can be reused, whether the
 last try failed).
@@ -41,7 +41,24 @@ def over_cells(kernel, n_cells, *args):
     """Run ``kernel(start, step, *args)``, which computes cells start, start + step, ... of
     ``n_cells``, on ``numba.get_num_threads()`` threads (NUMBA_NUM_THREADS), thread i taking
     cells i, i + T, ... (neighbouring cells of a grid cost alike, so the threads stay
-    balanced). Each cell is computed alone, so results do not depend on the thread count."""
+    balanced). Each cell is computed alone, so results do not depend on the thread count.
+
+    Parameters
+    ----------
+    kernel : callable
+        A jitted kernel ``kernel(start, step, *args)`` that writes its cells into arrays of
+        ``args`` [ND] (compiled with ``CELLS``, which releases the GIL, to run in parallel).
+    n_cells : int
+        Number of cells [ND].
+    *args
+        The kernel's further arguments, shared by every thread [ND].
+
+    Returns
+    -------
+    None
+        Nothing [ND]: the kernel writes its results into ``args``; a kernel's error is
+        re-raised.
+    """
     threads = max(1, min(numba.get_num_threads(), n_cells))
     if threads == 1:
         kernel(0, 1, *args)
