@@ -4,7 +4,7 @@ This module is the only place that knows when contact may start and end:
 
 * delta = u - x with u = R sin(omega t + phi0) (the indentation); with N plectra evenly spaced
   (``n_plectra``) u is that of the plectrum nearest the zone, R sin(psi) with the phase psi of
-  :func:`plectrum_phase` reduced to (-pi/N, pi/N];
+  `plectrum_phase` reduced to (-pi/N, pi/N];
 * contact starts only at an upward zero crossing of delta inside the zone (the plectrum catches
   the beam from below), or at the zone entry if delta = 0 there and is rising;
 * while in contact f = kappa delta;
@@ -14,8 +14,8 @@ This module is the only place that knows when contact may start and end:
   (eq. 25). The entry and exit times are closed-form, so integrators land on them exactly.
 
 The numba predicates below are called by every method: the RK/Taylor event loop
-(:mod:`plectrum.kernels.engine`), the exact gamma = 0 path (:mod:`plectrum.kernels.exact`)
-and the MDTM driver (:mod:`plectrum.kernels.mdtm`); none of them re-states the law.
+(`plectrum.kernels.engine`), the exact gamma = 0 path (`plectrum.kernels.exact`)
+and the MDTM driver (`plectrum.kernels.mdtm`); none of them re-states the law.
 """
 
 from __future__ import annotations
@@ -48,7 +48,20 @@ EVENT_NAMES = ("zone_entry", "zone_exit", "contact_start", "loss", "geometric",
 
 def plectrum_displacement(t, params: Parameters):
     """u(t) = R sin(omega t + phi0), eq. (9) (N plectra: the nearest plectrum's, see
-    :func:`plectrum_phase`)."""
+    `plectrum_phase`).
+
+    Parameters
+    ----------
+    t : float or array_like
+        Time [T].
+    params : Parameters
+        The model [ND] (R, omega, phi0, n_plectra).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        The plectrum's displacement u at t [W].
+    """
     psi = params.omega * np.asarray(t, dtype=float) + params.phi0
     n = params.n_plectra
     if n > 1:
@@ -65,7 +78,18 @@ def zone_angle(w_d, R):
 
 
 def zone_half_angle(params: Parameters) -> float:
-    """:func:`zone_angle` of the params' overlap and radius."""
+    """`zone_angle` of the params' overlap and radius.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND] (w_d, R).
+
+    Returns
+    -------
+    float
+        a = asin(w_d / R), the phase span of a rising pass [rad].
+    """
     return zone_angle(params.w_d, params.R)
 
 
@@ -78,11 +102,39 @@ def run_horizon(last_exit, omega, n_plectra):
 
 
 def geometric_separation_time(params: Parameters) -> float:
-    """Time from u = 0 (rising) to u = w_d: asin(w_d/R)/omega (eq. 10 is its small-w_d limit)."""
+    """Time from u = 0 (rising) to u = w_d: asin(w_d/R)/omega (eq. 10 is its small-w_d limit).
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND] (w_d, R, omega).
+
+    Returns
+    -------
+    float
+        The duration of a rising zone pass [T].
+    """
     return zone_half_angle(params) / params.omega
 
 
 def check_zone(zone: str) -> str:
+    """The zone name, checked.
+
+    Parameters
+    ----------
+    zone : str
+        A contact zone [ND].
+
+    Returns
+    -------
+    str
+        ``zone`` unchanged [ND].
+
+    Raises
+    ------
+    ParameterError
+        ``zone`` is not one of ``ZONES`` ("rising", "symmetric").
+    """
     if zone not in ZONES:
         raise ParameterError("zone", zone, f"must be one of {', '.join(ZONES)}")
     return zone
@@ -93,7 +145,30 @@ def zone_passes(params: Parameters, zone: str, t_start: float, n_passes: int):
 
     A pass is the phase interval [2 pi k, 2 pi k + a] (rising) or [2 pi k - a, 2 pi k + a]
     (symmetric) of psi = omega t + phi0, with a = asin(w_d/R). A pass under way at ``t_start``
-    counts, with its entry clipped to ``t_start``. Returns two float arrays (entry, exit).
+    counts, with its entry clipped to ``t_start``. With N plectra the passes of all of them,
+    N per revolution (`pass_times`).
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    t_start : float
+        Start of the search [T].
+    n_passes : int
+        Number of passes [ND] (>= 0).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (entries, exits): the entry and exit time of each pass [T].
+
+    Raises
+    ------
+    ParameterError
+        An unknown zone, ``n_passes`` < 0 (named ``revolutions``) or a non-finite
+        ``t_start``.
     """
     check_zone(zone)
     if n_passes < 0:
@@ -108,7 +183,7 @@ def zone_passes(params: Parameters, zone: str, t_start: float, n_passes: int):
 
 @njit(cache=True)
 def pass_times(omega, phi0, a, symmetric, t_start, entries, exits, n_plectra):
-    """The kernel of :func:`zone_passes` (fills entries and exits). phi0 is reduced mod 2 pi
+    """The kernel of `zone_passes` (fills entries and exits). phi0 is reduced mod 2 pi
     first, so any finite phase gives the same passes as its representative in [0, 2 pi).
     With N plectra the passes are those of one plectrum at N omega and phase N phi0 (the same
     times; N = 1 is the plain formula), each spanning a / omega (rising)."""

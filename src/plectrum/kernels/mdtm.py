@@ -3,7 +3,7 @@
 A release phase is one closed form from its start (rest, or a separation) until the next
 contact, however many passes that spans; a contact phase is one closed form from the plucking
 time (eqs. 23-25). Plucking times and separations follow the contact law of
-:mod:`plectrum.kernels.contact`, searched on the closed forms by :mod:`plectrum.kernels.closedform`.
+`plectrum.kernels.contact`, searched on the closed forms by `plectrum.kernels.closedform`.
 """
 
 from __future__ import annotations
@@ -101,10 +101,29 @@ def _contact_episode(run: _Run, release, start, t_out, k, M, order):
 
 
 def mdtm_run(params: Parameters, entries, exits, t_end, t_samples, M=5, order=None):
-    """MDTM from rest at t = 0 through the zone passes [entries[i], exits[i]] to t_end.
+    """MDTM from rest at t = 0 through the zone passes (entries[i], exits[i]) to t_end.
 
-    Returns a :class:`plectrum.kernels.trajectory.Trajectory` (method "mdtm") whose ``closed_forms``
-    holds every phase's closed forms.
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND] (resistive load).
+    entries, exits : array_like of float
+        Zone entry and exit times of each pass, increasing [T]; passes from t_end on are
+        skipped, an exit past t_end is cut to it.
+    t_end : float
+        End of the run [T].
+    t_samples : array_like of float
+        Sorted sample times [T].
+    M : int, default 5
+        Pade denominator degree [ND]: type [M-1/M], at most M poles per closed form.
+    order : int, optional
+        Order of each phase's DTM series [ND]; default 2 M + 4.
+
+    Returns
+    -------
+    Trajectory
+        The run, method "mdtm" [ND]; its ``closed_forms`` holds every phase's closed forms
+        (x [W], y [V]).
     """
     run = _Run(params, t_samples)
     release = phase_closed_forms(params, 0.0, np.zeros(3), False, M, order)
@@ -145,7 +164,29 @@ def _closed_forms(phases) -> dict:
 
 
 def mdtm_single_pluck(params: Parameters, t_end, t_samples, M=5, order=None):
-    """The paper's two-stage MDTM for a single pluck from rest (eqs. 23-24)."""
+    """The paper's two-stage MDTM for a single pluck from rest (eqs. 23-24).
+
+    One zone pass, from t = 0 to the geometric separation time asin(w_d/R)/omega.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND]; the pass is the rising zone's only with phi0 = 0 (u(0) = 0), which
+        ``single_pluck`` sets.
+    t_end : float
+        End of the run [T].
+    t_samples : array_like of float
+        Sorted sample times [T].
+    M : int, default 5
+        Pade denominator degree [ND] (type [M-1/M]).
+    order : int, optional
+        Order of each phase's DTM series [ND]; default 2 M + 4.
+
+    Returns
+    -------
+    Trajectory
+        The run, method "mdtm" [ND] (``mdtm_run``).
+    """
     return mdtm_run(params, [0.0], [geometric_separation_time(params)], t_end, t_samples, M,
                     order)
 

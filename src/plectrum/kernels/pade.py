@@ -20,8 +20,8 @@ Series -> Laplace transform -> Pade -> partial fractions -> closed form:
   problem) are removed; poles within 1e-6 (relative, scaled time) of the imaginary axis are
   the undamped forcing poles +-i omega and are put on the axis instead.
 
-The result is a :class:`plectrum.kernels.closedform.ClosedForm` (a sum of exponentials); the MDTM
-driver that chains one closed form per phase is :mod:`plectrum.kernels.mdtm`.
+The result is a `plectrum.kernels.closedform.ClosedForm` (a sum of exponentials); the MDTM
+driver that chains one closed form per phase is `plectrum.kernels.mdtm`.
 """
 
 from __future__ import annotations
@@ -176,7 +176,28 @@ def closed_form_from_series(coeffs, h, t0=0.0, M=5, damped=True):
 
     ``coeffs[k]`` = X~(k) (coefficient of s^k, t = t0 + h s). Pade type [M-1/M] of the
     Laplace transform; degree reduction, Froissart-doublet and growing-pole removal as in the
-    module docstring. ``damped=True`` treats poles with Re p > AXIS_TOL |p| as spurious.
+    module docstring.
+
+    Parameters
+    ----------
+    coeffs : array_like of float
+        The scaled Taylor coefficients X~(k), k = 0, 1, ..., in the function's unit (x [W],
+        y [V]).
+    h : float
+        The series' time scale, t = t0 + h s [T].
+    t0 : float, default 0
+        The expansion point [T].
+    M : int, default 5
+        Pade denominator degree [ND] (it may come back lower).
+    damped : bool, default True
+        Treat poles with Re p > AXIS_TOL max(1, |p|) (scaled time) as spurious and snap
+        those just right of the imaginary axis onto it [ND].
+
+    Returns
+    -------
+    ClosedForm
+        The closed form [ND]: poles [1/T], residues in the function's unit (per T^m for a
+        term (t - t0)^m), the Pade fit's condition number, degree and dropped poles.
     """
     coeffs = np.ascontiguousarray(coeffs, dtype=np.float64)
     poles_s, res, cond, m_deg = pade_poles_residues(coeffs, int(M), PADE_TOL)
@@ -221,14 +242,55 @@ def closed_form_from_series(coeffs, h, t0=0.0, M=5, damped=True):
 
 
 def series_scale(params: Parameters, in_contact: bool, x0: float) -> float:
-    """Time scale h making the DTM coefficients O(1): 1 / (largest rate of the system)."""
+    """Time scale h making the DTM coefficients O(1): 1 / (largest rate of the system).
+
+    The rates are sqrt(1 + kappa + 3 |gamma| x0^2) (kappa in contact only), rho, omega and 1.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    in_contact : bool
+        A contact phase (the contact stiffness counts) [ND].
+    x0 : float
+        Displacement at the phase's start, for the cubic stiffness [W].
+
+    Returns
+    -------
+    float
+        h [T].
+    """
     k = params.kappa if in_contact else 0.0
     stiff = math.sqrt(1.0 + k + 3.0 * abs(params.gamma) * x0 * x0)
     return 1.0 / max(stiff, params.rho, params.omega, 1.0)
 
 
 def phase_closed_forms(params: Parameters, t0, state, in_contact, M=5, order=None):
-    """Closed forms (x, y) of one phase (contact or release) starting at (t0, state)."""
+    """Closed forms (x, y) of one phase (contact or release) starting at (t0, state).
+
+    The phase's DTM series about t0 (``taylor.dtm_series``, time scale ``series_scale``),
+    resummed by ``closed_form_from_series``; a free phase at rest is zero without a fit.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    t0 : float
+        Start of the phase [T].
+    state : array_like of float
+        (x [W], v [W/T], y [V]) at t0.
+    in_contact : bool
+        A contact phase (f = kappa delta) or a release (f = 0) [ND].
+    M : int, default 5
+        Pade denominator degree [ND].
+    order : int, optional
+        Order of the DTM series [ND]; default 2 M + 4.
+
+    Returns
+    -------
+    tuple of (ClosedForm, ClosedForm)
+        x(t) [W] and y(t) [V] of the phase, for t >= t0.
+    """
     if not in_contact and not np.any(state):  # at rest and free: x = y = 0, no Pade needed
         return ClosedForm.zero(t0), ClosedForm.zero(t0)
     n = order if order is not None else 2 * M + 4

@@ -1,8 +1,8 @@
 """What one run of a kernel returned: sample and event arrays, and their tables.
 
-Every method's driver (the event loop for rk and taylor, :mod:`plectrum.kernels.exact`,
-:mod:`plectrum.kernels.mdtm`) returns a :class:`Trajectory`; the column layout of its arrays
-is :mod:`plectrum.kernels.columns`, the names of its tables :mod:`plectrum.vocabulary`.
+Every method's driver (the event loop for rk and taylor, `plectrum.kernels.exact`,
+`plectrum.kernels.mdtm`) returns a `Trajectory`; the column layout of its arrays
+is `plectrum.kernels.columns`, the names of its tables `plectrum.vocabulary`.
 """
 
 from __future__ import annotations
@@ -23,7 +23,40 @@ __all__ = ["Trajectory", "series_table"]
 
 @dataclass
 class Trajectory:
-    """Raw output of one event-loop run: numpy arrays; pandas tables built on demand."""
+    """Raw output of one event-loop run: numpy arrays; pandas tables built on demand.
+
+    Attributes
+    ----------
+    params : Parameters
+        The model of the run [ND].
+    method : str
+        The method that computed it ("rk", "taylor", "exact", "mdtm") [ND].
+    t : numpy.ndarray
+        Sample times [T].
+    samples : numpy.ndarray
+        One row per sample time, columns ``columns.SAMPLE_COLUMNS`` [ND]: x [W], v [W/T],
+        y [V], force [W], impulse [W/T], harvested_energy [E], circuit_loss [E] and
+        storage_voltage [V] (the last two NaN where the circuit has none).
+    events : numpy.ndarray
+        The event log, columns ``columns.EVENT_COLUMNS`` [ND]: kind, t [T], pass_index, the
+        state, impulse [W/T], work, dissipated and harvested energy [E], max_force [W].
+    final_state : numpy.ndarray
+        The state at t_end [ND]: x [W], v [W/T], y [V], impulse [W/T], work, dissipation and
+        harvested energy [E].
+    t_end : float
+        End of the run [T].
+    n_steps : int
+        Accepted steps [ND] (0 for the closed-form methods).
+    n_rejected : int
+        Rejected steps [ND] (0 for the closed-form methods).
+    closed_forms : dict, optional
+        mdtm only: the phases' ``ClosedForm`` objects [ND].
+    circuit : plectrum.circuits.Circuit, optional
+        The circuit that loaded the piezo [ND] (None: the resistor ``params.rho``).
+    circuit_state : dict, optional
+        The final ``kernels.circuit`` state by field name [ND] (event loop and exact
+        circuit runs).
+    """
 
     params: Parameters
     method: str
@@ -76,6 +109,28 @@ class Trajectory:
 
 def series_table(params: Parameters, t, samples, with_circuit: bool = False,
                  with_storage: bool = False) -> pd.DataFrame:
+    """The sample table of a run: its sample array with the plectrum and named columns.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND]; gives u(t) and, for the resistor, the load power.
+    t : numpy.ndarray
+        Sample times [T].
+    samples : numpy.ndarray
+        One row per sample time, columns ``columns.SAMPLE_COLUMNS`` [ND].
+    with_circuit : bool, default False
+        A circuit other than the resistor [ND]: no ``power`` column, ``circuit_loss`` instead.
+    with_storage : bool, default False
+        With ``with_circuit``, keep the ``storage_voltage`` column [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per sample [ND]: t [T], x [W], v [W/T], y [V], u [W], force [W], power [E/T]
+        (resistor only), cumulative impulse [W/T] and harvested_energy [E]; with a circuit
+        circuit_loss [E] (and storage_voltage [V]).
+    """
     cols = dict(zip(SAMPLE_COLUMNS, samples.T, strict=True))
     if with_circuit:
         table = {"t": t, "x": cols["x"], "v": cols["v"], "y": cols["y"],
