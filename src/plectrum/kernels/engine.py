@@ -1,19 +1,19 @@
 """The event-driven integration loop, entirely in numba.
 
 A stepper is a pair of jitted functions (``prepare``, ``step``) reached through the registry
-:mod:`plectrum.kernels.steppers` by its number (:mod:`plectrum.kernels.rk`: Dormand-Prince;
-:mod:`plectrum.kernels.taylor`: Taylor); each owns its step-size control and leaves the step's dense
+`plectrum.kernels.steppers` by its number (`plectrum.kernels.rk`: Dormand-Prince;
+`plectrum.kernels.taylor`: Taylor); each owns its step-size control and leaves the step's dense
 output in the workspace as a polynomial in theta = (t' - t)/h. The loop never asks which stepper it
 runs. It
 
 * lands exactly on the closed-form zone entry and exit times (never detects them) and applies
-  the contact law of :mod:`plectrum.kernels.contact` there (:func:`cross_boundaries`);
+  the contact law of `plectrum.kernels.contact` there (`cross_boundaries`);
 * inside a zone, checks the sign of delta at ``n_check`` interior points of every step (so two
   crossings inside one step are not missed, cf. scipy issue 9228), brackets the first switching
-  crossing and finds it on the interpolant (:func:`_scan_step`), then polishes it by Newton on
-  real steps so the event time has the integrator's accuracy (:func:`_polish_event`);
-* tracks the peak contact force of each episode (:func:`_peak_delta`);
-* fills the requested output samples from the dense output (:func:`_fill_samples`).
+  crossing and finds it on the interpolant (`_scan_step`), then polishes it by Newton on
+  real steps so the event time has the integrator's accuracy (`_polish_event`);
+* tracks the peak contact force of each episode (`_peak_delta`);
+* fills the requested output samples from the dense output (`_fill_samples`).
 
 Nothing here calls back into Python.
 """
@@ -542,13 +542,13 @@ def _polish_event(stepper, t, s, h, theta, in_contact, p, ws, opts):
 def run_with(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, events,
              s_out, c_out):
     """Integrate from (t0, s0) to t_end through the zone passes [entries[i], exits[i]] with
-    the stepper number ``stepper`` (:mod:`plectrum.kernels.steppers`), a compile-time constant:
+    the stepper number ``stepper`` (`plectrum.kernels.steppers`), a compile-time constant:
     jitted callers pass a name imported from it (``from .steppers import TAYLOR``; an attribute
     read, ``steppers.TAYLOR``, is not a compile-time constant to numba), and the interface
-    circuit ``c`` (:func:`plectrum.circuits.circuit_array`). Returns (status, n_events,
+    circuit ``c`` (`plectrum.circuits.circuit_array`). Returns (status, n_events,
     n_steps, n_rejected); the final state is written to s_out (its load energy: the harvested
     energy, circuit energies included) and the final circuit state to c_out
-    (:data:`plectrum.kernels.circuit.CS_FIELDS`; harvested and loss: the circuit's totals
+    (`plectrum.kernels.circuit.CS_FIELDS`; harvested and loss: the circuit's totals
     outside the load quadrature, ys0: the final storage voltage); samples beyond the last
     reached time stay as they were."""
     zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
@@ -577,8 +577,52 @@ RUNNERS = {DP5: _run_dp5, TAYLOR: _run_taylor}
 
 def run(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, events, s_out,
         c_out):
-    """:func:`run_with` from Python, with the stepper number given at run time (a key of
-    :data:`RUNNERS`): only the loop of that stepper is compiled."""
+    """`run_with` from Python, with the stepper number given at run time (a key of
+    `RUNNERS`): only the loop of that stepper is compiled.
+
+    Integrates from (t0, s0) to t_end through the zone passes, the piezo loaded by the
+    circuit ``c``; the caller allocates every output array (``simulate.integrate``).
+
+    Parameters
+    ----------
+    stepper : int
+        The stepper number, a key of ``RUNNERS`` (``steppers.DP5``, ``steppers.TAYLOR``) [ND].
+    opts : Options
+        (rtol [ND], atol [W, W/T, V], n_check [ND], max_steps [ND]).
+    p : numpy.ndarray
+        The kernel parameter array (``Parameters.kernel_array``) [ND]; copied.
+    c : numpy.ndarray
+        The circuit array (``plectrum.circuits.circuit_array``) [ND].
+    s0 : numpy.ndarray
+        The state at t0 (x [W], v [W/T], y [V], impulse [W/T], work, dissipation and
+        harvested energy [E]); copied.
+    t0 : float
+        Start of the run [T].
+    t_end : float
+        End of the run [T].
+    entries, exits : numpy.ndarray
+        Zone entry and exit times of each pass [T].
+    t_samples : numpy.ndarray
+        Sorted sample times [T].
+    samples : numpy.ndarray
+        Output, one row per sample time, columns ``columns.SAMPLE_COLUMNS`` [ND]; rows past
+        the last time reached stay as they were.
+    events : numpy.ndarray
+        Output, the event log, columns ``columns.EVENT_COLUMNS`` [ND]; its rows are its
+        capacity.
+    s_out : numpy.ndarray
+        Output, the final state [ND] (as s0; its load energy is the harvested energy,
+        circuit energies included).
+    c_out : numpy.ndarray
+        Output, the final circuit state, fields ``circuit.CS_FIELDS`` [ND].
+
+    Returns
+    -------
+    tuple of int
+        (status, n_events, n_steps, n_rejected) [ND]: status indexes ``STATUS_MESSAGES``
+        (``STATUS_EVENT_CAPACITY``: the log was too small, retry with more rows), n_events
+        the rows written (at most the capacity), and the accepted and rejected steps.
+    """
     return RUNNERS[stepper](opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples,
                             events, s_out, c_out)
 
@@ -586,7 +630,7 @@ def run(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, 
 def _loop(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samples, events, s_out,
           c_out, cs, ws, zone):
     """run_with()'s loop, on arrays it allocated (no reference counts: workspace.KERNEL);
-    jitted code only. Compiled once per stepper: see :func:`_loop_for`."""
+    jitted code only. Compiled once per stepper: see `_loop_for`."""
     raise NotImplementedError("engine._loop is callable from jitted code only")
 
 

@@ -9,14 +9,14 @@ eigendecompositions directly):
              (i omega - A_c) w = b R,   c = V_c^-1 (z(t_c) - Im(w e^{i (omega t_c + phi0)}));
     release  z(t) = V_f e^{M (t - t_s)} V_f^-1 z(t_s).
 
-:func:`exact_kernel` chains the phases through the zone passes with the contact law of
-:mod:`plectrum.kernels.contact` (contact starts, losses, re-contacts, geometric ends), all in one
-numba call: crossings by :func:`plectrum.kernels.closedform.first_switch`, impulse, work,
+`exact_kernel` chains the phases through the zone passes with the contact law of
+`plectrum.kernels.contact` (contact starts, losses, re-contacts, geometric ends), all in one
+numba call: crossings by `plectrum.kernels.closedform.first_switch`, impulse, work,
 dissipation and load energy as closed-form integrals, samples by the per-sample recurrence of
-:func:`plectrum.kernels.closedform.sample_rows`. It writes the event log and samples of the event
-loop (:mod:`plectrum.kernels.columns`), so every driver and table builder reads it alike.
-:func:`sweep` runs many single plucks in one numba call, and :mod:`plectrum.batch` many periodic
-runs (cells on numba's threads, :func:`plectrum.kernels.workspace.over_cells`; each cell is computed
+`plectrum.kernels.closedform.sample_rows`. It writes the event log and samples of the event
+loop (`plectrum.kernels.columns`), so every driver and table builder reads it alike.
+`sweep` runs many single plucks in one numba call, and `plectrum.batch` many periodic
+runs (cells on numba's threads, `plectrum.kernels.workspace.over_cells`; each cell is computed
 alone, so results do not depend on the thread count).
 """
 
@@ -117,7 +117,25 @@ def mode_weights(ev, V):
     Im l > 0, 0 for its partner, 1 for a real eigenvalue, whose imaginary part (LAPACK's
     rounding) is set to exactly 0 so that its exponential is a real one. Every closed-form
     evaluation then costs one complex exponential per pair instead of two. The modes are
-    reordered: pairs first, then real ones (the samplers' fast path), then the partners."""
+    reordered: pairs first, then real ones (the samplers' fast path), then the partners.
+
+    Parameters
+    ----------
+    ev : array_like of complex
+        Eigenvalues of a phase matrix [1/T].
+    V : numpy.ndarray
+        Its eigenvectors, one per column [ND].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (eigenvalues [1/T], eigenvectors [ND], weights [ND]), reordered alike.
+
+    Raises
+    ------
+    RuntimeError
+        A complex eigenvalue without its conjugate (no real matrix has one).
+    """
     ev = np.array(ev, dtype=np.complex128)
     w = np.ones(len(ev))
     tol = 1e-12 * max(1.0, float(np.abs(ev).max()))
@@ -138,7 +156,24 @@ def system(p) -> System:
     """Eigendecompositions of the contact and release matrices of ``p`` (gamma must be 0).
     Kept for the last 1024 (eta, kappa, rho, theta_e): maps and sweeps ask for few distinct
     ones many times. The arrays are shared: no kernel writes to them, and neither may a
-    caller (flagging them read-only would make numba compile every kernel a second time)."""
+    caller (flagging them read-only would make numba compile every kernel a second time).
+
+    Parameters
+    ----------
+    p : Parameters
+        The model [ND]; only eta, kappa, rho and theta_e enter.
+
+    Returns
+    -------
+    System
+        The contact matrix A_c and both phases' eigenvalues [1/T], eigenvectors, their
+        inverses and mode weights [ND].
+
+    Raises
+    ------
+    ParameterError
+        ``gamma`` is not 0.
+    """
     if p.gamma != 0.0:
         raise ParameterError("gamma", p.gamma, "the exact method needs gamma = 0")
     return _system(float(p.eta), float(p.kappa), float(p.rho), float(p.theta_e))
@@ -204,7 +239,7 @@ def _release_phase(sys, z_s, q, Rf):
 @njit(**KERNEL, inline="always")
 def modal_terms(lam, V, V_inv, w, a0, a1, a2, q, R):
     """The modes' terms of z = V e^{Lambda tau} V^-1 a into q and the first columns of R: one
-    per real mode and per conjugate pair (weights w, :func:`mode_weights`). Returns their
+    per real mode and per conjugate pair (weights w, `mode_weights`). Returns their
     number."""
     m = 0
     for j in range(3):
@@ -365,7 +400,7 @@ def exact_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, trac
 @njit(**KERNEL)
 def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track_x, lean, ws,
                 s_fin):
-    """:func:`exact_kernel` on the arrays of ``ws`` (no reference counts: workspace.KERNEL);
+    """`exact_kernel` on the arrays of ``ws`` (no reference counts: workspace.KERNEL);
     the final state into s_fin. Returns (n_events, max |x|)."""
     s, s_tmp = ws.s, ws.s_tmp  # s: state and quadratures at the start of the current phase
     # the phase kind as a plain boolean (a literal would compile _advance once per value)
@@ -424,7 +459,32 @@ def _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, track
 
 
 def exact_run(params, entries, exits, t_end, t_samples):
-    """The exact method as a :class:`plectrum.kernels.trajectory.Trajectory` (method "exact")."""
+    """The exact method as a `plectrum.kernels.trajectory.Trajectory` (method "exact").
+
+    From rest at t = 0 through the zone passes to t_end, the piezo on the resistor
+    ``params.rho`` (other circuits: ``exact_circuit.exact_circuit_run``).
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND] (gamma = 0).
+    entries, exits : array_like of float
+        Zone entry and exit times of each pass [T]; passes from t_end on are skipped.
+    t_end : float
+        End of the run [T].
+    t_samples : array_like of float
+        Sorted sample times [T].
+
+    Returns
+    -------
+    Trajectory
+        The run, method "exact" [ND] (no steps: n_steps = n_rejected = 0).
+
+    Raises
+    ------
+    ParameterError
+        ``gamma`` is not 0.
+    """
     sys = system(params)
     entries = np.ascontiguousarray(entries, dtype=np.float64)
     exits = np.ascontiguousarray(exits, dtype=np.float64)
@@ -508,8 +568,17 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
     pandas.DataFrame
         One row per pluck, speed-major [ND]: speed [W/T], w_d [W] and SUMMARY_COLUMNS (the
         whole pluck, re-contacts included): separation_time [T] (the end of the last
-        contact), contact_end, impulse [W/T], max_contact_force, release_x [W], release_v
-        [W/T], release_y [V], rms_voltage [V] over (0, t_end), harvested_energy [E].
+        contact), contact_end, impulse [W/T], max_contact_force [W], release_x [W],
+        release_v [W/T], release_y [V], rms_voltage [V] over (0, t_end), harvested_energy
+        [E].
+
+    Raises
+    ------
+    ParameterError
+        ``gamma`` is not 0, a speed is not finite and > 0, an overlap is outside (0, R) or
+        below the closed form's cancellation limit at the fastest speed (``min_overlap``).
+    RuntimeError
+        A pluck overflowed its event log (too many contact episodes).
     """
     speeds = np.ascontiguousarray(speeds, dtype=np.float64)
     overlaps = np.ascontiguousarray(overlaps, dtype=np.float64)
@@ -553,7 +622,19 @@ def _series(p, sys, w_d, t, xy):
 
 class ExactPluck:
     """Exact gamma = 0 single plucks at fixed eta, kappa, rho, theta_e: the eigensystems are
-    computed once, each :meth:`series` call is one numba kernel (for benchmarks and maps)."""
+    computed once, each `series` call is one numba kernel (for benchmarks and maps).
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND] (gamma = 0); its phi0 is set to 0 (first contact at tau = 0) and each
+        speed is reached through omega at its R.
+
+    Raises
+    ------
+    ParameterError
+        ``gamma`` is not 0.
+    """
 
     def __init__(self, base):
         self.base = base.replace(phi0=0.0)
@@ -561,7 +642,27 @@ class ExactPluck:
         self._p = self.base.kernel_array()
 
     def series(self, speed: float, w_d: float, t):
-        """(x, y) on the sample times t (tau = 0 at first contact) and the separation time."""
+        """(x, y) on the sample times t (tau = 0 at first contact) and the separation time.
+
+        Parameters
+        ----------
+        speed : float
+            Plucking speed v_p [W/T] (finite, > 0).
+        w_d : float
+            Overlap [W].
+        t : array_like of float
+            Sorted sample times from 0 [T]; the pluck runs to t[-1].
+
+        Returns
+        -------
+        tuple of (numpy.ndarray, numpy.ndarray, float)
+            x [W] and y [V] at t, and the end of the last contact [T] (NaN if none).
+
+        Raises
+        ------
+        ParameterError
+            ``speed`` is not finite and > 0.
+        """
         speed = float(speed)
         if not (math.isfinite(speed) and speed > 0.0):
             raise ParameterError("speed", speed, "must be finite and > 0")

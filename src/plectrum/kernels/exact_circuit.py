@@ -1,30 +1,30 @@
 """The exact method (gamma = 0) with an interface circuit: a closed form per circuit phase.
 
-Every phase of every circuit (:mod:`plectrum.kernels.circuit`) is linear with constant
+Every phase of every circuit (`plectrum.kernels.circuit`) is linear with constant
 coefficients: with the phase's electrical law y' = -e_rho y - e_theta x' + e_c
-(:data:`plectrum.parameters.PHASE_SLOTS`) the state z = (x, v, y) obeys
+(`plectrum.parameters.PHASE_SLOTS`) the state z = (x, v, y) obeys
 
     z' = A z + b R sin(omega t + phi0) + (0, 0, e_c),
     A = [[0, 1, 0], [-1 - kappa c, -eta, 1], [0, -e_theta, -e_rho]],  b = (0, kappa, 0),
 
 c = 1 in contact, 0 out of it. Its solution from z(t0) is the forced term of
-:mod:`plectrum.kernels.exact` (in contact), the constant particular solution
+`plectrum.kernels.exact` (in contact), the constant particular solution
 z_p = (y_p / (1 + kappa c), 0, y_p), y_p = e_c / e_rho (e_c = 0 wherever e_rho = 0), and the
 modes V e^{Lambda (t - t0)} V^-1 (z(t0) - forced(t0) - z_p): a sum of exponentials with at most
 four terms (a conjugate pair, a real mode, i omega, the constant at pole 0). A circuit has two
-electrical matrices (blocked; conducting), so four eigensystems (:func:`circuit_systems`).
+electrical matrices (blocked; conducting), so four eigensystems (`circuit_systems`).
 
 The guards are exponential sums on the same poles: y's threshold minus +-y (the storage
 capacitor's decaying voltage adds its pole -rho_s / c_s), x' for a conduction's end or a switch,
-the storage bridge current c_s (-sigma theta_e x') + rho_s y_s. :func:`run_kernel` finds the
-first of the contact switch (:func:`plectrum.kernels.closedform.first_switch_kernel`) and the
-active guards (:func:`plectrum.kernels.closedform.first_fall_kernel`), advances the closed form
+the storage bridge current c_s (-sigma theta_e x') + rho_s y_s. `run_kernel` finds the
+first of the contact switch (`plectrum.kernels.closedform.first_switch_kernel`) and the
+active guards (`plectrum.kernels.closedform.first_fall_kernel`), advances the closed form
 to it (samples, and the quadratures in closed form: impulse, work, damping,
 (q_rho / theta_e) int (y - q_y)^2), applies the event with the circuit's own law
-(:func:`plectrum.kernels.circuit.apply_event`, the zone boundaries of
-:func:`plectrum.kernels.engine.cross_boundaries`) and starts the next phase from the new state.
+(`plectrum.kernels.circuit.apply_event`, the zone boundaries of
+`plectrum.kernels.engine.cross_boundaries`) and starts the next phase from the new state.
 The event log, samples and final circuit state have the event loop's layout, so every driver
-and table reads them alike. The resistor keeps :mod:`plectrum.kernels.exact`.
+and table reads them alike. The resistor keeps `plectrum.kernels.exact`.
 """
 
 from __future__ import annotations
@@ -117,7 +117,28 @@ GUARD_TERMS = MAX_TERMS + 1  # a guard adds the storage capacitor's decay
 def circuit_systems(params, circ) -> CircuitSystems:
     """The eigensystems of ``circ``'s blocked and conducting phases, out of and in contact
     (gamma must be 0). Kept for the last 256 (eta, kappa, theta_e, circuit); the arrays are
-    shared and no kernel writes to them."""
+    shared and no kernel writes to them.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND]; only eta, kappa and theta_e enter (the circuit sets the electrical
+        law).
+    circ : plectrum.circuits.Circuit
+        The interface circuit [ND].
+
+    Returns
+    -------
+    CircuitSystems
+        Per (phase, contact) pair, index ``2 * conducting + contact``: eigenvalues [1/T],
+        eigenvectors, their inverses, pair weights, the matrix A and the number of
+        exponential terms [ND].
+
+    Raises
+    ------
+    ParameterError
+        ``gamma`` is not 0.
+    """
     if params.gamma != 0.0:
         raise ParameterError("gamma", params.gamma, "the exact method needs gamma = 0")
     return _systems(float(params.eta), float(params.kappa), float(params.theta_e), circ)
@@ -457,7 +478,35 @@ def _loop(p, c, sys, entries, exits, t_end, t_samples, samples, events, s_out, c
 
 def exact_circuit_run(params, circ, entries, exits, t_end, t_samples) -> Trajectory:
     """The exact method with the circuit ``circ`` as a
-    :class:`plectrum.kernels.trajectory.Trajectory` (method "exact")."""
+    `plectrum.kernels.trajectory.Trajectory` (method "exact").
+
+    From rest at t = 0 through the zone passes to t_end; the event log grows until the run
+    fits.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND] (gamma = 0).
+    circ : plectrum.circuits.Circuit
+        The interface circuit [ND] (``simulate`` sends the resistor to ``exact.exact_run``).
+    entries, exits : array_like of float
+        Zone entry and exit times of each pass [T].
+    t_end : float
+        End of the run [T].
+    t_samples : array_like of float
+        Sorted sample times [T].
+
+    Returns
+    -------
+    Trajectory
+        The run, method "exact" [ND], with the circuit's columns and its final
+        ``circuit_state``.
+
+    Raises
+    ------
+    ParameterError
+        ``gamma`` is not 0.
+    """
     from ..circuits import circuit_array
     from .circuit import EVENTS_PER_TIME
 
