@@ -2,23 +2,24 @@
 integrals, and the contact-law searches on them.
 
 Every closed form in plectrum has this shape: the exact gamma = 0 phases
-(:mod:`plectrum.kernels.exact`, from eigensystems) and the paper's Laplace-Pade phases
-(:mod:`plectrum.kernels.pade`, from DTM series).
+(`plectrum.kernels.exact`, from eigensystems) and the paper's Laplace-Pade phases
+(`plectrum.kernels.pade`, from DTM series).
 This module knows nothing about where the poles came from.
 
-* :func:`cf_value` -- one value (or time derivative);
-* :func:`sample_simple` -- value, derivative and int x^2 on a sorted grid. On a uniform grid each
+* `cf_value` -- one value (or time derivative);
+* `sample_simple` -- value, derivative and int x^2 on a sorted grid. On a uniform grid each
   sample costs one complex multiply per pole, z_{k+1} = z_k e^{p dt}, re-anchored with an exact
   exponential every ``REANCHOR`` samples so rounding stays below ~1e-13;
-* :func:`exp_sum_integrals` -- int x dt and int x^2 dt in closed form;
-* :func:`first_switch` / :func:`max_indentation` / :func:`max_abs` -- the first crossing of
-  delta = u - x that switches the contact state (:func:`plectrum.kernels.contact.is_switch`), the
+* `exp_sum_integrals` -- int x dt and int x^2 dt in closed form;
+* `first_switch` / `max_indentation` / `max_abs` -- the first crossing of
+  delta = u - x that switches the contact state (`plectrum.kernels.contact.is_switch`), the
   largest delta (peak force) and the largest |x| on an interval: a sign scan, then Illinois
-  (:mod:`plectrum.kernels.roots`) on the function or on its derivative, both in closed form.
+  (`plectrum.kernels.roots`) on the function or on its derivative, both in closed form.
 
-Each of these public functions allocates a :class:`Scratch` and calls its ``_`` kernel, which
+Each of these public functions allocates a `Scratch` and calls its kernel (``..._kernel``,
+``_square_kernel``), which
 allocates nothing and runs without numba's runtime (``workspace.KERNEL``, no reference
-counts); :mod:`plectrum.kernels.exact` calls the kernels directly with one scratch per run.
+counts); `plectrum.kernels.exact` calls the kernels directly with one scratch per run.
 """
 
 from __future__ import annotations
@@ -61,18 +62,61 @@ MAX_CANCELLATION = 3e3
 
 
 def cancellation_measure(speed, kappa, w_d):
-    """g = v_p^2 / (kappa w_d^2), the closed forms' cancellation measure (numpy-friendly)."""
+    """g = v_p^2 / (kappa w_d^2), the closed forms' cancellation measure (numpy-friendly).
+
+    Parameters
+    ----------
+    speed : float or numpy.ndarray
+        Plucking speed v_p [W/T].
+    kappa : float or numpy.ndarray
+        Contact stiffness [ND].
+    w_d : float or numpy.ndarray
+        Overlap [W].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        g [ND], elementwise.
+    """
     return speed * speed / (kappa * w_d * w_d)
 
 
 def closed_form_accurate(speed, kappa, w_d):
     """Inside the cancellation limit (g <= MAX_CANCELLATION): the one test every caller of the
-    closed forms applies (numpy-friendly)."""
+    closed forms applies (numpy-friendly).
+
+    Parameters
+    ----------
+    speed : float or numpy.ndarray
+        Plucking speed v_p [W/T].
+    kappa : float or numpy.ndarray
+        Contact stiffness [ND].
+    w_d : float or numpy.ndarray
+        Overlap [W].
+
+    Returns
+    -------
+    bool or numpy.ndarray
+        True where g <= MAX_CANCELLATION [ND], elementwise.
+    """
     return cancellation_measure(speed, kappa, w_d) <= MAX_CANCELLATION
 
 
 def min_overlap(speed, kappa):
-    """The smallest overlap the closed forms accept at this plucking speed and stiffness."""
+    """The smallest overlap the closed forms accept at this plucking speed and stiffness.
+
+    Parameters
+    ----------
+    speed : float
+        Plucking speed v_p [W/T].
+    kappa : float
+        Contact stiffness [ND].
+
+    Returns
+    -------
+    float
+        |v_p| / sqrt(kappa MAX_CANCELLATION), the w_d at which g = MAX_CANCELLATION [W].
+    """
     return abs(speed) / math.sqrt(kappa * MAX_CANCELLATION)
 
 
@@ -151,7 +195,7 @@ def square_kernel(poles, residues):
 
 @njit(**KERNEL)
 def _square_kernel(poles, residues, K1, K2):
-    """:func:`square_kernel` into K1, K2 (n x n at least); returns (k_sum, lin)."""
+    """`square_kernel` into K1, K2 (n x n at least); returns (k_sum, lin)."""
     n = poles.shape[0]
     lin = 0.0
     k_sum = 0.0
@@ -177,7 +221,7 @@ def _square_kernel(poles, residues, K1, K2):
 
 @njit(**KERNEL)
 def square_integral(K1, K2, k_sum, lin, z, tau):
-    """int_0^tau x^2 given the pair kernel of :func:`square_kernel` and z_i = e^{p_i tau}."""
+    """int_0^tau x^2 given the pair kernel of `square_kernel` and z_i = e^{p_i tau}."""
     q = 0.0
     for i in range(z.shape[0]):
         acc = 0.0 + 0.0j
@@ -271,7 +315,7 @@ def sample_simple(t0, poles, residues, t, val, der, sq, want_der, want_sq):
 
 @njit(**KERNEL)
 def sample_simple_kernel(t0, poles, residues, t, val, der, sq, want_der, want_sq, cw):
-    """:func:`sample_simple` with the scratch cw."""
+    """`sample_simple` with the scratch cw."""
     nt = t.shape[0]
     if nt == 0:
         return
@@ -299,14 +343,14 @@ def sample_rows(t0, poles, rows, t, out):
     the poles (x, v, y of one phase): one recurrence of the exponentials serves every row.
 
     Up to SMALL_POLES poles and SMALL_ROWS rows on a uniform grid take
-    :func:`_sample_small` (everything in registers, ~5 ns per sample); the rest the
+    `_sample_small` (everything in registers, ~5 ns per sample); the rest the
     array loop below."""
     sample_rows_kernel(t0, poles, rows, t, out, new_scratch(poles.shape[0]))
 
 
 @njit(**KERNEL)
 def sample_rows_kernel(t0, poles, rows, t, out, cw):
-    """:func:`sample_rows` with the scratch cw."""
+    """`sample_rows` with the scratch cw."""
     n, nt, nr = poles.shape[0], t.shape[0], rows.shape[0]
     if nt == 0 or nr == 0:
         return
@@ -329,7 +373,7 @@ def sample_rows_kernel(t0, poles, rows, t, out, cw):
 
 @njit(**KERNEL)
 def _sample_small(t0, poles, rows, t, out, cw):
-    """:func:`sample_rows` for <= 4 poles and <= 4 rows on a uniform grid, unrolled: the
+    """`sample_rows` for <= 4 poles and <= 4 rows on a uniform grid, unrolled: the
     poles and residues padded with zeros sit in scalars, so the loop keeps them in registers
     (an array loop of this size runs ~4x slower: its trip counts are too short to vectorise
     and every store to ``out`` may alias the state)."""
@@ -437,7 +481,7 @@ def exp_integral(t0, poles, residues, t, square):
 @njit(**KERNEL)
 def integral_at(poles, residues, z, tau):
     """int_0^tau Re sum_i r_i e^{p_i t} dt from the exponentials z_i = e^{p_i tau} a caller
-    already has (:func:`exp_integral` computes them itself)."""
+    already has (`exp_integral` computes them itself)."""
     acc = 0.0
     for i in range(poles.shape[0]):
         acc += (residues[i] * e_integral(poles[i], tau, z[i])).real
@@ -464,7 +508,7 @@ def square_integrals_at(poles, rows, z, tau, out):
 
 @njit(**KERNEL)
 def exp_sum_integrals(t0, poles, residues, t, out, square):
-    """:func:`exp_integral` at every t."""
+    """`exp_integral` at every t."""
     for k in range(t.shape[0]):
         out[k] = exp_integral(t0, poles, residues, t[k], square)
 
@@ -561,7 +605,7 @@ def _scan_chunk(t0, poles, residues, powers, p, a, b, n_grid, c0, c1, mode, cw):
     block of the recurrence, so a chunked scan computes the same points as one pass.
 
     The points are a uniform grid, so the exponentials follow the recurrence of
-    :func:`sample_rows` and the plectrum u = R Im e^{i(omega t + phi0)} a rotation (~30x
+    `sample_rows` and the plectrum u = R Im e^{i(omega t + phi0)} a rotation (~30x
     cheaper than an exponential per pole and point); repeated poles are evaluated point by
     point. The end point is evaluated exactly."""
     out = cw.scan
@@ -627,7 +671,7 @@ def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
     """First crossing of delta on (a, b] that switches the contact state (downward if
     ``in_contact``, upward otherwise); NaN if none.
 
-    A sign scan on cells (:func:`_scan_chunk`), then Illinois. A pair of crossings inside one
+    A sign scan on cells (`_scan_chunk`), then Illinois. A pair of crossings inside one
     cell leaves the cell's end signs equal; it is caught by the slope of delta changing sign
     there (a dip below zero between two non-negative ends, or a hump above zero between two
     negative ends): the extremum is located and, where it lies on the other side, the
@@ -639,7 +683,7 @@ def first_switch(t0, poles, residues, powers, p, a, b, in_contact):
 
 @njit(**KERNEL)
 def first_switch_kernel(t0, poles, residues, powers, p, a, b, in_contact, cw):
-    """:func:`first_switch` with the scratch cw."""
+    """`first_switch` with the scratch cw."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
     chunk = _chunk(poles, h, powers)
@@ -673,14 +717,14 @@ def first_switch_kernel(t0, poles, residues, powers, p, a, b, in_contact, cw):
 @njit(**KERNEL)
 def first_fall_kernel(t0, poles, residues, powers, p0, a, b, first_dip, cw):
     """The first t on (a, b] where x = Re sum r (t-t0)^m e^{p (t-t0)} falls from > 0 to <= 0
-    (an interface circuit's guard, :mod:`plectrum.kernels.circuit`); NaN if none.
+    (an interface circuit's guard, `plectrum.kernels.circuit`); NaN if none.
 
-    The sign scan and the dip check of :func:`first_switch_kernel` on x itself: a dip below
+    The sign scan and the dip check of `first_switch_kernel` on x itself: a dip below
     zero between two non-negative cell ends is located by the root of x' and bracketed by
     it. ``first_dip`` False skips that check in the first cell, for a guard that starts on
     zero at a (just reached by the event that began the phase) and moves up: its value there
     is rounding, whose sign must not count as a crossing. ``p0``: a parameter array with
-    R = 0, so that the contact search's root finder :func:`_root`, whose delta = u - x is
+    R = 0, so that the contact search's root finder `_root`, whose delta = u - x is
     then -x, finds x's roots (its bracket values are -x's)."""
     n_grid = grid_cells(poles, a, b)
     h = (b - a) / n_grid
@@ -732,7 +776,7 @@ def max_indentation(t0, poles, residues, powers, p, a, b):
 
 @njit(**KERNEL)
 def max_indentation_kernel(t0, poles, residues, powers, p, a, b, cw):
-    """:func:`max_indentation` with the scratch cw."""
+    """`max_indentation` with the scratch cw."""
     best, i_best, n_grid, h = _best_point(t0, poles, residues, powers, p, a, b, SCAN_DELTA, cw)
     lo = a + max(i_best - 1, 0) * h
     hi = a + min(i_best + 1, n_grid) * h
@@ -752,7 +796,7 @@ def max_abs(t0, poles, residues, powers, a, b):
 
 @njit(**KERNEL)
 def max_abs_kernel(t0, poles, residues, powers, a, b, cw):
-    """:func:`max_abs` with the scratch cw (its searches take no plectrum: any row serves as
+    """`max_abs` with the scratch cw (its searches take no plectrum: any row serves as
     the unused parameter array)."""
     no_p = cw.scan[1]
     best, i_best, n_grid, h = _best_point(t0, poles, residues, powers, no_p, a, b, SCAN_ABS,
@@ -768,7 +812,23 @@ _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
 
 
 def gauss_legendre(fun, a, b, panel: float = 0.5):
-    """Composite 20-point Gauss-Legendre quadrature of a smooth function on [a, b]."""
+    """Composite 20-point Gauss-Legendre quadrature of a smooth function on [a, b].
+
+    Parameters
+    ----------
+    fun : callable
+        The integrand of time, vectorised: an array of times [T] to an array of values [ND]
+        (any unit).
+    a, b : float
+        The interval [T]; b <= a gives 0.
+    panel : float, default 0.5
+        Largest panel length [T]: ceil((b - a) / panel) panels.
+
+    Returns
+    -------
+    float
+        int_a^b fun dt, in fun's unit times [T].
+    """
     if b <= a:
         return 0.0
     n = max(1, int(math.ceil((b - a) / panel)))
@@ -785,6 +845,25 @@ class ClosedForm:
     """x(t) = Re sum_i r_i (t - t0)^m_i exp(p_i (t - t0)) for t >= t0 (p in 1/time units).
 
     ``condition``, ``degree`` and ``dropped`` describe the Pade fit that produced it (if any).
+    Calling it gives x(t); ``derivative``, ``integral``, ``square_integral`` and ``samples``
+    the rest, ``first_switch`` and ``max_indentation`` the contact law's searches.
+
+    Attributes
+    ----------
+    t0 : float
+        The time origin [T].
+    poles : numpy.ndarray
+        Complex poles p_i [1/T].
+    residues : numpy.ndarray
+        Complex residues r_i, in x's unit (per T^m_i) [ND].
+    powers : numpy.ndarray
+        Integer multiplicity index m_i, 0 for simple poles [ND].
+    condition : float, default 1
+        Condition number of the Pade fit [ND].
+    degree : tuple of int, default (0, 0)
+        Pade type (L, M) used [ND].
+    dropped : int, default 0
+        Spurious poles removed [ND].
     """
 
     t0: float
@@ -797,17 +876,20 @@ class ClosedForm:
 
     @classmethod
     def zero(cls, t0: float) -> ClosedForm:
+        """The closed form x = 0 (no poles) from t0 [T]."""
         return cls(float(t0), np.zeros(0, complex), np.zeros(0, complex),
                    np.zeros(0, np.int64))
 
     @property
     def simple(self) -> bool:
+        """Every pole is simple (all m_i = 0)."""
         return not np.any(self.powers > 0)
 
     def __call__(self, t):
         return self._eval(t, 0)
 
     def derivative(self, t):
+        """x'(t) at every t [T], an array (in x's unit per T)."""
         return self._eval(t, 1)
 
     def _eval(self, t, deriv):
@@ -848,4 +930,5 @@ class ClosedForm:
         return None if math.isnan(t) else float(t)
 
     def max_indentation(self, p, a, b):
+        """The largest delta = u - x on [a, b] [W] (p: the kernel parameter array)."""
         return float(max_indentation(self.t0, self.poles, self.residues, self.powers, p, a, b))
