@@ -1,7 +1,7 @@
 """Named points of a sweep table: the critical point (where contact starts to be lost) and the
 optimum (the largest impulse). One definition, shared by the figures and the scorecard.
 
-A sweep table is what :func:`plectrum.simulate.pluck_sweep` returns: one row per pluck with the
+A sweep table is what `plectrum.simulate.pluck_sweep` returns: one row per pluck with the
 swept column (``speed`` or ``w_d``), ``separation_time``, ``contact_end`` ("loss" or
 "geometric") and ``impulse``.
 """
@@ -21,7 +21,17 @@ AXIS_COLUMNS = {"speed": "speed", "w_d": "w_d"}
 
 class SweepPoint(NamedTuple):
     """One row of a sweep picked out by a rule: the swept value, the separation time and the
-    impulse there."""
+    impulse there.
+
+    Attributes
+    ----------
+    value : float
+        The swept value: a plucking speed [W/T] or an overlap [W].
+    separation_time : float
+        The pluck's separation time [T].
+    impulse : float
+        The pluck's linear impulse [W/T].
+    """
 
     value: float
     separation_time: float
@@ -38,9 +48,24 @@ def critical_point(sweep: pd.DataFrame, axis: str,
     the separation time saturates. For the plucking speed the loss side is the slow end
     (Fig. 3b); for the overlap it is the large end (Fig. 5b). The point's separation time and
     impulse are that pluck's; its value is the exact boundary between the grid points
-    (:func:`_boundary`) when R is given or the table's metadata records it, else the
-    pluck's own grid value. None when
-    the sweep has no loss-ended pluck or no geometric one."""
+    (`_boundary`) when R is given or the table's metadata records it, else the
+    pluck's own grid value.
+
+    Parameters
+    ----------
+    sweep : pandas.DataFrame
+        A sweep table (`plectrum.simulate.pluck_sweep`) [ND].
+    axis : {"speed", "w_d"}
+        The swept quantity [ND].
+    R : float, optional
+        The plectrum radius [W]; default ``sweep.attrs["meta"]["params"]["R"]`` if recorded.
+
+    Returns
+    -------
+    SweepPoint or None
+        The critical point [ND] (value [W/T] or [W], separation_time [T], impulse [W/T]);
+        None when the sweep has no loss-ended pluck or no geometric one.
+    """
     col = AXIS_COLUMNS[axis]
     s = sweep.sort_values(col)
     loss = s[s["contact_end"] == "loss"]
@@ -70,7 +95,20 @@ def _boundary(axis: str, R: float, row, t_loss: float) -> float:
 
 
 def optimum_point(sweep: pd.DataFrame, axis: str) -> SweepPoint:
-    """The pluck with the largest linear impulse (Fig. 3c's optimal plucking speed)."""
+    """The pluck with the largest linear impulse (Fig. 3c's optimal plucking speed).
+
+    Parameters
+    ----------
+    sweep : pandas.DataFrame
+        A sweep table (`plectrum.simulate.pluck_sweep`) [ND].
+    axis : {"speed", "w_d"}
+        The swept quantity [ND].
+
+    Returns
+    -------
+    SweepPoint
+        Its grid value ([W/T] or [W]), separation time [T] and impulse [W/T].
+    """
     col = AXIS_COLUMNS[axis]
     row = sweep.loc[sweep["impulse"].idxmax()]
     return _point(row[[col, "separation_time", "impulse"]])

@@ -35,7 +35,22 @@ def compare(df: pd.DataFrame, sweep: pd.DataFrame) -> plt.Figure:
     """(a) Mean power over the periodic run and energy of one pluck per circuit; the bridge's
     and SSHI's energy of one pluck (b) and mean power of the periodic run (c) against the
     sink voltage at the baseline speed, the voltage used in (a) (best for one pluck)
-    starred."""
+    starred.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        `plectrum.design.circuit_study.compare` [ND]: one row per circuit with label,
+        circuit, mean_power [E/T], single_pluck_energy [E], relative_to_resistor [ND].
+    sweep : pandas.DataFrame
+        The baseline voltage sweep [ND]: circuit (battery, sshi), voltage [V],
+        single_pluck_energy [E] and the periodic run's mean_power [E/T].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The three-panel figure [ND].
+    """
     with plt.rc_context(STYLE):
         fig, (ax, bx, cx) = plt.subplots(1, 3, figsize=(12.0, 3.7),
                                          gridspec_kw={"width_ratios": [1.25, 1.0, 1.0]})
@@ -70,7 +85,20 @@ def compare(df: pd.DataFrame, sweep: pd.DataFrame) -> plt.Figure:
 def voltage(best: pd.DataFrame) -> plt.Figure:
     """The sink voltage best for one pluck from rest per plucking speed (a) and the energy
     harvested there (b), for the bridge and SSHI; an open marker is a best voltage at the end
-    of the grid."""
+    of the grid.
+
+    Parameters
+    ----------
+    best : pandas.DataFrame
+        `plectrum.design.circuit_study.best_voltage` of a pluck voltage sweep by circuit and
+        speed [ND]: circuit, speed [W/T], voltage_opt [V], single_pluck_energy [E],
+        at_grid_edge [ND].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The two-panel figure [ND].
+    """
     with plt.rc_context(STYLE):
         fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.0, 3.4))
         for kind, g in best.groupby("circuit", sort=False):
@@ -126,7 +154,19 @@ def gain(df: pd.DataFrame) -> plt.Figure:
     """SECE's (a) and SSHI's (b) mean power over the bridge's, each at its best sink voltage,
     across v_p and w_d (red: the switching circuit harvests more, blue: less; black: the
     ratio is undefined, nothing harvested by either; crosses: the bridge's best voltage at
-    the end of the grid, where the ratio is a bound)."""
+    the end of the grid, where the ratio is a bound).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        `plectrum.design.circuit_study.gain_map` [ND]: speed [W/T], w_d [W], sece_gain and
+        sshi_gain [ND], bridge_at_edge [ND].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The two maps, colour scale log from 1/GAIN_CLIP to GAIN_CLIP at most [ND].
+    """
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.8), sharey=True)
         for ax, key, title in ((axes[0], "sece_gain", "(a) SECE / bridge"),
@@ -148,7 +188,22 @@ def _harvester_name(name) -> str:
 
 def charging(series: pd.DataFrame, summary: dict) -> plt.Figure:
     """The capacitor's voltage against time (SI), the target voltage and the time it is
-    reached; the piezo voltage behind it."""
+    reached; the piezo voltage behind it.
+
+    Parameters
+    ----------
+    series : pandas.DataFrame
+        The series of `plectrum.design.circuit_study.charging` [ND]: t_s [s],
+        storage_voltage_v [V], piezo_voltage_v [V] (SI).
+    summary : dict
+        Its summary [ND]: harvester, capacitance_f [F], target_v [V], time_to_target_s [s]
+        (NaN: never reached), rpm [rpm].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Voltage [V] against time [ms] (SI) [ND].
+    """
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(7.0, 3.4))
         t_ms = series["t_s"] * 1e3

@@ -110,14 +110,55 @@ def _charging_findings(meta: dict) -> list[str]:
 
 
 def findings(compare, sweep, speeds, gain, charging_meta, base: dict) -> list[str]:
-    """The section's statements, each computed from the tables."""
+    """The section's statements, each computed from the tables.
+
+    Parameters
+    ----------
+    compare : pandas.DataFrame
+        `plectrum.design.circuit_study.compare` at the baseline [ND] (mean_power [E/T],
+        energies [E]).
+    sweep : pandas.DataFrame
+        The baseline voltage sweep of the bridge and SSHI [ND]: circuit, voltage [V],
+        mean_power [E/T], single_pluck_energy [E].
+    speeds : pandas.DataFrame
+        The pluck voltage sweeps per speed [ND]: circuit, omega [1/T], speed [W/T],
+        voltage [V], single_pluck_energy [E].
+    gain : pandas.DataFrame
+        `plectrum.design.circuit_study.gain_map` [ND].
+    charging_meta : dict
+        The charging table's metadata; its ``summary`` in SI [ND].
+    base : dict
+        The baseline model's fields (omega [1/T], R [W], w_d [W], rho [ND]).
+
+    Returns
+    -------
+    list of str
+        The sentences, items of the section's HTML list [ND].
+    """
     return [*_compare_findings(compare, sweep, base), *_speed_findings(speeds),
             *_gain_findings(gain), *_charging_findings(charging_meta)]
 
 
 def section_html(compare, sweep, speeds, gain, charging_meta, base: dict, figures: dict,
                  captions: dict) -> str:
-    """The circuit HTML section (figures embedded as data URIs)."""
+    """The circuit HTML section (figures embedded as data URIs).
+
+    Parameters
+    ----------
+    compare, sweep, speeds, gain : pandas.DataFrame
+        As for `findings` [ND].
+    charging_meta, base : dict
+        As for `findings` [ND].
+    figures : dict
+        Figure name -> image path [ND], in page order.
+    captions : dict
+        Figure name -> caption text [ND] (escaped here).
+
+    Returns
+    -------
+    str
+        The HTML fragment [ND]: heading, findings, the comparison table and the figures.
+    """
     parts = ["<h2 id='circuits'>Beyond the paper: interface circuits</h2>",
              "<p>The baseline harvester into a diode bridge (a battery at y_b), a storage "
              "capacitor with a load, SECE and SSHI instead of the paper's resistor "

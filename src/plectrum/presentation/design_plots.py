@@ -25,7 +25,24 @@ PATTERN_COLORS = ("#1a9850", "#91cf60", "#d9ef8b", "#fee08b", "#fdae61", "#f46d4
 
 
 def pattern_class(pattern: str) -> int:
-    """Index into PATTERN_CLASSES of a design.classify_pattern string."""
+    """Index into PATTERN_CLASSES of a design.classify_pattern string.
+
+    Parameters
+    ----------
+    pattern : str
+        A pattern name: "every", "every 2nd", ..., "m in k", "irregular" or "none" [ND].
+
+    Returns
+    -------
+    int
+        Its class [ND]: every k-th with k >= 6 is "every 6th or rarer", "m in k" is
+        "other periodic".
+
+    Raises
+    ------
+    ValueError
+        A string that is no pattern name.
+    """
     if pattern in PATTERN_CLASSES[:5]:
         return PATTERN_CLASSES.index(pattern)
     if pattern.startswith("every "):
@@ -65,7 +82,21 @@ def _mark_points(ax, points):
 
 
 def pattern_map(maps: dict[str, pd.DataFrame], points):
-    """Pluck pattern (after the transient) over omega x w_d, one panel per zone."""
+    """Pluck pattern (after the transient) over omega x w_d, one panel per zone.
+
+    Parameters
+    ----------
+    maps : dict of str to pandas.DataFrame
+        Zone -> its design map [ND] (omega [1/T], w_d [W], pattern, revolutions; the
+        transient in ``attrs["transient"]``, default 10).
+    points : sequence of tuple of float
+        (omega [1/T], w_d [W]) points to mark (the paper's).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per zone [ND].
+    """
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, len(maps), figsize=(5.2 * len(maps), 4.2), squeeze=False,
                                  sharey=True)
@@ -94,7 +125,25 @@ def _transient(df) -> int:
 
 def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
     """Mean power over omega x w_d (log colour), with the optimum omega per w_d (among cells
-    where every pass plucks: white dots)."""
+    where every pass plucks: white dots).
+
+    The colour scale spans at most four decades below the largest power; cells below are
+    drawn at the floor.
+
+    Parameters
+    ----------
+    maps : dict of str to pandas.DataFrame
+        Zone -> its design map [ND] (omega [1/T], w_d [W], mean_power [E/T]).
+    optima : pandas.DataFrame
+        `plectrum.design.maps.optimum_per_overlap` [ND]: zone, w_d [W], omega_opt [1/T].
+    points : sequence of tuple of float
+        (omega [1/T], w_d [W]) points to mark.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per zone and a shared colour bar [ND].
+    """
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, len(maps), figsize=(5.6 * len(maps), 4.2), squeeze=False,
                                  sharey=True)
@@ -121,7 +170,21 @@ def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
 
 
 def optimum_omega(optima_all: pd.DataFrame, optima_every: pd.DataFrame):
-    """The omega that maximises the mean power at each w_d, and that power."""
+    """The omega that maximises the mean power at each w_d, and that power.
+
+    Parameters
+    ----------
+    optima_all : pandas.DataFrame
+        `plectrum.design.maps.optimum_per_overlap` over every cell [ND]: zone, w_d [W],
+        omega_opt [1/T], mean_power [E/T].
+    optima_every : pandas.DataFrame
+        The same among the cells where every pass plucks [ND] (dashed).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The optimum omega (a) and its mean power (b) against w_d [ND].
+    """
     with plt.rc_context(STYLE):
         fig, (a, b) = plt.subplots(1, 2, figsize=(9.5, 3.6))
         for i, zone in enumerate(sorted(set(optima_all["zone"]))):
@@ -142,7 +205,24 @@ def optimum_omega(optima_all: pd.DataFrame, optima_every: pd.DataFrame):
 
 def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
     """Energy per pluck and mean power over rho x theta_e (optimal rho per theta_e), and the
-    Table 1 harvester in SI: mean power over load x rotation speed (optimal load per speed)."""
+    Table 1 harvester in SI: mean power over load x rotation speed (optimal load per speed).
+
+    Parameters
+    ----------
+    load : pandas.DataFrame
+        `plectrum.design.maps.load_coupling_map` [ND]: rho [ND], theta_e [ND],
+        single_pluck_energy [E], mean_power [E/T].
+    si : pandas.DataFrame
+        `plectrum.design.maps.si_load_speed_map` [ND]: load_kohm [kΩ], rpm [rpm],
+        mean_power_uw [µW], radius_mm and overlap_mm [mm] (SI).
+    base : dict
+        The baseline model's fields [ND] (its rho and theta_e are starred).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three maps [ND].
+    """
     from ..design.maps import optimal_rho
 
     with plt.rc_context(STYLE):
@@ -176,7 +256,23 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
 
 
 def gamma_study(single: pd.DataFrame, gmap: pd.DataFrame, points):
-    """Single plucks against gamma (energy, separation time) and the pattern over gamma x omega."""
+    """Single plucks against gamma (energy, separation time) and the pattern over gamma x omega.
+
+    Parameters
+    ----------
+    single : pandas.DataFrame
+        `plectrum.design.maps.gamma_single` [ND]: gamma [1/W^2], energy_per_pluck [E],
+        separation_time [T].
+    gmap : pandas.DataFrame
+        `plectrum.design.maps.gamma_map` [ND]: omega [1/T], gamma [1/W^2], pattern.
+    points : sequence of tuple of float
+        (omega [1/T], w_d [W]) points; their omega is marked.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The single-pluck curves (a) and the pattern map (b) [ND].
+    """
     with plt.rc_context(STYLE):
         fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.0), gridspec_kw={"width_ratios": [1, 1.4]})
         a.plot(single["gamma"], single["energy_per_pluck"], "C0.-")
@@ -201,7 +297,19 @@ def gamma_study(single: pd.DataFrame, gmap: pd.DataFrame, points):
 
 
 def sensitivity(indices: pd.DataFrame):
-    """First- and total-order Sobol indices with bootstrap confidence intervals."""
+    """First- and total-order Sobol indices with bootstrap confidence intervals.
+
+    Parameters
+    ----------
+    indices : pandas.DataFrame
+        `plectrum.design.sensitivity.sobol_indices`' indices [ND]: output, input, S1,
+        S1_conf, ST, ST_conf.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One bar panel per output [ND].
+    """
     outputs = list(dict.fromkeys(indices["output"]))
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(1, len(outputs), figsize=(5.2 * len(outputs), 3.6),
@@ -227,7 +335,22 @@ SYMBOLS = {"omega": r"$\omega$", "w_d": r"$w_d$", "rho": r"$\rho$", "eta": r"$\e
 
 def optimum(table: pd.DataFrame, grid: pd.DataFrame):
     """Mean power on lines through the optimum (from the brute-force grid), feasible points
-    filled, infeasible hollow; the optimum starred."""
+    filled, infeasible hollow; the optimum starred.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The design table [ND], one row per ``design``, with the row "optimum": omega [1/T],
+        w_d [W], rho [ND], mean_power [E/T].
+    grid : pandas.DataFrame
+        `plectrum.design.optimum.grid_check` [ND]: omega [1/T], w_d [W], rho [ND],
+        mean_power [E/T], feasible.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per design variable [ND].
+    """
     opt = table.set_index("design").loc["optimum"]
     names = ("omega", "w_d", "rho")
     with plt.rc_context(STYLE):
@@ -256,9 +379,28 @@ def optimum(table: pd.DataFrame, grid: pd.DataFrame):
 
 def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw",
            fragile_margin: float = FRAGILE_MARGIN):
-    """A device's design map in SI (plectrum.devices.si_design_map): ``key`` (mean power or
-    band mean power, mW; log colour, cells with no power in grey) over rpm x overlap [mm],
-    hatched where a limit fails, the fragile cells dotted and the best feasible cell starred."""
+    """A device's design map in SI (`plectrum.design.devices.si_design_map`): ``key`` (mean
+    power or band mean power, mW; log colour, cells with no power in grey) over rpm x overlap
+    in mm, hatched where a limit fails, the fragile cells dotted and the best feasible cell
+    starred.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        `plectrum.design.devices.si_design_map` [ND]: rpm [rpm], overlap_mm [mm], ``key``
+        [mW], feasible, fragile.
+    name : str
+        The device's name, for the title [ND].
+    key : str, default "mean_power_mw"
+        The power column [ND] ("band_mean_power_mw" for a speed band).
+    fragile_margin : float, default FRAGILE_MARGIN
+        The entry margin below which a cell is fragile, for the legend [ND].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The map [ND].
+    """
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6.4, 4.9))
         xs, ys, z = _grid(df, "rpm", "overlap_mm", key)
@@ -297,7 +439,22 @@ def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw",
 
 def robust(profile: pd.DataFrame, table: pd.DataFrame):
     """Mean power across the speed band omega (1 + s) of the nominal (knife-edge) and the
-    robust optimum, each with its band mean (dashed)."""
+    robust optimum, each with its band mean (dashed).
+
+    Parameters
+    ----------
+    profile : pandas.DataFrame
+        `plectrum.design.optimum.band_profile` of the designs "optimum" and
+        "robust_optimum" [ND]: design, s [ND], mean_power [E/T].
+    table : pandas.DataFrame
+        The design table [ND] with those two designs: omega [1/T], w_d [W], rho [ND],
+        band_mean_power [E/T].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Mean power against the speed offset s in percent [ND].
+    """
     names = {"optimum": ("nominal optimum", "C3"), "robust_optimum": ("robust optimum", "C0")}
     t = table.set_index("design")
     with plt.rc_context(STYLE):

@@ -1,11 +1,11 @@
 """Numbers as the report pages print them: one helper for significant digits, SI prefixes and
 pairs of values that must read differently.
 
-* :func:`fmt` -- ``digits`` significant digits, positional between 1e-4 and 1e6, else
+* `fmt` -- ``digits`` significant digits, positional between 1e-4 and 1e6, else
   ``1.23×10⁻⁵``; integers as integers; NaN as a dash.
-* :func:`si` -- a value in a base unit with the SI prefix that puts it in [1, 1000):
+* `si` -- a value in a base unit with the SI prefix that puts it in [1, 1000):
   ``si(9.219e-2, "W")`` is ``92.19 mW``.
-* :func:`pair` -- two values with the fewest digits (at least ``digits``) that tell them
+* `pair` -- two values with the fewest digits (at least ``digits``) that tell them
   apart, so a change is never printed as "from 0.1 to 0.1".
 """
 
@@ -28,7 +28,24 @@ def _real(value):
 
 
 def fmt(value, digits: int = 4, nan: str = "–") -> str:
-    """``value`` with ``digits`` significant digits (an int or a non-number as it is)."""
+    """``value`` with ``digits`` significant digits (an int or a non-number as it is).
+
+    Positional between 1e-4 and 1e6, else ``1.23×10⁻⁵``; infinities as ``∞``.
+
+    Parameters
+    ----------
+    value : object
+        A number in any unit [ND]; an int, a bool or a non-number prints as it is.
+    digits : int, default 4
+        Significant digits [ND].
+    nan : str, default "–"
+        The text of NaN and None [ND].
+
+    Returns
+    -------
+    str
+        The text [ND].
+    """
     if isinstance(value, bool) or value is None:
         return nan if value is None else str(value)
     if isinstance(value, int):
@@ -52,7 +69,26 @@ def fmt(value, digits: int = 4, nan: str = "–") -> str:
 
 
 def si(value, unit: str, digits: int = 4, nan: str = "–") -> str:
-    """``value`` (in the base unit ``unit``) with the SI prefix that puts it in [1, 1000)."""
+    """``value`` (in the base unit ``unit``) with the SI prefix that puts it in [1, 1000).
+
+    Prefixes p ... G; a value below 1 p keeps p.
+
+    Parameters
+    ----------
+    value : float
+        The value in the base unit ``unit`` [SI].
+    unit : str
+        The base unit's symbol, e.g. "W" [ND].
+    digits : int, default 4
+        Significant digits [ND].
+    nan : str, default "–"
+        The text of NaN or a non-number [ND].
+
+    Returns
+    -------
+    str
+        The value and its prefixed unit, e.g. ``92.19 mW`` [ND].
+    """
     v = _real(value)
     if v is None or math.isnan(v):
         return nan
@@ -67,7 +103,20 @@ def si(value, unit: str, digits: int = 4, nan: str = "–") -> str:
 
 def pair(a, b, digits: int = 4) -> tuple[str, str]:
     """``a`` and ``b`` with the fewest significant digits (>= ``digits``, <= 15) that print
-    them differently (equal values print alike)."""
+    them differently (equal values print alike).
+
+    Parameters
+    ----------
+    a, b : float
+        The two values, in one unit [ND].
+    digits : int, default 4
+        The fewest significant digits [ND].
+
+    Returns
+    -------
+    tuple of (str, str)
+        The texts of a and b [ND].
+    """
     def show(v, d):  # trailing zeros kept, so both read to the same digit
         v = float(v)
         return f"{v:#.{d}g}".rstrip(".") if 1e-4 <= abs(v) < 1e6 else fmt(v, d)
