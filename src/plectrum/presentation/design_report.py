@@ -16,6 +16,20 @@ __all__ = ["findings", "img_html", "section_html", "table_html"]
 
 
 def img_html(path: Path, alt: str) -> str:
+    """An ``<img>`` tag with the PNG at ``path`` embedded as a data URI.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        A PNG file [ND].
+    alt : str
+        The alternative text [ND] (escaped).
+
+    Returns
+    -------
+    str
+        The HTML tag [ND].
+    """
     data = base64.b64encode(Path(path).read_bytes()).decode()
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
 
@@ -27,6 +41,18 @@ def _fmt(v, digits=4):
 
 
 def table_html(df: pd.DataFrame) -> str:
+    """A plain HTML table of ``df``: floats to 4 significant digits, the rest escaped.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The table [ND], values in their columns' units (no index printed).
+
+    Returns
+    -------
+    str
+        The ``<table>`` element [ND].
+    """
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
     body = "".join("<tr>" + "".join(f"<td>{_fmt(v)}</td>" for v in row) + "</tr>"
                    for row in df.itertuples(index=False))
@@ -64,10 +90,47 @@ def findings(maps: dict[str, pd.DataFrame], load: pd.DataFrame, si: pd.DataFrame
              optimum: pd.DataFrame, grid: pd.DataFrame, points, base: dict,
              paper_points: pd.DataFrame | None = None, limits: dict | None = None,
              extra: dict | None = None) -> list[str]:
-    """The section's statements, one sentence each, numbers from the tables. ``extra``: the
-    robust profile (``robust``), the maps' refinements (``refined``: zone -> rows), the
-    device map (``device``, ``device_meta``) and the maps' ``fragile_margin``, each
-    optional."""
+    """The section's statements, one sentence each, numbers from the tables.
+
+    Parameters
+    ----------
+    maps : dict of str to pandas.DataFrame
+        Zone -> its design map (`plectrum.design.maps.cells_table` columns: omega [1/T],
+        w_d [W], pattern, mean_power [E/T], ...) [ND].
+    load : pandas.DataFrame
+        `plectrum.design.maps.load_coupling_map` [ND].
+    si : pandas.DataFrame
+        `plectrum.design.maps.si_load_speed_map` (mean_power_uw [µW], load_kohm [kΩ],
+        rpm [rpm]) [ND].
+    gamma_single : pandas.DataFrame
+        `plectrum.design.maps.gamma_single` [ND].
+    gamma_map : pandas.DataFrame
+        `plectrum.design.maps.gamma_map` [ND].
+    sobol : pandas.DataFrame
+        Sobol indices (output, input, S1, S1_conf, ST, ST_conf) [ND].
+    optimum : pandas.DataFrame
+        The design table, one row per ``design`` ("optimum", "baseline", optionally
+        "robust_optimum") [ND].
+    grid : pandas.DataFrame
+        `plectrum.design.optimum.grid_check` around the optimum [ND].
+    points : sequence of tuple of float
+        The paper's (omega [1/T], w_d [W]) points.
+    base : dict
+        The baseline model's fields [ND] (rho, theta_e).
+    paper_points : pandas.DataFrame, optional
+        `plectrum.design.maps.point_table` at those points, for the exact patterns [ND].
+    limits : dict, optional
+        The optimiser's limits (max_contact_force [W], max_displacement [W]).
+    extra : dict, optional
+        Each optional [ND]: the robust profile (``robust``), the maps' refinements
+        (``refined``: zone -> rows), the device map (``device``, ``device_meta``) and the
+        maps' ``fragile_margin``.
+
+    Returns
+    -------
+    list of str
+        HTML sentences, items of the section's list [ND].
+    """
     extra = extra or {}
     return [*_optimum_findings(optimum, grid, limits),
             *_robust_findings(optimum, extra.get("robust")),
@@ -310,7 +373,31 @@ def _sobol_findings(sobol) -> list[str]:
 def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, points,
                  base: dict, figures: dict, captions: dict, paper_points=None,
                  limits: dict | None = None, extra: dict | None = None) -> str:
-    """The "Beyond the paper" HTML section (figures embedded as data URIs)."""
+    """The "Beyond the paper" HTML section (figures embedded as data URIs).
+
+    Parameters
+    ----------
+    maps, load, si, gamma_single, gamma_map, sobol, optimum, grid : pandas.DataFrame or dict
+        As for `findings` (maps: a dict of tables) [ND].
+    points : sequence of tuple of float
+        As for `findings`: (omega [1/T], w_d [W]).
+    base : dict
+        As for `findings` [ND].
+    figures : dict
+        Figure name -> PNG path [ND], in page order.
+    captions : dict
+        Figure name -> caption text [ND] (escaped here).
+    paper_points : pandas.DataFrame, optional
+        As for `findings` [ND]; also printed as a table.
+    limits, extra : dict, optional
+        As for `findings` [ND].
+
+    Returns
+    -------
+    str
+        The HTML fragment [ND]: heading, findings, the design, paper-point and Sobol tables
+        and the figures.
+    """
     parts = ["<h2 id='beyond-the-paper'>Beyond the paper: design maps</h2>",
              "<p>Periodic plucking from rest over the design space (plectrum.design). Mean "
              "power = harvested load energy ∫(ρ/θ_e) y² dt over the elapsed time; "

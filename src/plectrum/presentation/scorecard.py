@@ -1,13 +1,13 @@
 """The scorecard: every claim of the paper measured from the cached tables.
 
 Claims live in ``config/paper_claims.yaml``: an id, where the claim is, the paper's value or
-statement, a ``measure`` (one of :data:`MEASURES`, with its arguments) and a tolerance.
+statement, a ``measure`` (one of `MEASURES`, with its arguments) and a tolerance.
 
 **Scenarios, not positions.** A measure's table arguments are *selectors*: a mapping with the
 key ``in`` (a glob over the table names of this run, relative to ``results/tables``) and the
 parameters the table must have recorded, e.g. ``{in: "fig3/S*.parquet", speed: 32, w_d: 3}``
 or ``{in: "periodic/*_passes.csv", omega: 0.05, revolutions: {min: 2}}``. The scorecard
-picks the table whose recorded parameters (:func:`recorded`) match. When no table of this run
+picks the table whose recorded parameters (`recorded`) match. When no table of this run
 matches, the claim is ``not evaluated`` (scenario not in this run) — never a verdict computed
 on another scenario's table.
 
@@ -57,7 +57,22 @@ class NotEvaluated(Exception):
 
 def recorded(meta: dict) -> dict:
     """The parameters a table recorded: its model parameters, then its summary's and its own
-    top-level scalar entries (speed, zone, axis, revolutions, method, ...)."""
+    top-level scalar entries (speed, zone, axis, revolutions, method, ...).
+
+    Later sources win: a summary entry overrides a model parameter of the same name, a
+    top-level entry both.
+
+    Parameters
+    ----------
+    meta : dict
+        A table's metadata (`plectrum.tables.read_table`) [ND].
+
+    Returns
+    -------
+    dict
+        Name -> recorded value, each in its own unit (model parameters as
+        `plectrum.Parameters`) [ND].
+    """
     out = dict(meta.get("params", {}))
     for source in (meta.get("summary", {}), meta):
         out.update({k: v for k, v in source.items() if isinstance(v, int | float | str)})
@@ -95,8 +110,19 @@ def describe_selector(sel: dict) -> str:
 
 
 class Tables:
-    """Read-only access to the tables of one run (cached). ``names``: the run's tables,
-    relative to ``root`` (default: every table under it)."""
+    """Read-only access to the tables of one run (cached).
+
+    ``used`` lists the tables that ``select`` picked since it was last cleared (a claim's
+    ``tables`` column).
+
+    Parameters
+    ----------
+    root : str or pathlib.Path
+        The tables' directory (``results/tables``) [ND].
+    names : list of str, optional
+        The run's tables, relative to ``root`` [ND]; default every .parquet and .csv file
+        under it.
+    """
 
     def __init__(self, root, names=None):
         self.root = Path(root)
@@ -108,16 +134,21 @@ class Tables:
 
     @cache  # noqa: B019 - one instance per scorecard run
     def read(self, name):
+        """(frame, metadata) of the table ``name`` (read once)."""
         return read_table(self.root / name)
 
     def frame(self, name) -> pd.DataFrame:
+        """The table ``name``."""
         return self.read(name)[0]
 
     def meta(self, name) -> dict:
+        """The metadata the table ``name`` recorded."""
         return self.read(name)[1]
 
     def select(self, sel) -> str:
-        """The name of the table a selector (or a plain table name) picks out."""
+        """The name of the table a selector (or a plain table name) picks out: the first, in
+        name order, whose name matches ``in`` and whose `recorded` parameters match the rest;
+        raises `NotEvaluated` if none does."""
         if isinstance(sel, str):
             if sel not in self.names:
                 raise NotEvaluated(f"table {sel} not in this run")
@@ -182,19 +213,19 @@ def _radius(t: Tables, table):
 
 
 def critical_speed(t: Tables, table):
-    """The critical speed of :func:`plectrum.presentation.analysis.critical_point`."""
+    """The critical speed of `plectrum.presentation.analysis.critical_point`."""
     p = analysis.critical_point(t.frame(table), _axis(t, table), R=_radius(t, table))
     return p.value if p else float("nan")
 
 
 def critical_overlap(t: Tables, table):
-    """The critical overlap of :func:`plectrum.presentation.analysis.critical_point` (Fig. 5b)."""
+    """The critical overlap of `plectrum.presentation.analysis.critical_point` (Fig. 5b)."""
     p = analysis.critical_point(t.frame(table), _axis(t, table), R=_radius(t, table))
     return p.value if p else float("nan")
 
 
 def optimum_speed(t: Tables, table):
-    """The speed of the largest impulse, :func:`plectrum.presentation.analysis.optimum_point`."""
+    """The speed of the largest impulse, `plectrum.presentation.analysis.optimum_point`."""
     return analysis.optimum_point(t.frame(table), _axis(t, table)).value
 
 
@@ -312,7 +343,23 @@ def _measure(tables: Tables, spec: dict):
 
 
 def check_claims(claims: list[dict]) -> None:
-    """Reject claims the scorecard could only misreport."""
+    """Reject claims the scorecard could only misreport.
+
+    Parameters
+    ----------
+    claims : list of dict
+        The claims of ``config/paper_claims.yaml`` [ND].
+
+    Returns
+    -------
+    None
+        Nothing [ND]; the claims are fine.
+
+    Raises
+    ------
+    ValueError
+        A paper value 0 with a relative tolerance, or more than one tolerance.
+    """
     for c in claims:
         tol = c.get("tolerance", {})
         if "paper" in c and c["paper"] == 0 and "rel" in tol:
@@ -322,6 +369,19 @@ def check_claims(claims: list[dict]) -> None:
 
 
 def format_value(v) -> str:
+    """A measured value as the scorecard prints it.
+
+    Parameters
+    ----------
+    v : bool, float or object
+        The value, in its measure's unit [ND].
+
+    Returns
+    -------
+    str
+        "holds" / "does not hold" for a bool, "never" for NaN, a float to 4 significant
+        digits, anything else as ``str`` [ND].
+    """
     if isinstance(v, bool):
         return "holds" if v else "does not hold"
     if isinstance(v, float):
@@ -395,8 +455,31 @@ def paper_text(c: dict) -> str:
 
 def evaluate(claims: list[dict], tables_root, tables: list[str] | None = None) -> pd.DataFrame:
     """One row per claim: id, where, claim, paper, measured, error, error_measure, tolerance,
-    verdict, reason, errata, tables. ``tables``: the names (relative to ``tables_root``) of
-    this run's tables; a claim whose scenario is in none of them is ``not evaluated``."""
+    verdict, reason, errata, tables.
+
+    Parameters
+    ----------
+    claims : list of dict
+        The claims of ``config/paper_claims.yaml`` [ND] (checked by `check_claims`).
+    tables_root : str or pathlib.Path
+        The tables' directory [ND].
+    tables : list of str, optional
+        The names (relative to ``tables_root``) of this run's tables [ND]; default every
+        table under it. A claim whose scenario is in none of them is ``not evaluated``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The scorecard, one row per claim [ND]; ``error`` is relative or absolute as
+        ``error_measure`` says, in the claim's unit.
+
+    Raises
+    ------
+    ValueError
+        A claim `check_claims` rejects.
+    KeyError
+        A claim names an unknown measure.
+    """
     check_claims(claims)
     rows = []
     t = Tables(tables_root, tables)
