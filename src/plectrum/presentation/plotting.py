@@ -1,11 +1,11 @@
 """Figure functions: named tables in, (matplotlib figure, facts) out.
 
-One function per kind of figure, registered in :data:`FIGURES` under the name that
+One function per kind of figure, registered in `FIGURES` under the name that
 ``config/figures.yaml`` gives as a figure's ``plot``. Each takes the figure's tables by the
 names of its registry entry (DataFrames carrying their provenance in ``df.attrs["meta"]``, see
-:func:`load`) and returns the figure and its *facts*: the parameters it drew, read from the
+`load`) and returns the figure and its *facts*: the parameters it drew, read from the
 tables (zone, omega, which passes plucked, ...). The caption template fills in the facts
-(:func:`caption`), so caption, annotation and tables can never disagree.
+(`caption`), so caption, annotation and tables can never disagree.
 
 Power is the dimensionless load power P = (rho/theta_e) y^2; ND = non-dimensional.
 """
@@ -47,7 +47,18 @@ AXIS_TEXT = {"speed": ("v_p", r"$v_p$", r"plucking speed $v_p=R\omega$ (ND)"),
 
 def load(path):
     """A table (or a list of tables) with its provenance in ``attrs``: ``meta`` (everything
-    recorded), the summary's keys, ``table`` (the path) and ``label`` (the file's stem)."""
+    recorded), the summary's keys, ``table`` (the path) and ``label`` (the file's stem).
+
+    Parameters
+    ----------
+    path : str, pathlib.Path or iterable of them
+        A table written by `plectrum.tables.write_table`, or several [ND].
+
+    Returns
+    -------
+    pandas.DataFrame or list of pandas.DataFrame
+        The table(s) [ND], values in their columns' units, provenance in ``attrs``.
+    """
     if isinstance(path, list | tuple) or (hasattr(path, "__iter__")
                                           and not isinstance(path, str | Path)):
         return [load(p) for p in path]
@@ -59,12 +70,45 @@ def load(path):
 
 def caption(template: str, facts: dict) -> str:
     """The caption: the template (workflow/report/<fig>.rst) with ``{fact}`` fields filled.
-    The result is plain text, valid reStructuredText for Snakemake's own report."""
+    The result is plain text, valid reStructuredText for Snakemake's own report.
+
+    Parameters
+    ----------
+    template : str
+        The caption template with ``{fact}`` fields [ND].
+    facts : dict
+        Field -> text, as a figure function returns them [ND].
+
+    Returns
+    -------
+    str
+        The caption on one line, whitespace collapsed, with a final newline [ND].
+
+    Raises
+    ------
+    KeyError
+        The template names a fact the figure did not return.
+    """
     return " ".join(template.format_map(facts).split()) + "\n"
 
 
 def save(fig, stem) -> list[Path]:
-    """Write ``stem``.png and ``stem``.pdf with fixed metadata (byte-reproducible)."""
+    """Write ``stem``.png and ``stem``.pdf with fixed metadata (byte-reproducible).
+
+    The parent directory is created; the figure is closed afterwards.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure [ND].
+    stem : str or pathlib.Path
+        The files' path without suffix [ND].
+
+    Returns
+    -------
+    list of pathlib.Path
+        The PNG and the PDF written [ND].
+    """
     stem = Path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
     out = []
@@ -91,7 +135,18 @@ def _and(items) -> str:
 
 
 def describe_passes(passes) -> str:
-    """Which passes pluck, in words: 'the first pass plucks, the next four fail'."""
+    """Which passes pluck, in words: 'the first pass plucks, the next four fail'.
+
+    Parameters
+    ----------
+    passes : pandas.DataFrame
+        A run's per-pass table [ND] (columns ``pass``, from 1, and ``plucked``).
+
+    Returns
+    -------
+    str
+        The sentence fragment [ND].
+    """
     plucked = [int(r) for r in passes.loc[passes["plucked"], "pass"]]
     missed = [int(r) for r in passes.loc[~passes["plucked"], "pass"]]
     n = len(passes)
@@ -114,7 +169,25 @@ def describe_passes(passes) -> str:
 
 def fig2(rk, mdtm, rk_contact, mdtm_contact):
     """(a) free vibration, MDTM line against RK markers; (b) the contact phase magnified
-    (from the fine-grid contact tables)."""
+    (from the fine-grid contact tables).
+
+    Parameters
+    ----------
+    rk : pandas.DataFrame
+        The rk single pluck's series (t [T], x [W]) [ND]; its ``attrs`` give the params,
+        speed and separation time.
+    mdtm : pandas.DataFrame
+        The mdtm series of the same pluck (t [T], x [W]) [ND].
+    rk_contact : pandas.DataFrame
+        The rk series on the contact phase's fine grid (t [T], x [W]) [ND].
+    mdtm_contact : pandas.DataFrame
+        The mdtm series on that grid (t [T], x [W], u [W]) [ND].
+
+    Returns
+    -------
+    tuple of (matplotlib.figure.Figure, dict)
+        The figure and its facts [ND]: w_d, gamma, speed, t_end, separation_time as text.
+    """
     p = rk.attrs["meta"]["params"]
     t_s = float(rk.attrs["separation_time"])
     with plt.rc_context(STYLE):
@@ -239,7 +312,23 @@ def _sweep_facts(points, sweep, axis, values, crit, opt, x) -> dict:
 def sweep(points, sweep):
     """Figs. 3 and 5: (a) contact force vs tau at the named points, (b) separation time,
     (c) impulse over the sweep, with the critical point and (speed) the optimum of
-    :mod:`plectrum.presentation.analysis`. The axis is the one the sweep table recorded."""
+    `plectrum.presentation.analysis`. The axis is the one the sweep table recorded.
+
+    Parameters
+    ----------
+    points : list of pandas.DataFrame
+        The named points' contact-phase series (t [T], force [W]) [ND], ``attrs`` with
+        label, separation_time [T], contact_end and the recorded speed or params.
+    sweep : pandas.DataFrame
+        The sweep table (`plectrum.simulate.pluck_sweep`) [ND]; its ``attrs["meta"]`` gives
+        the axis ("speed" or "w_d") and the fixed parameter.
+
+    Returns
+    -------
+    tuple of (matplotlib.figure.Figure, dict)
+        The figure and its facts [ND]: axis, fixed, points, labels, loss_clause, critical,
+        optimum and sweep_range as text.
+    """
     axis = sweep.attrs["meta"].get("axis", "speed")
     _, sym, xlabel = AXIS_TEXT[axis]
     crit = analysis.critical_point(sweep, axis)
@@ -260,7 +349,21 @@ def sweep(points, sweep):
 
 
 def response(points):
-    """Figs. 4 and 6: displacement, voltage, power (rows) at the chosen points (columns)."""
+    """Figs. 4 and 6: displacement, voltage, power (rows) at the chosen points (columns).
+
+    The axis is the speed when the points share w_d and differ in speed, else w_d.
+
+    Parameters
+    ----------
+    points : list of pandas.DataFrame
+        Single-pluck series (t [T], x [W], y [V], power [E/T]) [ND], ``attrs`` with label,
+        rms_voltage [V] and the recorded speed and params.
+
+    Returns
+    -------
+    tuple of (matplotlib.figure.Figure, dict)
+        The figure and its facts [ND]: axis, points, rms and t_end as text.
+    """
     axis = "speed" if len({df.attrs["meta"]["params"]["w_d"] for df in points}) == 1 and len(
         {df.attrs["meta"]["speed"] for df in points}) > 1 else "w_d"
     name, sym, _ = AXIS_TEXT[axis]
@@ -365,7 +468,23 @@ PASS_HANDLES = [Line2D([], [], color=PLUCK_COLOR, lw=0.9, label="pass plucks (nu
 
 def periodic(series, passes):
     """Figs. 7 and 8: displacement, plectrum motion (with the zone magnified) and power, one
-    column per case; pass lines, the period T and the zone from the tables."""
+    column per case; pass lines, the period T and the zone from the tables.
+
+    Parameters
+    ----------
+    series : list of pandas.DataFrame
+        Each case's periodic series (t [T], x [W], u [W], power [E/T]) [ND], ``attrs`` with
+        the recorded params and zone.
+    passes : list of pandas.DataFrame
+        Each case's per-pass table (pass, plucked, zone_entry [T]) [ND], in the same order.
+        Its ``attrs["zone_span"]`` is set here.
+
+    Returns
+    -------
+    tuple of (matplotlib.figure.Figure, dict)
+        The figure and its facts [ND]: zone, cases, passes and omega (of the first case) as
+        text.
+    """
     letters = "abcdefgh"
     n = len(series)
     cases = []
@@ -424,7 +543,22 @@ def appendix_b(series, passes):
     """Fig. A1: tip displacement (mm) and plectrum motion (mm) against time (ms), SI units.
 
     The paper compares with the experiment of its Ref. [37]; that curve is not public, so the
-    figure shows the model alone."""
+    figure shows the model alone.
+
+    Parameters
+    ----------
+    series : pandas.DataFrame
+        The SI series (t_ms [ms], x_mm [mm], u_mm [mm]) [ND], ``attrs["meta"]`` with the
+        params, zone, scales (W_m [m], T_s [s]) and pluck_frequency_hz [Hz].
+    passes : pandas.DataFrame
+        Its per-pass table (pass, plucked, zone_entry_ms [ms]) [ND].
+
+    Returns
+    -------
+    tuple of (matplotlib.figure.Figure, dict)
+        The figure and its facts [ND]: frequency, period_ms, zone, passes, revolutions and
+        w_d_mm as text.
+    """
     meta = series.attrs["meta"]
     p, zone = meta["params"], meta.get("zone", "rising")
     W_mm = meta["scales"]["W_m"] * 1e3
@@ -468,7 +602,24 @@ def _case_title(err) -> str:
 
 def error_study(errors, horizons, pade_order=5):
     """MDTM and taylor errors against time, and the usable horizon against gamma, one row per
-    case of the study (tables of plectrum.replication.accuracy)."""
+    case of the study (tables of plectrum.replication.accuracy).
+
+    Parameters
+    ----------
+    errors : list of pandas.DataFrame
+        Per case, `plectrum.replication.accuracy.error_study` [ND]: gamma [1/W^2], method,
+        M, t [T], error [W]; ``attrs`` with the label and the recorded params and speed.
+    horizons : list of pandas.DataFrame
+        Per case, `plectrum.replication.accuracy.usable_horizon` [ND]: gamma [1/W^2],
+        method, M, horizon [T] (NaN: never exceeded, drawn at the run's end).
+    pade_order : int, default 5
+        The Pade order M whose MDTM errors panel (a) draws [ND] (any, if absent).
+
+    Returns
+    -------
+    tuple of (matplotlib.figure.Figure, dict)
+        The figure and its facts [ND]: cases, pade_order and gammas as text.
+    """
     cases = list(zip(errors, horizons, strict=True))
     with plt.rc_context(STYLE):
         fig, axes = plt.subplots(len(cases), 2, figsize=(10, 3.4 * len(cases)), squeeze=False,
@@ -529,9 +680,26 @@ def run_figure(series, title, columns=None, zone=None):
     """One run of ``plectrum single`` or ``plectrum periodic``: displacement with the plectrum,
     voltage and load power against time (one column of panels).
 
-    ``columns`` maps the roles t, x, u, y, power to the table's column names and axis labels
-    (dimensionless by default; the CLI passes the SI names with --units si). ``zone`` =
-    (lo, hi) shades the contact zone on the displacement panel."""
+    Parameters
+    ----------
+    series : pandas.DataFrame
+        The run's series [ND], dimensionless (t [T], x [W], u [W], y [V], power [E/T]) or
+        in the units ``columns`` names.
+    title : str
+        The figure's title [ND].
+    columns : dict, optional
+        Role (t, x, u, y, power) -> (column name, axis label) [ND]: dimensionless by
+        default; the CLI passes the SI names with --units si, and the harvested energy for
+        power with a circuit.
+    zone : tuple of float, optional
+        (lo, hi) of the contact zone, shaded on the displacement panel, in x's unit
+        ([W], or mm in SI).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three panels against time [ND].
+    """
     names = {"t": ("t", r"$\tau$ (ND)"), "x": ("x", r"$x$ (ND)"),
              "u": ("u", r"$u$ (ND)"), "y": ("y", r"$y$ (ND)"),
              "power": ("power", r"$P=(\rho/\theta_e)\,y^2$ (ND)")}
@@ -565,7 +733,22 @@ def run_figure(series, title, columns=None, zone=None):
 
 
 def save_one(fig, path) -> Path:
-    """Write one figure file (.png or .pdf, from the suffix) with fixed metadata."""
+    """Write one figure file (.png or .pdf, from the suffix) with fixed metadata.
+
+    The figure is closed afterwards.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure [ND].
+    path : str or pathlib.Path
+        The file [ND]; a suffix other than .png gets the PDF metadata.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written [ND].
+    """
     path = Path(path)
     meta = ({"Software": None} if path.suffix == ".png" else
             {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None})

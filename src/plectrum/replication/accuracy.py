@@ -1,7 +1,7 @@
 """How good is the paper's method? Errors of ``mdtm`` and ``taylor`` against a tight RK run.
 
-:func:`error_study` returns a long table (one row per method, gamma, M and sample time) that
-the workflow can plot, and :func:`usable_horizon` condenses it: the first time at which the
+`error_study` returns a long table (one row per method, gamma, M and sample time) that
+the workflow can plot, and `usable_horizon` condenses it: the first time at which the
 error exceeds a fraction of the vibration amplitude.
 """
 
@@ -23,7 +23,33 @@ def error_study(base: Parameters, speed: float, *, t_end: float = 500.0, n_sampl
                 series_orders=(None,), taylor_rtol: float = 1e-15) -> pd.DataFrame:
     """Error |x - x_ref| of mdtm (each Pade order M and series order N) and taylor.
 
-    Columns: gamma, method, M, N, t, x_ref, error. N = None means the default 2M + 4.
+    The reference x_ref is rk at rtol REF_RTOL, atol REF_ATOL; every run is a single pluck
+    from rest on the same sample grid.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; its gamma is replaced by each of ``gammas``.
+    speed : float
+        Plucking speed v_p [W/T].
+    t_end : float, default 500
+        End of each pluck [T].
+    n_samples : int, default 501
+        Samples over 0 <= tau <= t_end [ND].
+    gammas : sequence of float
+        Cubic stiffnesses [1/W^2].
+    pade_orders : sequence of int, default (3, 5, 8)
+        Pade orders M of the mdtm runs [ND].
+    series_orders : sequence of int or None, default (None,)
+        DTM series orders N [ND]; None means the default 2M + 4.
+    taylor_rtol : float, default 1e-15
+        Relative tolerance of the taylor run [ND], also its absolute one [W, W/T, V].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns gamma [1/W^2], method, M, N [ND] (N resolved to 2M + 4 for None; taylor rows
+        have M = N = 0), t [T], x_ref [W], error [W].
     """
     rows = []
     for gamma in gammas:
@@ -49,7 +75,21 @@ def error_study(base: Parameters, speed: float, *, t_end: float = 500.0, n_sampl
 
 def usable_horizon(study: pd.DataFrame, fraction: float = 0.01) -> pd.DataFrame:
     """Per (gamma, method, M, N): max error and the first time the error exceeds
-    ``fraction`` of max |x_ref| (NaN if never within the run)."""
+    ``fraction`` of max |x_ref| (NaN if never within the run).
+
+    Parameters
+    ----------
+    study : pandas.DataFrame
+        An `error_study` table [ND].
+    fraction : float, default 0.01
+        The error threshold relative to the amplitude max |x_ref| [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (gamma, method, M, N) [ND]: those columns, max_error [W] and
+        horizon [T].
+    """
     out = []
     for key, g in study.groupby(["gamma", "method", "M", "N"], sort=True):
         amp = np.max(np.abs(g["x_ref"]))

@@ -8,9 +8,9 @@ E5 speed_parametrisation plucking speed through omega (fixed R) or through R (fi
 E6 critical_overlap  the overlap at which contact is lost, per speed (Fig. 5's S4 = 2.8)
 
 E7 (theta_e's factor 2 in eq. (5), Appendix B's 50.3 ms) is computed from
-:mod:`plectrum.physical`, E8 (single-stage MDTM for gamma != 0) from
-:mod:`plectrum.replication.accuracy`; the report's text for all eight is in
-:mod:`plectrum.presentation.report`.
+`plectrum.physical`, E8 (single-stage MDTM for gamma != 0) from
+`plectrum.replication.accuracy`; the report's text for all eight is in
+`plectrum.presentation.report`.
 """
 
 from __future__ import annotations
@@ -32,7 +32,29 @@ __all__ = ["critical_overlap", "laplace_coefficients", "phase_comparison", "rms_
 def rms_window(series: dict[str, pd.DataFrame], paper: dict[str, float], rho, theta_e,
                windows) -> pd.DataFrame:
     """RMS voltage over [0, window] for each series (cumulative load energy column), and the
-    window that fits the paper's values best (least squares in log ratio)."""
+    window that fits the paper's values best (least squares in log ratio).
+
+    Parameters
+    ----------
+    series : dict of str to pandas.DataFrame
+        Table name -> a single pluck's series (t [T], cumulative harvested_energy [E]) [ND].
+    paper : dict of str to float
+        Table name -> the paper's RMS voltage [V] (series without one do not count in the
+        fit).
+    rho : float
+        Circuit time-constant ratio [ND].
+    theta_e : float
+        Electromechanical coupling [ND].
+    windows : sequence of float
+        Window lengths w, the RMS over (0, w) [T] (> 0).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per window [ND]: window [T], each series' RMS voltage [V] (a column per
+        name), log_misfit [ND] (RMS of the log ratios to the paper) and best [ND] (the
+        smallest misfit).
+    """
     rows = []
     for w in windows:
         row = {"window": float(w)}
@@ -48,6 +70,24 @@ def rms_window(series: dict[str, pd.DataFrame], paper: dict[str, float], rho, th
 
 
 def zone_comparison(base: Parameters, cases, **solver) -> pd.DataFrame:
+    """E2: periodic plucking from rest in the rising zone (eq. 24) and the symmetric one
+    (eq. 25), case by case.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    cases : iterable of tuple
+        (omega [1/T], revolutions [ND]) per case.
+    **solver
+        Options of `plectrum.simulate.periodic_pluck` (method, rtol, atol, ...) [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (case, zone) [ND]: omega [1/T], zone, revolutions, plucked (the
+        plucked passes, space-separated), rms_voltage [V].
+    """
     rows = []
     for omega, revs in cases:
         for zone in ("rising", "symmetric"):
@@ -61,7 +101,24 @@ def zone_comparison(base: Parameters, cases, **solver) -> pd.DataFrame:
 def phase_comparison(base: Parameters, phases=(0.0, 2 * math.pi / 3), **solver):
     """A pluck from rest with the plectrum starting at phi0: first contact where u = 0
     rising, t_p = (2 pi - phi0)/omega (mod the period); the dynamics in tau = t - t_p are the
-    same for every phi0."""
+    same for every phi0.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; its phi0 is replaced by each of ``phases``.
+    phases : sequence of float, default (0, 2 pi/3)
+        Plectrum phases phi0 at t = 0 [rad].
+    **solver
+        Options of `plectrum.simulate.periodic_pluck` [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per phase [ND]: phi0 [rad], t_p [T] (the first contact's start), t_p_eq23
+        [T], u_at_t_p [W], separation_tau [T] (the separation time from t_p), impulse
+        [W/T].
+    """
     rows = []
     for phi0 in phases:
         p = base.replace(phi0=phi0)
@@ -78,7 +135,28 @@ def phase_comparison(base: Parameters, phases=(0.0, 2 * math.pi / 3), **solver):
 
 def laplace_coefficients(base: Parameters, speed: float, M: int = 5, n_eval: int = 201):
     """The contact phase (gamma = 0) by Laplace-Pade with the correct k! X(k) and with
-    eq. (18)'s X(k)/k!, against the exact solution (matrix exponential)."""
+    eq. (18)'s X(k)/k!, against the exact solution (matrix exponential).
+
+    One DTM series from rest at u = 0 (phi0 = 0) with order 2M + 4, resummed both ways and
+    compared on the contact phase up to the zone exit, as if contact lasted to it.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; gamma and phi0 are set to 0.
+    speed : float
+        Plucking speed v_p [W/T] (through omega at base's R).
+    M : int, default 5
+        Pade order [ND].
+    n_eval : int, default 201
+        Comparison points over the contact phase [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Two rows [ND]: laplace_coefficients (the variant), max_error_contact_phase [W],
+        max_abs_x [W], poles [ND].
+    """
     from scipy.linalg import expm
 
     p = base.with_speed(speed).replace(gamma=0.0, phi0=0.0)
@@ -104,6 +182,26 @@ def laplace_coefficients(base: Parameters, speed: float, M: int = 5, n_eval: int
 
 
 def speed_parametrisation(base: Parameters, speeds, t_end=500.0, **solver) -> pd.DataFrame:
+    """E5: a single pluck at each speed reached through omega (R fixed) and through R (omega
+    fixed).
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND].
+    speeds : iterable of float
+        Plucking speeds v_p [W/T].
+    t_end : float, default 500
+        End of each pluck [T].
+    **solver
+        Options of `plectrum.simulate.single_pluck` (method, rtol, atol, ...) [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (speed, vary) [ND]: speed [W/T], vary ("omega", "radius"), R [W],
+        omega [1/T], separation_time [T], contact_end, impulse [W/T], rms_voltage [V].
+    """
     rows = []
     for v in speeds:
         for vary in ("omega", "radius"):
@@ -117,7 +215,26 @@ def speed_parametrisation(base: Parameters, speeds, t_end=500.0, **solver) -> pd
 def critical_overlap(base: Parameters, speeds, **solver) -> pd.DataFrame:
     """For each speed: the loss-of-contact time with an overlap too large to end the contact
     geometrically, and the overlap u(t_loss) = R sin(omega t_loss) it corresponds to: below
-    it contact ends geometrically, above it by loss (and the impulse saturates)."""
+    it contact ends geometrically, above it by loss (and the impulse saturates).
+
+    Each pluck runs with w_d = 0.99 R, to just past the zone exit.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; speeds change omega at its R.
+    speeds : iterable of float
+        Plucking speeds v_p [W/T].
+    **solver
+        Options of `plectrum.simulate.single_pluck` [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed [ND]: speed [W/T], first_contact_end (how the first contact
+        ended; "geometric": even 0.99 R loses no contact, and the overlap is no critical
+        one), t_loss [T], critical_overlap [W].
+    """
     rows = []
     for v in speeds:
         p = base.with_speed(v).replace(w_d=0.99 * base.R)
