@@ -95,8 +95,26 @@ SI_SUFFIXES = {"_f": "F", "_v": "V", "_ohm": "Ω", "_w": "W", "_j": "J", "_s": "
 
 def format_quantity(name: str, value) -> str:
     """One quantity of a parameter table as the report prints it: six significant digits
-    (:func:`plectrum.presentation.numbers.fmt`), with an SI prefix where the name ends in a
-    plain SI unit (``capacitance_f`` 7.59524e-09 -> ``7.59524 nF``)."""
+    (`plectrum.presentation.numbers.fmt`), with an SI prefix where the name ends in a
+    plain SI unit (``capacitance_f`` 7.59524e-09 -> ``7.59524 nF``).
+
+    A name in ``PRECISION`` prints as a bound (``< 1e-06``) or to two digits; a value in
+    [1, 1000) keeps no prefix.
+
+    Parameters
+    ----------
+    name : str
+        The quantity's column name; a suffix of ``SI_SUFFIXES`` (``_f``, ``_v``, ``_ohm``,
+        ``_w``, ``_j``, ``_s``) names its SI unit [ND].
+    value : object
+        Its value, in that SI unit or dimensionless [ND]; a bool or a non-number prints as
+        it is.
+
+    Returns
+    -------
+    str
+        The text [ND].
+    """
     if isinstance(value, bool) or not isinstance(value, int | float | np.floating):
         return str(value)
     bound = PRECISION.get(name)
@@ -219,7 +237,26 @@ def _shown_path(path: str, root: Path) -> str:
 def provenance(config: dict, root: Path, overrides: dict | None = None,
                configfiles=()) -> pd.DataFrame:
     """Package versions, the commit, and how this run's config relates to the committed
-    config/config.yaml: the --configfile files, the --config overrides, the keys that differ."""
+    config/config.yaml: the --configfile files, the --config overrides, the keys that differ.
+
+    Parameters
+    ----------
+    config : dict
+        This run's configuration (config.yaml and figures.yaml merged) [ND].
+    root : pathlib.Path
+        A directory inside the repository, where git is asked [ND].
+    overrides : dict, optional
+        The --config overrides [ND].
+    configfiles : sequence of str, default ()
+        The --configfile paths [ND] (shown relative to the repository).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns item and value [ND]: package versions, the commit, uncommitted changes,
+        how the config differs from the committed one, the overrides and the config's
+        sha256 (first 16 hex digits).
+    """
     import yaml
 
     rows = [("plectrum", metadata.version("plectrum")), ("python", platform.python_version())]
@@ -259,7 +296,19 @@ def provenance(config: dict, root: Path, overrides: dict | None = None,
 
 def stage_times(bench_dir: Path) -> pd.DataFrame:
     """Wall time per stage from Snakemake's benchmark files, results/benchmarks/<rule>/*.tsv
-    (summed over a stage's jobs)."""
+    (summed over a stage's jobs).
+
+    Parameters
+    ----------
+    bench_dir : pathlib.Path
+        The benchmarks directory (``results/benchmarks``) [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per stage (rule) [ND]: stage, jobs [ND], wall_s [s] (the last run of each
+        job); empty without benchmark files.
+    """
     rows = [{"stage": f.parent.name, "jobs": 1, "wall_s": float(pd.read_csv(f, sep="\t")["s"]
                                                                .iloc[-1])}
             for f in sorted(Path(bench_dir).glob("*/*.tsv"))]
@@ -304,7 +353,35 @@ def build(scorecard: pd.DataFrame, figures: dict[str, Path], captions: dict[str,
           config: dict, provenance_table: pd.DataFrame, bench_dir: Path,
           extra_html: str = "") -> str:
     """The page. Deterministic: nothing in it depends on when or how fast it was built (wall
-    times go to :func:`timings_page`). ``extra_html``: the "Beyond the paper" section."""
+    times go to `timings_page`).
+
+    Parameters
+    ----------
+    scorecard : pandas.DataFrame
+        `plectrum.presentation.scorecard.evaluate`'s table [ND].
+    figures : dict of str to pathlib.Path
+        Figure name -> PNG [ND], in page order.
+    captions : dict of str to str
+        Figure name -> caption [ND].
+    errata : dict
+        `errata_items` [ND]: title -> (text, table or None).
+    parameters : dict of str to pandas.DataFrame
+        Harvester table name -> its one-row physical parameter table [ND] (SI, printed by
+        `format_quantity`).
+    config : dict
+        This run's configuration [ND] (baseline, solver, periodic zone, ...).
+    provenance_table : pandas.DataFrame
+        `provenance` [ND].
+    bench_dir : pathlib.Path
+        The benchmarks directory [ND]; ``make bench``'s tables there are shown if present.
+    extra_html : str, default ""
+        HTML sections after the errata [ND]: "Beyond the paper" (design, circuits).
+
+    Returns
+    -------
+    str
+        The self-contained HTML page [ND].
+    """
     text = [c for c in scorecard.columns if c != "error"]  # CSV reads empty cells as NaN
     scorecard = scorecard.astype({c: object for c in text}).fillna({c: "" for c in text})
     counts = scorecard["verdict"].value_counts()
@@ -387,7 +464,19 @@ def _slug(text: str) -> str:
 def page_layout(body: str) -> str:
     """The page's body laid out: each h2 section collapsible (``<details open>``), a sticky
     table of contents of the sections beside it, every table in its own horizontal scroll
-    box (the page itself never scrolls sideways)."""
+    box (the page itself never scrolls sideways).
+
+    Parameters
+    ----------
+    body : str
+        The page's HTML body, sections opened by ``<h2>`` [ND].
+
+    Returns
+    -------
+    str
+        The laid-out body [ND]: the table of contents and the sections; an h2 without an
+        id gets one from its title.
+    """
     body = re.sub(r"(<table\b.*?</table>)", r"<div class='table-wrap'>\1</div>", body,
                   flags=re.S)
     pieces = re.split(r"(?=<h2[\s>])", body)
@@ -410,6 +499,18 @@ SECTIONS: list = []
 
 
 def extra_sections(config: dict) -> list[str]:
+    """The HTML of every hook in ``SECTIONS``, in order.
+
+    Parameters
+    ----------
+    config : dict
+        This run's configuration [ND], passed to each hook.
+
+    Returns
+    -------
+    list of str
+        HTML fragments [ND] (none without hooks).
+    """
     out = []
     for section in SECTIONS:
         out.extend(section(config))
@@ -417,7 +518,18 @@ def extra_sections(config: dict) -> list[str]:
 
 
 def timings_page(bench_dir: Path) -> str:
-    """Wall time per stage, the one part of the report that changes from run to run."""
+    """Wall time per stage, the one part of the report that changes from run to run.
+
+    Parameters
+    ----------
+    bench_dir : pathlib.Path
+        The benchmarks directory (``results/benchmarks``) [ND].
+
+    Returns
+    -------
+    str
+        An HTML page with `stage_times`' table, wall times in [s] to two decimals.
+    """
     times = stage_times(bench_dir)
     body = (_table(times, floatfmt="{:.2f}") if len(times)
             else "<p>No Snakemake benchmark files yet.</p>")
@@ -621,7 +733,25 @@ _ERRATA = (_e1_rms_window, _e2_contact_zone, _e3_phase, _e4_laplace_coefficients
 
 
 def errata_items(root, config: dict, claims: list[dict], scorecard=None) -> dict:
-    """E1-E8: a sentence of evidence (numbers from the tables) and the table behind it."""
+    """E1-E8: a sentence of evidence (numbers from the tables) and the table behind it.
+
+    Parameters
+    ----------
+    root : str or pathlib.Path
+        The tables' directory (``results/tables``) [ND]; the errata tables are read there.
+    config : dict
+        This run's configuration [ND] (baseline, appendix_b, error_study, fig2).
+    claims : list of dict
+        The claims of ``config/paper_claims.yaml`` [ND].
+    scorecard : pandas.DataFrame, optional
+        The scorecard [ND]; E1 reads which tables its RMS claims used.
+
+    Returns
+    -------
+    dict
+        Title -> (text, table) in page order [ND]; an erratum whose tables the run lacks
+        (E8 without an error study) is left out.
+    """
     root = Path(root)
     items = {}
     for erratum in _ERRATA:
