@@ -930,5 +930,6 @@ class ClosedForm:
         return None if math.isnan(t) else float(t)
 
     def max_indentation(self, p, a, b):
-        """The largest delta = u - x on [a, b] [W] (p: the kernel parameter array)."""
+        """The largest delta = u - x over a <= t <= b, in [W]; p is the kernel parameter
+        array."""
         return float(max_indentation(self.t0, self.poles, self.residues, self.powers, p, a, b))

@@ -3,8 +3,8 @@
 Series -> Laplace transform -> Pade -> partial fractions -> closed form:
 
 * For x~(s) = sum_k X~(k) s^k (scaled time t = t0 + h s) the Laplace transform is
-  L[x~](p) = sum_k X~(k) k! p^-(k+1). The paper's eq. (18) prints X(k)/k!, which is wrong:
-  L[t^k] = k!/p^(k+1).
+  ``L[x~](p) = sum_k X~(k) k! p^-(k+1)``. The paper's eq. (18) prints X(k)/k!, which is
+  wrong: ``L[t^k] = k!/p^(k+1)``.
 * With z = 1/p, L = z g(z), g(z) = sum_k c_k z^k, c_k = k! X~(k). A Pade approximant
   g ~ a(z)/b(z) of type [L/M], L = M - 1, gives L(p) = p^(M-1-L) A(p)/B(p) with
   A(p) = p^L a(1/p), B(p) = p^M b(1/p): a proper rational function whose inverse Laplace

@@ -7,7 +7,7 @@ variable eqs. (14)-(15) read
     (k+1)(k+2) X~(k+2) = -eta h (k+1) X~(k+1) + h^2 [-X~(k) + Y~(k) - gamma C(k) + F~(k)],
     (k+1) Y~(k+1)      = -rho h Y~(k) - theta_e (k+1) X~(k+1),
 
-with C = X~*X~*X~ computed as two Cauchy products (O(N^2), not the triple sum printed in
+with ``C = X~*X~*X~`` computed as two Cauchy products (O(N^2), not the triple sum printed in
 Table 2), F~(k) = kappa (U~(k) - X~(k)) in contact and 0 in release (eq. 16), and the plectrum
 U~(k) = R (omega h)^k / k! sin(omega t0 + phi0 + k pi/2) (Table 2).
 
@@ -120,7 +120,7 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
 
     poly[j, k] is the coefficient of theta^k. The quadratures (impulse, work, dissipation,
     load energy) follow from Cauchy products of the same series. ``scratch`` (3 x >= n + 2) holds
-    the plectrum series U~, X~*X~ and the contact force series: this runs once per Taylor step,
+    the plectrum series U~, ``X~*X~`` and the contact force series: this runs once per Taylor step,
     so it allocates nothing and writes its recurrences and Cauchy products out. (Measured:
     calling _series_with_forcing and cauchy / cauchy_square here, inlined or not, made a
     Taylor pluck 1.8-2x slower; the recurrences are the same as _series_with_forcing's, which

@@ -2,8 +2,9 @@
 runs a simulation, so editing a module here reruns only figure and report jobs
 (``workflow/rules/common.smk``): ``analysis`` (critical and optimum points of a sweep),
 ``scorecard`` (claims to verdicts), ``plotting`` (the paper's figures), ``report`` (the
-HTML page), ``design_plots`` and ``design_report`` (the design section). Submodules load
-on first use.
+HTML page), ``design_plots`` and ``design_report`` (the design section), ``circuit_plots``
+and ``circuit_report`` (the circuit section), ``numbers`` (how the pages print numbers).
+Submodules load on first use.
 """
 
 from ..lazy import submodule_getattr
