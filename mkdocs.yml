@@ -83,3 +83,6 @@ nav:
       - plectrum.circuits: reference/circuits.md
       - plectrum.physical: reference/physical.md
       - plectrum.design: reference/design.md
+      - plectrum.kernels: reference/kernels.md
+      - plectrum.presentation: reference/presentation.md
+      - plectrum.replication: reference/replication.md
