@@ -134,6 +134,19 @@ SMALL_POLES, SMALL_ROWS = 4, 4  # the fast sampler's sizes (the exact method: 3-
 # of a sign scan. The public functions below allocate one and call the ``_`` kernel;
 # plectrum.kernels.exact keeps one per run.
 Scratch = namedtuple("Scratch", ["step", "z", "P", "A", "K1", "K2", "scan"])
+Scratch.__doc__ = """Scratch arrays of the closed-form searches and samplers (`new_scratch`).
+
+Attributes
+----------
+step, z : numpy.ndarray
+    Per-sample factors e^{p dt} and exponentials e^{p tau} of up to n poles [ND].
+P, A : numpy.ndarray
+    The small sampler's padded poles [1/T] and residue rows [ND].
+K1, K2 : numpy.ndarray
+    The pair kernel of `square_kernel` (n x n) [ND].
+scan : numpy.ndarray
+    One chunk of a sign scan, 2 x (SCAN_CHUNK + 1) [ND].
+"""
 
 
 @njit(cache=True)

@@ -97,6 +97,19 @@ MAX_STEPS = 50_000_000
 
 # Solver settings passed to run() as one tuple.
 Options = namedtuple("Options", ["rtol", "atol", "n_check", "max_steps"])
+Options.__doc__ = """The event loop's solver settings (`run`).
+
+Attributes
+----------
+rtol : float
+    Relative tolerance [ND].
+atol : float
+    Absolute tolerance, one value for x, v and y [W, W/T, V].
+n_check : int
+    Sign checks of delta per step inside a zone [ND] (``N_CHECK``).
+max_steps : int
+    Steps allowed, accepted and rejected [ND] (``MAX_STEPS``).
+"""
 
 
 @njit(cache=True)

@@ -91,6 +91,19 @@ SUMMARY_COLUMNS = ("separation_time", "contact_end", "impulse", "max_contact_for
 # w_c, w_f: the weight of each mode's term (:func:`mode_weights`).
 System = namedtuple("System", ["A_c", "lam", "Vc", "Vc_inv", "mu", "Vf", "Vf_inv", "w_c",
                                "w_f"])
+System.__doc__ = """The eigensystems of the contact and release phases (`system`).
+
+Attributes
+----------
+A_c : numpy.ndarray
+    The contact matrix of z = (x, v, y) [1/T].
+lam, mu : numpy.ndarray
+    Eigenvalues in contact and in release [1/T], ordered by `mode_weights`.
+Vc, Vc_inv, Vf, Vf_inv : numpy.ndarray
+    Their eigenvectors and the inverses [ND].
+w_c, w_f : numpy.ndarray
+    Mode weights (2 a pair, 1 a real mode, 0 a pair's partner) [ND].
+"""
 
 # The arrays of one run (:func:`exact_kernel` allocates them, its kernel allocates nothing):
 # poles and residue rows of a release (its terms: 2 or 3) and of a contact (+ i omega), zero

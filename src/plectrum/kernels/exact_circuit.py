@@ -108,6 +108,22 @@ __all__ = ["CircuitSystems", "circuit_systems", "exact_circuit_run", "run_kernel
 # eigenvalues, eigenvectors, their inverses, the pair weights of exact.mode_weights, A, and
 # each phase's number of exponential terms.
 CircuitSystems = namedtuple("CircuitSystems", ["lam", "V", "V_inv", "w", "A", "n_terms"])
+CircuitSystems.__doc__ = """The eigensystems of a circuit's four (phase, contact) pairs
+(`circuit_systems`), index ``2 * conducting + contact``.
+
+Attributes
+----------
+lam : numpy.ndarray
+    Eigenvalues, 4 x 3 [1/T].
+V, V_inv : numpy.ndarray
+    Eigenvectors and their inverses, 4 x 3 x 3 [ND].
+w : numpy.ndarray
+    Pair weights of `plectrum.kernels.exact.mode_weights`, 4 x 3 [ND].
+A : numpy.ndarray
+    The phase matrices, 4 x 3 x 3 [1/T].
+n_terms : numpy.ndarray
+    Exponential terms of each phase [ND].
+"""
 
 ZERO_EIG = 1e-13  # |lambda| below this (relative to the largest) is the exact 0 it stands for
 MAX_TERMS = 4  # exponential terms of one phase: a pair, a real mode, i omega, the constant

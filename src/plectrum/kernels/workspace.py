@@ -93,6 +93,21 @@ CARRY_RESTART = 3  # no, but the step size carries on (a circuit event: a new ph
 
 Workspace = namedtuple("Workspace", ["s_new", "tmp", "f1", "K", "poly", "X", "Y", "series",
                                      "flags"])
+Workspace.__doc__ = """Scratch arrays of one integration (`new_workspace`).
+
+Attributes
+----------
+s_new, tmp, f1 : numpy.ndarray
+    The step's new state and two state-sized temporaries [ND].
+K : numpy.ndarray
+    Stage derivatives, N_STAGES x N_STATE [ND].
+poly : numpy.ndarray
+    The step's dense output, N_STATE x MAX_POLY coefficients in theta [ND].
+X, Y, series : numpy.ndarray
+    The Taylor stepper's series of x and y, and of the plectrum, x^2 and the force [ND].
+flags : numpy.ndarray
+    ``flags[CARRY]`` and ``flags[REJECTED]``, the stepper's state between steps [ND].
+"""
 
 
 @njit(cache=True)
