@@ -12,7 +12,22 @@ __all__ = ["submodule_getattr"]
 
 def submodule_getattr(package: str, init_file: str):
     """A module ``__getattr__`` for ``package`` (whose ``__init__.py`` is ``init_file``): an
-    attribute named after a module or subpackage beside it imports and returns it."""
+    attribute named after a module or subpackage beside it imports and returns it.
+
+    Parameters
+    ----------
+    package : str
+        The package's dotted name [ND], e.g. ``__name__`` in its ``__init__.py``.
+    init_file : str
+        Path of its ``__init__.py`` [ND], e.g. ``__file__``.
+
+    Returns
+    -------
+    callable
+        ``__getattr__(name)`` [ND]: imports ``package.name`` if ``name.py`` or
+        ``name/__init__.py`` sits beside ``init_file`` (names starting with ``_`` never);
+        else raises AttributeError.
+    """
     here = Path(init_file).parent
 
     def __getattr__(name):

@@ -1,8 +1,8 @@
 """The run options every driver and the command line share: method names, zones, tolerances.
 
 This module imports nothing heavy (no numba, pandas or matplotlib), so ``plectrum --help``
-and a bad command line answer without loading the kernels. :mod:`plectrum.kernels.contact` and
-:mod:`plectrum.simulate` re-export these names where they have always been.
+and a bad command line answer without loading the kernels. `plectrum.kernels.contact` and
+`plectrum.simulate` re-export these names where they have always been.
 """
 
 from __future__ import annotations

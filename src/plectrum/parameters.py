@@ -192,7 +192,7 @@ def baseline(**changes) -> Parameters:
     Parameters
     ----------
     **changes
-        Fields of :class:`Parameters` to change, in its units [W, 1/T, rad, ND].
+        Fields of `Parameters` to change, in its units [W, 1/T, rad, ND].
 
     Returns
     -------

@@ -22,6 +22,24 @@ META_KEY = b"plectrum"
 
 
 def provenance(params=None, method=None, extra=None) -> dict:
+    """The provenance record a table carries: the library's version, the parameters and the
+    method that produced it.
+
+    Parameters
+    ----------
+    params : Parameters or mapping, optional
+        The model [ND]; stored as ``params.as_dict()`` (a mapping: as a dict).
+    method : str, optional
+        The method that computed the table [ND].
+    extra : mapping, optional
+        More keys [ND], merged in last (they override the keys above).
+
+    Returns
+    -------
+    dict
+        ``plectrum_version``, then ``params`` and ``method`` where given, then ``extra`` [ND]
+        (JSON-serialisable if its inputs are).
+    """
     meta = {"plectrum_version": __version__}
     if params is not None:
         meta["params"] = params.as_dict() if hasattr(params, "as_dict") else dict(params)
@@ -33,7 +51,30 @@ def provenance(params=None, method=None, extra=None) -> dict:
 
 
 def write_table(df: pd.DataFrame, path, *, params=None, method=None, extra=None) -> Path:
-    """Write ``df`` to ``path`` (.parquet or .csv) with its provenance."""
+    """Write ``df`` to ``path`` (.parquet or .csv) with its provenance.
+
+    Parquet keeps the provenance in the schema metadata under ``META_KEY``; CSV in a sidecar
+    ``<path>.meta.json``. The parent folder is created if missing; the index is not written.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The table [ND], its columns in their own units (``plectrum.vocabulary``).
+    path : str or os.PathLike
+        The file [ND]; its suffix picks the format.
+    params, method, extra : optional, keyword-only
+        The provenance [ND], as for `provenance`.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written [ND].
+
+    Raises
+    ------
+    ValueError
+        A suffix other than .parquet or .csv.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = provenance(params, method, extra)
@@ -50,7 +91,21 @@ def write_table(df: pd.DataFrame, path, *, params=None, method=None, extra=None)
 
 
 def read_table(path) -> tuple[pd.DataFrame, dict]:
-    """Read a table written by :func:`write_table`; returns (DataFrame, provenance)."""
+    """Read a table written by `write_table`, with its provenance.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file [ND]: .parquet, anything else is read as CSV.
+
+    Returns
+    -------
+    df : pandas.DataFrame
+        The table [ND], its columns in their own units.
+    provenance : dict
+        What `provenance` recorded [ND]; empty if the file has none (a CSV without its
+        sidecar, a Parquet file without the key).
+    """
     path = Path(path)
     if path.suffix == ".parquet":
         table = pq.read_table(path)

@@ -4,14 +4,14 @@
 Each name means one thing wherever it appears: a series, an event log, the contact episodes,
 the per-pass table of a periodic run, a sweep of single plucks (the same columns for every
 method), the batch kernel's arrays, a design map, and the command line's ``--json`` keys.
-``tests/test_vocabulary.py`` checks every public output against :data:`VOCABULARY` and the
+``tests/test_vocabulary.py`` checks every public output against `VOCABULARY` and the
 table in docs/architecture.md against it, so a new column must be named here first.
 
 Units are the paper's dimensionless ones (eq. 6-9): time tau, displacement x (the tip
 displacement over its scale), voltage y, force in the units of x (f = kappa delta), energy in
 the units of the stored energy E = x'^2/2 + x^2/2 + ... (the load energy is
 int (rho/theta_e) y^2 dt), power energy per unit tau. SI outputs (``--units si``,
-:mod:`plectrum.physical`) carry their unit in the name (``_s``, ``_mm``, ``_uj``, ...).
+`plectrum.physical`) carry their unit in the name (``_s``, ``_mm``, ``_uj``, ...).
 """
 
 from __future__ import annotations
@@ -133,6 +133,23 @@ ALIASES = {
 
 
 def describe(name: str) -> str:
-    """'meaning [unit]' of a column name (KeyError names the unknown column)."""
+    """'meaning [unit]' of a column name.
+
+    Parameters
+    ----------
+    name : str
+        A key of `VOCABULARY` [ND] (aliases in `ALIASES` are not resolved).
+
+    Returns
+    -------
+    str
+        ``"<meaning> [<unit>]"`` [ND], the unit in the vocabulary's own names (tau, x, y,
+        energy, ...).
+
+    Raises
+    ------
+    KeyError
+        An unknown name (the error names it).
+    """
     meaning, unit = VOCABULARY[name]
     return f"{meaning} [{unit}]"

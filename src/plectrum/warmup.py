@@ -76,7 +76,20 @@ FAMILIES = {
 
 
 def warm(family: str) -> float:
-    """Compile or load the kernels of ``family`` (a key of :data:`FAMILIES`); wall seconds.
+    """Compile or load the kernels of ``family`` by tiny runs of the public drivers.
+
+    Warnings of those runs (e.g. mdtm's accuracy warning) are silenced.
+
+    Parameters
+    ----------
+    family : str
+        A key of `FAMILIES` [ND]: rk, taylor, exact, mdtm, sweep_exact, batch_exact,
+        batch_taylor.
+
+    Returns
+    -------
+    float
+        Wall time of the warm-up [s] (compile, or load from the numba cache).
 
     Raises
     ------
