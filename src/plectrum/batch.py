@@ -1,11 +1,12 @@
 """Periodic plucking of many parameter sets in one numba call: what design maps need.
 
-:func:`periodic_batch` runs cells (omega_c, w_d_c) from rest for ``revolutions`` passes,
-exactly as :func:`plectrum.periodic_pluck` does for one (same pass times, same end time, the
-same kernels), and returns per-pass and per-cell summaries, no series. gamma = 0 uses the exact
-method (:mod:`plectrum.kernels.exact`), any other gamma the Taylor stepper. Cells run on numba's
-threads (:func:`plectrum.kernels.workspace.over_cells`); each is computed alone, so results do not
-depend on the number of threads.
+`periodic_cells` (and `periodic_batch`, its form for cells (omega_c, w_d_c)) runs cells from
+rest for ``revolutions`` passes, exactly as `plectrum.periodic_pluck` does for one (same pass
+times, same end time, the same kernels), and returns per-pass and per-cell summaries, no
+series. With method auto, gamma = 0 uses the exact method (`plectrum.kernels.exact`) where its
+closed form is accurate, any other cell the Taylor stepper. Cells run on numba's threads
+(`plectrum.kernels.workspace.over_cells`); each is computed alone, so results do not depend on
+the number of threads.
 """
 
 from __future__ import annotations
@@ -118,7 +119,38 @@ def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: st
                    method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12,
                    circuit=None) -> dict:
     """Periodic plucking from rest for every cell (omega[c], w_d[c]) at the base's other
-    parameters: :func:`periodic_cells` with those two fields."""
+    parameters: `periodic_cells` with those two fields.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; its omega and w_d are replaced per cell.
+    omega : array_like of float
+        Rotation rate of each cell [1/T] (flattened; its length is the number of cells).
+    w_d : float or array_like of float
+        Overlap [W], a scalar or one per cell (broadcast to ``omega``'s shape).
+    revolutions : int, default 30
+        Zone passes per cell [ND].
+    zone : {"rising", "symmetric"}
+        The contact zone [ND].
+    method : {"auto", "exact", "taylor"}
+        The solver [ND], as for `periodic_cells`.
+    rtol, atol : float
+        Tolerances of taylor cells [ND] (relative) and [W, W/T, V] (absolute).
+    circuit : plectrum.circuits.Circuit, optional
+        What the piezo feeds in every cell [ND]; default the resistor ``base.rho``.
+
+    Returns
+    -------
+    dict
+        As for `periodic_cells` [ND]: per-cell arrays [E, W, T], ``method`` and
+        ``passes`` [ND, T, W/T, E].
+
+    Raises
+    ------
+    ParameterError
+        As for `periodic_cells`.
+    """
     omega = np.ravel(np.asarray(omega, dtype=float))
     return periodic_cells(base, {"omega": omega, "w_d": np.broadcast_to(w_d, omega.shape)},
                           revolutions, zone, method, rtol, atol, circuit=circuit)
@@ -161,7 +193,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     """Periodic plucking from rest for many parameter sets in one numba call.
 
     Cell c is ``base`` with the fields of ``cells`` set to their c-th values, run for
-    ``revolutions`` passes exactly as :func:`plectrum.periodic_pluck` does; cells run on
+    ``revolutions`` passes exactly as `plectrum.periodic_pluck` does; cells run on
     numba's threads, each alone (results do not depend on the thread count).
 
     Parameters
@@ -169,7 +201,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     base : Parameters
         The model [ND].
     cells : dict
-        Names of :class:`Parameters` -> arrays of one length (scalars broadcast), in the
+        Names of `Parameters` -> arrays of one length (scalars broadcast), in the
         fields' units [W, 1/T, rad, ND].
     revolutions : int, default 30
         Zone passes per cell [ND].
@@ -177,7 +209,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         The contact zone [ND].
     method : {"auto", "exact", "taylor"}
         The solver [ND]; ``auto``: exact where gamma = 0 and the closed form is accurate
-        (:data:`plectrum.kernels.closedform.MAX_CANCELLATION`), taylor elsewhere.
+        (`plectrum.kernels.closedform.MAX_CANCELLATION`), taylor elsewhere.
     rtol, atol : float
         Tolerances of taylor cells [ND] (relative) and [W, W/T, V] (absolute).
     circuit : plectrum.circuits.Circuit, optional
@@ -192,10 +224,18 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         PER_CELL names -> arrays (n_cells,): beam_work and plectrum_work [E],
         harvested_energy [E], max_displacement [W] (exact cells: a closed-form search;
         taylor cells: sampled every dt_sample and parabola-refined), t_end [T], ok [ND] (False:
-        the run failed or a pass had too many contacts; its per-pass rows are NaN);
-        ``method`` per cell [ND]; ``passes``: PER_PASS names -> (n_cells, revolutions), the
-        per-pass table of :mod:`plectrum.kernels.passes` [ND, T, W/T, E] (``contact_end`` as
-        its event-kind code).
+        the run failed or a pass had too many contacts; its per-pass rows and plectrum_work
+        are NaN); ``method`` per cell [ND]; ``passes``: PER_PASS names -> (n_cells,
+        revolutions), the per-pass table of `plectrum.kernels.passes` [ND, T, W/T, E]
+        (``contact_end`` as its event-kind code).
+
+    Raises
+    ------
+    ParameterError
+        An unknown zone, method or field, a bad value in a cell (each is validated as
+        `Parameters`; non-finite ones refused first), revolutions < 1, a circuit
+        other than the resistor with method exact, or a cell method exact cannot run
+        (gamma != 0, or an overlap below the closed form's cancellation limit).
     """
     zone = check_zone(zone)
     if method not in BATCH_METHODS:

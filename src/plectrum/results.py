@@ -1,8 +1,8 @@
 """Result objects of the drivers and the tables built from a run's kernel output.
 
-:class:`plectrum.kernels.trajectory.Trajectory` holds what one run returned (sample and event
-arrays); :class:`SinglePluck` and :class:`PeriodicPluck` add the summaries the CLI and the
-workflow report, in the vocabulary of :mod:`plectrum.vocabulary`. pandas tables are built on
+`plectrum.kernels.trajectory.Trajectory` holds what one run returned (sample and event
+arrays); `SinglePluck` and `PeriodicPluck` add the summaries the CLI and the
+workflow report, in the vocabulary of `plectrum.vocabulary`. pandas tables are built on
 demand.
 """
 
@@ -54,7 +54,28 @@ def contact_episodes(events: np.ndarray, params: Parameters) -> dict:
     """Contact episodes from an event log, as a dict of numpy columns (EPISODE_COLUMNS; the
     vocabulary of docs/architecture.md): the pass (from 1), start and end times, how the
     contact ended, its impulse, peak force, the work on the beam and by the plectrum
-    (:mod:`plectrum.kernels.passes`) and the state at release."""
+    (`plectrum.kernels.passes`) and the state at release.
+
+    Each contact start is paired with the next contact end (loss or geometric); a start
+    without an end is dropped.
+
+    Parameters
+    ----------
+    events : numpy.ndarray
+        An event log, (n_events, len(EVENT_COLUMNS)) as a `Trajectory` holds it [ND]: kind,
+        time [T], pass index, state [W, W/T, V] and running quadratures [W/T, E].
+    params : Parameters
+        The model that ran [ND] (for the spring energy kappa delta^2 / 2 at a geometric
+        release).
+
+    Returns
+    -------
+    dict
+        EPISODE_COLUMNS -> arrays, one entry per episode: pass (int, from 1) [ND],
+        contact_start and separation_time [T], contact_end [ND] ("loss" or "geometric"),
+        impulse [W/T], max_contact_force [W], beam_work and plectrum_work [E], release_x [W],
+        release_v [W/T], release_y [V].
+    """
     kinds = events[:, EV_KIND].astype(int)
     starts = np.flatnonzero(kinds == CONTACT_START)
     ends = np.flatnonzero((kinds == CONTACT_LOSS) | (kinds == CONTACT_GEOMETRIC))
@@ -81,7 +102,7 @@ def contact_episodes(events: np.ndarray, params: Parameters) -> dict:
 
 
 class CircuitResult:
-    """What every result says about its circuit (:mod:`plectrum.circuits`)."""
+    """What every result says about its circuit (`plectrum.circuits`)."""
 
     @property
     def circuit(self):
@@ -149,7 +170,7 @@ class SinglePluck(CircuitResult):
     trajectory : Trajectory
         The kernel's raw arrays [ND]: samples, events, final state.
     episode_columns : dict
-        The contact episodes as columns [ND] (:attr:`episodes` as a table).
+        The contact episodes as columns [ND] (``episodes`` as a table).
     separation_time : float
         End of the last contact episode [T].
     contact_end : str
@@ -187,14 +208,19 @@ class SinglePluck(CircuitResult):
 
     @property
     def series(self) -> pd.DataFrame:
+        """The sampled series (``Trajectory.series``): t [T], x [W], v [W/T], y [V], u [W],
+        force [W], power [E/T], cumulative impulse [W/T] and harvested_energy [E] (with a
+        circuit other than the resistor: circuit_loss [E] instead of power)."""
         return self.trajectory.series
 
     @cached_property
     def episodes(self) -> pd.DataFrame:
+        """The contact episodes as a table, one row per episode (EPISODE_COLUMNS)."""
         return pd.DataFrame(self.episode_columns, columns=list(EPISODE_COLUMNS))
 
     @property
     def contact_start(self) -> float:
+        """Start of the first contact episode [T]."""
         return float(self.episode_columns["contact_start"][0])
 
     def summary(self) -> dict:
@@ -251,6 +277,7 @@ class PeriodicPluck(CircuitResult):
 
     @property
     def series(self) -> pd.DataFrame:
+        """The sampled series (``Trajectory.series``), every ``dt_sample`` and at t_end."""
         return self.trajectory.series
 
     @property
@@ -260,14 +287,14 @@ class PeriodicPluck(CircuitResult):
 
     @property
     def revolutions(self) -> pd.DataFrame:
-        """Deprecated name of :attr:`passes` (kept for one release)."""
+        """Deprecated name of ``passes`` (kept for one release)."""
         warnings.warn("PeriodicPluck.revolutions is now PeriodicPluck.passes",
                       DeprecationWarning, stacklevel=2)
         return self.passes
 
     @property
     def plucked_revolutions(self) -> list[int]:
-        """Deprecated name of :attr:`plucked_passes` (kept for one release)."""
+        """Deprecated name of ``plucked_passes`` (kept for one release)."""
         warnings.warn("PeriodicPluck.plucked_revolutions is now PeriodicPluck.plucked_passes",
                       DeprecationWarning, stacklevel=2)
         return self.plucked_passes

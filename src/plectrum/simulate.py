@@ -1,9 +1,10 @@
 """Drivers: a single pluck from rest, periodic plucking, and sweeps of single plucks.
 
-The rk and taylor methods call the numba event loop of :mod:`plectrum.kernels.engine` once with
-their stepper; mdtm chains the paper's closed forms (:mod:`plectrum.kernels.mdtm`); exact (gamma =
-0) runs the closed-form kernel of :mod:`plectrum.kernels.exact`. Every driver checks its input first
-(:mod:`plectrum.validation`). Results are the small dataclasses of :mod:`plectrum.results`.
+The rk and taylor methods call the numba event loop of `plectrum.kernels.engine` once with
+their stepper; mdtm chains the paper's closed forms (`plectrum.kernels.mdtm`); exact (gamma =
+0) runs the closed-form kernel of `plectrum.kernels.exact` (with a circuit other than the
+resistor, `plectrum.kernels.exact_circuit`). Every driver checks its input first
+(`plectrum.validation`). Results are the small dataclasses of `plectrum.results`.
 """
 
 from __future__ import annotations
@@ -64,7 +65,52 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
               atol: float = DEFAULT_ATOL, max_steps: int = engine.MAX_STEPS,
               circuit: Circuit | None = None) -> Trajectory:
     """Integrate through the given zone passes and sample at ``t_samples`` (sorted), the piezo
-    loaded by ``circuit`` (default: the resistor ``params.rho``)."""
+    loaded by ``circuit`` (default: the resistor ``params.rho``).
+
+    The event loop of `plectrum.kernels.engine` with the rk or taylor stepper; contact is
+    possible only inside a pass, from ``entries[i]`` to ``exits[i]``. The drivers
+    (`single_pluck`, `periodic_pluck`) compute the passes and call it.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    entries, exits : array_like of float
+        Zone entry and exit time of each pass [T], in order.
+    t_end : float
+        End of the run [T].
+    t_samples : array_like of float
+        Sample times [T], sorted; those at or before ``t0`` get the start state, those after
+        ``t_end`` stay NaN.
+    s0 : array_like of float, optional
+        The first ``len(s0)`` entries of the start state (x [W], x' [W/T], y [V], then the
+        running impulse [W/T], work, dissipated and harvested energy [E]); default rest, all 0.
+    t0 : float, default 0
+        Start time [T].
+    method : {"rk", "taylor"}
+        The event-loop stepper [ND]: Dormand-Prince or multistage DTM.
+    rtol, atol : float
+        Tolerances [ND] (relative) and [W, W/T, V] (absolute), each > 0.
+    max_steps : int, default 50 000 000
+        Step limit of the run [ND] (``engine.MAX_STEPS``).
+    circuit : plectrum.circuits.Circuit, optional
+        What the piezo feeds [ND]; default ``Resistor(params.rho)``.
+
+    Returns
+    -------
+    Trajectory
+        The kernel's arrays [ND]: samples at ``t_samples`` (``SAMPLE_COLUMNS``), the event log
+        (``EVENT_COLUMNS``), the final state, step counts, the circuit and its final state.
+
+    Raises
+    ------
+    ParameterError
+        An unknown method or one without an event-loop stepper (mdtm, exact), a tolerance
+        that is not > 0.
+    SimulationError
+        The integration failed (step limit, step underflow); the message names the
+        parameter that explains it (`validation.integration_failure`).
+    """
     params, circuit = circuits.resolve(params, circuit)
     _check_method(method)
     if method not in STEPPERS:
@@ -136,18 +182,23 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         What the piezo feeds [ND]; default ``Resistor(params.rho)`` (eq. 7). rk, taylor and
         exact (gamma = 0) run every circuit, mdtm the resistor only.
     **method_options
-        Options of the mdtm chain (Pade order, steps) [ND].
+        Options of the mdtm chain [ND]: ``M``, the Pade order (default 5), and ``order``, the
+        terms of the DTM series (default 2 M + 4); the other methods ignore them.
 
     Returns
     -------
     SinglePluck
         The pluck [ND]: separation time [T], impulse [W/T], harvested energy [E], the
-        series (``.series``), events and episodes; a ``CircuitResult`` with a circuit.
+        series (``.series``), events and episodes, and the circuit's state (the properties
+        of ``CircuitResult``).
 
     Raises
     ------
     ParameterError
         A bad value, naming its field, before any compute.
+    SimulationError
+        The integration failed, or an mdtm result outside its verified box at gamma = 0
+        differs from its taylor check by more than ``validation.MDTM_WARN_THRESHOLD``.
     """
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
@@ -220,17 +271,25 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     dt_sample : float, default 0.1
         Sample step of the series [T].
     method : {"rk", "taylor", "exact", "mdtm"}
-        The solver [ND], as for :func:`single_pluck`.
+        The solver [ND], as for `single_pluck`.
     rtol, atol : float
         Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute).
     circuit : plectrum.circuits.Circuit, optional
-        What the piezo feeds [ND], as for :func:`single_pluck`.
+        What the piezo feeds [ND], as for `single_pluck`.
 
     Returns
     -------
     PeriodicPluck
         The run [ND]: one row per pass (``.passes``: plucked, impulse [W/T], harvested
-        energy [E]), the series, events and episodes, the RMS voltage [V].
+        energy [E]), the series, events and episodes, the RMS voltage [V] (from the load
+        energy over the run; NaN with a circuit other than the resistor).
+
+    Raises
+    ------
+    ParameterError
+        A bad value, naming its field, before any compute.
+    SimulationError
+        As for `single_pluck`.
     """
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
@@ -273,8 +332,8 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
 
 
 def _exact(p, entries, exits, t_end, t_samples, circuit):
-    """The exact kernel: the resistor's (:mod:`plectrum.kernels.exact`) or, for any other
-    circuit, the closed form per circuit phase (:mod:`plectrum.kernels.exact_circuit`)."""
+    """The exact kernel: the resistor's (`plectrum.kernels.exact`) or, for any other
+    circuit, the closed form per circuit phase (`plectrum.kernels.exact_circuit`)."""
     if isinstance(circuit, circuits.Resistor):
         return exact_run(p, entries, exits, t_end, t_samples)
     return exact_circuit_run(p, circuit, entries, exits, t_end, t_samples)
@@ -282,7 +341,7 @@ def _exact(p, entries, exits, t_end, t_samples, circuit):
 
 def _finish(result):
     """After a driver's run: an mdtm result outside the box where it is exact gets its error
-    estimate against a taylor run of the same case (:func:`validation.judge_mdtm`)."""
+    estimate against a taylor run of the same case (`validation.judge_mdtm`)."""
     zone = getattr(result, "zone", "rising")
     if result.method != "mdtm" or not validation.mdtm_needs_reference(result.params, zone):
         if result.method == "mdtm":
@@ -307,7 +366,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
                 rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
                 progress: bool = False, circuit: Circuit | None = None) -> pd.DataFrame:
     """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its
-    speed): :func:`single_pluck` per point, summaries only.
+    speed): `single_pluck` per point, summaries only.
 
     Parameters
     ----------
@@ -333,10 +392,18 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
     Returns
     -------
     pandas.DataFrame
-        One row per pluck [ND], the columns of :data:`SWEEP_COLUMNS` (the same for every
-        method and for :func:`plectrum.kernels.exact.sweep`): speed [W/T], w_d [W],
-        separation_time [T], impulse [W/T], max_contact_force, release state, rms_voltage [V]
-        (from the load-energy quadrature over (0, t_end)), harvested_energy [E].
+        One row per pluck [ND], the columns of `SWEEP_COLUMNS` (the same for every
+        method and for `plectrum.kernels.exact.sweep`): speed [W/T], w_d [W],
+        separation_time [T], contact_end (name), impulse [W/T], max_contact_force [W],
+        release_x [W], release_v [W/T], release_y [V], rms_voltage [V] (from the load-energy
+        quadrature over (0, t_end); NaN with a circuit other than the resistor),
+        harvested_energy [E].
+
+    Raises
+    ------
+    ParameterError
+        Neither or both of ``speeds`` and ``overlaps``, more than
+        ``validation.MAX_SWEEP_POINTS`` points, or a bad value of a pluck.
     """
     if (speeds is None) == (overlaps is None):
         raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")
@@ -362,8 +429,25 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
 
 def pass_frame(per_pass, entries, exits) -> pd.DataFrame:
     """The per-pass table of a periodic run: pass (from 1), zone_entry, zone_exit and the
-    PASS_COLUMNS of :func:`plectrum.kernels.passes.pass_table` (contact_end as its name, "" where
-    the pass did not pluck)."""
+    PASS_COLUMNS of `plectrum.kernels.passes.pass_table` (contact_end as its name, "" where
+    the pass did not pluck).
+
+    Parameters
+    ----------
+    per_pass : numpy.ndarray
+        float, (n_passes, len(PASS_COLUMNS)), as `plectrum.kernels.passes.pass_table` fills
+        it [ND, T, W/T, W, E] (each column in its own unit).
+    entries, exits : array_like of float
+        Zone entry and exit time of each pass [T], one per row.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per pass [ND]: pass, zone_entry and zone_exit [T], plucked (bool),
+        n_contacts (int), contact_start and separation_time [T] (NaN if not plucked),
+        contact_end (name), impulse [W/T], max_contact_force [W], pass_harvested_energy,
+        beam_work and plectrum_work [E], entry_delta [W].
+    """
     df = pd.DataFrame(per_pass, columns=list(PASS_COLUMNS))
     df.insert(0, "zone_exit", np.asarray(exits, dtype=float))
     df.insert(0, "zone_entry", np.asarray(entries, dtype=float))
