@@ -2,13 +2,13 @@
 
 Bad input must never become a wrong answer. This module holds, in one place:
 
-* the solver tolerances each method accepts (:func:`check_solver`);
-* the size guard, applied before any compute (:func:`check_single`, :func:`check_periodic`,
-  :func:`check_sweep`): samples, revolutions, time span and a memory estimate, each refusal
+* the solver tolerances each method accepts (`check_solver`);
+* the size guard, applied before any compute (`check_single`, `check_periodic`,
+  `check_sweep`): samples, revolutions, time span and a memory estimate, each refusal
   naming the field, its value and the limit;
-* the domain of each method (:func:`check_method_domain`): where ``mdtm`` is refused and why,
-  and the a-posteriori error estimate it carries elsewhere (:func:`judge_mdtm`);
-* the explanation of an integrator failure in the user's terms (:func:`integration_failure`),
+* the domain of each method (`check_method_domain`): where ``mdtm`` is refused and why,
+  and the a-posteriori error estimate it carries elsewhere (`judge_mdtm`);
+* the explanation of an integrator failure in the user's terms (`integration_failure`),
   e.g. a softening spring (gamma < 0) whose pluck escapes over the barrier 1/(4|gamma|);
 * the library's building blocks of the workflow config check (``check_count``,
   ``check_span``, ``check_memory``); the check itself, which knows the config's figures and
@@ -99,7 +99,26 @@ CLOSED_FORM_METHODS = ("exact", "mdtm")
 
 def check_closed_form(params: Parameters, method: str) -> None:
     """Refuse exact or mdtm beyond the closed forms' cancellation limit (errors above ~1e-7,
-    :data:`plectrum.kernels.closedform.MAX_CANCELLATION`)."""
+    `plectrum.kernels.closedform.MAX_CANCELLATION`).
+
+    Parameters
+    ----------
+    params : Parameters
+        The model at its plucking speed [ND].
+    method : str
+        The method [ND]; only exact and mdtm are checked.
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only if the method may run.
+
+    Raises
+    ------
+    ParameterError
+        w_d below the smallest overlap the closed form resolves at this speed and kappa
+        (`plectrum.kernels.closedform.min_overlap`), naming it.
+    """
     v, k = params.plucking_speed, params.kappa
     if method in CLOSED_FORM_METHODS and not closed_form_accurate(v, k, params.w_d):
         raise ParameterError("w_d", params.w_d, f"must be >= "
@@ -118,7 +137,28 @@ def _range_error(name, value, lo, hi):
 
 
 def check_solver(rtol, atol, method: str = "rk") -> tuple[float, float]:
-    """rtol and atol as floats, refused outside the range ``method`` supports."""
+    """rtol and atol as floats, refused outside the range ``method`` supports.
+
+    Parameters
+    ----------
+    rtol : float
+        Relative tolerance [ND]: `RTOL_RANGE` of the method, 1e-14 … 1e-3 for rk, 1e-16 …
+        1e-3 for taylor (any other method: rk's range).
+    atol : float
+        Absolute tolerance [W, W/T, V] (per state component): `ATOL_RANGE`, 1e-18 … 1e-3.
+    method : str, default "rk"
+        The method [ND].
+
+    Returns
+    -------
+    tuple of float
+        (rtol [ND], atol [W, W/T, V]) as floats.
+
+    Raises
+    ------
+    ParameterError
+        A value that is not a finite real number or lies outside its range, naming it.
+    """
     lo, hi = RTOL_RANGE.get(method, RTOL_RANGE["rk"])
     out = []
     for name, value, (a, b) in (("rtol", rtol, (lo, hi)), ("atol", atol, ATOL_RANGE)):
@@ -142,7 +182,29 @@ def _real(name, value) -> float:
 
 
 def check_count(name, value, minimum: int, maximum: int, what: str) -> int:
-    """A whole number in [minimum, maximum]; ``what`` says what the limit guards."""
+    """A whole number in the range minimum … maximum; ``what`` says what the limit guards.
+
+    Parameters
+    ----------
+    name : str
+        The field, as the error names it [ND].
+    value : int or float
+        The value to check [ND]; a float must be whole (3.0 passes, a bool never).
+    minimum, maximum : int
+        The inclusive limits [ND].
+    what : str
+        What the maximum guards, quoted in its error [ND] (e.g. "size limit").
+
+    Returns
+    -------
+    int
+        The value as an int [ND].
+
+    Raises
+    ------
+    ParameterError
+        Not a finite whole number, or outside the limits.
+    """
     if isinstance(value, bool):
         raise ParameterError(name, value, "must be a whole number")
     try:
@@ -159,6 +221,32 @@ def check_count(name, value, minimum: int, maximum: int, what: str) -> int:
 
 
 def check_memory(name, value, n_samples, revolutions=1):
+    """Refuse a run whose arrays would need more than `MAX_MEMORY_BYTES` (2 GiB).
+
+    The estimate: ``n_samples * BYTES_PER_SAMPLE + (revolutions + 1) * BYTES_PER_EVENT``
+    bytes (the sample arrays and the series table, the event log reserved per pass).
+
+    Parameters
+    ----------
+    name : str
+        The field the error names [ND] (the one that sets the size).
+    value : object
+        Its value, quoted in the error [ND].
+    n_samples : int or float
+        Samples of the series [ND].
+    revolutions : int, default 1
+        Zone passes of the run [ND].
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only below the limit.
+
+    Raises
+    ------
+    ParameterError
+        The estimate exceeds the limit, naming ``name`` and the GiB asked for.
+    """
     need = n_samples * BYTES_PER_SAMPLE + (revolutions + 1) * BYTES_PER_EVENT
     if need > MAX_MEMORY_BYTES:
         raise ParameterError(name, value, f"asks for {need / 1024**3:.3g} GiB of arrays, more "
@@ -166,15 +254,49 @@ def check_memory(name, value, n_samples, revolutions=1):
 
 
 def check_span(name, value, span):
+    """Refuse a run longer than `MAX_SPAN` (1e6 time units).
+
+    Parameters
+    ----------
+    name : str
+        The field the error names [ND].
+    value : object
+        Its value, quoted in the error [ND].
+    span : float
+        The run's time span [T].
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only within the limit.
+
+    Raises
+    ------
+    ParameterError
+        ``span`` above the limit.
+    """
     if span > MAX_SPAN:
         raise ParameterError(name, value, f"makes the run span {span:.6g} time units, more "
                              f"than the limit {MAX_SPAN:g}")
 
 
 def rates(params: Parameters) -> tuple[dict, dict]:
-    """The model's fastest rates (1/time) out of and in contact, per parameter: natural
-    frequency 1, damping eta, circuit rho, coupling sqrt(theta_e), Duffing sqrt(3|gamma|) x
-    at x ~ max(w_d, 1), contact sqrt(1 + kappa)."""
+    """The model's fastest rates out of and in contact, per parameter: damping eta, circuit
+    rho, coupling sqrt(theta_e), Duffing sqrt(3|gamma|) x at x ~ max(w_d, 1), contact
+    sqrt(1 + kappa). The natural frequency 1 is not in them (`check_stiffness` adds it).
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+
+    Returns
+    -------
+    free : dict
+        Parameter name -> rate out of contact [1/T]: eta, rho, theta_e, gamma.
+    contact : dict
+        The same and kappa -> rate in contact [1/T].
+    """
     x = max(params.w_d, 1.0)
     free = {"eta": params.eta, "rho": params.rho, "theta_e": math.sqrt(params.theta_e),
             "gamma": math.sqrt(3.0 * abs(params.gamma)) * x}
@@ -183,7 +305,30 @@ def rates(params: Parameters) -> tuple[dict, dict]:
 
 def check_stiffness(params: Parameters, span: float, contact_span: float) -> None:
     """Refuse a model so stiff that no solver finishes: rate x time above MAX_STIFFNESS,
-    naming the parameter with the fastest rate."""
+    naming the parameter with the fastest rate.
+
+    The cost is max(1, free rates) x ``span`` + max(1, contact rates) x ``contact_span``
+    (`rates`); the parameter named is the one whose rate times the time it acts is largest.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    span : float
+        The run's time span [T].
+    contact_span : float
+        The time the plectrum spends in the contact zone over the run [T].
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only if the cost is within `MAX_STIFFNESS` (1e7).
+
+    Raises
+    ------
+    ParameterError
+        The model is too stiff, naming the parameter with the fastest rate.
+    """
     free, contact = rates(params)
     name = max(contact, key=lambda k: contact[k] * (contact_span + (span if k in free else 0)))
     cost = max(1.0, *free.values()) * span + max(1.0, *contact.values()) * contact_span
@@ -207,7 +352,35 @@ def check_circuit(circuit, method: str) -> None:
 
 
 def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) -> None:
-    """Everything a single pluck needs checked before it runs (``params`` at its speed)."""
+    """Everything a single pluck needs checked before it runs (``params`` at its speed).
+
+    t_end within `MAX_SPAN`, n_samples within 2 … `MAX_SAMPLES` and `check_memory`, the
+    tolerances of rk and taylor (`check_solver`), `check_stiffness` and
+    `check_method_domain` (rising zone).
+
+    Parameters
+    ----------
+    params : Parameters
+        The model at the pluck's speed [ND].
+    method : str
+        The method [ND].
+    t_end : float
+        End of the run [T].
+    n_samples : int
+        Samples of the series [ND].
+    rtol, atol : float
+        Tolerances [ND] (relative) and [W, W/T, V] (absolute); checked for rk and taylor.
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only if the run may start.
+
+    Raises
+    ------
+    ParameterError
+        The first check that fails, naming its field, value and limit.
+    """
     t_end = _real("t_end", t_end)
     if t_end > MAX_SPAN:
         raise ParameterError("t_end", t_end, f"must be <= {MAX_SPAN:g} (size limit)")
@@ -221,7 +394,41 @@ def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) 
 
 def check_periodic(params: Parameters, method: str, revolutions, zone, t_end, dt_sample,
                    rtol, atol) -> None:
-    """Everything a periodic run needs checked before it runs, zone passes included."""
+    """Everything a periodic run needs checked before it runs, zone passes included.
+
+    revolutions within 1 … `MAX_REVOLUTIONS`; the span (t_end, or without it (revolutions +
+    1.5) periods 2 pi / omega, an upper bound of the default end) within `MAX_SPAN`;
+    dt_sample > 0 with at most `MAX_SAMPLES` samples and `check_memory`; the tolerances of
+    rk and taylor; `check_stiffness` and `check_method_domain`.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model at its rotation rate [ND].
+    method : str
+        The method [ND].
+    revolutions : int
+        Zone passes [ND].
+    zone : str
+        The contact zone [ND]: "rising" or "symmetric".
+    t_end : float or None
+        End of the run [T]; None: the driver's default.
+    dt_sample : float
+        Sample step [T].
+    rtol, atol : float
+        Tolerances [ND] (relative) and [W, W/T, V] (absolute); checked for rk and taylor.
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only if the run may start.
+
+    Raises
+    ------
+    ParameterError
+        The first check that fails, naming its field (omega for a default span too long),
+        value and limit.
+    """
     n = check_count("revolutions", revolutions, 1, MAX_REVOLUTIONS, "size limit")
     # the run ends half a period after the last pass (or at t_end): at most n + 1.5 periods
     if t_end is None:
@@ -247,12 +454,48 @@ def check_periodic(params: Parameters, method: str, revolutions, zone, t_end, dt
 
 
 def check_sweep(n_points, name: str = "sweep") -> int:
-    """A sweep's number of plucks, refused above MAX_SWEEP_POINTS."""
+    """A sweep's number of plucks, refused above MAX_SWEEP_POINTS.
+
+    Parameters
+    ----------
+    n_points : int
+        Plucks of the sweep [ND].
+    name : str, default "sweep"
+        The field the error names [ND].
+
+    Returns
+    -------
+    int
+        ``n_points`` as an int [ND].
+
+    Raises
+    ------
+    ParameterError
+        Not a whole number in 1 … `MAX_SWEEP_POINTS` (100 000).
+    """
     return check_count(name, n_points, 1, MAX_SWEEP_POINTS, "size limit, ~1 ms per pluck")
 
 
 def check_grid(n_cells, name: str = "grid") -> int:
-    """Cells of an exact (linear) sweep grid, refused above MAX_GRID_CELLS."""
+    """Cells of an exact (linear) sweep grid, refused above MAX_GRID_CELLS.
+
+    Parameters
+    ----------
+    n_cells : int
+        Cells of the grid [ND].
+    name : str, default "grid"
+        The field the error names [ND].
+
+    Returns
+    -------
+    int
+        ``n_cells`` as an int [ND].
+
+    Raises
+    ------
+    ParameterError
+        Not a whole number in 1 … `MAX_GRID_CELLS` (10 000 000).
+    """
     return check_count(name, n_cells, 1, MAX_GRID_CELLS, "size limit")
 
 
@@ -261,7 +504,20 @@ def check_grid(n_cells, name: str = "grid") -> int:
 
 def zone_time(params: Parameters, zone: str = "rising") -> float:
     """Duration of one pass through the contact zone: a/omega (rising), 2a/omega
-    (symmetric), a = asin(w_d/R)."""
+    (symmetric), a = asin(w_d/R).
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    zone : str, default "rising"
+        The contact zone [ND]; any value other than "rising" counts as symmetric.
+
+    Returns
+    -------
+    float
+        The pass's duration [T].
+    """
     a = math.asin(params.w_d / params.R)
     return (a if zone == "rising" else 2.0 * a) / params.omega
 
@@ -271,9 +527,29 @@ def check_method_domain(params: Parameters, method: str, zone: str = "rising") -
 
     mdtm: gamma >= 0 (a softening spring can escape over its barrier, which one closed form
     per phase cannot represent); gamma <= MDTM_MAX_GAMMA; omega >= MDTM_MIN_OMEGA (see the
-    constants). exact: gamma = 0. Both: the cancellation limit (:func:`check_closed_form`). rk
-    and taylor have no a-priori limit; a softening pluck that escapes is explained by
-    :func:`integration_failure`.
+    constants); one plectrum (n_plectra = 1). exact: gamma = 0. Both: the cancellation limit
+    (`check_closed_form`). rk and taylor have no a-priori limit; a softening pluck that
+    escapes is explained by `integration_failure`.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model at its speed [ND].
+    method : str
+        The method [ND].
+    zone : str, default "rising"
+        The contact zone [ND] (no check depends on it at present).
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only inside the method's domain.
+
+    Raises
+    ------
+    ParameterError
+        Outside the domain, naming the parameter (w_d, gamma, n_plectra or omega) and the
+        methods to use instead.
     """
     check_closed_form(params, method)
     if method == "exact":
@@ -305,7 +581,21 @@ def mdtm_needs_reference(params: Parameters, zone: str = "rising") -> bool:
     """Does an mdtm result at these parameters need an a-posteriori check? Not at gamma = 0
     inside the box verified against rk on three BLAS kernel families (MDTM_VERIFIED, omega
     >= MDTM_VERIFIED_OMEGA, a zone pass no longer than MDTM_VERIFIED_ZONE_TIME), where it
-    agrees to <= 3e-7."""
+    agrees to <= 3e-7.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model [ND].
+    zone : str, default "rising"
+        The contact zone [ND] (sets the pass's duration, `zone_time`).
+
+    Returns
+    -------
+    bool
+        True [ND] if gamma != 0, a field of `MDTM_VERIFIED` lies outside its range, omega <
+        `MDTM_VERIFIED_OMEGA` or a pass lasts longer than `MDTM_VERIFIED_ZONE_TIME` [T].
+    """
     outside = [k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(params, k) <= hi]
     slow = (params.omega < MDTM_VERIFIED_OMEGA
             or zone_time(params, zone) > MDTM_VERIFIED_ZONE_TIME)
@@ -315,11 +605,38 @@ def mdtm_needs_reference(params: Parameters, zone: str = "rising") -> bool:
 def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
     """The a-posteriori error estimate of an mdtm result: relative differences of its impulse
     and harvested energy from a taylor run (rtol MDTM_CHECK_RTOL) of the same case, made by
-    the driver (None, None: no reference needed, see :func:`mdtm_needs_reference`).
+    the driver (None, None: no reference needed, see `mdtm_needs_reference`).
 
     Stored in ``result.stats["mdtm_error_estimate"]``. Above MDTM_WARN_THRESHOLD it warns
-    (:class:`MdtmAccuracyWarning`; the paper's Fig. 2 is mdtm at gamma = 0.01) or, at
-    gamma = 0 where mdtm is claimed exact, refuses with a SimulationError."""
+    (`MdtmAccuracyWarning`; the paper's Fig. 2 is mdtm at gamma = 0.01) or, at
+    gamma = 0 where mdtm is claimed exact, refuses with a SimulationError.
+
+    Parameters
+    ----------
+    result : SinglePluck or PeriodicPluck
+        The mdtm result [ND]; its ``stats`` gets the estimate.
+    ref_impulse : float or None
+        The reference's impulse [W/T] (a periodic run: summed over its passes); None: no
+        reference.
+    ref_harvested : float or None
+        The reference's harvested energy [E].
+
+    Returns
+    -------
+    dict
+        The estimate [ND]: ``impulse`` and ``harvested_energy``, relative differences (None
+        without a reference), ``reference`` (what it was compared with) and ``threshold``.
+
+    Raises
+    ------
+    SimulationError
+        At gamma = 0, a difference above `MDTM_WARN_THRESHOLD`.
+
+    Warns
+    -----
+    MdtmAccuracyWarning
+        At gamma != 0, a difference above `MDTM_WARN_THRESHOLD`.
+    """
     if ref_impulse is None:
         est = {"impulse": None, "harvested_energy": None,
                "reference": "none: gamma = 0 inside mdtm's measured domain (agrees with rk "
@@ -360,7 +677,30 @@ def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
 
 def integration_failure(params: Parameters, status: str, t_end=None, rtol=None,
                         max_steps=None) -> str:
-    """The message of a failed integration, naming the parameter that explains it."""
+    """The message of a failed integration, naming the parameter that explains it.
+
+    In order: gamma < 0 (an escape over the softening barrier), a step limit (``"steps"``
+    in ``status``: t_end), a stiff model (a contact rate above 1e3: that parameter), else
+    rtol.
+
+    Parameters
+    ----------
+    params : Parameters
+        The model that failed [ND].
+    status : str
+        The engine's status message [ND] (``engine.STATUS_MESSAGES``).
+    t_end : float, optional
+        End of the run [T], quoted for a step limit.
+    rtol : float, optional
+        Relative tolerance [ND], quoted.
+    max_steps : int, optional
+        The step limit [ND], quoted.
+
+    Returns
+    -------
+    str
+        The message [ND], ``"name=value: ..."`` so the CLI can lead with the option.
+    """
     if params.gamma < 0:
         x_b = 1.0 / math.sqrt(-params.gamma)
         e_b = 1.0 / (4.0 * -params.gamma)
