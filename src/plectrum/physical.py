@@ -47,6 +47,22 @@ UNIFORM_ROOT = 1.8751040687119611  # beta L of a uniform clamped-free beam, firs
 
 @dataclass(frozen=True)
 class Layer:
+    """One layer of the beam, in SI units (a harvester file gives mm and GPa).
+
+    Attributes
+    ----------
+    length : float
+        Length from the clamp [m].
+    width : float
+        Width [m].
+    thickness : float
+        Thickness of one layer [m].
+    density : float
+        Density [kg/m^3].
+    youngs_modulus : float
+        Young's modulus [Pa].
+    """
+
     length: float  # m
     width: float  # m
     thickness: float  # m
@@ -57,7 +73,28 @@ class Layer:
 @dataclass(frozen=True)
 class Harvester:
     """A bimorph cantilever: substrate plus two identical piezoelectric layers from the clamp
-    (SI units; read from a harvester file by :func:`load_harvester`)."""
+    (SI units; read from a harvester file by `load_harvester`).
+
+    Validated when built: every layer field finite and > 0, the piezo no longer than the
+    substrate (a `ParameterError` names the field).
+
+    Attributes
+    ----------
+    name : str
+        The harvester's name [ND] (the tables: "1", "A1").
+    substrate : Layer
+        The substrate [ND] (SI fields).
+    piezo : Layer
+        One of the two identical piezoelectric layers [ND], from the clamp.
+    e31 : float
+        Piezoelectric coefficient |e31| [C/m^2] (its magnitude is what enters theta^2).
+    eps33 : float
+        The layers' permittivity eps33 (plane stress) [F/m].
+    source : str, default ""
+        Where the values come from [ND].
+    damping_ratio : float, default 0.0073
+        zeta of the first mode [ND] (eta = 2 zeta).
+    """
 
     name: str
     substrate: Layer
@@ -79,7 +116,8 @@ class Harvester:
     # -- sections ---------------------------------------------------------------------------
     @property
     def covered(self) -> tuple[float, float]:
-        """(EI, m) of the segment with both piezo layers (perfect bonding, symmetric)."""
+        """(EI [N m^2], m [kg/m]) of the segment with both piezo layers (perfect bonding,
+        symmetric)."""
         s, p = self.substrate, self.piezo
         ei = s.youngs_modulus * s.width * s.thickness**3 / 12.0 + 2.0 * p.youngs_modulus * (
             p.width * p.thickness**3 / 12.0
@@ -89,6 +127,7 @@ class Harvester:
 
     @property
     def bare(self) -> tuple[float, float]:
+        """(EI [N m^2], m [kg/m]) of the substrate alone, beyond the piezo layers."""
         s = self.substrate
         return (s.youngs_modulus * s.width * s.thickness**3 / 12.0,
                 s.density * s.width * s.thickness)
@@ -124,7 +163,29 @@ class HarvesterFileError(ParameterError):
 
 
 def positive_field(where: str, key: str, value, allow_none: bool = False):
-    """A finite number > 0 (or None if allowed), else HarvesterFileError naming ``where.key``."""
+    """A finite number > 0 (or None if allowed), else HarvesterFileError naming ``where.key``.
+
+    Parameters
+    ----------
+    where : str
+        The file and the dotted path of the field's mapping, for the error [ND].
+    key : str
+        The field's name [ND].
+    value : object
+        The value read from the file [ND], in the field's unit (e.g. mm, GPa).
+    allow_none : bool, default False
+        Whether None (YAML null) is accepted [ND].
+
+    Returns
+    -------
+    float or None
+        The value as a float, in the field's unit as given [ND]; None if allowed and given.
+
+    Raises
+    ------
+    HarvesterFileError
+        Not a number (a bool neither), not finite or not > 0.
+    """
     if value is None and allow_none:
         return None
     if isinstance(value, bool) or not isinstance(value, int | float):
@@ -135,7 +196,29 @@ def positive_field(where: str, key: str, value, allow_none: bool = False):
 
 
 def check_keys(where: str, data, allowed, required=()) -> dict:
-    """``data`` is a mapping whose keys are all in ``allowed`` and include ``required``."""
+    """``data`` is a mapping whose keys are all in ``allowed`` and include ``required``.
+
+    Parameters
+    ----------
+    where : str
+        The file and the dotted path of ``data``, for the error [ND].
+    data : object
+        The mapping read from the file [ND].
+    allowed : sequence of str
+        The keys it may have [ND].
+    required : sequence of str, default ()
+        The keys it must have [ND].
+
+    Returns
+    -------
+    dict
+        ``data`` itself [ND].
+
+    Raises
+    ------
+    HarvesterFileError
+        Not a mapping, an unknown key (the error lists the known ones) or a missing one.
+    """
     if not isinstance(data, dict):
         raise HarvesterFileError(where, data, "must be a mapping of fields")
     for key in data:
@@ -163,7 +246,27 @@ def _one_of(where: str, data: dict, options: dict) -> tuple[str, float]:
 
 
 def read_yaml(source) -> tuple[dict, str]:
-    """(mapping, label) of a YAML file path, a built-in name (``BUILTIN``) or a mapping."""
+    """(mapping, label) of a YAML file path, a built-in name (``BUILTIN``) or a mapping.
+
+    Parameters
+    ----------
+    source : str, os.PathLike or dict
+        A path, a built-in name (1, A1, pzt5h: `HARVESTER_DIR`) or an already parsed
+        mapping [ND].
+
+    Returns
+    -------
+    data : object
+        The parsed YAML [ND] (a mapping for a valid file; not checked here), or ``source``
+        itself if it is a dict.
+    label : str
+        The file's name, or ``"harvester"`` for a mapping [ND].
+
+    Raises
+    ------
+    HarvesterFileError
+        The file cannot be read or is not valid YAML.
+    """
     import yaml
 
     if isinstance(source, dict):
@@ -183,7 +286,33 @@ def read_yaml(source) -> tuple[dict, str]:
 def load_harvester(source, label: str | None = None) -> Harvester:
     """The Harvester of a harvester file (a path, a built-in name: 1, A1, pzt5h, or the parsed
     mapping, named ``label`` in errors), validated field by field: an error names the file and
-    the field."""
+    the field.
+
+    The file: ``name``, ``layers: 2``, ``substrate`` and ``piezo`` with `LAYER_FIELDS` (mm,
+    kg/m^3, GPa), the piezo's coupling (one of `PIEZO_COUPLING`: e31_c_m2 or d31_pm_v, e31 =
+    d31 E_p) and permittivity (one of `PIEZO_PERMITTIVITY`: eps33_nf_m or eps33t_relative),
+    ``damping_ratio`` in [0, 1), optional ``source``; a device file's ``rotor``,
+    ``load_kohm`` and ``limits`` are allowed and ignored here.
+
+    Parameters
+    ----------
+    source : str, os.PathLike or dict
+        The file, as for `read_yaml` [ND].
+    label : str, optional
+        The name errors give it [ND]; default the file's name.
+
+    Returns
+    -------
+    Harvester
+        The harvester, in SI units [ND].
+
+    Raises
+    ------
+    HarvesterFileError
+        A missing, unknown or invalid field (the file and the field's dotted path).
+    ParameterError
+        A piezo layer longer than the substrate (``piezo.length``, from `Harvester`).
+    """
     data, name = read_yaml(source)
     label = label or name
     check_keys(label, data, HARVESTER_KEYS, ("name", "layers", "substrate", "piezo",
@@ -217,6 +346,23 @@ ROTOR_KEYS = ("radius_mm", "kappa", "contact_stiffness_n_m", "plectra", "rpm")
 LIMIT_KEYS = ("max_contact_force_n", "max_tip_displacement_mm", "max_strain")
 @dataclass(frozen=True)
 class Rotor:
+    """The plectrum's rotor of a device file (`load_device`; exactly one of ``kappa`` and
+    ``contact_stiffness_n_m`` is given there).
+
+    Attributes
+    ----------
+    radius_mm : float
+        Radius of the plectrum's circle [mm].
+    kappa : float or None, default None
+        Contact stiffness over the beam's modal stiffness [ND].
+    contact_stiffness_n_m : float or None, default None
+        Contact stiffness [N/m].
+    plectra : int, default 1
+        Plectra evenly spaced on the rotor [ND].
+    rpm : tuple of float, default (100, 4500)
+        (min, max) rotation speed of the design range [rpm].
+    """
+
     radius_mm: float
     kappa: float | None = None  # contact stiffness / modal stiffness
     contact_stiffness_n_m: float | None = None
@@ -226,6 +372,18 @@ class Rotor:
 
 @dataclass(frozen=True)
 class Limits:
+    """A device's design limits (None: no limit).
+
+    Attributes
+    ----------
+    max_contact_force_n : float or None, default None
+        Largest allowed contact force [N].
+    max_tip_displacement_mm : float or None, default None
+        Largest allowed tip displacement [mm].
+    max_strain : float or None, default None
+        Largest allowed surface strain of the piezo layers at the clamp [ND].
+    """
+
     max_contact_force_n: float | None = None
     max_tip_displacement_mm: float | None = None
     max_strain: float | None = None
@@ -233,7 +391,21 @@ class Limits:
 
 @dataclass(frozen=True)
 class Device:
-    """A harvester with its rotor, load and limits (SI)."""
+    """A harvester with its rotor, load and limits (SI), as `load_device` reads it.
+
+    Attributes
+    ----------
+    harvester : Harvester
+        The beam [ND].
+    rotor : Rotor
+        The plectrum's rotor [ND].
+    load_kohm : float or None
+        The load resistance [kΩ]; None: the load that gives the paper's rho.
+    limits : Limits
+        The design limits [ND].
+    label : str, default ""
+        The file's name [ND].
+    """
 
     harvester: Harvester
     rotor: Rotor
@@ -248,6 +420,8 @@ class Device:
         return (s.length * s.width * s.thickness + 2 * p.length * p.width * p.thickness) * 1e6
 
     def kappa(self) -> float:
+        """The contact stiffness over the modal stiffness [ND]: the rotor's kappa, or its
+        contact_stiffness_n_m over `modal_model`'s stiffness."""
         if self.rotor.kappa is not None:
             return self.rotor.kappa
         return self.rotor.contact_stiffness_n_m / modal_model(
@@ -281,7 +455,25 @@ def load_device(source) -> Device:
     optional ``rotor`` (radius_mm, kappa or contact_stiffness_n_m, plectra, rpm: [min, max]),
     ``load_kohm`` and ``limits`` (max_contact_force_n, max_tip_displacement_mm, max_strain;
     null: none), each field validated and named in errors.
-    A missing ``rotor`` is the paper's (R = 30 mm, kappa = 316.23, one plectrum)."""
+    A missing ``rotor`` is the paper's (R = 30 mm, kappa = 316.23, one plectrum).
+
+    Parameters
+    ----------
+    source : str, os.PathLike or dict
+        The device file, as for `read_yaml` [ND].
+
+    Returns
+    -------
+    Device
+        The device [ND]: its fields in SI or in the units their names state (mm, kΩ, N).
+
+    Raises
+    ------
+    HarvesterFileError
+        A missing, unknown or invalid field, naming the file and the field (also: ``rotor``
+        without exactly one of kappa and contact_stiffness_n_m, plectra not an integer >= 1,
+        rpm not [min, max] with 0 < min < max).
+    """
     data, label = read_yaml(source)
     h = load_harvester(data, label)  # the harvester part, with the same field-named errors
     rotor = _rotor(label, data["rotor"]) if data.get("rotor") is not None else Rotor(
@@ -300,7 +492,24 @@ TABLES = {"1": TABLE_1, "A1": TABLE_A1}
 
 
 def harvester(table) -> Harvester:
-    """A paper table (1 or A1), a Harvester, or a harvester file (path or built-in name)."""
+    """A paper table (1 or A1), a Harvester, or a harvester file (path or built-in name).
+
+    Parameters
+    ----------
+    table : str, os.PathLike or Harvester
+        "1" or "A1" (`TABLES`, loaded once), a Harvester (returned as it is), a built-in
+        name (`BUILTIN`) or a path ending in .yaml or .yml [ND].
+
+    Returns
+    -------
+    Harvester
+        The harvester [ND].
+
+    Raises
+    ------
+    ParameterError
+        Anything else (``table``); a file's own errors as for `load_harvester`.
+    """
     if isinstance(table, Harvester):
         return table
     if str(table) in TABLES:
@@ -357,7 +566,17 @@ def _determinant_matrix():
 
 @dataclass(frozen=True)
 class SteppedBeam:
-    """Two-segment clamped-free beam: (EI, m, length) of the root and tip segments."""
+    """Two-segment clamped-free beam: (EI, m, length) of the root and tip segments.
+
+    Attributes
+    ----------
+    ei1, ei2 : float
+        Bending stiffness EI of the root (covered) and tip (bare) segment [N m^2].
+    m1, m2 : float
+        Mass per length of each [kg/m].
+    L1, L2 : float
+        Length of each [m].
+    """
 
     ei1: float
     m1: float
@@ -367,14 +586,18 @@ class SteppedBeam:
     L2: float
 
     def wavenumbers(self, omega):
+        """(b1, b2) = (m_i omega^2 / EI_i)^(1/4) of the two segments at ``omega`` [rad/s],
+        in [1/m]."""
         return ((self.m1 * omega**2 / self.ei1) ** 0.25, (self.m2 * omega**2 / self.ei2) ** 0.25)
 
     def matrix(self, omega: float) -> np.ndarray:
+        """The 8x8 characteristic matrix at ``omega`` [rad/s] (rows scaled to O(1))."""
         b1, b2 = self.wavenumbers(omega)
         return np.array(_determinant_matrix()(b1, b2, self.L1, self.L2, self.ei2 / self.ei1),
                         dtype=float)
 
     def det(self, omega: float) -> float:
+        """Its determinant at ``omega`` [rad/s]: zero at a natural frequency."""
         return float(np.linalg.det(self.matrix(omega)))
 
     def natural_frequency(self) -> float:
@@ -392,19 +615,66 @@ class SteppedBeam:
 
 
 def stepped_beam(h: Harvester) -> SteppedBeam:
+    """The harvester as a two-segment beam: the covered root over the piezo length, the bare
+    substrate beyond.
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+
+    Returns
+    -------
+    SteppedBeam
+        Its segments [ND], fields in SI.
+    """
     (ei1, m1), (ei2, m2) = h.covered, h.bare
     return SteppedBeam(ei1, m1, h.piezo.length, ei2, m2, h.substrate.length - h.piezo.length)
 
 
 @lru_cache(maxsize=64)  # a determinant root search (~0.4 s); Harvester is frozen, hashable
 def natural_frequency(h: Harvester) -> float:
-    """First bending natural frequency omega_n [rad/s] from the characteristic determinant."""
+    """First bending natural frequency omega_n [rad/s] from the characteristic determinant.
+
+    Cached per harvester (a root search of ~0.4 s).
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+
+    Returns
+    -------
+    float
+        omega_n [rad/s].
+
+    Raises
+    ------
+    RuntimeError
+        No sign change of the determinant in its scan (from 0.2 times the smaller to 3
+        times the larger estimate of a uniform beam of either segment's section).
+    """
     return stepped_beam(h).natural_frequency()
 
 
 @dataclass(frozen=True)
 class ModeShape:
-    """phi on the two segments (normalised phi(L) = 1), with derivatives."""
+    """phi on the two segments (normalised phi(L) = 1), with derivatives.
+
+    On segment i, phi = A cos(b_i s) + B sin(b_i s) + C cosh(b_i s) + D sinh(b_i s), s from
+    the segment's left end. Call it at x [m] from the clamp for phi [ND];
+    ``derivative(x, n)`` (n = 0 … 3) gives the n-th derivative [1/m^n].
+
+    Attributes
+    ----------
+    h : Harvester
+        The harvester [ND].
+    omega : float
+        The mode's natural frequency [rad/s].
+    coeffs : numpy.ndarray
+        The 8 coefficients (A, B, C, D) of segment 1, then segment 2 [ND] (`mode_shape`
+        scales them so that phi(L) = 1).
+    """
 
     h: Harvester
     omega: float
@@ -438,6 +708,21 @@ class ModeShape:
 
 
 def mode_shape(h: Harvester, omega: float | None = None) -> ModeShape:
+    """The mode shape at ``omega``: the null vector of the characteristic matrix (its
+    smallest singular value's), normalised to phi(L) = 1 at the tip.
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    omega : float, optional
+        The frequency [rad/s]; default `natural_frequency` (the first mode).
+
+    Returns
+    -------
+    ModeShape
+        phi(x) [ND] of x [m], with its derivatives.
+    """
     omega = natural_frequency(h) if omega is None else omega
     # the null vector of the matrix (right singular vector of the smallest singular value)
     _, _, vh = np.linalg.svd(stepped_beam(h).matrix(omega))
@@ -449,7 +734,27 @@ def mode_shape(h: Harvester, omega: float | None = None) -> ModeShape:
 
 @dataclass(frozen=True)
 class ModalModel:
-    """Single-mode model of eqs. (1)-(2), SI units, referred to the tip deflection."""
+    """Single-mode model of eqs. (1)-(2), SI units, referred to the tip deflection.
+
+    Attributes
+    ----------
+    harvester : str
+        The harvester's name [ND].
+    natural_frequency_hz : float
+        f_n = omega_n / (2 pi) [Hz].
+    omega_n : float
+        First natural frequency [rad/s].
+    modal_mass_kg : float
+        M = int m phi^2 [kg].
+    modal_stiffness_n_per_m : float
+        K = omega_n^2 M [N/m].
+    stiffness_from_curvature_n_per_m : float
+        int EI phi''^2 [N/m], a check: equals K up to quadrature error.
+    capacitance_f : float
+        C_p = eps33 b L_p / (2 h_p) of the series-connected layers [F].
+    coupling_n_per_v : float
+        theta of eq. (A5) [N/V] (= C/m).
+    """
 
     harvester: str
     natural_frequency_hz: float
@@ -461,11 +766,29 @@ class ModalModel:
     coupling_n_per_v: float  # theta of eq. (A5), C/m = N/V
 
     def as_dict(self):
+        """The fields as a dict, each in the unit its name states."""
         return asdict(self)
 
 
 @lru_cache(maxsize=64)  # ~0.8 s per harvester; every SI conversion asks for it again
 def modal_model(h: Harvester, n_quad: int = 4001) -> ModalModel:
+    """The single-mode model of a harvester: omega_n, the mode shape, and the modal mass,
+    stiffness, capacitance and coupling of Appendix A (see the module docstring).
+
+    Cached per (harvester, n_quad).
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    n_quad : int, default 4001
+        Trapezoid points per segment of the modal integrals [ND].
+
+    Returns
+    -------
+    ModalModel
+        The model [ND], fields in SI (kg, N/m, F, N/V, rad/s, Hz).
+    """
     omega = natural_frequency(h)
     phi = mode_shape(h, omega)
     (ei1, m1), (ei2, m2) = h.covered, h.bare
@@ -489,7 +812,21 @@ def modal_model(h: Harvester, n_quad: int = 4001) -> ModalModel:
 
 
 def hermite_fe_frequency(h: Harvester, n_elements: int = 80) -> float:
-    """Independent cross-check: first natural frequency [rad/s] by Hermite cubic beam FE."""
+    """Independent cross-check: first natural frequency [rad/s] by Hermite cubic beam FE.
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    n_elements : int, default 80
+        Elements over the beam [ND], shared between the segments by length (at least 2 on
+        the covered one).
+
+    Returns
+    -------
+    float
+        The lowest eigenfrequency of the clamped FE model [rad/s].
+    """
     L, Lp = h.substrate.length, h.piezo.length
     n1 = max(2, round(n_elements * Lp / L))
     nodes = np.concatenate([np.linspace(0.0, Lp, n1 + 1), np.linspace(Lp, L,
@@ -528,6 +865,23 @@ def clamp_strain_per_tip(h: Harvester, shape: str = "mode") -> float:
     model's own shape; (beta L)^2 / L^2 = 3.516 / L^2 for a uniform beam). ``shape="static"``:
     the static shape under a tip load, L / (EI_1 int_0^L (L - x)^2 / EI(x) dx) (3 / L^2 for a
     uniform beam, so the strain is 3 h delta / (2 L^2) with h the total thickness).
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    shape : {"mode", "static"}
+        The deflected shape [ND].
+
+    Returns
+    -------
+    float
+        Clamp strain per tip deflection [1/m].
+
+    Raises
+    ------
+    ParameterError
+        Any other ``shape``.
     """
     c = 0.5 * h.substrate.thickness + h.piezo.thickness
     if shape == "mode":
@@ -545,7 +899,21 @@ def clamp_strain_per_tip(h: Harvester, shape: str = "mode") -> float:
 
 @dataclass(frozen=True)
 class Scales:
-    """SI scales of the dimensionless model: t~ = T t, w~ = W x, V~ = V y."""
+    """SI scales of the dimensionless model: t~ = T t, w~ = W x, V~ = V y.
+
+    Attributes
+    ----------
+    T : float
+        Time scale 1 / omega_n [s].
+    W : float
+        Length scale of the tip displacement [m].
+    V : float
+        Voltage scale omega_n^2 W M / theta [V].
+    load_ohm : float
+        The load resistance [Ω].
+    modal : ModalModel
+        The harvester's single-mode model [ND].
+    """
 
     T: float  # s
     W: float  # m
@@ -554,16 +922,19 @@ class Scales:
     modal: ModalModel
 
     def time(self, t):
+        """Time [s] of dimensionless time t [T]."""
         return np.asarray(t) * self.T
 
     def displacement(self, x):
+        """Tip displacement [m] of dimensionless x [W]."""
         return np.asarray(x) * self.W
 
     def voltage(self, y):
+        """Piezo voltage [V] of dimensionless y (in units of the voltage scale)."""
         return np.asarray(y) * self.V
 
     def power(self, y):
-        """Load power V~^2 / R_load [W]."""
+        """Load power V~^2 / R_load [W] of dimensionless y."""
         return (np.asarray(y) * self.V) ** 2 / self.load_ohm
 
     def energy(self, q_dimensionless, rho, theta_e):
@@ -579,6 +950,45 @@ def dimensionless(h: Harvester, load_ohm: float, zeta: float, length_scale: floa
     ``R`` and ``w_d`` are dimensionless (in units of ``length_scale``), ``omega`` is the
     dimensionless plectrum frequency Omega/omega_n, ``kappa`` the contact stiffness over the
     modal stiffness. ``factor_two`` applies eq. (5)'s printed factor 2 to theta_e.
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    load_ohm : float
+        The load resistance [Ω] (> 0): rho = 1 / (R_load C_p omega_n).
+    zeta : float
+        The damping ratio [ND] (>= 0): eta = 2 zeta.
+    length_scale : float
+        The length scale W [m] (> 0).
+    kappa : float
+        Contact stiffness over the modal stiffness [ND].
+    R : float
+        The plectrum's radius [W].
+    omega : float
+        The plectrum's rotation rate Omega / omega_n [1/T].
+    w_d : float
+        The overlap [W].
+    phi0 : float, default 0
+        The plectrum's phase at t = 0 [rad].
+    beta : float, default 0
+        Cubic stiffness per modal mass, the SI coefficient of x~^3 in the modal equation
+        [1/(m^2 s^2)]: gamma = beta W^2 / omega_n^2.
+    factor_two : bool, default False
+        Double theta_e as eq. (5) prints it [ND].
+
+    Returns
+    -------
+    params : Parameters
+        The dimensionless model [ND] (one plectrum).
+    scales : Scales
+        Its SI scales [ND]: T [s], W [m], V [V], the load [Ω] and the modal model.
+
+    Raises
+    ------
+    ParameterError
+        load_ohm or length_scale not finite and > 0, zeta not finite and >= 0, or the
+        resulting parameters invalid (e.g. w_d >= R).
     """
     for name, value in (("load_ohm", load_ohm), ("length_scale", length_scale)):
         if not (math.isfinite(value) and value > 0):
@@ -598,7 +1008,20 @@ def dimensionless(h: Harvester, load_ohm: float, zeta: float, length_scale: floa
 
 
 def load_for_rho(h: Harvester, rho: float) -> float:
-    """The load resistance [ohm] that gives the dimensionless rho = 1/(R C_p omega_n)."""
+    """The load resistance [ohm] that gives the dimensionless rho = 1/(R C_p omega_n).
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    rho : float
+        The dimensionless load [ND].
+
+    Returns
+    -------
+    float
+        R_load = 1 / (rho C_p omega_n) [Ω].
+    """
     mm = modal_model(h)
     return 1.0 / (rho * mm.capacitance_f * mm.omega_n)
 
@@ -617,7 +1040,34 @@ def si_model(table, base: Parameters, load_ohm: float | None = None,
     with the plectrum of ``base``.
 
     eta, kappa, R, omega, w_d, phi0, gamma come from ``base`` (dimensionless); rho and theta_e
-    from the table and the load. ``load_ohm=None`` picks the load that gives base.rho."""
+    from the table and the load. ``load_ohm=None`` picks the load that gives base.rho.
+    ``base.n_plectra`` is not carried over: the result has one plectrum.
+
+    Parameters
+    ----------
+    table : str, os.PathLike or Harvester
+        The harvester, as for `harvester` [ND].
+    base : Parameters
+        The plectrum, damping and nonlinearity [ND].
+    load_ohm : float, optional
+        The load resistance [Ω]; default the one that gives ``base.rho``.
+    length_scale : float, default 1e-4
+        The length scale W [m] (`DEFAULT_LENGTH_SCALE`, 0.1 mm).
+    factor_two : bool, default False
+        Double theta_e as eq. (5) prints it [ND].
+
+    Returns
+    -------
+    params : Parameters
+        The dimensionless model [ND].
+    scales : Scales
+        Its SI scales [ND]: T [s], W [m], V [V], the load [Ω] and the modal model.
+
+    Raises
+    ------
+    ParameterError
+        An unknown table, or a bad value (as for `dimensionless`).
+    """
     h = harvester(table)
     load = load_for_rho(h, base.rho) if load_ohm is None else float(load_ohm)
     params, scales = dimensionless(h, load, base.eta / 2.0, length_scale, base.kappa, base.R,
@@ -626,14 +1076,14 @@ def si_model(table, base: Parameters, load_ohm: float | None = None,
 
 
 def circuit_scales(scales: Scales) -> dict:
-    """The SI scales of an interface circuit (:func:`plectrum.circuits.from_si`): volts per
+    """The SI scales of an interface circuit (`plectrum.circuits.from_si`): volts per
     unit y, the piezo's capacitance C_p [F] and omega_n [rad/s]."""
     return {"voltage": scales.V, "capacitance": scales.modal.capacitance_f,
             "omega_n": 1.0 / scales.T}
 
 
 def circuit_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
-    """The circuit keys of a summary (:meth:`plectrum.results.CircuitResult.circuit_summary`)
+    """The circuit keys of a summary (`plectrum.results.CircuitResult.circuit_summary`)
     in SI: energies in uJ (the energy scale C_p V^2 theta_e, that of the load energy),
     voltages in V, the circuit's fields in SI (none for the resistor)."""
     if "circuit" not in summary:
@@ -658,7 +1108,27 @@ def _v(value, scale):
 
 
 def single_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
-    """The CLI's single-pluck keys in SI units (s, N s, mm, m/s, N, V, uJ)."""
+    """The CLI's single-pluck keys in SI units (s, N s, mm, m/s, N, V, uJ).
+
+    Force scale K W (K the modal stiffness), impulse K W T, energy as `Scales.energy`.
+
+    Parameters
+    ----------
+    summary : dict
+        ``SinglePluck.summary()`` [ND]: dimensionless values [T, W, W/T, V, E].
+    params : Parameters
+        The model that ran [ND] (its rho and theta_e convert the energy).
+    scales : Scales
+        The SI scales [ND].
+
+    Returns
+    -------
+    dict
+        separation_time_s [s], contact_end [ND], impulse_n_s [N s],
+        release_displacement_mm [mm], release_velocity_m_per_s [m/s], max_contact_force_n
+        [N], rms_voltage_v [V] (None stays None), rms_window_s [s], harvested_energy_uj
+        [µJ], load_ohm [Ω]. The circuit's keys are `circuit_summary_si`'s.
+    """
     K = scales.modal.modal_stiffness_n_per_m
     return {
         "separation_time_s": summary["separation_time"] * scales.T,
@@ -676,6 +1146,24 @@ def single_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict
 
 
 def periodic_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
+    """The CLI's periodic-run keys in SI units (N s, V, uJ).
+
+    Parameters
+    ----------
+    summary : dict
+        ``PeriodicPluck.summary()`` [ND]: dimensionless values [W/T, V, E].
+    params : Parameters
+        The model that ran [ND] (its rho and theta_e convert the energy).
+    scales : Scales
+        The SI scales [ND].
+
+    Returns
+    -------
+    dict
+        plucked_passes [ND], impulses_n_s (per plucked pass) [N s], rms_voltage_v [V] (None
+        stays None), harvested_energy_uj [µJ], passes [ND], load_ohm [Ω], and the former
+        names plucked_revolutions and revolutions [ND], kept for one release.
+    """
     K = scales.modal.modal_stiffness_n_per_m
     return {
         "plucked_passes": summary["plucked_passes"],
@@ -694,7 +1182,30 @@ def periodic_summary_si(summary: dict, params: Parameters, scales: Scales) -> di
 def parameter_report(table, base: Parameters, load_ohm: float | None = None,
                      length_scale: float = DEFAULT_LENGTH_SCALE) -> dict:
     """Dimensional and dimensionless parameters of a harvester (a table, a Harvester or a
-    harvester file; ``plectrum params``), with base's plectrum and damping."""
+    harvester file; ``plectrum params``), with base's plectrum and damping.
+
+    Parameters
+    ----------
+    table : str, os.PathLike or Harvester
+        The harvester, as for `harvester` [ND].
+    base : Parameters
+        The plectrum and damping [ND].
+    load_ohm : float, optional
+        The load resistance [Ω]; default the one that gives ``base.rho``.
+    length_scale : float, default 1e-4
+        The length scale W [m].
+
+    Returns
+    -------
+    dict
+        Each value in the unit its key states [ND]: table and source; the `ModalModel`
+        fields (Hz, rad/s, kg, N/m, F, N/V); natural_frequency_fe_hz [Hz] and
+        fe_relative_difference [ND] (`hermite_fe_frequency`); e31_c_per_m2 [C/m^2];
+        load_ohm [Ω]; eta, rho, theta_e, theta_e_with_factor_two, kappa [ND];
+        contact_stiffness_n_per_m [N/m]; time_scale_s [s], length_scale_m [m],
+        voltage_scale_v [V]; plectrum_radius_m and overlap_m [m]; clamp_strain_per_tip_mm
+        and clamp_strain_per_tip_mm_static, strain per mm of tip deflection [1/mm].
+    """
     h = harvester(table)
     params, scales = si_model(table, base, load_ohm, length_scale)
     mm = scales.modal
