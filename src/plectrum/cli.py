@@ -410,6 +410,14 @@ def _add_design(subs):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``plectrum`` command's parser: the commands single, periodic, sweep, params and
+    design, in that order in ``--help``, their defaults the library's `baseline`.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser [ND]; a usage error prints one line and exits with status 2.
+    """
     # the defaults shown in --help are the library's baseline, so the help cannot drift from it
     base = baseline()
     parser = _Parser(prog="plectrum", description=DESCRIPTION, epilog=EPILOG,
@@ -431,7 +439,30 @@ def build_parser() -> argparse.ArgumentParser:
 
 def check_output(option: str, path, suffixes) -> Path | None:
     """An output file that can be written: known suffix, existing writable directory, not a
-    directory itself. Checked before the simulation runs."""
+    directory itself. Checked before the simulation runs.
+
+    The directory is probed by creating (and removing) a temporary file in it.
+
+    Parameters
+    ----------
+    option : str
+        The option that gave the file, for the error [ND] (e.g. ``--out``).
+    path : str, os.PathLike or None
+        The file [ND]; None: no output asked for.
+    suffixes : sequence of str
+        The accepted suffixes, lower case [ND] (e.g. `TABLE_SUFFIXES`, `PLOT_SUFFIXES`).
+
+    Returns
+    -------
+    pathlib.Path or None
+        The file [ND]; None if ``path`` is None.
+
+    Raises
+    ------
+    CliError
+        An empty name, an unknown suffix, a directory, a missing or unwritable directory,
+        an existing file that is not writable.
+    """
     if path is None:
         return None
     if not str(path).strip():
@@ -535,7 +566,30 @@ def _print(summary: dict, as_json: bool):
 
 
 def si_series(series, params, scales):
-    """The dimensionless series in SI units, columns named with their unit."""
+    """The dimensionless series in SI units, columns named with their unit.
+
+    Force scale K W (K the modal stiffness), impulse K W T, energy as
+    `plectrum.physical.Scales.energy`.
+
+    Parameters
+    ----------
+    series : pandas.DataFrame
+        A result's ``series`` [ND]: t [T], x [W], v [W/T], y [V], u [W], force [W], impulse
+        [W/T], harvested_energy [E], and with a circuit circuit_loss [E] (storage_voltage
+        [V]).
+    params : Parameters
+        The model that ran [ND] (its rho and theta_e convert the energies).
+    scales : plectrum.physical.Scales
+        The SI scales [ND].
+
+    Returns
+    -------
+    pandas.DataFrame
+        t_s [s], x_mm [mm], v_m_per_s [m/s], voltage_v [V], u_mm [mm], force_n [N],
+        power_mw [mW] (the resistor only: V~^2 / R_load), impulse_n_s [N s],
+        harvested_energy_uj [µJ], and with a circuit circuit_loss_uj [µJ]
+        (storage_voltage_v [V]) [ND].
+    """
     import pandas as pd
 
     K = scales.modal.modal_stiffness_n_per_m
@@ -941,6 +995,27 @@ def _explain_failure(exc, command: str) -> str:
 
 
 def main(argv=None) -> int:
+    """Run the ``plectrum`` command.
+
+    Bad input, a failed simulation or any other error prints one line on stderr (leading
+    with the option that explains it), never a traceback; warnings print one line each.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after the program name [ND]; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status [ND]: 0 on success, 2 after an error.
+
+    Raises
+    ------
+    SystemExit
+        From the parser: status 2 for a usage error (one line), 0 for ``--help`` and
+        ``--version``.
+    """
     args = build_parser().parse_args(argv)
     from .simulate import SimulationError
 
