@@ -3,22 +3,22 @@
 The piezo voltage is y and the current leaving the piezo into the circuit j, so
 y' = -theta_e x' - j (C_p scaled out as in eq. 7); the power into an element at voltage e
 carrying j is e j / theta_e. The mechanical equation is unchanged. Every value here is in the
-paper's dimensionless units; :func:`from_si` converts a circuit given in volts, farads and
-ohms for a harvester (:mod:`plectrum.physical`).
+paper's dimensionless units; `from_si` converts a circuit given in volts, farads and
+ohms for a harvester (`plectrum.physical`).
 
-* :class:`Resistor` ``(rho)``: j = rho y, eq. (7) (the model every result had before).
-* :class:`Battery` ``(voltage, diode_drop)``: a full-wave diode bridge into a constant voltage
+* `Resistor` ``(rho)``: j = rho y, eq. (7) (the model every result had before).
+* `Battery` ``(voltage, diode_drop)``: a full-wave diode bridge into a constant voltage
   y_b; it conducts while |y| = y_b + y_d and the piezo current flows into it.
-* :class:`Storage` ``(capacitance_ratio, load, voltage0, diode_drop)``: the bridge into a
+* `Storage` ``(capacitance_ratio, load, voltage0, diode_drop)``: the bridge into a
   capacitor c_s = C_s / C_p at y_s, with a load rho_s across it (the harvested energy is the
   load's; the capacitor's c_s y_s^2 / (2 theta_e) is reported apart).
-* :class:`SECE` ``(efficiency)``: open circuit, except at each zero of x', where the piezo's
+* `SECE` ``(efficiency)``: open circuit, except at each zero of x', where the piezo's
   energy y^2 / (2 theta_e) is extracted (``efficiency`` of it harvested) and y set to 0.
-* :class:`SSHI` ``(inversion, voltage, diode_drop)``: the battery circuit, plus y -> -q y at
+* `SSHI` ``(inversion, voltage, diode_drop)``: the battery circuit, plus y -> -q y at
   each zero of x' (a parallel synchronised switch on an inductor).
 
-Each is a frozen dataclass, validated when built (a :class:`ParameterError` names the field);
-:func:`circuit_array` packs one for the kernels (:mod:`plectrum.kernels.circuit`).
+Each is a frozen dataclass, validated when built (a `ParameterError` names the field);
+`circuit_array` packs one for the kernels (`plectrum.kernels.circuit`).
 """
 
 from __future__ import annotations
@@ -165,7 +165,7 @@ class SECE(Circuit):
 
 @dataclass(frozen=True)
 class SSHI(Circuit):
-    """Parallel SSHI: the :class:`Battery` circuit, plus y -> -q y at every zero of x'
+    """Parallel SSHI: the `Battery` circuit, plus y -> -q y at every zero of x'
     (the energy (1 - q^2) y^2 / (2 theta_e) is dissipated in the inductor's loop).
 
     Parameters
@@ -206,7 +206,7 @@ def circuit_array(circuit: Circuit) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        float64, layout :data:`plectrum.kernels.circuit.C_FIELDS` [ND]: the kind code, then
+        float64, layout `plectrum.kernels.circuit.C_FIELDS` [ND]: the kind code, then
         each field in its own unit ([V] voltages, [ND] ratios).
     """
     out = np.zeros(9)
@@ -319,7 +319,7 @@ def from_si(name: str, scales: dict, **si) -> Circuit:
         The circuit [ND].
     scales : dict
         ``voltage`` [V per unit y], ``capacitance`` (C_p) [F] and ``omega_n`` [rad/s], from
-        :func:`plectrum.physical.circuit_scales`.
+        `plectrum.physical.circuit_scales`.
     **si
         Its fields in SI: voltages [V], capacitance [F], resistances [ohm] (``math.inf``:
         none), the inversion as the inductor's quality factor Q_L [ND] (``inversion_q`` gives
@@ -375,14 +375,14 @@ def from_si(name: str, scales: dict, **si) -> Circuit:
 
 
 def to_si(circuit: Circuit, scales: dict) -> dict:
-    """The circuit's fields in SI, the inverse of :func:`from_si`.
+    """The circuit's fields in SI, the inverse of `from_si`.
 
     Parameters
     ----------
     circuit : Circuit
         The circuit [ND].
     scales : dict
-        As for :func:`from_si` [V, F, rad/s].
+        As for `from_si` [V, F, rad/s].
 
     Returns
     -------

@@ -1,8 +1,8 @@
 """Design studies beyond the paper: pluck maps, load and coupling, nonlinearity
-(:mod:`.maps`), global sensitivity (:mod:`.sensitivity`), the best design under limits
-(:mod:`.optimum`), your own device in SI (:mod:`.devices`) and the choice of interface
-circuit (:mod:`.circuit_study`). Every name of the five is importable from
-``plectrum.design``."""
+(`plectrum.design.maps`), global sensitivity (`plectrum.design.sensitivity`), the best design
+under limits (`plectrum.design.optimum`), your own device in SI (`plectrum.design.devices`) and
+the choice of interface circuit (`plectrum.design.circuit_study`). Every name of the five is
+importable from ``plectrum.design``."""
 
 from . import circuit_study, devices, maps, optimum, sensitivity
 from .circuit_study import *  # noqa: F403

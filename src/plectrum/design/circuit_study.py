@@ -1,15 +1,15 @@
 """Which interface circuit to build: the studies behind ``snakemake circuits``.
 
-Every number is a simulation of :mod:`plectrum.circuits` through the drivers (single plucks,
+Every number is a simulation of `plectrum.circuits` through the drivers (single plucks,
 periodic runs from rest, the batch kernel's cells); nothing here restates a circuit's law.
 
-* :func:`compare`: one pluck from rest and ``revolutions`` periodic passes per circuit: the
+* `compare`: one pluck from rest and ``revolutions`` periodic passes per circuit: the
   harvested energy, the circuit's losses and the mean power, beside the resistor's;
-* :func:`voltage_sweep`, :func:`pluck_voltage_sweep` and :func:`best_voltage`: the bridge's
+* `voltage_sweep`, `pluck_voltage_sweep` and `best_voltage`: the bridge's
   (or SSHI's) mean power of periodic runs, or energy of one pluck, against its sink voltage
   y_b, and the best y_b per plucking speed;
-* :func:`gain_map`: SECE and SSHI over the bridge at their best y_b, across v_p and w_d;
-* :func:`charging`: a harvester file or table charging a capacitor from 0 V, in SI.
+* `gain_map`: SECE and SSHI over the bridge at their best y_b, across v_p and w_d;
+* `charging`: a harvester file or table charging a capacitor from 0 V, in SI.
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: floa
     base : Parameters
         The model at the compared speed [ND].
     circuits : Mapping
-        Label -> :class:`plectrum.circuits.Circuit` [ND], the resistor among them.
+        Label -> `plectrum.circuits.Circuit` [ND], the resistor among them.
     t_single : float, default 500
         End of the single pluck [T].
     revolutions : int, default 30
@@ -89,7 +89,7 @@ def compare(base: Parameters, circuits: Mapping[str, Circuit], *, t_single: floa
 def comparison_circuits(sweep: pd.DataFrame, base: Parameters, *, storage: Mapping,
                         sece: Mapping, inversion: float, diode_drop: float = 0.0
                         ) -> dict[str, Circuit]:
-    """The circuits :func:`compare` sets side by side.
+    """The circuits `compare` sets side by side.
 
     The bridge and SSHI each sit at the sink voltage best for one pluck from rest in
     ``sweep`` (their periodic mean power against y_b jumps with the pluck pattern, so its
@@ -98,7 +98,7 @@ def comparison_circuits(sweep: pd.DataFrame, base: Parameters, *, storage: Mappi
     Parameters
     ----------
     sweep : pandas.DataFrame
-        A :func:`pluck_voltage_sweep` at base's speed with a ``circuit`` column battery/sshi
+        A `pluck_voltage_sweep` at base's speed with a ``circuit`` column battery/sshi
         [ND].
     base : Parameters
         The model [ND] (the resistor is ``base.rho``).
@@ -114,7 +114,7 @@ def comparison_circuits(sweep: pd.DataFrame, base: Parameters, *, storage: Mappi
     Returns
     -------
     dict
-        Label -> :class:`plectrum.circuits.Circuit` [ND]: resistor, bridge, storage, sece,
+        Label -> `plectrum.circuits.Circuit` [ND]: resistor, bridge, storage, sece,
         sshi.
     """
     best = {k: float(best_voltage(g, quantity="single_pluck_energy")["voltage_opt"].iloc[0])
@@ -144,7 +144,7 @@ def voltage_sweep(base: Parameters, cells: Mapping, voltages, revolutions: int =
     base : Parameters
         The model [ND].
     cells : Mapping
-        Parameters fields -> arrays, as :func:`plectrum.design.simulate_cells`, in the fields'
+        Parameters fields -> arrays, as `plectrum.design.simulate_cells`, in the fields'
         units [1/T, W, ND].
     voltages : array_like
         Sink voltages y_b [V].
@@ -234,7 +234,7 @@ def best_voltage(sweep: pd.DataFrame, by=("omega",), quantity: str = "mean_power
     Parameters
     ----------
     sweep : pandas.DataFrame
-        A :func:`voltage_sweep` or :func:`pluck_voltage_sweep` table [ND].
+        A `voltage_sweep` or `pluck_voltage_sweep` table [ND].
     by : sequence of str, default ("omega",)
         The columns that make a cell [ND].
     quantity : str, default "mean_power"
@@ -323,7 +323,7 @@ def charging(harvester, base: Parameters, capacitance_f: float, target_v: float,
     Parameters
     ----------
     harvester : str or Harvester
-        Table "1" or "A1", or a harvester file [ND] (:func:`plectrum.physical.si_model`).
+        Table "1" or "A1", or a harvester file [ND] (`plectrum.physical.si_model`).
     base : Parameters
         The plectrum (its omega [1/T], R [W], w_d [W]) [ND].
     capacitance_f : float

@@ -1,7 +1,7 @@
 """Your own harvester: a device file (beam, rotor, load, limits in SI) and its design map.
 
-A device file (read by :func:`plectrum.physical.load_device`, re-exported here) is a
-harvester file (:func:`plectrum.physical.load_harvester`: layers, lengths,
+A device file (read by `plectrum.physical.load_device`, re-exported here) is a
+harvester file (`plectrum.physical.load_harvester`: layers, lengths,
 widths, thicknesses, moduli, densities, d31 or e31, eps33, damping) with three optional
 sections that complete the device (``config/harvesters/*.yaml`` are examples):
 
@@ -11,9 +11,9 @@ sections that complete the device (``config/harvesters/*.yaml`` are examples):
 * ``load_kohm``: the load resistance (null: the load that gives the paper's rho = 4.78);
 * ``limits``: ``max_contact_force_n``, ``max_tip_displacement_mm``, ``max_strain`` (peak
   surface strain of the piezoelectric layers at the clamp, from the mode shape's curvature
-  times the tip displacement, :func:`plectrum.physical.clamp_strain_per_tip`); null: none.
+  times the tip displacement, `plectrum.physical.clamp_strain_per_tip`); null: none.
 
-:func:`si_design_map` runs the pluck map over rotation speed [rpm] x overlap [mm] for a device
+`si_design_map` runs the pluck map over rotation speed [rpm] x overlap [mm] for a device
 and reports it in SI: mean power (mW), energy per pluck (uJ), power density (mW/cm^3 of the
 beam's volume), peak contact force (N), tip displacement (mm), peak strain, and whether the
 limits hold (at every speed of the band when a speed band is given). The beam is linear
@@ -59,7 +59,7 @@ def device_model(device: Device, rpm: float, overlap_mm: float, load_kohm=None, 
     Parameters
     ----------
     device : Device
-        The device file's contents [ND] (:func:`load_device`).
+        The device file's contents [ND] (`load_device`).
     rpm : float
         Rotor speed [rpm].
     overlap_mm : float
@@ -74,7 +74,7 @@ def device_model(device: Device, rpm: float, overlap_mm: float, load_kohm=None, 
     Returns
     -------
     tuple of (Parameters, Scales)
-        The model [ND] and its SI scales [s, m, V, Ω] (:class:`plectrum.physical.Scales`).
+        The model [ND] and its SI scales [s, m, V, Ω] (`plectrum.physical.Scales`).
     """
     h = device.harvester
     load = load_kohm if load_kohm is not None else device.load_kohm
@@ -98,7 +98,7 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
     Parameters
     ----------
     device : Device
-        The device file's contents [ND] (:func:`load_device`).
+        The device file's contents [ND] (`load_device`).
     rpm : array_like
         Rotor speeds [rpm] (the outer axis).
     overlap_mm : array_like
@@ -123,15 +123,15 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
     progress : bool, default False
         A progress bar on stderr [ND].
     **kw
-        Options of :func:`plectrum.design.maps.evaluate_cells` (method, dt_sample, ...) [ND].
+        Options of `plectrum.design.maps.evaluate_cells` (method, dt_sample, ...) [ND].
 
     Returns
     -------
     pandas.DataFrame
         One row per cell [ND], rpm outer: SI_COLUMNS first (rpm [rpm], overlap [mm], mean power
-        [µW], power density [µW/cm³] per beam volume, contact force [N], tip displacement [mm],
+        [mW], power density [mW/cm³] per beam volume, contact force [N], tip displacement [mm],
         clamp strain, ``feasible``: every stated limit holds), then the dimensionless map columns
-        of :func:`plectrum.design.maps.evaluate_cells`.
+        of `plectrum.design.maps.evaluate_cells`.
     """
     rpm = np.atleast_1d(np.asarray(rpm, dtype=np.float64))
     overlap_mm = np.atleast_1d(np.asarray(overlap_mm, dtype=np.float64))

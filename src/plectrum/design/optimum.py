@@ -1,12 +1,12 @@
 """The best design under limits: differential evolution over (omega, w_d, rho), a pattern
 search and a brute-force grid check around it; every design is a cell of
-:func:`plectrum.design.maps.evaluate_cells`.
+`plectrum.design.maps.evaluate_cells`.
 
 A *robust* design (``speed_band = b > 0``) maximises ``band_mean_power``, the mean power over
 the speeds omega (1 + s), s in linspace(-b, b, band_points), subject to the limits at every
 band point; the nominal (``speed_band = 0``) maximises ``mean_power`` at omega itself. With
 ``check=True`` (the default) a design whose recomputation disagrees
-(:func:`plectrum.design.maps.check_convergence`) is infeasible, so the optimiser never returns
+(`plectrum.design.maps.check_convergence`) is infeasible, so the optimiser never returns
 an unconverged cell.
 """
 
@@ -62,7 +62,7 @@ def design_table(base: Parameters, X: np.ndarray, limits: Mapping, revolutions: 
     check : bool, default True
         Recompute each design independently (convergence) [ND].
     **kw
-        Options of :func:`plectrum.design.maps.simulate_cells` [ND].
+        Options of `plectrum.design.maps.simulate_cells` [ND].
 
     Returns
     -------
@@ -108,7 +108,7 @@ def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
     min_step (the power landscape has edges where a pass stops plucking, which gradient
     polishers cannot handle). With ``check`` a move needs the candidate to be converged too:
     the improving candidates are checked best first
-    (:func:`plectrum.design.maps.check_convergence`), so a round costs one check, not 26.
+    (`plectrum.design.maps.check_convergence`), so a round costs one check, not 26.
 
     Parameters
     ----------
@@ -119,7 +119,7 @@ def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
     bounds : Mapping
         ``omega``, ``w_d``, ``rho`` -> (low, high), in their units [1/T, W, ND].
     limits : Mapping
-        As for :func:`design_table` [W, ND].
+        As for `design_table` [W, ND].
     revolutions : int, default 30
         Zone passes per design [ND].
     zone : {"rising", "symmetric"}
@@ -133,7 +133,7 @@ def pattern_search(base: Parameters, x0, bounds: Mapping, limits: Mapping,
     check : bool, default True
         Moves need converged candidates [ND].
     **kw
-        Options of :func:`design_table` [ND].
+        Options of `design_table` [ND].
 
     Returns
     -------
@@ -183,7 +183,7 @@ def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions:
 
     scipy's differential evolution (seeded, deterministic: the population is evaluated as one
     batch per generation through simulate_cells, ``updating='deferred'``), then
-    :func:`pattern_search` (deterministic too). Infeasible designs score their constraint
+    `pattern_search` (deterministic too). Infeasible designs score their constraint
     violation (> 0), feasible ones -mean_power (< 0), so any feasible design beats any
     infeasible one. With ``speed_band`` (in ``kw``) it is the robust optimum: the band's mean
     power, the limits at every band point.
@@ -210,18 +210,18 @@ def best_design(base: Parameters, bounds: Mapping, limits: Mapping, revolutions:
     tol : float, default 1e-6
         Its relative convergence tolerance [ND].
     polish_step, polish_iter, polish_min_step : float, int, float
-        :func:`pattern_search`'s step [ND], iterations [ND] and smallest step [ND].
+        `pattern_search`'s step [ND], iterations [ND] and smallest step [ND].
     check : bool, default True
         The polish moves only to converged designs and the returned rows are checked [ND]:
         an optimum that is not feasible and converged raises SimulationError.
     **kw
-        Options of :func:`design_table` [ND]: speed_band, band_points, method, dt_sample,
+        Options of `design_table` [ND]: speed_band, band_points, method, dt_sample,
         rtol, atol.
 
     Returns
     -------
     dict
-        ``optimum``, ``de`` (before the polish) and ``baseline`` rows of :func:`design_table`
+        ``optimum``, ``de`` (before the polish) and ``baseline`` rows of `design_table`
         [ND, 1/T, W, E/T]; ``nfev``, ``nit``, ``polish_nfev`` [ND] and DE's ``message`` [ND].
     """
     from scipy.optimize import differential_evolution
@@ -262,9 +262,9 @@ def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapp
     optimum : Mapping
         The optimum's row (omega [1/T], w_d [W], rho [ND], objective [E/T]).
     bounds : Mapping
-        As for :func:`best_design` [1/T, W, ND]; the grid is clipped to them.
+        As for `best_design` [1/T, W, ND]; the grid is clipped to them.
     limits : Mapping
-        As for :func:`design_table` [W, ND].
+        As for `design_table` [W, ND].
     revolutions : int, default 30
         Zone passes per design [ND].
     zone : {"rising", "symmetric"}
@@ -278,12 +278,12 @@ def grid_check(base: Parameters, optimum: Mapping, bounds: Mapping, limits: Mapp
         a local one to that accuracy; near it the power surface is flat to ~1e-5 along a
         ridge the compass search follows slowly).
     **kw
-        Options of :func:`design_table` [ND].
+        Options of `design_table` [ND].
 
     Returns
     -------
     pandas.DataFrame
-        One row per grid point [ND]: the :func:`design_table` columns and ``better``.
+        One row per grid point [ND]: the `design_table` columns and ``better``.
     """
     axes = []
     for k in DESIGN_VARS:
@@ -317,7 +317,7 @@ def band_profile(base: Parameters, designs: Mapping, speed_band: float, revoluti
     n : int, default 41
         Points across the band [ND].
     **kw
-        Options of :func:`plectrum.design.maps.simulate_cells` [ND].
+        Options of `plectrum.design.maps.simulate_cells` [ND].
 
     Returns
     -------

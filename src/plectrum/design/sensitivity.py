@@ -1,5 +1,5 @@
 """Global sensitivity of the periodic harvester (Sobol indices, SALib's Saltelli sampling):
-every model evaluation is one cell of :func:`plectrum.design.maps.simulate_cells`."""
+every model evaluation is one cell of `plectrum.design.maps.simulate_cells`."""
 
 from __future__ import annotations
 
@@ -63,7 +63,7 @@ def sensitivity_model(base: Parameters, X: np.ndarray, names, revolutions: int, 
     zone : {"rising", "symmetric"}
         The contact zone [ND].
     **kw
-        Options of :func:`plectrum.design.maps.simulate_cells` [ND].
+        Options of `plectrum.design.maps.simulate_cells` [ND].
 
     Returns
     -------
@@ -97,7 +97,7 @@ def sobol_indices(base: Parameters, ranges: Mapping, n_base: int = 1024, revolut
     base : Parameters
         The model [ND].
     ranges : Mapping
-        Input name -> (low, high), as for :func:`sobol_problem` [ND, W, W/T, 1/W^2].
+        Input name -> (low, high), as for `sobol_problem` [ND, W, W/T, 1/W^2].
     n_base : int, default 1024
         N, the base sample size [ND].
     revolutions : int, default 10
@@ -116,7 +116,7 @@ def sobol_indices(base: Parameters, ranges: Mapping, n_base: int = 1024, revolut
         ``model(X, names) -> DataFrame`` with the output columns, in place of the plucking
         model (tests) [ND].
     **kw
-        Options of :func:`sensitivity_model` [ND].
+        Options of `sensitivity_model` [ND].
 
     Returns
     -------
