@@ -83,3 +83,4 @@ nav:
       - plectrum.circuits: reference/circuits.md
       - plectrum.physical: reference/physical.md
       - plectrum.design: reference/design.md
+      - plectrum.simulate and friends: reference/simulation.md
