@@ -88,3 +88,4 @@ nav:
       - plectrum.kernels: reference/kernels.md
       - plectrum.presentation: reference/presentation.md
       - plectrum.replication: reference/replication.md
+      - plectrum.simulate and friends: reference/simulation.md
