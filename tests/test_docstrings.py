@@ -16,9 +16,26 @@ from numpydoc.docscrape import ClassDoc, FunctionDoc
 
 import plectrum
 
-# the modules whose __all__ is the documented API (docs/reference/)
-DOCUMENTED = ["plectrum", "plectrum.circuits", "plectrum.design.devices", "plectrum.design.optimum",
-              "plectrum.design.sensitivity", "plectrum.design.circuit_study"]
+# the modules whose __all__ is the documented API (docs/reference/): every module of the
+# package with a non-empty __all__ (test_every_module_with_an_api_is_documented)
+DOCUMENTED = [
+    "plectrum", "plectrum.batch", "plectrum.circuits", "plectrum.cli", "plectrum.design",
+    "plectrum.design.circuit_study", "plectrum.design.devices", "plectrum.design.maps",
+    "plectrum.design.optimum", "plectrum.design.sensitivity", "plectrum.kernels.circuit",
+    "plectrum.kernels.closedform", "plectrum.kernels.columns", "plectrum.kernels.contact",
+    "plectrum.kernels.engine", "plectrum.kernels.exact", "plectrum.kernels.exact_circuit",
+    "plectrum.kernels.mdtm", "plectrum.kernels.metrics", "plectrum.kernels.model",
+    "plectrum.kernels.pade", "plectrum.kernels.passes", "plectrum.kernels.rk",
+    "plectrum.kernels.roots", "plectrum.kernels.steppers", "plectrum.kernels.taylor",
+    "plectrum.kernels.trajectory", "plectrum.kernels.workspace", "plectrum.lazy",
+    "plectrum.options", "plectrum.parameters", "plectrum.physical",
+    "plectrum.presentation.analysis", "plectrum.presentation.circuit_plots",
+    "plectrum.presentation.circuit_report", "plectrum.presentation.design_plots",
+    "plectrum.presentation.design_report", "plectrum.presentation.numbers",
+    "plectrum.presentation.plotting", "plectrum.presentation.report",
+    "plectrum.presentation.scorecard", "plectrum.replication.accuracy",
+    "plectrum.replication.errata", "plectrum.results", "plectrum.simulate", "plectrum.tables",
+    "plectrum.validation", "plectrum.vocabulary", "plectrum.warmup"]
 UNIT = re.compile(r"\[[^\]]+\]")
 
 
@@ -70,12 +87,24 @@ def test_public_api_has_numpydoc_with_units(name, obj):
                 f"{name}: a return value states no unit ([...])"
 
 
+def test_every_module_with_an_api_is_documented():
+    """A module of the package with a non-empty __all__ is public API: it is walked here."""
+    import pkgutil
+
+    public = {m.name for m in pkgutil.walk_packages(plectrum.__path__, "plectrum.")
+              if getattr(importlib.import_module(m.name), "__all__", None)}
+    assert public <= set(DOCUMENTED), sorted(public - set(DOCUMENTED))
+
+
 def test_the_documented_modules_are_the_reference_pages():
-    """Each documented module has its page in the site's API reference."""
+    """Each documented module that defines API of its own (not only re-exports) has its
+    page in the site's API reference."""
     from pathlib import Path
 
     pages = " ".join(p.read_text() for p in
                      (Path(__file__).resolve().parents[1] / "docs/reference").glob("*.md"))
+    own = {name.rsplit(".", 1)[0] for name, _ in API}
     for m in DOCUMENTED[1:]:
-        assert f"::: {m}" in pages, m
-    assert len(API) >= 20 and plectrum.single_pluck in [o for _, o in API]
+        if m in own:
+            assert f"::: {m}" in pages, m
+    assert len(API) >= 100 and plectrum.single_pluck in [o for _, o in API]
