@@ -516,7 +516,8 @@ def exact_run(params, entries, exits, t_end, t_samples):
 
 # --- many runs in one call --------------------------------------------------------------------
 
-SWEEP_EVENTS = 256  # event rows per single pluck (a pluck with > ~120 re-contacts is flagged)
+SWEEP_EVENTS = 256  # event rows per single pluck: the zone entry and exit and 2 per contact
+SWEEP_EPISODES = SWEEP_EVENTS // 2 - 1  # episodes a pluck may have (more: flagged)
 
 
 @njit(cache=True)
@@ -609,7 +610,7 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
     over_cells(_sweep, out.shape[0], base.replace(phi0=0.0).kernel_array(), system(base),
                speeds, overlaps, float(t_end), out)
     if np.isnan(out[:, 0]).any():
-        raise RuntimeError(f"a pluck has more than {SWEEP_EVENTS // 2} contact episodes")
+        raise RuntimeError(f"a pluck has more than {SWEEP_EPISODES} contact episodes")
     df = pd.DataFrame(out, columns=list(SUMMARY_COLUMNS))
     df.insert(0, "w_d", np.tile(overlaps, len(speeds)))
     df.insert(0, "speed", np.repeat(speeds, len(overlaps)))
@@ -626,7 +627,9 @@ def _series(p, sys, w_d, t, xy):
     events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
     n_ev, _, _ = exact_kernel(p, sys, entries, exits, t[-1], t, xy, events,
                               bool(False), bool(True))  # noqa: UP018 - plain booleans, see exact_kernel
-    for r in range(min(n_ev, SWEEP_EVENTS) - 1, -1, -1):
+    if n_ev > SWEEP_EVENTS:
+        return -math.inf  # the event log overflowed (the caller raises)
+    for r in range(n_ev - 1, -1, -1):
         kind = int(events[r, EV_KIND])
         if kind == CONTACT_LOSS or kind == CONTACT_GEOMETRIC:
             return events[r, EV_T]
@@ -675,6 +678,8 @@ class ExactPluck:
         ------
         ParameterError
             ``speed`` is not finite and > 0.
+        RuntimeError
+            The pluck has more than SWEEP_EPISODES contact episodes (its event log is full).
         """
         speed = float(speed)
         if not (math.isfinite(speed) and speed > 0.0):
@@ -684,4 +689,6 @@ class ExactPluck:
         t = np.ascontiguousarray(t, dtype=np.float64)
         xy = np.empty((len(t), 2))
         t_s = _series(p, self._sys, float(w_d), t, xy)
+        if t_s == -math.inf:
+            raise RuntimeError(f"the pluck has more than {SWEEP_EPISODES} contact episodes")
         return xy[:, 0], xy[:, 1], t_s
