@@ -169,6 +169,22 @@ def test_mdtm_gamma_zero_is_silent_and_its_dissipation_is_filled():
     assert not md.trajectory.event_table["dissipated"].isna().any()
 
 
+@pytest.mark.parametrize("fields,named", [({"omega": 1e-3}, "omega="),
+                                          ({"omega": 0.02, "w_d": 299.0}, "w_d=")])
+def test_mdtm_refusal_names_the_slow_field(fields, named):
+    """At gamma = 0 with every MDTM_VERIFIED field in range, a check that ran because the run
+    is slow (omega or a long zone pass) and failed names omega or w_d (it raised a bare
+    StopIteration looking for a field out of range)."""
+    from types import SimpleNamespace
+
+    params = plectrum.baseline(**fields)
+    assert validation.mdtm_needs_reference(params)
+    stub = SimpleNamespace(params=params, impulse=2.0, harvested_energy=1.0, stats={})
+    with pytest.raises(SimulationError) as info:
+        validation.judge_mdtm(stub, 1.0, 1.0)  # impulse off by 100 %
+    assert str(info.value).startswith(named)
+
+
 def test_mdtm_outside_its_verified_box_is_checked_and_refused_when_wrong():
     """kappa = 1e12 (verified: 1 ... 1000): mdtm gave an impulse of 1.9e11 for 48."""
     with pytest.raises(SimulationError) as info:
@@ -349,3 +365,14 @@ def test_rk_and_taylor_agree_over_the_accepted_range(eta, gamma, log_kappa, log_
     for q in ("impulse", "harvested_energy"):
         a, b = (getattr(r, q) for r in runs)
         assert a == pytest.approx(b, rel=1e-7, abs=1e-12), (q, a, b)
+
+
+def test_periodic_span_bound_counts_passes_of_n_plectra():
+    """With N plectra a pass comes every 2 pi / (N omega): 5000 passes of 4 plectra at
+    omega = 0.02 span ~3.9e5 time units (inside MAX_SPAN = 1e6), not the 1.6e6 that one pass
+    per revolution would make; with one plectrum the same run is refused naming omega."""
+    four = plectrum.baseline(omega=0.02, n_plectra=4)
+    validation.check_periodic(four, "taylor", 5000, "rising", None, 100.0, 1e-10, 1e-12)
+    with pytest.raises(ParameterError, match="omega=0.02: with revolutions=5000"):
+        validation.check_periodic(four.replace(n_plectra=1), "taylor", 5000, "rising", None,
+                                  100.0, 1e-10, 1e-12)

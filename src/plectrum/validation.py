@@ -396,8 +396,9 @@ def check_periodic(params: Parameters, method: str, revolutions, zone, t_end, dt
                    rtol, atol) -> None:
     """Everything a periodic run needs checked before it runs, zone passes included.
 
-    revolutions within 1 … `MAX_REVOLUTIONS`; the span (t_end, or without it (revolutions +
-    1.5) periods 2 pi / omega, an upper bound of the default end) within `MAX_SPAN`;
+    revolutions (zone passes) within 1 … `MAX_REVOLUTIONS`; the span (t_end, or without it
+    (revolutions + 1.5) pass periods 2 pi / (N omega), an upper bound of the default end)
+    within `MAX_SPAN`;
     dt_sample > 0 with at most `MAX_SAMPLES` samples and `check_memory`; the tolerances of
     rk and taylor; `check_stiffness` and `check_method_domain`.
 
@@ -430,9 +431,10 @@ def check_periodic(params: Parameters, method: str, revolutions, zone, t_end, dt
         value and limit.
     """
     n = check_count("revolutions", revolutions, 1, MAX_REVOLUTIONS, "size limit")
-    # the run ends half a period after the last pass (or at t_end): at most n + 1.5 periods
+    # the run ends half a pass period after the last pass (or at t_end): at most n + 1.5
+    # pass periods (a pass every 2 pi / (N omega) with N plectra)
     if t_end is None:
-        span = (n + 1.5) * params.period
+        span = (n + 1.5) * params.pass_period
         if span > MAX_SPAN:
             raise ParameterError("omega", params.omega, f"with revolutions={n} makes the run "
                                  f"span {span:.6g} time units, more than the limit {MAX_SPAN:g}")
@@ -602,6 +604,18 @@ def mdtm_needs_reference(params: Parameters, zone: str = "rising") -> bool:
     return params.gamma != 0.0 or bool(outside) or slow
 
 
+def _unverified(p: Parameters, zone: str) -> str:
+    """Which part of mdtm's verified domain (`mdtm_needs_reference`) p leaves, in words
+    naming the field."""
+    for k, (lo, hi) in MDTM_VERIFIED.items():
+        if not lo <= getattr(p, k) <= hi:
+            return f"{k}={getattr(p, k)!r}: outside the range {lo:g} <= {k} <= {hi:g}"
+    if p.omega < MDTM_VERIFIED_OMEGA:
+        return f"omega={p.omega!r}: below {MDTM_VERIFIED_OMEGA:g}"
+    return (f"w_d={p.w_d!r}: a zone pass of {zone_time(p, zone):.3g} time units, longer than "
+            f"{MDTM_VERIFIED_ZONE_TIME:g}")
+
+
 def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
     """The a-posteriori error estimate of an mdtm result: relative differences of its impulse
     and harvested energy from a taylor run (rtol MDTM_CHECK_RTOL) of the same case, made by
@@ -658,12 +672,10 @@ def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
     result.stats["mdtm_error_estimate"] = est
     worst = max(est["impulse"], est["harvested_energy"])
     if worst > MDTM_WARN_THRESHOLD and p.gamma == 0.0:  # claimed exact: refuse, never warn
-        k = next(k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(p, k) <= hi)
-        lo, hi = MDTM_VERIFIED[k]
-        raise SimulationError(f"{k}={getattr(p, k)!r}: outside the range {lo:g} <= {k} <= "
-                              f"{hi:g} where mdtm was verified, and its result differs from "
-                              f"taylor by {worst:.3g} (relative, above "
-                              f"{MDTM_WARN_THRESHOLD:g}); use rk or taylor")
+        raise SimulationError(f"{_unverified(p, getattr(result, 'zone', 'rising'))} where mdtm "
+                              f"was verified, and its result differs from taylor by "
+                              f"{worst:.3g} (relative, above {MDTM_WARN_THRESHOLD:g}); use rk "
+                              "or taylor")
     if worst > MDTM_WARN_THRESHOLD:
         warnings.warn(f"mdtm at gamma = {p.gamma:g}: impulse and harvested energy differ from "
                       f"taylor by up to {worst:.3g} (relative), above {MDTM_WARN_THRESHOLD:g}; "
