@@ -104,3 +104,8 @@ def test_cli_params_json():
                 "capacitance_f", "coupling_n_per_v", "eta", "rho", "theta_e"):
         assert math.isfinite(data[key])
     assert data["rho"] == pytest.approx(4.78)
+
+
+def test_si_model_keeps_the_plectra_of_base():
+    p, _ = ph.si_model("1", plectrum.baseline(n_plectra=3))
+    assert p.n_plectra == 3

@@ -1039,9 +1039,9 @@ def si_model(table, base: Parameters, load_ohm: float | None = None,
     """(Parameters, Scales) for a harvester (a table 1/A1, a Harvester or a harvester file)
     with the plectrum of ``base``.
 
-    eta, kappa, R, omega, w_d, phi0, gamma come from ``base`` (dimensionless); rho and theta_e
-    from the table and the load. ``load_ohm=None`` picks the load that gives base.rho.
-    ``base.n_plectra`` is not carried over: the result has one plectrum.
+    eta, kappa, R, omega, w_d, phi0, gamma and n_plectra come from ``base`` (dimensionless);
+    rho and theta_e from the table and the load. ``load_ohm=None`` picks the load that gives
+    base.rho.
 
     Parameters
     ----------
@@ -1072,7 +1072,7 @@ def si_model(table, base: Parameters, load_ohm: float | None = None,
     load = load_for_rho(h, base.rho) if load_ohm is None else float(load_ohm)
     params, scales = dimensionless(h, load, base.eta / 2.0, length_scale, base.kappa, base.R,
                                    base.omega, base.w_d, base.phi0, factor_two=factor_two)
-    return params.replace(gamma=base.gamma), scales
+    return params.replace(gamma=base.gamma, n_plectra=base.n_plectra), scales
 
 
 def circuit_scales(scales: Scales) -> dict:

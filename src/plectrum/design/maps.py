@@ -1187,8 +1187,7 @@ def si_load_speed_map(base: Parameters, table: str, loads_kohm, rpm, revolutions
     (R and w_d in units of ``length_scale``, kappa and eta as base's): mean power in uW and
     energy per pluck in uJ over load (kOhm) x rotation speed (rpm).
 
-    The model is `plectrum.physical.si_model`'s (one plectrum: ``base.n_plectra`` is not
-    carried over).
+    The model is `plectrum.physical.si_model`'s (base's plectra included).
 
     Parameters
     ----------
