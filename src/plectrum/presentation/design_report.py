@@ -416,7 +416,9 @@ def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, 
     parts.append("<p>feasible: the limits hold at every speed of the band; nominal_feasible: "
                  "at the design's own speed with every pass plucking.</p>")
     if paper_points is not None:
-        parts.append("<h3>The paper's rotation rates, exactly (30 passes from rest)</h3>")
+        revs = (f"{int(paper_points['revolutions'].iloc[0])} passes from rest"
+                if "revolutions" in paper_points and len(paper_points) else "from rest")
+        parts.append(f"<h3>The paper's rotation rates, exactly ({revs})</h3>")
         pp = paper_points.assign(plucked_passes=paper_points["plucked_passes"].map(_passes))
         parts.append(table_html(pp[["zone", "omega", "w_d", "plucked_passes", "pattern",
                                 "pluck_fraction", "mean_power", "max_contact_force",

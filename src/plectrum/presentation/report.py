@@ -642,10 +642,12 @@ def _e5_speed_parametrisation(root, config, claims, scorecard):
     sp = _read(root, "errata/speed_parametrisation.csv")
     piv = sp.pivot(index="speed", columns="vary", values="impulse")
     rel = float((piv["radius"] / piv["omega"] - 1).abs().max())
+    fixed_r = float(sp.loc[sp["vary"] == "omega", "R"].iloc[0])
     return ("E5 — plucking speed through ω or through R",
             f"v_p = Rω can be changed through either. The impulse differs by at most {rel:.1e} "
             "relative between the two (the contact lasts ~0.1 time units, during which the "
-            "plectrum path is nearly straight either way); ω is varied at fixed R = 300.", sp)
+            f"plectrum path is nearly straight either way); ω is varied at fixed R = "
+            f"{fixed_r:g}.", sp)
 
 
 def _e6_critical_overlap(root, config, claims, scorecard):
@@ -673,7 +675,8 @@ def _e7_coupling_and_period(root, config, claims, scorecard):
                  "value": pt["theta_e_with_factor_two"]},
                 {"quantity": "theta_e (paper, section 3.3)",
                  "value": config["baseline"]["theta_e"]},
-                {"quantity": "load for rho = 4.78 [ohm]", "value": pt["load_ohm"]}]
+                {"quantity": f"load for rho = {pt['rho']:g} [ohm]",
+                 "value": pt["load_ohm"]}]
     ab = config.get("appendix_b", {})
     f_hz = ab.get("pluck_frequency_hz")
     if f_hz:
@@ -723,7 +726,8 @@ def _e8_mdtm_nonlinear(root, config, claims, scorecard):
             "max |x − x_RK| over the run and the horizon: the first time the error exceeds "
             "1 % of max |x| (never: it stays below)." + at + " The scorecard's Fig. 2 claim "
             "uses the relative measure max |x_MDTM − x_RK| / max |x_RK| over the Fig. 2 run. "
-            "The multistage DTM (taylor) stays within 1e-9.", h)
+            f"The multistage DTM (taylor) stays within "
+            f"{h['max |x − x_RK| taylor'].max():.1e} (absolute).", h)
 
 
 # the order here is the order on the page
