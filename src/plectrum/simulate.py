@@ -177,7 +177,8 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     rms_window : tuple of float, optional
         (a, b) of the RMS voltage [T]; default (0, t_end).
     rtol, atol : float
-        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute, per component).
+        Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute: one value for
+        x, v and y).
     circuit : plectrum.circuits.Circuit, optional
         What the piezo feeds [ND]; default ``Resistor(params.rho)`` (eq. 7). rk, taylor and
         exact (gamma = 0) run every circuit, mdtm the resistor only.

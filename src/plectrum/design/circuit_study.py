@@ -346,10 +346,11 @@ def charging(harvester, base: Parameters, capacitance_f: float, target_v: float,
     Returns
     -------
     tuple of (pandas.DataFrame, dict)
-        The series in SI (t_s [s], storage_voltage_v [V], harvested_energy_uj [µJ]: the
-        capacitor's energy) and a summary: time_to_target_s [s] (linear between samples; NaN
-        if never reached), final_voltage_v [V], t_end_s [s], pass_period_s [s], rpm [rpm],
-        capacitance_ratio [ND], plucked_passes [ND] and voltage_scale_v [V].
+        The series in SI (t_s [s], storage_voltage_v [V], stored_energy_uj [µJ]: the
+        capacitor's energy, piezo_voltage_v [V]) and a summary: time_to_target_s [s] (linear
+        between samples; NaN if never reached), final_voltage_v [V], t_end_s [s],
+        pass_period_s [s], rpm [rpm], capacitance_ratio [ND], plucked_passes [ND] and
+        voltage_scale_v [V].
     """
     from ..physical import circuit_scales, si_model
 
