@@ -26,7 +26,16 @@ from .kernels.model import I_LOAD, I_WORK, N_STATE
 from .kernels.passes import PASS_COLUMNS, pass_table
 from .kernels.steppers import TAYLOR
 from .kernels.workspace import CELLS, over_cells
-from .parameters import P_NPLECTRA, P_OMEGA, P_PHI0, P_R, ParameterError, Parameters
+from .parameters import (
+    P_NPLECTRA,
+    P_OMEGA,
+    P_PHI0,
+    P_R,
+    ParameterError,
+    Parameters,
+    check_fields,
+    kernel_rows,
+)
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
 
@@ -157,7 +166,9 @@ def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: st
 
 
 def _cell_rows(base: Parameters, cells: dict, n: int):
-    """The cells' parameters, validated, as kernel rows (n x KERNEL_FIELDS) and w_d."""
+    """The cells' fields (name -> (n,) arrays), checked by the rules of `Parameters`
+    (`plectrum.parameters.check_fields`: a cell is accepted exactly when its Parameters would
+    be), and their kernel rows (n x kernel width)."""
     fields = {name: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for name, v in
               cells.items()}
     unknown = set(fields) - set(base.as_dict())
@@ -167,24 +178,26 @@ def _cell_rows(base: Parameters, cells: dict, n: int):
     for name, v in fields.items():
         if not np.all(np.isfinite(v)):
             raise ParameterError(name, v, "needs finite values")
-    rows = [base.replace(**{k: float(v[i]) for k, v in fields.items()}) for i in range(n)]
-    P = np.array([r.kernel_array() for r in rows]).reshape(n, -1)
-    return rows, P, np.array([r.w_d for r in rows])
+    values = {name: np.full(n, float(value)) for name, value in base.as_dict().items()}
+    values.update(fields)
+    values = check_fields(values)
+    return values, kernel_rows(values)
 
 
-def _systems(rows):
-    """The eigensystems of the distinct (eta, kappa, rho, theta_e) among gamma = 0 rows,
-    stacked, and each row's index into them."""
-    keys, index = {}, np.zeros(len(rows), np.int64)
-    for i, r in enumerate(rows):
-        index[i] = keys.setdefault((r.eta, r.kappa, r.rho, r.theta_e), len(keys))
-    by_key = {}
-    for r in rows:
-        by_key.setdefault((r.eta, r.kappa, r.rho, r.theta_e), r)
-    systems = [system(by_key[k]) for k in keys]
+def _cell(base: Parameters, values: dict, i: int) -> Parameters:
+    """Cell i as a Parameters (for the few cells a message or an eigensystem needs)."""
+    return base.replace(**{k: float(v[i]) for k, v in values.items()})
+
+
+def _systems(base, values, cells):
+    """The eigensystems of the distinct (eta, kappa, rho, theta_e) among the given cells
+    (gamma = 0), stacked, and each cell's index into them."""
+    keys = np.column_stack([values[f][cells] for f in ("eta", "kappa", "rho", "theta_e")])
+    _, first, index = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    systems = [system(_cell(base, values, int(cells[i]))) for i in first]
     stacked = [np.ascontiguousarray(np.stack([getattr(sy, f) for sy in systems]))
                for f in System._fields] if systems else None
-    return index, stacked
+    return index.ravel().astype(np.int64), stacked
 
 
 def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: str = "rising",
@@ -251,19 +264,20 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     if revolutions < 1:
         raise ParameterError("revolutions", revolutions, "must be >= 1")
     n = max((np.size(v) for v in cells.values()), default=1)
-    rows, P, w_d = _cell_rows(base, cells, n)
-    gamma0 = np.array([r.gamma == 0.0 for r in rows], dtype=bool)
+    values, P = _cell_rows(base, cells, n)
+    w_d = values["w_d"]
+    gamma0 = values["gamma"] == 0.0
     # the closed forms' cancellation limit (kernels.closedform.MAX_CANCELLATION): auto runs
     # such cells with taylor, an explicit exact refuses them
-    closed_ok = np.array([closed_form_accurate(r.plucking_speed, r.kappa, r.w_d) for r in rows],
-                         dtype=bool)
+    speed = values["R"] * values["omega"]
+    closed_ok = np.asarray(closed_form_accurate(speed, values["kappa"], w_d), dtype=bool)
     exact = gamma0 & closed_ok if method == "auto" else np.full(n, method == "exact")
     if with_circuit:
         exact[:] = False
     if method == "exact" and not gamma0.all():
         raise ParameterError("gamma", base.gamma, "must be 0 in every cell for method exact")
     if method == "exact" and not closed_ok.all():
-        r = rows[int(np.flatnonzero(~closed_ok)[0])]
+        r = _cell(base, values, int(np.flatnonzero(~closed_ok)[0]))
         w_min = min_overlap(r.plucking_speed, r.kappa)
         raise ParameterError("w_d", r.w_d, f"must be >= {w_min:.3g} for method exact at "
                              f"v_p = {r.plucking_speed:.6g} (the closed form's cancellation "
@@ -278,7 +292,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         pp = np.zeros((sel.size, revolutions, len(PER_PASS)))
         pc = np.zeros((sel.size, len(PER_CELL)))
         if use_exact:
-            index, stacked = _systems([rows[i] for i in sel])
+            index, stacked = _systems(base, values, sel)
             over_cells(_exact_cells, sel.size, P[sel], w_d[sel], index, *stacked, symmetric,
                        revolutions, pp, pc)
         else:

@@ -80,45 +80,24 @@ class Parameters:
     n_plectra: int = 1
 
     def __post_init__(self):
-        n = self.n_plectra
-        if isinstance(n, bool) or not isinstance(n, int | float | np.integer | np.floating) \
-                or not math.isfinite(n) or n != int(n) or not 1 <= n <= MAX_PLECTRA:
-            raise ParameterError("n_plectra", n, f"must be an integer in 1..{MAX_PLECTRA}")
-        object.__setattr__(self, "n_plectra", int(n))
         for f in fields(self):
-            if f.name == "n_plectra":
-                continue
             value = getattr(self, f.name)
             if isinstance(value, bool | str | bytes):  # float() would accept True and "3"
+                if f.name == "n_plectra":
+                    raise ParameterError("n_plectra", value, N_PLECTRA_RULE)
                 raise ParameterError(f.name, value, "must be a real number")
+            if f.name == "n_plectra" and not isinstance(value, int | float | np.integer |
+                                                         np.floating):
+                raise ParameterError("n_plectra", value, N_PLECTRA_RULE)
             try:
                 as_float = float(value)
             except (TypeError, ValueError):
                 raise ParameterError(f.name, value, "must be a real number") from None
-            if not math.isfinite(as_float):
-                raise ParameterError(f.name, value, "must be finite")
             object.__setattr__(self, f.name, as_float)
-        if abs(self.phi0) > MAX_PHASE:
-            raise ParameterError("phi0", self.phi0, f"must satisfy |phi0| <= {MAX_PHASE:g} rad: "
-                                 "beyond, its value mod 2 pi is lost to rounding (the spacing "
-                                 f"of doubles near {self.phi0:.3g} is "
-                                 f"{math.ulp(self.phi0):.3g} rad); give the phase in [0, 2 pi)")
-        if abs(self.phi0) >= 2.0 * math.pi:
-            # u(t) is the same for phi0 and phi0 mod 2 pi; reducing once keeps every phase
-            # omega t + phi0 resolvable (phi0 = 1e300 would leave omega t below its ulp)
-            object.__setattr__(self, "phi0", math.fmod(self.phi0, 2.0 * math.pi))
-        for name in ("kappa", "R", "omega", "rho", "theta_e"):
-            if getattr(self, name) <= 0.0:
-                raise ParameterError(name, getattr(self, name), "must be > 0")
-        if self.eta < 0.0:
-            raise ParameterError("eta", self.eta, "must be >= 0")
-        if not 0.0 < self.w_d < self.R:
-            raise ParameterError("w_d", self.w_d, f"must satisfy 0 < w_d < R (R={self.R})")
-        if self.n_plectra > 1 and math.asin(self.w_d / self.R) >= math.pi / self.n_plectra:
-            raise ParameterError("n_plectra", self.n_plectra,
-                                 f"leaves zones that overlap: asin(w_d/R) = "
-                                 f"{math.asin(self.w_d / self.R):.4g} rad must be < pi/N = "
-                                 f"{math.pi / self.n_plectra:.4g} rad")
+        raw = {f.name: getattr(self, f.name) for f in fields(self)}
+        checked = check_fields({k: np.float64(v) for k, v in raw.items()})
+        object.__setattr__(self, "n_plectra", int(raw["n_plectra"]))
+        object.__setattr__(self, "phi0", float(checked["phi0"]))
 
     # -- convenience -------------------------------------------------------------------------
     @property
@@ -166,8 +145,97 @@ class Parameters:
     def kernel_array(self) -> np.ndarray:
         """Packed float64 array for the numba kernels: ``KERNEL_FIELDS`` in order, then the
         electrical phase's coefficients (``PHASE_SLOTS``) set for the resistive load, eq. (7)."""
-        values = [getattr(self, name) for name in KERNEL_FIELDS]
-        return np.array(values + [self.rho, self.theta_e, 0.0, self.rho, 0.0], dtype=np.float64)
+        return kernel_rows({name: np.array([getattr(self, name)]) for name in
+                            (*KERNEL_FIELDS, "rho", "theta_e")})[0]
+
+
+N_PLECTRA_RULE = f"must be an integer in 1..{MAX_PLECTRA}"
+POSITIVE_FIELDS = ("kappa", "R", "omega", "rho", "theta_e")
+
+
+def check_fields(values: dict) -> dict:
+    """The rules of `Parameters` on float arrays, one value per cell (0-d for one model):
+    `Parameters.__post_init__` and the batch kernel's cells (`plectrum.batch`) both apply
+    them, so a cell is valid exactly when its `Parameters` would be.
+
+    Parameters
+    ----------
+    values : dict of str to numpy.ndarray
+        Every field of `Parameters` -> float64 arrays of one shape, in the fields' units [W,
+        1/T, rad, ND].
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``values`` with phi0 reduced mod 2 pi where |phi0| >= 2 pi [rad] (the rest as given).
+
+    Raises
+    ------
+    ParameterError
+        The first field, in the order of the rules, with a value outside its domain (that
+        value in the message).
+    """
+    def first(name, bad, reason):
+        bad = np.asarray(bad)
+        if bad.any():
+            i = np.flatnonzero(bad.ravel())[0]
+            value = _scalar(values[name], i)
+            if name == "n_plectra" and value.is_integer():
+                value = int(value)
+            raise ParameterError(name, value, reason(i) if callable(reason) else reason)
+
+    n = values["n_plectra"]
+    first("n_plectra", ~np.isfinite(n) | (n != np.floor(n)) | (n < 1) | (n > MAX_PLECTRA),
+          N_PLECTRA_RULE)
+    for name, v in values.items():
+        first(name, ~np.isfinite(v), "must be finite")
+    phi0 = values["phi0"]
+    first("phi0", np.abs(phi0) > MAX_PHASE, lambda i: (
+        f"must satisfy |phi0| <= {MAX_PHASE:g} rad: beyond, its value mod 2 pi is lost to "
+        f"rounding (the spacing of doubles near {_scalar(phi0, i):.3g} is "
+        f"{math.ulp(_scalar(phi0, i)):.3g} rad); give the phase in [0, 2 pi)"))
+    # u(t) is the same for phi0 and phi0 mod 2 pi; reducing once keeps every phase omega t +
+    # phi0 resolvable (phi0 = 1e300 would leave omega t below its ulp)
+    values = dict(values, phi0=np.where(np.abs(phi0) >= 2.0 * math.pi,
+                                        np.fmod(phi0, 2.0 * math.pi), phi0))
+    for name in POSITIVE_FIELDS:
+        first(name, values[name] <= 0.0, "must be > 0")
+    first("eta", values["eta"] < 0.0, "must be >= 0")
+    w_d, R = values["w_d"], values["R"]
+    first("w_d", ~((0.0 < w_d) & (w_d < R)),
+          lambda i: f"must satisfy 0 < w_d < R (R={_scalar(R, i)})")
+    with np.errstate(invalid="ignore"):
+        zone = np.arcsin(w_d / R)
+    first("n_plectra", (n > 1) & (zone >= math.pi / n), lambda i: (
+        f"leaves zones that overlap: asin(w_d/R) = {_scalar(zone, i):.4g} rad must be < pi/N "
+        f"= {math.pi / _scalar(n, i):.4g} rad"))
+    return values
+
+
+def _scalar(a, i):
+    """Element i of a (broadcast) array as a Python float."""
+    return float(np.ravel(a)[i]) if np.ndim(a) else float(a)
+
+
+def kernel_rows(values: dict) -> np.ndarray:
+    """`Parameters.kernel_array` for many cells at once: (cells, kernel width) float64.
+
+    Parameters
+    ----------
+    values : dict of str to numpy.ndarray
+        Every field of `Parameters` -> 1-D arrays of one length, checked (`check_fields`)
+        [W, 1/T, rad, ND].
+
+    Returns
+    -------
+    numpy.ndarray
+        One packed row per cell [ND]: KERNEL_FIELDS, then the resistor's PHASE_SLOTS.
+    """
+    cols = [values[name] for name in KERNEL_FIELDS]
+    rho, th = values["rho"], values["theta_e"]
+    zero = np.zeros_like(rho)
+    return np.ascontiguousarray(np.stack(cols + [rho, th, zero, rho, zero], axis=-1),
+                                dtype=np.float64)
 
 
 # Order of the packed array the numba kernels read (w_d is not needed inside: the contact
