@@ -71,7 +71,11 @@ REF_TOL = 1e-14  # rk at 1e-13 is 1.9e-10 off at gamma = 0.01 (reference.csv)
 EQUAL_ERROR = 1e-10
 ATOL_RATIO = 1e-2  # atol = rtol * ATOL_RATIO for plectrum and scipy
 HEYOKA_THROUGHPUT_TOL = 1e-10  # heyoka's tol in B3 and B5 (plectrum taylor: rtol 1e-10)
-CELL_TOL = 1e-6  # B3/B5 per-cell check: relative deviation from the reference
+CELL_TOL = 1e-6  # B3/B5 per-cell check: cells within this relative deviation are counted
+WRONG_TOL = 1e-4  # and at gamma = 0 a contender with a cell beyond this, or with other contact
+# episodes, stops the benchmark (a pass decided by a small margin amplifies a tolerance-level
+# error: a 30-revolution cell of heyoka's switched form at tol 1e-10 is 1.4e-5 off, 5.7e-8
+# at 1e-12)
 numba.set_num_threads(1)
 
 
@@ -402,13 +406,18 @@ def _cells_error(out, ref, keys):
 def _throughput(problem, fns, cells, revs, ref, keys, quick, two_core=(), strict=True):
     """Time ``fns`` (name -> callable returning per-cell outputs) interleaved; rows with the
     per-cell check against ``ref`` (``strict``: every cell of every contender within
-    CELL_TOL, or the benchmark stops). Contenders in ``two_core`` run on 2 threads: their
-    figure is the wall time (a CPU-time total would add the two threads up)."""
-    errs = {name: _cells_error(fn(), ref, keys) for name, fn in fns.items()}
-    bad = {name: e[1] for name, e in errs.items() if strict and e[1] > CELL_TOL}
+    WRONG_TOL and with the reference's contact episodes, or the benchmark stops).
+    Contenders in ``two_core`` run on 2 threads: their figure is the wall time (a CPU-time
+    total would add the two threads up)."""
+    outs = {name: fn() for name, fn in fns.items()}
+    errs = {name: _cells_error(out, ref, keys) for name, out in outs.items()}
+    bad = {name: e[1] for name, e in errs.items() if strict and e[1] > WRONG_TOL}
+    bad.update({name: "contact episodes differ" for name, out in outs.items()
+                if strict and "n_contacts" in ref
+                and not np.array_equal(out["n_contacts"], ref["n_contacts"])})
     if bad:
-        raise RuntimeError(f"{problem}: contenders off the reference by more than {CELL_TOL:g}"
-                           f" (relative): {bad}")
+        raise RuntimeError(f"{problem}: contenders off the reference (relative deviation above "
+                           f"{WRONG_TOL:g}, or other contact episodes): {bad}")
     wall = {}
     med = interleaved(fns, 3 if quick else 7, wall)
     rows = []

@@ -48,7 +48,15 @@ BENCH_TABLES = {
             "/ heyoka 2-core best"],
            [str, str, str, _time, _g, _g, _g, lambda v: _g(v, ".0%"), _g, _g, _g]),
     "b4": (["run", "seconds", "ok"], ["run", "wall", "ok"], [str, _time, str]),
+    "b6": (["case", "cells", "median_s", "ratio_to_nominal", "threads", "compile_or_load_s"],
+           ["case", "cells", "wall", "/ nominal", "threads", "compile or load (apart)"],
+           [str, str, _time, _g, str, _time]),
+    "compile": (["entry_point", "compile_cpu_s", "compile_wall_s", "load_wall_s", "loadavg"],
+                ["family", "compile (CPU)", "compile (wall)", "warm-cache load (wall)",
+                 "load avg"], [str, _time, _time, _time, _g]),
+    "startup": (["step", "seconds"], ["step", "wall"], [str, _time]),
 }
+PIVOTS = {"b7": ("case", "circuit", "ratio")}  # rows, columns, value
 
 
 def bench_table(name: str) -> str:
@@ -64,6 +72,19 @@ def bench_table(name: str) -> str:
     return "\n".join(rows)
 
 
+def pivot_table(name: str) -> str:
+    path = BENCH / f"{name}.csv"
+    if not path.exists():
+        return f"*(no published run has the table `{name}`: run `make bench`)*"
+    rows, cols, value = PIVOTS[name]
+    df = pd.read_csv(path)
+    pv = df.pivot(index=rows, columns=cols, values=value).reindex(
+        df[rows].drop_duplicates(), axis=0).reindex(df[cols].drop_duplicates(), axis=1)
+    out = ["| " + " | ".join([rows, *pv.columns]) + " |", "|" + "---|" * (len(pv.columns) + 1)]
+    out += ["| " + " | ".join([str(i), *(_g(v) for v in r)]) + " |" for i, r in pv.iterrows()]
+    return "\n".join(out)
+
+
 def machine() -> str:
     path = BENCH / "machine.txt"
     return path.read_text().strip().replace("\n", "; ") if path.exists() else "(no run)"
@@ -75,6 +96,8 @@ def on_page_markdown(markdown: str, page, config, files) -> str:
     markdown = markdown.replace("{{ bench:machine }}", machine())
     for name in BENCH_TABLES:
         markdown = markdown.replace(f"{{{{ bench:{name} }}}}", bench_table(name))
+    for name in PIVOTS:
+        markdown = markdown.replace(f"{{{{ bench:{name} }}}}", pivot_table(name))
     return markdown
 
 
