@@ -80,24 +80,23 @@ class Parameters:
     n_plectra: int = 1
 
     def __post_init__(self):
-        for f in fields(self):
-            value = getattr(self, f.name)
+        for name in FIELD_NAMES:
+            value = getattr(self, name)
             if isinstance(value, bool | str | bytes):  # float() would accept True and "3"
-                if f.name == "n_plectra":
+                if name == "n_plectra":
                     raise ParameterError("n_plectra", value, N_PLECTRA_RULE)
-                raise ParameterError(f.name, value, "must be a real number")
-            if f.name == "n_plectra" and not isinstance(value, int | float | np.integer |
-                                                         np.floating):
+                raise ParameterError(name, value, "must be a real number")
+            if name == "n_plectra" and not isinstance(value, int | float | np.integer |
+                                                       np.floating):
                 raise ParameterError("n_plectra", value, N_PLECTRA_RULE)
             try:
                 as_float = float(value)
             except (TypeError, ValueError):
-                raise ParameterError(f.name, value, "must be a real number") from None
-            object.__setattr__(self, f.name, as_float)
-        raw = {f.name: getattr(self, f.name) for f in fields(self)}
-        checked = check_fields({k: np.float64(v) for k, v in raw.items()})
-        object.__setattr__(self, "n_plectra", int(raw["n_plectra"]))
-        object.__setattr__(self, "phi0", float(checked["phi0"]))
+                raise ParameterError(name, value, "must be a real number") from None
+            object.__setattr__(self, name, as_float)
+        checked = check_fields(self.__dict__)
+        object.__setattr__(self, "n_plectra", int(self.n_plectra))
+        object.__setattr__(self, "phi0", checked["phi0"])
 
     # -- convenience -------------------------------------------------------------------------
     @property
@@ -149,24 +148,69 @@ class Parameters:
                             (*KERNEL_FIELDS, "rho", "theta_e")})[0]
 
 
+FIELD_NAMES = tuple(f.name for f in fields(Parameters))
 N_PLECTRA_RULE = f"must be an integer in 1..{MAX_PLECTRA}"
 POSITIVE_FIELDS = ("kappa", "R", "omega", "rho", "theta_e")
 
 
+class _ScalarOps:
+    """The operations the rules use, on Python floats (one model: `Parameters`)."""
+    isfinite = staticmethod(math.isfinite)
+    fmod = staticmethod(math.fmod)
+
+    @staticmethod
+    def bad(flag):  # -> index of the first offending value, or None
+        return 0 if flag else None
+
+    @staticmethod
+    def where(cond, a, b):
+        return a if cond else b
+
+    @staticmethod
+    def integral(x):
+        return math.isfinite(x) and x == math.floor(x)
+
+    @staticmethod
+    def asin(x):
+        return math.asin(x)
+
+
+class _ArrayOps:
+    """The same operations elementwise on float arrays (many cells: `plectrum.batch`)."""
+    isfinite = staticmethod(np.isfinite)
+    fmod = staticmethod(np.fmod)
+    where = staticmethod(np.where)
+
+    @staticmethod
+    def bad(flag):
+        flag = np.ravel(flag)
+        return int(np.flatnonzero(flag)[0]) if flag.any() else None
+
+    @staticmethod
+    def integral(x):
+        with np.errstate(invalid="ignore"):
+            return np.isfinite(x) & (x == np.floor(x))
+
+    @staticmethod
+    def asin(x):
+        with np.errstate(invalid="ignore"):
+            return np.arcsin(x)
+
+
 def check_fields(values: dict) -> dict:
-    """The rules of `Parameters` on float arrays, one value per cell (0-d for one model):
+    """The rules of `Parameters`, on one model's floats or on arrays with one value per cell:
     `Parameters.__post_init__` and the batch kernel's cells (`plectrum.batch`) both apply
     them, so a cell is valid exactly when its `Parameters` would be.
 
     Parameters
     ----------
-    values : dict of str to numpy.ndarray
-        Every field of `Parameters` -> float64 arrays of one shape, in the fields' units [W,
-        1/T, rad, ND].
+    values : dict of str to float or numpy.ndarray
+        Every field of `Parameters` -> Python floats, or float64 arrays of one shape, in the
+        fields' units [W, 1/T, rad, ND].
 
     Returns
     -------
-    dict of str to numpy.ndarray
+    dict of str to float or numpy.ndarray
         ``values`` with phi0 reduced mod 2 pi where |phi0| >= 2 pi [rad] (the rest as given).
 
     Raises
@@ -175,37 +219,40 @@ def check_fields(values: dict) -> dict:
         The first field, in the order of the rules, with a value outside its domain (that
         value in the message).
     """
-    def first(name, bad, reason):
-        bad = np.asarray(bad)
-        if bad.any():
-            i = np.flatnonzero(bad.ravel())[0]
+    ops = _ScalarOps if type(values["omega"]) is float else _ArrayOps  # noqa: E721
+
+    def first(name, flag, reason):
+        if flag is False:  # a rule that holds for one model (the common case, kept cheap)
+            return
+        i = ops.bad(flag)
+        if i is not None:
             value = _scalar(values[name], i)
             if name == "n_plectra" and value.is_integer():
                 value = int(value)
             raise ParameterError(name, value, reason(i) if callable(reason) else reason)
 
     n = values["n_plectra"]
-    first("n_plectra", ~np.isfinite(n) | (n != np.floor(n)) | (n < 1) | (n > MAX_PLECTRA),
-          N_PLECTRA_RULE)
+    first("n_plectra", ~ops.integral(n) | (n < 1) | (n > MAX_PLECTRA) if ops is _ArrayOps
+          else not (ops.integral(n) and 1 <= n <= MAX_PLECTRA), N_PLECTRA_RULE)
     for name, v in values.items():
-        first(name, ~np.isfinite(v), "must be finite")
+        first(name, ~ops.isfinite(v) if ops is _ArrayOps else not ops.isfinite(v),
+              "must be finite")
     phi0 = values["phi0"]
-    first("phi0", np.abs(phi0) > MAX_PHASE, lambda i: (
+    first("phi0", abs(phi0) > MAX_PHASE, lambda i: (
         f"must satisfy |phi0| <= {MAX_PHASE:g} rad: beyond, its value mod 2 pi is lost to "
         f"rounding (the spacing of doubles near {_scalar(phi0, i):.3g} is "
         f"{math.ulp(_scalar(phi0, i)):.3g} rad); give the phase in [0, 2 pi)"))
     # u(t) is the same for phi0 and phi0 mod 2 pi; reducing once keeps every phase omega t +
     # phi0 resolvable (phi0 = 1e300 would leave omega t below its ulp)
-    values = dict(values, phi0=np.where(np.abs(phi0) >= 2.0 * math.pi,
-                                        np.fmod(phi0, 2.0 * math.pi), phi0))
+    values = dict(values, phi0=ops.where(abs(phi0) >= 2.0 * math.pi,
+                                         ops.fmod(phi0, 2.0 * math.pi), phi0))
     for name in POSITIVE_FIELDS:
         first(name, values[name] <= 0.0, "must be > 0")
     first("eta", values["eta"] < 0.0, "must be >= 0")
     w_d, R = values["w_d"], values["R"]
-    first("w_d", ~((0.0 < w_d) & (w_d < R)),
-          lambda i: f"must satisfy 0 < w_d < R (R={_scalar(R, i)})")
-    with np.errstate(invalid="ignore"):
-        zone = np.arcsin(w_d / R)
+    first("w_d", (w_d <= 0.0) | (w_d >= R), lambda i: f"must satisfy 0 < w_d < R (R="
+          f"{_scalar(R, i)})")
+    zone = ops.asin(w_d / R)  # 0 < w_d < R now
     first("n_plectra", (n > 1) & (zone >= math.pi / n), lambda i: (
         f"leaves zones that overlap: asin(w_d/R) = {_scalar(zone, i):.4g} rad must be < pi/N "
         f"= {math.pi / _scalar(n, i):.4g} rad"))
@@ -213,7 +260,7 @@ def check_fields(values: dict) -> dict:
 
 
 def _scalar(a, i):
-    """Element i of a (broadcast) array as a Python float."""
+    """Element i of a (broadcast) array, or a scalar, as a Python float."""
     return float(np.ravel(a)[i]) if np.ndim(a) else float(a)
 
 
