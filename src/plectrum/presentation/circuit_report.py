@@ -9,13 +9,14 @@ import numpy as np
 import pandas as pd
 
 from ..design.circuit_study import best_voltage
+from . import numbers
 from .design_report import img_html, table_html
 
 __all__ = ["findings", "section_html"]
 
 
 def _g(v, digits=3) -> str:
-    return f"{v:.{digits}g}"
+    return numbers.fmt(v, digits)
 
 
 def _compare_findings(compare: pd.DataFrame, sweep: pd.DataFrame, base: dict) -> list[str]:

@@ -11,6 +11,7 @@ import pandas as pd
 
 from ..design.maps import FRAGILE_MARGIN, optimal_rho, optimum_per_overlap
 from . import numbers
+from .numbers import fmt
 
 __all__ = ["findings", "img_html", "section_html", "table_html"]
 
@@ -79,9 +80,9 @@ def _violations(row, limits: dict) -> str:
             missed += " (every pass after the transient, hence its pattern 'every')"
         bad.append(missed)
     if limits and row["max_contact_force"] > limits["max_contact_force"]:
-        bad.append(f"max force {row['max_contact_force']:.4g} > {limits['max_contact_force']:g}")
+        bad.append(f"max force {fmt(row['max_contact_force'])} > {limits['max_contact_force']:g}")
     if limits and row["max_displacement"] > limits["max_displacement"]:
-        bad.append(f"max |x| {row['max_displacement']:.4g} > {limits['max_displacement']:g}")
+        bad.append(f"max |x| {fmt(row['max_displacement'])} > {limits['max_displacement']:g}")
     return "satisfies the limits" if not bad else "is infeasible: " + "; ".join(bad)
 
 
@@ -148,11 +149,11 @@ def _optimum_findings(optimum, grid, limits) -> list[str]:
     o, b = t.loc["optimum"], t.loc["baseline"]
     feasible_b = _violations(b, limits or {})
     out.append(
-        f"<b>Best design.</b> Mean power {o['mean_power']:.4g} at ω = {o['omega']:.4g}, "
-        f"w_d = {o['w_d']:.4g}, ρ = {o['rho']:.4g} (pattern: {o['pattern']}, max contact "
-        f"force {o['max_contact_force']:.4g}, max |x| {o['max_displacement']:.4g}), "
-        f"{o['gain_over_baseline']:.3g}× the paper's baseline (ω = {b['omega']:.4g}, "
-        f"w_d = {b['w_d']:.4g}, ρ = {b['rho']:.4g}: mean power {b['mean_power']:.4g}, "
+        f"<b>Best design.</b> Mean power {fmt(o['mean_power'])} at ω = {fmt(o['omega'])}, "
+        f"w_d = {fmt(o['w_d'])}, ρ = {fmt(o['rho'])} (pattern: {o['pattern']}, max contact "
+        f"force {fmt(o['max_contact_force'])}, max |x| {fmt(o['max_displacement'])}), "
+        f"{fmt(o['gain_over_baseline'], 3)}× the paper's baseline (ω = {fmt(b['omega'])}, "
+        f"w_d = {fmt(b['w_d'])}, ρ = {fmt(b['rho'])}: mean power {fmt(b['mean_power'])}, "
         f"the baseline {feasible_b}).")
     n_feas = int(grid["feasible"].sum())
     om = grid["omega"].to_numpy()
@@ -170,7 +171,7 @@ def _optimum_findings(optimum, grid, limits) -> list[str]:
     out.append(
         f"<b>Grid check.</b> {len(grid)} points around the optimum, {n_feas} feasible; "
         + (f"{int(grid['better'].sum())} feasible points beat it by more than 1e-4 relative "
-           f"(largest gain found {grid.loc[grid['feasible'], 'gain_over_optimum'].max():.2g})."
+           f"(largest gain found {fmt(grid.loc[grid['feasible'], 'gain_over_optimum'].max(), 2)})."
            if n_feas else "none of them is feasible, so none beats it."))
     return out
 
@@ -202,18 +203,18 @@ def _robust_findings(optimum, profile) -> list[str]:
     k = profile[profile["design"] == "optimum"]
     return [
         f"<b>A design that survives speed drift.</b> Over ±{b:.0%} of rotation speed the "
-        f"nominal optimum (ω = {o['omega']:.4g}) averages {o['band_mean_power']:.4g} "
-        f"({o['band_mean_power'] / o['mean_power']:.0%} of its nominal {o['mean_power']:.4g}; "
-        f"at worst {o['band_min_power']:.3g}, and at {int((k['pluck_fraction'] < 1).sum())} of "
+        f"nominal optimum (ω = {fmt(o['omega'])}) averages {fmt(o['band_mean_power'])} "
+        f"({o['band_mean_power'] / o['mean_power']:.0%} of its nominal {fmt(o['mean_power'])}; "
+        f"at worst {fmt(o['band_min_power'], 3)}, and at {int((k['pluck_fraction'] < 1).sum())} of "
         f"{len(k)} speeds of the band a pass is missed). The robust optimum, maximising the "
         f"band mean under the same force and displacement limits at every band point, is "
-        f"ω = {r['omega']:.4g}, w_d = {r['w_d']:.4g}, ρ = {r['rho']:.4g}: band mean "
-        f"{r['band_mean_power']:.4g} ({r['band_mean_power'] / o['band_mean_power']:.2f}× the "
-        f"knife edge's), worst {r['band_min_power']:.3g}. Its band mean is "
+        f"ω = {fmt(r['omega'])}, w_d = {fmt(r['w_d'])}, ρ = {fmt(r['rho'])}: band mean "
+        f"{fmt(r['band_mean_power'])} ({r['band_mean_power'] / o['band_mean_power']:.2f}× the "
+        f"knife edge's), worst {fmt(r['band_min_power'], 3)}. Its band mean is "
         f"{_relative(r['band_mean_power'], o['mean_power'])} the knife edge's nominal power. "
         f"{_band_converged(o, r)} Its nominal cell is "
         f"{'fragile' if r['fragile'] else 'not fragile'} (entry margin "
-        f"{r['entry_margin']:.2g})."]
+        f"{fmt(r['entry_margin'], 2)})."]
 
 
 def _fragile_findings(maps, refined, margin: float) -> list[str]:
@@ -222,9 +223,9 @@ def _fragile_findings(maps, refined, margin: float) -> list[str]:
         if "fragile" not in df:
             continue
         text = (f"<b>Fragile cells, {zone} zone.</b> {df['fragile'].mean():.1%} of the "
-                f"{len(df)} cells have a pass decided by less than {margin:.2g} of the overlap "
+                f"{len(df)} cells have a pass decided by less than {fmt(margin, 2)} of the overlap "
                 f"(|δ| at zone entry / w_d; the smallest margin "
-                f"{df['entry_margin'].min():.2g}): such a cell's pattern flips with a tiny "
+                f"{fmt(df['entry_margin'].min(), 2)}): such a cell's pattern flips with a tiny "
                 "change of speed or phase.")
         if "converged" in df:
             text += (f" {int((~df['converged'].astype(bool)).sum())} cells are unconverged (an "
@@ -234,10 +235,10 @@ def _fragile_findings(maps, refined, margin: float) -> list[str]:
         if r is not None and len(r):
             best_grid = df["mean_power"].max()
             best = max(best_grid, r["mean_power"].max())
-            found = (f"finds a best mean power {best:.4g}, {best / best_grid - 1:.0%} above "
-                     f"the grid's {best_grid:.4g}: the grid aliases its stripes"
+            found = (f"finds a best mean power {fmt(best)}, {best / best_grid - 1:.0%} above "
+                     f"the grid's {fmt(best_grid)}: the grid aliases its stripes"
                      if best > best_grid else
-                     f"finds nothing above the grid's best {best_grid:.4g}")
+                     f"finds nothing above the grid's best {fmt(best_grid)}")
             text += (f" Refining the ω intervals where neighbours differ ({len(r)} extra "
                      f"cells) {found}.")
         out.append(text)
@@ -260,21 +261,22 @@ def _device_findings(device, meta) -> list[str]:
     key = "band_mean_power_mw" if "band_mean_power_mw" in device else "mean_power_mw"
     lim = meta.get("limits", {})
     text = (f"<b>Your own device: {html.escape(str(meta.get('harvester', '')))}.</b> "
-            f"{len(device)} cells over {device['rpm'].min():.4g}–{device['rpm'].max():.4g} "
-            f"rpm and {device['overlap_mm'].min():.3g}–{device['overlap_mm'].max():.3g} mm "
+            f"{len(device)} cells over {fmt(device['rpm'].min())}–{fmt(device['rpm'].max())} "
+            f"rpm and {fmt(device['overlap_mm'].min(), 3)}–{fmt(device['overlap_mm'].max(), 3)} mm "
             f"overlap, {int(device['plectra'].iloc[0])} plectra, a "
-            f"{device['load_kohm'].iloc[0]:.3g} kΩ load; limits: "
+            f"{fmt(device['load_kohm'].iloc[0], 3)} kΩ load; limits: "
             f"{_limits_text(lim)}. {len(ok)} cells meet them, "
             f"{device['fragile'].mean():.0%} are fragile.")
     if len(ok):
         b = ok.loc[ok[key].idxmax()]
-        what = (f"band mean; nominal {b['mean_power_mw']:.3g} mW"
+        what = (f"band mean; nominal {fmt(b['mean_power_mw'], 3)} mW"
                 if key == "band_mean_power_mw" else "mean power")
-        text += (f" Best: {b[key]:.3g} mW ({what}, "
-                 f"{b['power_density_mw_cm3']:.3g} mW/cm³, {b['energy_per_pluck_uj']:.3g} µJ "
-                 f"per pluck) at {b['rpm']:.4g} rpm, {b['overlap_mm']:.3g} mm "
-                 f"({b['pattern']}; peak strain {b['peak_strain']:.2g}, force "
-                 f"{b['max_contact_force_n']:.3g} N).")
+        text += (f" Best: {fmt(b[key], 3)} mW ({what}, "
+                 f"{fmt(b['power_density_mw_cm3'], 3)} mW/cm³, {fmt(b['energy_per_pluck_uj'], 3)} "
+                 "µJ "
+                 f"per pluck) at {fmt(b['rpm'])} rpm, {fmt(b['overlap_mm'], 3)} mm "
+                 f"({b['pattern']}; peak strain {fmt(b['peak_strain'], 2)}, force "
+                 f"{fmt(b['max_contact_force_n'], 3)} N).")
     return [text]
 
 
@@ -288,7 +290,7 @@ def _map_findings(maps, points, paper_points) -> list[str]:
         pts = []
         for om, wd in points:
             c = _cell(df, om, wd)
-            txt = f"nearest cell ω = {c['omega']:.4g}: {c['pattern']}"
+            txt = f"nearest cell ω = {fmt(c['omega'])}: {c['pattern']}"
             if paper_points is not None:
                 e = paper_points[(paper_points["zone"] == zone)
                                  & np.isclose(paper_points["omega"], om)
@@ -299,16 +301,16 @@ def _map_findings(maps, points, paper_points) -> list[str]:
             pts.append(f"ω = {om:g}, w_d = {wd:g}: {txt}")
         out.append(
             f"<b>Pluck map, {zone} zone.</b> Every pass plucks in {every:.0%} of the "
-            f"{len(df)} cells (patterns: {top}). Highest mean power {best['mean_power']:.4g} "
-            f"at ω = {best['omega']:.4g}, w_d = {best['w_d']:.4g} ({best['pattern']}; max |x| "
-            f"{best['max_displacement']:.4g}, max force {best['max_contact_force']:.4g}). At the "
+            f"{len(df)} cells (patterns: {top}). Highest mean power {fmt(best['mean_power'])} "
+            f"at ω = {fmt(best['omega'])}, w_d = {fmt(best['w_d'])} ({best['pattern']}; max |x| "
+            f"{fmt(best['max_displacement'])}, max force {fmt(best['max_contact_force'])}). At the "
             f"paper's points: {'; '.join(pts)}.")
     opt = optimum_per_overlap(pd.concat(maps.values()), every_pass=True)
     for zone, d in opt.groupby("zone"):
         out.append(
             f"<b>Optimum ω per w_d ({zone}, every pass plucking).</b> From "
-            f"{d['omega_opt'].min():.3g} to {d['omega_opt'].max():.3g} (median "
-            f"{d['omega_opt'].median():.3g}).")
+            f"{fmt(d['omega_opt'].min(), 3)} to {fmt(d['omega_opt'].max(), 3)} (median "
+            f"{fmt(d['omega_opt'].median(), 3)}).")
     return out
 
 
@@ -320,12 +322,13 @@ def _load_findings(load, base) -> list[str]:
     re0 = r_e.loc[r_e["theta_e"] == th0].iloc[0]
     rp0 = r_p.loc[r_p["theta_e"] == th0].iloc[0]
     out.append(
-        f"<b>Load and coupling.</b> At θ_e = {th0:.3g} the energy of one pluck peaks at "
-        f"ρ = {re0['rho_opt']:.3g} ({re0['single_pluck_energy']:.4g}) and the mean power at "
-        f"ρ = {rp0['rho_opt']:.3g} ({rp0['mean_power']:.4g}); the baseline ρ is "
-        f"{base['rho']:g}. Over θ_e {load['theta_e'].min():.3g}–{load['theta_e'].max():.3g} "
-        f"the optimal ρ for the energy runs from {r_e['rho_opt'].min():.3g} to "
-        f"{r_e['rho_opt'].max():.3g}.")
+        f"<b>Load and coupling.</b> At θ_e = {fmt(th0, 3)} the energy of one pluck peaks at "
+        f"ρ = {fmt(re0['rho_opt'], 3)} ({fmt(re0['single_pluck_energy'])}) and the mean power at "
+        f"ρ = {fmt(rp0['rho_opt'], 3)} ({fmt(rp0['mean_power'])}); the baseline ρ is "
+        f"{base['rho']:g}. Over θ_e "
+        f"{fmt(load['theta_e'].min(), 3)}–{fmt(load['theta_e'].max(), 3)} "
+        f"the optimal ρ for the energy runs from {fmt(r_e['rho_opt'].min(), 3)} to "
+        f"{fmt(r_e['rho_opt'].max(), 3)}.")
     return out
 
 
@@ -335,8 +338,8 @@ def _si_findings(si) -> list[str]:
     out.append(
         f"<b>Table 1 harvester (SI).</b> With R = {s['radius_mm']:g} mm and overlap "
         f"{s['overlap_mm']:g} mm the mean power peaks at "
-        f"{numbers.si(s['mean_power_uw'] * 1e-6, 'W')} for a {s['load_kohm']:.3g} kΩ load at "
-        f"{s['rpm']:.4g} rpm ({s['pattern']}).")
+        f"{numbers.si(s['mean_power_uw'] * 1e-6, 'W')} for a {fmt(s['load_kohm'], 3)} kΩ load at "
+        f"{fmt(s['rpm'])} rpm ({s['pattern']}).")
     return out
 
 
