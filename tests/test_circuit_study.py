@@ -93,10 +93,10 @@ def test_charging_in_si_matches_the_circuit_energy():
         10e-6 / scales.modal.capacitance_f, rel=1e-12)
 
 
-def test_readme_states_the_baseline_circuit_comparison():
-    """The README's circuit finding, recomputed from config/config.yaml's circuits block the
-    way `snakemake circuits` computes it (each number to the digits quoted)."""
-    import re
+@pytest.fixture(scope="module")
+def baseline_comparison():
+    """config/config.yaml's circuits block computed the way `snakemake circuits` does: the
+    comparison table (by circuit) and the config."""
     from pathlib import Path
 
     import yaml
@@ -117,9 +117,26 @@ def test_readme_states_the_baseline_circuit_comparison():
                                       diode_drop=c["diode_drop"])
     df = cs.compare(base, circuits, t_single=c["t_single"], revolutions=c["revolutions"],
                     zone=cfg["periodic"]["zone"], **kw).set_index("circuit")
+    return df, c, sweep
+
+
+def _comparison_phrases(df, c):
+    """(one pluck's energy, the periodic mean power), each over the resistor's."""
+    one = df["single_pluck_energy"] / df.loc["resistor", "single_pluck_energy"]
+    return one, df["relative_to_resistor"]
+
+
+def test_readme_states_the_baseline_circuit_comparison(baseline_comparison):
+    """The README's circuit finding, recomputed from config/config.yaml's circuits block the
+    way `snakemake circuits` computes it (each number to the digits quoted)."""
+    import re
+    from pathlib import Path
+
+    df, c, _ = baseline_comparison
+    root = Path(__file__).resolve().parents[1]
     text = " ".join((root / "README.md").read_text().split("**Interface circuits**")[1]
                     .split("## ")[0].split())
-    one = df["single_pluck_energy"] / df.loc["resistor", "single_pluck_energy"]
+    one, _ = _comparison_phrases(df, c)
     quoted = {f"{one['sece']:.2f}× the resistor's energy into SECE",
               f"{one['sshi']:.2f}× into SSHI (q = {c['sshi']['inversion']:g})",
               f"{one['battery']:.2f}× into a diode bridge",
@@ -136,3 +153,30 @@ def test_readme_states_the_baseline_circuit_comparison():
     missing = sorted(q for q in quoted if q not in text)
     assert not missing, (missing, text)
     assert len(re.findall(r"\d+\.\d+×", text)) == 8  # no number the test does not check
+
+
+def test_design_page_states_the_same_comparison(baseline_comparison):
+    """docs/design.md's one-pluck and periodic bullets: the same comparison, to the digits
+    quoted (the resistor's energy and the bridge's best voltage too)."""
+    from pathlib import Path
+
+    df, c, sweep = baseline_comparison
+    root = Path(__file__).resolve().parents[1]
+    page = " ".join((root / "docs/design.md").read_text().split())
+    one, rel = _comparison_phrases(df, c)
+    y_b = float(cs.best_voltage(sweep[sweep["circuit"] == "battery"],
+                                quantity="single_pluck_energy")["voltage_opt"].iloc[0])
+    quoted = {f"SECE {one['sece']:.2f}×, SSHI (q = {c['sshi']['inversion']:g}) "
+              f"{one['sshi']:.2f}×",
+              f"(c_s = {c['storage']['capacitance_ratio']:g}, ρ_s = {c['storage']['load']:g}) "
+              f"{one['storage']:.2f}×",
+              f"(y_b = {y_b:.3g}) {one['battery']:.2f}× the resistor's "
+              f"{df.loc['resistor', 'single_pluck_energy']:.0f}",
+              f"({c['revolutions']} passes from rest) reorders them: SSHI {rel['sshi']:.2f}×, "
+              f"SECE {rel['sece']:.2f}×, the bridge {rel['battery']:.2f}×, the capacitor "
+              f"{rel['storage']:.2f}×",
+              f"({df.loc['resistor', 'n_plucked']} of {df.loc['resistor', 'passes']} with the "
+              f"resistor, {df.loc['battery', 'n_plucked']} with the bridge, "
+              f"{df.loc['sece', 'n_plucked']} with SECE, {df.loc['sshi', 'n_plucked']} with SSHI)"}
+    missing = sorted(q for q in quoted if q not in page)
+    assert not missing, missing
