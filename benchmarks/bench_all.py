@@ -77,6 +77,7 @@ WRONG_TOL = 1e-4  # and at gamma = 0 a contender with a cell beyond this, or wit
 # error: a 30-revolution cell of heyoka's switched form at tol 1e-10 is 1.4e-5 off, 5.7e-8
 # at 1e-12)
 numba.set_num_threads(1)
+LOAD_AT_START = (math.nan,) * 3  # set by main()
 
 
 def b1_params(gamma):
@@ -685,7 +686,9 @@ def main(argv=None):
         return
     import heyoka
 
-    print(f"machine: {machine()}")
+    global LOAD_AT_START
+    LOAD_AT_START = os.getloadavg()
+    print(f"machine: {machine()}, load average {LOAD_AT_START[0]:.2f}")
     print(f"numpy {np.__version__}, numba {__import__('numba').__version__}, heyoka "
           f"{heyoka.__version__}, scipy {__import__('scipy').__version__}, "
           f"NUMBA_NUM_THREADS={os.environ['NUMBA_NUM_THREADS']}")
@@ -709,8 +712,10 @@ def main(argv=None):
         results["b4"] = b4()
     results["targets"] = targets(results)
     load = os.getloadavg()
-    (out / "machine.txt").write_text(f"{machine()}\nload average at the end: {load[0]:.2f} "
-                                     f"{load[1]:.2f} {load[2]:.2f}\n")
+    (out / "machine.txt").write_text(
+        f"{machine()}\nload average (1, 5, 15 min) at the start: "
+        f"{' '.join(f'{v:.2f}' for v in LOAD_AT_START)}, at the end (after B4's workflow runs "
+        f"on both cores): {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}\n")
     for name, df in results.items():
         df.to_csv(out / f"{name}.csv", index=False)
         print(f"\n== {name} ==\n{df.to_string(index=False, float_format=lambda v: f'{v:.3g}')}")

@@ -98,3 +98,18 @@ def test_python_example_values():
     assert f"{r.separation_time:.{_decimals(m.group(1))}f}".startswith(m.group(1))
     assert r.contact_end == m.group(2)
     assert str(r.impulse).startswith(m.group(3))
+
+
+def test_readme_speed_is_the_published_bench_run():
+    """The README's speed paragraph is what benchmarks/publish.py writes from the published
+    `make bench` run (docs/bench/targets.csv, machine.txt): no hand-copied ratio."""
+    import importlib.util
+
+    root = Path(__file__).resolve().parents[1]
+    spec = importlib.util.spec_from_file_location("bench_hook", root / "docs/hooks/bench.py")
+    hook = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hook)
+    text = (root / "README.md").read_text()
+    a, b = text.index(hook.README_START), text.index(hook.README_END) + len(hook.README_END)
+    assert text[a:b] == hook.readme_speed()
+    assert "–" not in hook.readme_speed()  # every ratio the paragraph names is in the run

@@ -20,6 +20,11 @@ def _time(s):
     return f"{s:.3g} s" if s >= 1 else f"{s * 1e3:.3g} ms" if s >= 1e-3 else f"{s * 1e6:.3g} µs"
 
 
+def _s(v):
+    """Text cells: an empty CSV cell reads as NaN."""
+    return "" if isinstance(v, float) and math.isnan(v) else str(v)
+
+
 def _g(v, fmt=".3g"):
     return "–" if v is None or (isinstance(v, float) and math.isnan(v)) else format(v, fmt)
 
@@ -27,10 +32,10 @@ def _g(v, fmt=".3g"):
 # table -> (columns shown, their headers, formatter per column)
 BENCH_TABLES = {
     "targets": (["ratio", "value", "target", "verdict"], ["ratio", "value", "target", ""],
-                [str, lambda v: _g(v, ".3g"), str, str]),
+                [_s, lambda v: _g(v, ".3g"), _s, _s]),
     "b1_equal_error": (["problem", "method", "time_s", "how", "heyoka_const_ratio"],
                        ["problem", "method", "time at error 1e-10", "how", "/ heyoka const"],
-                       [str, str, _time, str, _g]),
+                       [_s, _s, _time, _s, _g]),
     "b2": (["problem", "method", "tolerance", "error", "median_s",
             "heyoka_const_1e-15_ratio"],
            ["problem", "method", "tol", "error", "CPU time", "/ heyoka const 1e-15"],
