@@ -611,11 +611,13 @@ def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
                speeds, overlaps, float(t_end), out)
     if np.isnan(out[:, 0]).any():
         raise RuntimeError(f"a pluck has more than {SWEEP_EPISODES} contact episodes")
-    df = pd.DataFrame(out, columns=list(SUMMARY_COLUMNS))
-    df.insert(0, "w_d", np.tile(overlaps, len(speeds)))
-    df.insert(0, "speed", np.repeat(speeds, len(overlaps)))
-    df["contact_end"] = [EVENT_NAMES[int(k)] for k in df["contact_end"]]
-    return df
+    # one DataFrame from whole columns (inserting columns and mapping names row by row cost
+    # ~0.4 ms per call, most of a small sweep)
+    cols = {"speed": np.repeat(speeds, len(overlaps)), "w_d": np.tile(overlaps, len(speeds))}
+    cols.update({name: out[:, i] for i, name in enumerate(SUMMARY_COLUMNS)})
+    cols["contact_end"] = np.array(EVENT_NAMES, dtype=object)[
+        cols["contact_end"].astype(np.int64)]
+    return pd.DataFrame(cols)
 
 
 @njit(cache=True)
