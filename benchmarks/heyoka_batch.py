@@ -4,22 +4,25 @@ heyoka's documentation recommends, for many parameter sets of one system,
 ``taylor_adaptive_batch`` (one SIMD lane per parameter set; batch size = the SIMD width for
 doubles, ``heyoka.recommended_simd_size()``: 8 on AVX-512) and, across cores,
 ``ensemble_propagate_until`` (threads), whose template may itself be a batch integrator.
-Both need one integrator for the whole run, so the contact is a runtime parameter that event
+Two forms (classes below): `PhaseChain`, the batch integrators chained phase by phase (events
+only inside the zone), and `SwitchedCells`, one integrator for the whole run, which
+``ensemble_propagate_until`` needs. Both make the contact a runtime parameter that event
 callbacks switch (the "wavy ramp" pattern of heyoka's batch tutorial: terminal events whose
 callbacks change the dynamics and return True to go on):
 
     x' = v,  v' = -eta v - x - gamma x^3 + y + s kappa (u - x),  y' = -rho y - theta_e v,
     impulse' = s kappa (u - x),  load' = (rho / theta_e) y^2,      u = R sin(omega t + phi0).
 
-* ``s`` (contact) and ``z`` (plectrum in the rising zone 0 <= u <= w_d) are parameters per lane.
-  Terminal events: delta = u - x crossing zero (rising inside the zone: contact starts;
-  falling in contact: loss), u - w_d rising (the zone exit: a contact ends there, geometric)
-  and, for periodic runs, u rising through 0 (the zone entry). The contact law is the one of
-  docs/architecture.md for one plectrum and the rising zone; from rest the first pass starts
-  in contact at tau = 0 (delta = 0 and rising there).
+* ``s`` (contact) is a parameter per lane. Terminal events: delta = u - x crossing zero
+  (rising inside the zone: contact starts; falling in contact: loss) and, in `SwitchedCells`,
+  u - w_d rising (the zone exit: a contact ends there, geometric); whether t is inside the
+  rising zone is computed from the lane's omega, phi0 and w_d (`_in_zone`). The contact law is
+  the one of docs/architecture.md for one plectrum and the rising zone; from rest the first
+  pass starts in contact at tau = 0 (delta = 0 and rising there).
 * The parameters the cells share (R, eta, kappa, rho, theta_e, gamma) are folded into the
-  expressions as constants (the fastest code heyoka makes); omega, phi0, w_d, s, z and two
-  per-cell counters (contact episodes, end of the last contact) are runtime parameters.
+  expressions as constants (the fastest code heyoka makes); omega, phi0, w_d and s are
+  runtime parameters. The callbacks count each lane's contact episodes and the end of its last
+  contact (`_Lanes`: an ensemble deep-copies every callback, so each keeps its own).
 * Integrators are built once (their LLVM build is timed apart, ``build_s``) and reused.
 * Batch mode: per-lane end times (``propagate_until`` with one time per lane); a batch not
   filled by the cells is padded with copies of its last cell. Ensemble mode: the template is
@@ -81,12 +84,13 @@ class _Lanes:
 
 class _OnDelta(_Lanes):
     """delta = u - x crossing zero: rising inside the zone, contact starts (s = 1); falling
-    in contact, the loss (s = 0)."""
+    in contact, the loss (s = 0). ``periodic=None``: the integrator runs only inside a pass
+    (`PhaseChain`), so the zone test is skipped."""
 
     def lane(self, pars, t, d_sgn, i):
         if pars[P_S] == 0.0:
-            if d_sgn > 0 and _in_zone(t, pars[P_OMEGA], pars[P_PHI0], pars[P_WD], self.R,
-                                      self.periodic):
+            if d_sgn > 0 and (self.periodic is None or _in_zone(
+                    t, pars[P_OMEGA], pars[P_PHI0], pars[P_WD], self.R, self.periodic)):
                 pars[P_S] = 1.0
                 self.count[i] += 1.0
         elif d_sgn < 0:
@@ -237,20 +241,6 @@ class SwitchedCells:
             out[N_STATE, idx], out[N_STATE + 1, idx] = self._read(r[0])
 
 
-class _InPass(_Lanes):
-    """delta crossing zero while the zone integrator runs (inside a pass by construction)."""
-
-    def lane(self, pars, t, d_sgn, i):
-        if pars[P_S] == 0.0:
-            if d_sgn > 0:
-                pars[P_S] = 1.0
-                self.count[i] += 1.0
-        elif d_sgn < 0:
-            pars[P_S] = 0.0
-            self.last[i] = t
-        return True
-
-
 class PhaseChain:
     """The phase chain of heyoka_pluck.py in batch mode: per lane the passes' entry and exit
     times are known (closed form), so a batch integrator without events carries every lane to
@@ -276,7 +266,7 @@ class PhaseChain:
         self.ta_f = hy.taylor_adaptive_batch(free, np.zeros((N_STATE, n)), tol=tol)
         self.ta_z = hy.taylor_adaptive_batch(
             rhs, np.zeros((N_STATE, n)), tol=tol, pars=np.zeros((N_PARS, n)),
-            t_events=[hy.t_event_batch(delta, callback=_Batch(_InPass(n, base.R, True)))])
+            t_events=[hy.t_event_batch(delta, callback=_Batch(_OnDelta(n, base.R, None)))])
         self.build_s = time.perf_counter() - t0
         self._local = threading.local()
 
