@@ -64,30 +64,40 @@ BENCH_TABLES = {
 PIVOTS = {"b7": ("case", "circuit", "ratio")}  # rows, columns, value
 
 
-def bench_table(name: str) -> str:
+def _read(name: str):
+    """The published table ``name``, or None if no published run has it."""
     path = BENCH / f"{name}.csv"
-    if not path.exists():
-        return f"*(no published run has the table `{name}`: run `make bench`)*"
+    return pd.read_csv(path) if path.exists() else None
+
+
+def _markdown(header, rows) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(c.replace("|", "/") for c in r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def _missing(name: str) -> str:
+    return f"*(no published run has the table `{name}`: run `make bench`)*"
+
+
+def bench_table(name: str) -> str:
+    df = _read(name)
+    if df is None:
+        return _missing(name)
     cols, header, fmt = BENCH_TABLES[name]
-    df = pd.read_csv(path)
-    rows = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for _, r in df.iterrows():
-        cells = [f(r[c]) if c in df else "–" for c, f in zip(cols, fmt, strict=True)]
-        rows.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
-    return "\n".join(rows)
+    return _markdown(header, ([f(r[c]) if c in df else "–" for c, f in zip(cols, fmt, strict=True)]
+                              for _, r in df.iterrows()))
 
 
 def pivot_table(name: str) -> str:
-    path = BENCH / f"{name}.csv"
-    if not path.exists():
-        return f"*(no published run has the table `{name}`: run `make bench`)*"
+    df = _read(name)
+    if df is None:
+        return _missing(name)
     rows, cols, value = PIVOTS[name]
-    df = pd.read_csv(path)
     pv = df.pivot(index=rows, columns=cols, values=value).reindex(
         df[rows].drop_duplicates(), axis=0).reindex(df[cols].drop_duplicates(), axis=1)
-    out = ["| " + " | ".join([rows, *pv.columns]) + " |", "|" + "---|" * (len(pv.columns) + 1)]
-    out += ["| " + " | ".join([str(i), *(_g(v) for v in r)]) + " |" for i, r in pv.iterrows()]
-    return "\n".join(out)
+    return _markdown([rows, *pv.columns],
+                     ([str(i), *(_g(v) for v in r)] for i, r in pv.iterrows()))
 
 
 def machine() -> str:
