@@ -261,6 +261,14 @@ def test_nonfinite_scan_finds_nan_and_inf(tmp_path, nonfinite_cells):
     assert nonfinite_cells(tmp_path, allow=[("t.csv", "y")]) == [("b.parquet", "z", 1)]
 
 
+def test_write_table_refuses_a_format_before_touching_disk(tmp_path):
+    from plectrum.tables import write_table
+
+    with pytest.raises(ValueError, match="'.xlsx'"):
+        write_table(pd.DataFrame({"x": [1.0]}), tmp_path / "new/t.xlsx")
+    assert not (tmp_path / "new").exists()
+
+
 def test_library_results_are_finite():
     """What the drivers return for the workflow's scenarios has no NaN (revolutions table
     aside: an unplucked pass has no contact time)."""

@@ -76,6 +76,8 @@ def write_table(df: pd.DataFrame, path, *, params=None, method=None, extra=None)
         A suffix other than .parquet or .csv.
     """
     path = Path(path)
+    if path.suffix not in (".parquet", ".csv"):  # before anything is created on disk
+        raise ValueError(f"unsupported table format {path.suffix!r} (use .parquet or .csv)")
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = provenance(params, method, extra)
     if path.suffix == ".parquet":
@@ -85,8 +87,6 @@ def write_table(df: pd.DataFrame, path, *, params=None, method=None, extra=None)
     elif path.suffix == ".csv":
         df.to_csv(path, index=False)
         Path(f"{path}.meta.json").write_text(json.dumps(meta, indent=2, sort_keys=True))
-    else:
-        raise ValueError(f"unsupported table format {path.suffix!r} (use .parquet or .csv)")
     return path
 
 
