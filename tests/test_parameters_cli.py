@@ -31,6 +31,20 @@ def test_invalid_parameter_names_field_and_value(field, value):
                                              float(value)) in str(info.value)
 
 
+def test_kernel_array_is_the_batch_row():
+    """The one-model packing (floats) and the batch's (arrays) give the same bits."""
+    from plectrum.parameters import FIELD_NAMES, kernel_rows
+
+    models = [plectrum.baseline(), plectrum.baseline(gamma=-0.02, eta=0.0, phi0=5.5,
+                                                     n_plectra=3, rho=0.7, theta_e=0.2)]
+    rows = kernel_rows({name: np.array([float(getattr(m, name)) for m in models])
+                        for name in FIELD_NAMES})
+    for m, row in zip(models, rows, strict=True):
+        p = m.kernel_array()
+        assert p.dtype == np.float64 and p.flags.c_contiguous
+        np.testing.assert_array_equal(p, row)
+
+
 def test_parameters_are_frozen():
     b = plectrum.baseline()
     with pytest.raises(AttributeError):

@@ -144,8 +144,10 @@ class Parameters:
     def kernel_array(self) -> np.ndarray:
         """Packed float64 array for the numba kernels: ``KERNEL_FIELDS`` in order, then the
         electrical phase's coefficients (``PHASE_SLOTS``) set for the resistive load, eq. (7)."""
-        return kernel_rows({name: np.array([getattr(self, name)]) for name in
-                            (*KERNEL_FIELDS, "rho", "theta_e")})[0]
+        # built from floats, not through kernel_rows: this runs on every driver call, and the
+        # one-cell arrays cost ~25 us (tests/test_parameters.py checks the two agree)
+        return np.array([getattr(self, name) for name in KERNEL_FIELDS]
+                        + _resistor_phase(self.rho, self.theta_e, 0.0), dtype=np.float64)
 
 
 FIELD_NAMES = tuple(f.name for f in fields(Parameters))
@@ -279,10 +281,15 @@ def kernel_rows(values: dict) -> np.ndarray:
         One packed row per cell [ND]: KERNEL_FIELDS, then the resistor's PHASE_SLOTS.
     """
     cols = [values[name] for name in KERNEL_FIELDS]
-    rho, th = values["rho"], values["theta_e"]
-    zero = np.zeros_like(rho)
-    return np.ascontiguousarray(np.stack(cols + [rho, th, zero, rho, zero], axis=-1),
+    rho = values["rho"]
+    return np.ascontiguousarray(np.stack(cols + _resistor_phase(rho, values["theta_e"],
+                                                               np.zeros_like(rho)), axis=-1),
                                 dtype=np.float64)
+
+
+def _resistor_phase(rho, theta_e, zero):
+    """PHASE_SLOTS of the resistive load, eq. (7): y' = -rho y - theta_e x', power rho y^2."""
+    return [rho, theta_e, zero, rho, zero]
 
 
 # Order of the packed array the numba kernels read (w_d is not needed inside: the contact
