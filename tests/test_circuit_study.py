@@ -180,3 +180,45 @@ def test_design_page_states_the_same_comparison(baseline_comparison):
               f"{df.loc['sece', 'n_plucked']} with SECE, {df.loc['sshi', 'n_plucked']} with SSHI)"}
     missing = sorted(q for q in quoted if q not in page)
     assert not missing, missing
+
+
+def test_design_page_states_the_speed_and_charging_findings():
+    """docs/design.md's best-voltage-per-speed sentence and its SI charging bullet, computed
+    from config/config.yaml the way `snakemake circuits` computes its speeds and charging
+    tables (to the digits quoted)."""
+    from pathlib import Path
+
+    import yaml
+
+    from plectrum import design
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = yaml.safe_load((root / "config/config.yaml").read_text())
+    c, base = cfg["circuits"], plectrum.Parameters(**cfg["baseline"])
+    page = " ".join((root / "docs/design.md").read_text().split())
+
+    speeds = design.axis_values(c["speeds"]["omega"]) * base.R
+    sweep = cs.pluck_voltage_sweep(base, speeds, design.axis_values(c["voltages"]),
+                                   kind="battery", diode_drop=c["diode_drop"],
+                                   t_end=c["t_single"], method=c["method"], **cfg["solver"])
+    best = cs.best_voltage(sweep.assign(circuit="battery"), ("circuit", "omega", "speed"),
+                           "single_pluck_energy").sort_values("speed")
+    top = best[best["voltage_opt"] == best["voltage_opt"].max()]["speed"]
+    last = best.iloc[-1]
+    peak = best.loc[best["single_pluck_energy"].idxmax(), "speed"]
+    speed_text = (f"rises with the plucking speed to {best['voltage_opt'].max():.3g} at v_p = "
+                  f"{top.min():g}–{top.max():g} and falls to {last['voltage_opt']:.3g} at v_p "
+                  f"= {last['speed']:g} (the energy of one pluck at the best voltage peaks near "
+                  f"v_p = {peak:g})")
+
+    ch = c["charging"]
+    _, s = cs.charging(ch["harvester"], base, ch["capacitance_uf"] * 1e-6, ch["target_v"],
+                       ch["passes"], diode_drop_v=0.0, dt_sample=ch["dt_sample"],
+                       zone=cfg["periodic"]["zone"], method=c["method"], **cfg["solver"])
+    first = "within the first pluck" if s["time_to_target_s"] < s["pass_period_s"] else None
+    charging_text = (f"the Table {ch['harvester']} harvester at the baseline rotation rate "
+                     f"({s['rpm']:.0f} rpm) charges a {ch['capacitance_uf']:g} µF capacitor "
+                     f"from 0 V to {ch['target_v']:g} V in {s['time_to_target_s'] * 1e3:.1f} ms "
+                     f"({first}) and to {s['final_voltage_v']:.0f} V in {ch['passes']} passes")
+    missing = [t for t in (speed_text, charging_text) if t not in page]
+    assert not missing, missing
