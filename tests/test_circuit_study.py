@@ -222,3 +222,32 @@ def test_design_page_states_the_speed_and_charging_findings():
                      f"({first}) and to {s['final_voltage_v']:.0f} V in {ch['passes']} passes")
     missing = [t for t in (speed_text, charging_text) if t not in page]
     assert not missing, missing
+
+
+def test_design_page_states_the_gain_map():
+    """docs/design.md's v_p x w_d bullet, from config/config.yaml's gain block the way
+    `snakemake circuits` computes its gain table (~20-35 s: 180 cells of periodic runs)."""
+    from pathlib import Path
+
+    import yaml
+
+    from plectrum import design
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = yaml.safe_load((root / "config/config.yaml").read_text())
+    c, base = cfg["circuits"], plectrum.Parameters(**cfg["baseline"])
+    page = " ".join((root / "docs/design.md").read_text().split())
+    gain = cs.gain_map(base, design.axis_values(c["gain"]["omega"]),
+                       design.axis_values(c["gain"]["w_d"]), design.axis_values(c["voltages"]),
+                       diode_drop=c["diode_drop"], inversion=c["sshi"]["inversion"],
+                       sece=C.SECE(**c["sece"]), revolutions=c["revolutions"],
+                       zone=cfg["periodic"]["zone"], **cfg["solver"])
+    stats = {}
+    for key in ("sece_gain", "sshi_gain"):
+        g = gain[key].replace([np.inf, -np.inf], np.nan).dropna()
+        stats[key] = (len(g), 100.0 * float((g > 1.0).mean()), float(g.median()))
+    (n, sshi_share, sshi_median), (_, sece_share, sece_median) = (stats["sshi_gain"],
+                                                                 stats["sece_gain"])
+    text = (f"SSHI beats the bridge in {sshi_share:.0f} % of the {n} cells (median "
+            f"{sshi_median:.2g}×), SECE in {sece_share:.0f} % (median {sece_median:.2g}×)")
+    assert text in page, text
