@@ -27,6 +27,19 @@ def test_linear_sweep_matches_rk():
         assert row.harvested_energy == pytest.approx(r.harvested_energy, rel=1e-9)
 
 
+def test_sweep_cells_do_not_see_each_other():
+    """A sweep reuses one set of arrays for all its cells: every row is bit for bit the
+    one-cell sweep of that cell, whatever ran before it (multi-episode and geometric plucks
+    interleaved)."""
+    base = plectrum.baseline()
+    speeds, overlaps = np.array([0.8, 40.0, 2.0, 24.0]), np.array([6.0, 0.5, 3.0])
+    df = exact.sweep(base, speeds, overlaps, t_end=300.0)
+    assert {"loss", "geometric"} <= set(df["contact_end"])
+    for row in df.itertuples(index=False):
+        alone = exact.sweep(base, [row.speed], [row.w_d], t_end=300.0).iloc[0]
+        assert tuple(alone) == tuple(row), (row.speed, row.w_d)
+
+
 def test_linear_pluck_matches_matrix_exponential():
     base = plectrum.baseline()
     for speed, w_d in ((15.0, 3.0), (40.0, 0.6)):

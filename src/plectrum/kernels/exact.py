@@ -401,13 +401,20 @@ def exact_kernel(p, sys, entries, exits, t_end, t_samples, samples, events, trac
     specialisation of this kernel and all it calls for each combination (~10 s each), while
     ``bool(...)`` is a plain boolean, so every caller runs the same compiled code."""
     s_fin = np.empty(N_STATE)
+    n_ev, x_max = _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events,
+                              track_x, lean, _work_for(sys), s_fin)
+    return n_ev, s_fin, x_max
+
+
+@njit(cache=True)
+def _work_for(sys):
+    """The ExactWork of a system: its release has one term per mode weight, its contact one
+    more (the plectrum's forcing)."""
     n_free, n_contact = 0, 1
     for j in range(3):
         n_free += sys.w_f[j] != 0.0
         n_contact += sys.w_c[j] != 0.0
-    n_ev, x_max = _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events,
-                              track_x, lean, new_exact_work(n_free, n_contact), s_fin)
-    return n_ev, s_fin, x_max
+    return new_exact_work(n_free, n_contact)
 
 
 @njit(**KERNEL)
@@ -524,14 +531,27 @@ SWEEP_EPISODES = SWEEP_EVENTS // 2 - 1  # episodes a pluck may have (more: flagg
 def _pluck_summary(p, sys, w_d, t_end, out):
     """One exact single pluck from rest (tau = 0 at first contact, phi0 = 0); fills ``out``
     with SUMMARY_COLUMNS (RMS voltage over (0, t_end)). NaN row if the event log overflows."""
-    entries = np.zeros(1)
-    exits = np.array([zone_angle(w_d, p[P_R]) / p[P_OMEGA]])
-    events = np.empty((SWEEP_EVENTS, N_EVENT_COLS))  # log_event writes whole rows
-    # fresh arrays and plain booleans: a global array is a readonly type to numba, and either
-    # would compile exact_kernel (and all under it) once more
-    n_ev, final, _ = exact_kernel(p, sys, entries, exits, t_end, np.zeros(0),
-                                  np.zeros((0, N_SAMPLE_COLS)), events, bool(False),  # noqa: UP018
-                                  bool(False))  # noqa: UP018 - plain booleans, see above
+    _summary_into(p, sys, w_d, t_end, out, _summary_arrays(sys))
+
+
+@njit(cache=True)
+def _summary_arrays(sys):
+    """The arrays of `_summary_into` (``_sweep`` allocates them once for all its cells: ~25
+    small allocations a pluck were ~1/4 of its time): the pass (entry 0, exit), the event
+    log, no samples, the final state and the run's ExactWork."""
+    return (np.zeros(1), np.zeros(1), np.empty((SWEEP_EVENTS, N_EVENT_COLS)), np.zeros(0),
+            np.zeros((0, N_SAMPLE_COLS)), np.empty(N_STATE), _work_for(sys))
+
+
+@njit(cache=True)
+def _summary_into(p, sys, w_d, t_end, out, arrays):
+    """`_pluck_summary` on the arrays of `_summary_arrays` (any earlier content: the run
+    writes every array before it reads it)."""
+    entries, exits, events, t_samples, samples, final, ws = arrays
+    exits[0] = zone_angle(w_d, p[P_R]) / p[P_OMEGA]
+    # plain booleans: a literal would compile _run_kernel (and all under it) once more
+    n_ev, _ = _run_kernel(p, sys, entries, exits, t_end, t_samples, samples, events,
+                          bool(False), bool(False), ws, final)  # noqa: UP018 - see above
     out[:] = np.nan
     if n_ev > SWEEP_EVENTS:
         return
@@ -557,10 +577,12 @@ def _pluck_summary(p, sys, w_d, t_end, out):
 def _sweep(start, step, p_base, sys, speeds, overlaps, t_end, out):
     """Cells start, start + step, ... of the grid speeds x overlaps (workspace.over_cells)."""
     n_o = overlaps.shape[0]
+    arrays = _summary_arrays(sys)  # every cell's run reuses them (the same system)
+    p = p_base.copy()
     for c in range(start, speeds.shape[0] * n_o, step):
-        p = p_base.copy()
+        p[:] = p_base
         p[P_OMEGA] = speeds[c // n_o] / p[P_R]
-        _pluck_summary(p, sys, overlaps[c % n_o], t_end, out[c])
+        _summary_into(p, sys, overlaps[c % n_o], t_end, out[c], arrays)
 
 
 def sweep(base, speeds, overlaps, t_end: float = 500.0) -> pd.DataFrame:
