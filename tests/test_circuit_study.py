@@ -215,11 +215,12 @@ def test_design_page_states_the_speed_and_charging_findings():
     _, s = cs.charging(ch["harvester"], base, ch["capacitance_uf"] * 1e-6, ch["target_v"],
                        ch["passes"], diode_drop_v=0.0, dt_sample=ch["dt_sample"],
                        zone=cfg["periodic"]["zone"], method=c["method"], **cfg["solver"])
-    first = "within the first pluck" if s["time_to_target_s"] < s["pass_period_s"] else None
+    first = ("(within the first pluck) " if s["time_to_target_s"] < s["pass_period_s"]
+             else "")
     charging_text = (f"the Table {ch['harvester']} harvester at the baseline rotation rate "
                      f"({s['rpm']:.0f} rpm) charges a {ch['capacitance_uf']:g} µF capacitor "
                      f"from 0 V to {ch['target_v']:g} V in {s['time_to_target_s'] * 1e3:.1f} ms "
-                     f"({first}) and to {s['final_voltage_v']:.0f} V in {ch['passes']} passes")
+                     f"{first}and to {s['final_voltage_v']:.0f} V in {ch['passes']} passes")
     missing = [t for t in (speed_text, charging_text) if t not in page]
     assert not missing, missing
 

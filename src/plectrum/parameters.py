@@ -145,7 +145,7 @@ class Parameters:
         """Packed float64 array for the numba kernels: ``KERNEL_FIELDS`` in order, then the
         electrical phase's coefficients (``PHASE_SLOTS``) set for the resistive load, eq. (7)."""
         # built from floats, not through kernel_rows: this runs on every driver call, and the
-        # one-cell arrays cost ~25 us (tests/test_parameters.py checks the two agree)
+        # one-cell arrays cost ~25 us (tests/test_parameters_cli.py checks the two agree)
         return np.array([getattr(self, name) for name in KERNEL_FIELDS]
                         + _resistor_phase(self.rho, self.theta_e, 0.0), dtype=np.float64)
 

@@ -545,8 +545,8 @@ def _summary_arrays(sys):
 
 @njit(cache=True)
 def _summary_into(p, sys, w_d, t_end, out, arrays):
-    """`_pluck_summary` on the arrays of `_summary_arrays` (any earlier content: the run
-    writes every array before it reads it)."""
+    """`_pluck_summary` on the arrays of `_summary_arrays`, reused as an earlier pluck left
+    them: the run only reads the entries (0) and writes the rest before it reads them."""
     entries, exits, events, t_samples, samples, final, ws = arrays
     exits[0] = zone_angle(w_d, p[P_R]) / p[P_OMEGA]
     # plain booleans: a literal would compile _run_kernel (and all under it) once more
