@@ -43,20 +43,7 @@ from plectrum.kernels.workspace import new_workspace  # noqa: E402
 ALL_STATE = np.arange(7)  # heyoka's norm as the brief states it: every component of s
 # the state heyoka_pluck.py integrates (quadratures=True): x, v, y, impulse, load energy
 HEYOKA_STATE = np.array([0, 1, 2, 3, 6])
-
-
-@njit
-def _lib_loop(p, s0, t0, t_end, rtol, atol):
-    """`_bare_taylor` returning (steps, final state): the library's `taylor_stepper_step`."""
-    ws = new_workspace()
-    s = s0.copy()
-    t, n = t0, 0
-    while t < t_end:
-        _, _, h, _ = taylor.taylor_stepper_step(t, s, t_end - t, False, p, ws, rtol, atol)
-        s[:] = ws.s_new
-        t += h
-        n += 1
-    return n, s
+LIBRARY = np.zeros(0, np.int64)  # no components: the library's own rule (x, v, y)
 
 
 @njit
@@ -91,17 +78,32 @@ def _heyoka_norm_step(t, s, h, p, ws, tol, comps):
 
 
 @njit
-def _heyoka_loop(p, s0, t0, t_end, tol, comps):
-    """`_lib_loop` with `_heyoka_norm_step`."""
+def _free_loop(p, s0, t0, t_end, rtol, atol, comps):
+    """(steps, final state) of a bare Taylor loop over a free phase: the library's
+    `taylor.taylor_stepper_step` if ``comps`` is empty, else `_heyoka_norm_step` with the norm
+    over ``comps`` (and tol = rtol)."""
     ws = new_workspace()
     s = s0.copy()
     t, n = t0, 0
     while t < t_end:
-        h = _heyoka_norm_step(t, s, t_end - t, p, ws, tol, comps)
+        if comps.shape[0] == 0:
+            _, _, h, _ = taylor.taylor_stepper_step(t, s, t_end - t, False, p, ws, rtol, atol)
+        else:
+            h = _heyoka_norm_step(t, s, t_end - t, p, ws, rtol, comps)
         s[:] = ws.s_new
         t += h
         n += 1
     return n, s
+
+
+def _lib_loop(p, s0, t0, t_end, rtol, atol):
+    """The library's stepper over the free phase: (steps, final state)."""
+    return _free_loop(p, s0, t0, t_end, rtol, atol, LIBRARY)
+
+
+def _heyoka_loop(p, s0, t0, t_end, tol, comps):
+    """heyoka's norm over ``comps``: (steps, final state)."""
+    return _free_loop(p, s0, t0, t_end, tol, tol, comps)
 
 
 def _release_state(base, t_end, rtol):
