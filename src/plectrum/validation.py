@@ -598,22 +598,22 @@ def mdtm_needs_reference(params: Parameters, zone: str = "rising") -> bool:
         True [ND] if gamma != 0, a field of `MDTM_VERIFIED` lies outside its range, omega <
         `MDTM_VERIFIED_OMEGA` or a pass lasts longer than `MDTM_VERIFIED_ZONE_TIME` [T].
     """
-    outside = [k for k, (lo, hi) in MDTM_VERIFIED.items() if not lo <= getattr(params, k) <= hi]
-    slow = (params.omega < MDTM_VERIFIED_OMEGA
-            or zone_time(params, zone) > MDTM_VERIFIED_ZONE_TIME)
-    return params.gamma != 0.0 or bool(outside) or slow
+    return params.gamma != 0.0 or _unverified(params, zone) is not None
 
 
-def _unverified(p: Parameters, zone: str) -> str:
-    """Which part of mdtm's verified domain (`mdtm_needs_reference`) p leaves, in words
-    naming the field."""
+def _unverified(p: Parameters, zone: str) -> str | None:
+    """Which part of mdtm's verified box p leaves, in words naming the field (None inside
+    it): a field of MDTM_VERIFIED out of range, omega below MDTM_VERIFIED_OMEGA, or a zone
+    pass longer than MDTM_VERIFIED_ZONE_TIME."""
     for k, (lo, hi) in MDTM_VERIFIED.items():
         if not lo <= getattr(p, k) <= hi:
             return f"{k}={getattr(p, k)!r}: outside the range {lo:g} <= {k} <= {hi:g}"
     if p.omega < MDTM_VERIFIED_OMEGA:
         return f"omega={p.omega!r}: below {MDTM_VERIFIED_OMEGA:g}"
-    return (f"w_d={p.w_d!r}: a zone pass of {zone_time(p, zone):.3g} time units, longer than "
-            f"{MDTM_VERIFIED_ZONE_TIME:g}")
+    if zone_time(p, zone) > MDTM_VERIFIED_ZONE_TIME:
+        return (f"w_d={p.w_d!r}: a zone pass of {zone_time(p, zone):.3g} time units, longer "
+                f"than {MDTM_VERIFIED_ZONE_TIME:g}")
+    return None
 
 
 def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
@@ -672,7 +672,8 @@ def judge_mdtm(result, ref_impulse, ref_harvested) -> dict:
     result.stats["mdtm_error_estimate"] = est
     worst = max(est["impulse"], est["harvested_energy"])
     if worst > MDTM_WARN_THRESHOLD and p.gamma == 0.0:  # claimed exact: refuse, never warn
-        raise SimulationError(f"{_unverified(p, getattr(result, 'zone', 'rising'))} where mdtm "
+        where = _unverified(p, getattr(result, "zone", "rising")) or "inside the box"
+        raise SimulationError(f"{where} where mdtm "
                               f"was verified, and its result differs from taylor by "
                               f"{worst:.3g} (relative, above {MDTM_WARN_THRESHOLD:g}); use rk "
                               "or taylor")
