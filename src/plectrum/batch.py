@@ -171,16 +171,14 @@ def _cell_rows(base: Parameters, cells: dict, n: int):
     be), and their kernel rows (n x kernel width)."""
     fields = {name: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for name, v in
               cells.items()}
-    unknown = set(fields) - set(base.as_dict())
+    base_values = base.as_dict()
+    unknown = set(fields) - set(base_values)
     if unknown:
         name = sorted(unknown)[0]
         raise ParameterError(name, cells[name], "is not a model parameter")
-    for name, v in fields.items():
-        if not np.all(np.isfinite(v)):
-            raise ParameterError(name, v, "needs finite values")
-    values = {name: np.full(n, float(value)) for name, value in base.as_dict().items()}
+    values = {name: np.full(n, float(value)) for name, value in base_values.items()}
     values.update(fields)
-    values = check_fields(values)
+    values = check_fields(values)  # finiteness included: names the field and its first bad value
     return values, kernel_rows(values)
 
 

@@ -7,6 +7,7 @@ f = kappa (u - x) in contact,              u = R sin(omega t + phi0).
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
@@ -159,6 +160,7 @@ class _ScalarOps:
     """The operations the rules use, on Python floats (one model: `Parameters`)."""
     isfinite = staticmethod(math.isfinite)
     fmod = staticmethod(math.fmod)
+    invert = staticmethod(operator.not_)
 
     @staticmethod
     def bad(flag):  # -> index of the first offending value, or None
@@ -182,6 +184,7 @@ class _ArrayOps:
     isfinite = staticmethod(np.isfinite)
     fmod = staticmethod(np.fmod)
     where = staticmethod(np.where)
+    invert = staticmethod(np.logical_not)
 
     @staticmethod
     def bad(flag):
@@ -234,11 +237,10 @@ def check_fields(values: dict) -> dict:
             raise ParameterError(name, value, reason(i) if callable(reason) else reason)
 
     n = values["n_plectra"]
-    first("n_plectra", ~ops.integral(n) | (n < 1) | (n > MAX_PLECTRA) if ops is _ArrayOps
-          else not (ops.integral(n) and 1 <= n <= MAX_PLECTRA), N_PLECTRA_RULE)
+    first("n_plectra", ops.invert(ops.integral(n) & (n >= 1) & (n <= MAX_PLECTRA)),
+          N_PLECTRA_RULE)
     for name, v in values.items():
-        first(name, ~ops.isfinite(v) if ops is _ArrayOps else not ops.isfinite(v),
-              "must be finite")
+        first(name, ops.invert(ops.isfinite(v)), "must be finite")
     phi0 = values["phi0"]
     first("phi0", abs(phi0) > MAX_PHASE, lambda i: (
         f"must satisfy |phi0| <= {MAX_PHASE:g} rad: beyond, its value mod 2 pi is lost to "
