@@ -2,7 +2,7 @@
 
     python benchmarks/profile_paths.py
 
-Reaches into library kernels (``exact._series``, ``exact._pluck_summary``,
+Reaches into library kernels (``exact._series``, ``exact._summary_into``,
 ``exact.exact_kernel`` with its track_x/lean flags, ``taylor.taylor_stepper_step``,
 ``taylor.taylor_poly``, ``taylor.dtm_series``) to split the public calls of bench_all.py into their
 parts; a library refactor may rename them (update here).
@@ -55,6 +55,15 @@ def _bare_taylor(p, s0, t0, t_end, rtol):
 
 
 @njit
+def _summaries(p, sys, w_d, t_end, out, m):
+    """m exact pluck summaries on one set of arrays, in jitted code (no dispatch per pluck)."""
+    arrays = exact._summary_arrays(sys)
+    for _ in range(m):
+        exact._summary_into(p, sys, w_d, t_end, out, arrays)
+    return out[0]
+
+
+@njit
 def _poly_loop(p, n, order, full):
     ws = new_workspace()
     s = np.zeros(7)
@@ -85,8 +94,10 @@ def exact_paths():
     print("exact B1: ExactPluck.series", us(cpu(lambda: exact.ExactPluck(base).series(
         24.0, 3.0, t), 51)), "(incl. system())", "| system()",
         us(cpu(lambda: exact.system(base), 51)))
-    print("exact summary: _pluck_summary kernel", us(cpu(lambda: exact._pluck_summary(
-        p, sys_, 3.0, t_end, out), 201)), "| exact.sweep 1 cell (public)",
+    m = 1000
+    print("exact summary: _summary_into kernel", us(cpu(lambda: _summaries(
+        p, sys_, 3.0, t_end, out, m), 21) / m), "per pluck (arrays reused, as in a sweep)",
+        "| exact.sweep 1 cell (public)",
         us(cpu(lambda: exact.sweep(base, [24.0], [3.0], t_end=t_end), 51)))
     b0 = plectrum.baseline()
     q = b0.replace(omega=0.05)

@@ -528,13 +528,6 @@ SWEEP_EPISODES = SWEEP_EVENTS // 2 - 1  # episodes a pluck may have (more: flagg
 
 
 @njit(cache=True)
-def _pluck_summary(p, sys, w_d, t_end, out):
-    """One exact single pluck from rest (tau = 0 at first contact, phi0 = 0); fills ``out``
-    with SUMMARY_COLUMNS (RMS voltage over (0, t_end)). NaN row if the event log overflows."""
-    _summary_into(p, sys, w_d, t_end, out, _summary_arrays(sys))
-
-
-@njit(cache=True)
 def _summary_arrays(sys):
     """The arrays of `_summary_into` (``_sweep`` allocates them once for all its cells: ~25
     small allocations a pluck were ~1/4 of its time): the pass (entry 0, exit), the event
@@ -545,8 +538,10 @@ def _summary_arrays(sys):
 
 @njit(cache=True)
 def _summary_into(p, sys, w_d, t_end, out, arrays):
-    """`_pluck_summary` on the arrays of `_summary_arrays`, reused as an earlier pluck left
-    them: the run only reads the entries (0) and writes the rest before it reads them."""
+    """One exact single pluck from rest (tau = 0 at first contact, phi0 = 0); fills ``out``
+    with SUMMARY_COLUMNS (RMS voltage over (0, t_end)), a NaN row if the event log overflows.
+    On the arrays of `_summary_arrays`, reused as an earlier pluck left them: the run only
+    reads the entries (0) and writes the rest before it reads them."""
     entries, exits, events, t_samples, samples, final, ws = arrays
     exits[0] = zone_angle(w_d, p[P_R]) / p[P_OMEGA]
     # plain booleans: a literal would compile _run_kernel (and all under it) once more
