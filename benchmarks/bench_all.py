@@ -712,10 +712,11 @@ def main(argv=None):
         results["b4"] = b4()
     results["targets"] = targets(results)
     load = os.getloadavg()
+    after = " (after B4's workflow runs on both cores)" if "b4" in results else ""
     (out / "machine.txt").write_text(
         f"{machine()}\nload average (1, 5, 15 min) at the start: "
-        f"{' '.join(f'{v:.2f}' for v in LOAD_AT_START)}, at the end (after B4's workflow runs "
-        f"on both cores): {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}\n")
+        f"{' '.join(f'{v:.2f}' for v in LOAD_AT_START)}, at the end{after}: "
+        f"{load[0]:.2f} {load[1]:.2f} {load[2]:.2f}\n")
     for name, df in results.items():
         df.to_csv(out / f"{name}.csv", index=False)
         print(f"\n== {name} ==\n{df.to_string(index=False, float_format=lambda v: f'{v:.3g}')}")

@@ -272,9 +272,9 @@ def _device_findings(device, meta) -> list[str]:
         what = (f"band mean; nominal {fmt(b['mean_power_mw'], 3)} mW"
                 if key == "band_mean_power_mw" else "mean power")
         text += (f" Best: {fmt(b[key], 3)} mW ({what}, "
-                 f"{fmt(b['power_density_mw_cm3'], 3)} mW/cm³, {fmt(b['energy_per_pluck_uj'], 3)} "
-                 "µJ "
-                 f"per pluck) at {fmt(b['rpm'])} rpm, {fmt(b['overlap_mm'], 3)} mm "
+                 f"{fmt(b['power_density_mw_cm3'], 3)} mW/cm³, "
+                 f"{fmt(b['energy_per_pluck_uj'], 3)} µJ per pluck) at {fmt(b['rpm'])} rpm, "
+                 f"{fmt(b['overlap_mm'], 3)} mm "
                  f"({b['pattern']}; peak strain {fmt(b['peak_strain'], 2)}, force "
                  f"{fmt(b['max_contact_force_n'], 3)} N).")
     return [text]
