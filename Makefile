@@ -6,15 +6,25 @@ VENV := .venv
 BIN := $(VENV)/bin
 export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 
-.PHONY: setup test test-portable replicate bench docs lint clean
+.PHONY: setup test test-portable replicate bench docs lint lock lock-check clean
 
-$(BIN)/activate: pyproject.toml
+# Every install comes from a lock in requirements/ (pinned ==, sha256-hashed, wheels only: no
+# source build, ever), then the project itself without its dependencies; pyproject.toml's
+# ranges are for people who install plectrum as a library. `make lock` resolves the locks
+# anew, `make lock-check` checks them against pyproject.toml (docs/testing.md, "Locked
+# environments"). A stamp per lock: the smaller locks are subsets of the larger ones with the
+# same pins, so one .venv holds any of them.
+LOCKED_INSTALL := $(BIN)/pip install --quiet --require-hashes --only-binary :all:
+
+$(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e ".[test,workflow,docs]"
-	touch $(BIN)/activate
 
-setup: $(BIN)/activate
+$(VENV)/.lock-%: requirements/%.txt pyproject.toml | $(BIN)/python
+	$(LOCKED_INSTALL) -r $<
+	$(BIN)/pip install --quiet --no-deps --no-build-isolation -e .
+	touch $@
+
+setup: $(VENV)/.lock-test
 
 # the numerics whose digits depend on the CPU's kernels (the Pade's SVD in mdtm, closed-form
 # limits) again under another OpenBLAS kernel family than this CPU's own (docs/testing.md)
@@ -24,7 +34,7 @@ NUMERIC_TESTS := tests/test_kernels.py tests/test_rk_oracle.py tests/test_mdtm.p
 	tests/test_contact_law.py tests/test_design.py tests/test_physical.py \
 	tests/test_vocabulary.py
 
-test: setup
+test: setup lock-check
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -q
 	OPENBLAS_CORETYPE=Prescott $(BIN)/python -m pytest -q -p no:cacheprovider $(BLAS_SENSITIVE)
@@ -44,15 +54,14 @@ test-portable: setup
 	    $(BIN)/python -m pytest -q -p no:cacheprovider $(NUMERIC_TESTS) || exit 1; \
 	done
 
-replicate: setup
+replicate: $(VENV)/.lock-replicate
 	$(BIN)/snakemake --cores 2
 
 # bench: run-time benchmarks in their own numba cache, then the compile cost of each kernel
 # family into empty caches (benchmarks/compile.py: one fresh process per family), then
 # benchmarks/publish.py (docs/benchmarks.md's tables and the README's speed paragraph from
 # this run)
-bench: setup
-	$(BIN)/pip install --quiet -e ".[bench]"
+bench: $(VENV)/.lock-bench
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/bench_all.py
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/robust_map.py
 	NUMBA_CACHE_DIR=$(CURDIR)/.numba_cache/bench $(BIN)/python benchmarks/circuits.py
@@ -65,6 +74,14 @@ lint: setup
 	$(BIN)/ruff check .
 	@! $(BIN)/snakemake --lint 2>&1 | grep '^ *\* ' | grep -v 'Specify a conda environment'
 	@echo "snakemake --lint: only the per-rule conda advice"
+
+# resolve every lock anew with uv (the newest versions the index serves), then check them
+lock: setup
+	$(BIN)/python requirements/locks.py write --uv $(BIN)/uv
+
+# the locks against pyproject.toml: a dependency in one and not the other fails (in CI)
+lock-check: $(VENV)/.lock-replicate
+	$(BIN)/python requirements/locks.py check
 
 # generated files and every numba cache (the checkout's, and any numba wrote beside the code)
 clean:

@@ -54,6 +54,7 @@ import pandas as pd  # noqa: E402
 
 import plectrum  # noqa: E402
 import plectrum.batch  # noqa: E402
+from plectrum import environment  # noqa: E402
 from plectrum.kernels import exact  # noqa: E402
 from plectrum.kernels.contact import geometric_separation_time, zone_passes  # noqa: E402
 
@@ -716,7 +717,8 @@ def main(argv=None):
     (out / "machine.txt").write_text(
         f"{machine()}\nload average (1, 5, 15 min) at the start: "
         f"{' '.join(f'{v:.2f}' for v in LOAD_AT_START)}, at the end{after}: "
-        f"{load[0]:.2f} {load[1]:.2f} {load[2]:.2f}\n")
+        f"{load[0]:.2f} {load[1]:.2f} {load[2]:.2f}\n"
+        f"versions: {environment.version_line()}\n")
     for name, df in results.items():
         df.to_csv(out / f"{name}.csv", index=False)
         print(f"\n== {name} ==\n{df.to_string(index=False, float_format=lambda v: f'{v:.3g}')}")

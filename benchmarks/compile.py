@@ -33,6 +33,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from plectrum import environment
+
 ROOT = Path(__file__).resolve().parents[1]
 
 # name -> the family of plectrum.warmup that compiles it (one entry point = one family)
@@ -155,8 +157,7 @@ def main(argv=None):
               f"({row['compile_wall_s']:6.1f} s wall), warm load "
               f"{row['load_wall_s']:5.2f} s, load avg {row['loadavg']:.1f}{extra}", flush=True)
     df = pd.DataFrame(rows)
-    print(f"machine: {_cpu_name()}, {os.cpu_count()} cores; numba "
-          f"{__import__('numba').__version__}")
+    print(f"machine: {_cpu_name()}, {os.cpu_count()} cores; {environment.version_line()}")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     df.to_csv(out / "compile.csv", index=False, float_format="%.3g")

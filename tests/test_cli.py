@@ -238,7 +238,10 @@ def test_version(capsys):
     from importlib.metadata import version
 
     assert _exit_code(lambda: cli.main(["--version"])) == 0
-    assert capsys.readouterr().out.strip() == f"plectrum {version('plectrum')}"
+    out = capsys.readouterr().out.strip()
+    assert out.startswith(f"plectrum {version('plectrum')} (python ")
+    for pkg in ("numpy", "scipy", "numba", "llvmlite"):  # the numerics behind every result
+        assert f"{pkg} {version(pkg)}" in out
 
 
 def test_choices_come_from_the_library():

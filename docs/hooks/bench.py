@@ -132,7 +132,7 @@ def readme_speed() -> str:
         README_START,
         f"Against heyoka used as its documentation recommends for many parameter sets (batch "
         f"mode with 8 SIMD lanes, ensemble mode on 2 threads), one `make bench` run on "
-        f"{lines[0]} ({lines[1]}):",
+        f"{lines[0]} ({'; '.join(lines[1:])}):",
         "",
         f"- 30-revolution periodic cells, exact (γ = 0): {r('B5 exact batch / heyoka batch')}× "
         f"heyoka batch mode's throughput per core, {r('B5 exact batch on 2 threads / heyoka ens')}"

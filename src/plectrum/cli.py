@@ -15,6 +15,7 @@ import sys
 import warnings
 from pathlib import Path
 
+from . import environment
 from .options import DEFAULT_ATOL, DEFAULT_RTOL, FRAGILE_MARGIN, METHODS, ZONES
 from .parameters import ParameterError, baseline
 
@@ -422,7 +423,8 @@ def build_parser() -> argparse.ArgumentParser:
     base = baseline()
     parser = _Parser(prog="plectrum", description=DESCRIPTION, epilog=EPILOG,
                      formatter_class=_Formatter)
-    parser.add_argument("--version", action="version", version=f"plectrum {_version()}")
+    parser.add_argument("--version", action="version",
+                        version=f"plectrum {_version()} ({environment.version_line()})")
     subs = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
                                  metavar="COMMAND")
     # the order of the calls is the order of the commands in --help

@@ -12,7 +12,6 @@ import hashlib
 import html
 import json
 import math
-import platform
 import re
 import subprocess
 from importlib import metadata
@@ -21,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .. import environment
 from .numbers import fmt, si
 from .scorecard import STATUSES
 
@@ -259,12 +259,7 @@ def provenance(config: dict, root: Path, overrides: dict | None = None,
     """
     import yaml
 
-    rows = [("plectrum", metadata.version("plectrum")), ("python", platform.python_version())]
-    for pkg in ("numpy", "scipy", "numba", "pandas", "matplotlib", "snakemake"):
-        try:
-            rows.append((pkg, metadata.version(pkg)))
-        except metadata.PackageNotFoundError:
-            rows.append((pkg, "not installed"))
+    rows = [("plectrum", metadata.version("plectrum")), *environment.versions().items()]
     top = _git(root, "rev-parse", "--show-toplevel")
     root = Path(top.strip()) if top else Path(root)
     commit = _git(root, "rev-parse", "HEAD")
