@@ -21,7 +21,8 @@ import plectrum
 DOCUMENTED = [
     "plectrum", "plectrum.batch", "plectrum.circuits", "plectrum.cli", "plectrum.design",
     "plectrum.design.circuit_study", "plectrum.design.devices", "plectrum.design.maps",
-    "plectrum.design.optimum", "plectrum.design.sensitivity", "plectrum.kernels.circuit",
+    "plectrum.design.optimum", "plectrum.design.sensitivity", "plectrum.environment",
+    "plectrum.kernels.circuit",
     "plectrum.kernels.closedform", "plectrum.kernels.columns", "plectrum.kernels.contact",
     "plectrum.kernels.engine", "plectrum.kernels.exact", "plectrum.kernels.exact_circuit",
     "plectrum.kernels.mdtm", "plectrum.kernels.metrics", "plectrum.kernels.model",
