@@ -11,6 +11,8 @@ the number of threads.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 from numba import njit
 
@@ -36,8 +38,10 @@ from .parameters import (
     check_fields,
     kernel_rows,
 )
+from .validation import check_cells
 
-__all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "periodic_batch", "periodic_cells"]
+__all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "cell_arrays", "check_batch",
+           "periodic_batch", "periodic_cells"]
 
 BATCH_METHODS = ("auto", "exact", "taylor")
 PER_PASS = PASS_COLUMNS  # the per-pass table of every driver (plectrum.kernels.passes)
@@ -169,17 +173,101 @@ def _cell_rows(base: Parameters, cells: dict, n: int):
     """The cells' fields (name -> (n,) arrays), checked by the rules of `Parameters`
     (`plectrum.parameters.check_fields`: a cell is accepted exactly when its Parameters would
     be), and their kernel rows (n x kernel width)."""
-    fields = {name: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for name, v in
-              cells.items()}
     base_values = base.as_dict()
-    unknown = set(fields) - set(base_values)
+    unknown = set(cells) - set(base_values)
     if unknown:
-        name = sorted(unknown)[0]
+        name = sorted(unknown, key=str)[0]
         raise ParameterError(name, cells[name], "is not a model parameter")
+    fields = {name: np.broadcast_to(v, (n,)) for name, v in cells.items()}
     values = {name: np.full(n, float(value)) for name, value in base_values.items()}
     values.update(fields)
     values = check_fields(values)  # finiteness included: names the field and its first bad value
     return values, kernel_rows(values)
+
+
+def cell_arrays(cells) -> tuple[dict, int]:
+    """The cells of a batch as float arrays, one value per cell, and their number.
+
+    Parameters
+    ----------
+    cells : mapping
+        Field names -> real scalars or 1-D arrays of one length (scalars and length-1
+        arrays broadcast), in the fields' units [W, 1/T, rad, ND].
+
+    Returns
+    -------
+    arrays : dict of str to numpy.ndarray
+        Each field as a read-only (n,) float64 array [W, 1/T, rad, ND].
+    n : int
+        The number of cells [ND] (1 if every value is a scalar).
+
+    Raises
+    ------
+    ParameterError
+        ``cells`` not a mapping, a value that is not real numbers, an array of more than
+        one dimension, an empty one, or arrays of different lengths (naming the field).
+    """
+    if not isinstance(cells, Mapping):
+        raise ParameterError("cells", type(cells).__name__, "must be a mapping of field names "
+                             "to arrays (e.g. {'omega': [0.05, 0.1]})")
+    arrays, n, longest = {}, None, None
+    for name, v in cells.items():
+        if isinstance(v, bool | str | bytes) or (isinstance(v, np.ndarray) and v.dtype.kind
+                                                  not in "biuf"):
+            raise ParameterError(name, v, "must be real numbers (a scalar or a 1-D array)")
+        try:
+            a = np.asarray(v, dtype=float)
+        except (TypeError, ValueError):
+            raise ParameterError(name, v, "must be real numbers (a scalar or a 1-D array)"
+                                 ) from None
+        if a.ndim > 1:
+            raise ParameterError(name, f"array of shape {a.shape}", "must be a scalar or a "
+                                 "1-D array (one value per cell)")
+        if a.ndim == 1 and a.size == 0:
+            raise ParameterError(name, "[]", "must hold at least one cell")
+        if a.size > 1:
+            if n is not None and a.size != n:
+                raise ParameterError(name, f"{a.size} values", f"must have one value per "
+                                     f"cell, as {longest} has ({n})")
+            n, longest = a.size, longest or name
+        arrays[name] = a
+    n = 1 if n is None else n
+    return {k: np.broadcast_to(a.ravel(), (n,)) for k, a in arrays.items()}, n
+
+
+def check_batch(base: Parameters, cells, revolutions, zone: str = "rising"):
+    """What `periodic_cells` checks before any cell runs, for drivers that run cells their
+    own way (`plectrum.design.maps.simulate_cells`): the cells (`cell_arrays`), each cell's
+    fields (the rules of `Parameters`) and `plectrum.validation.check_cells`.
+
+    Parameters
+    ----------
+    base : Parameters
+        The model [ND]; the cells change some of its fields.
+    cells : mapping
+        As for `cell_arrays` [W, 1/T, rad, ND].
+    revolutions : int
+        Zone passes per cell [ND].
+    zone : str, default "rising"
+        The contact zone [ND].
+
+    Returns
+    -------
+    arrays : dict of str to numpy.ndarray
+        The cells' given fields, (n,) each [W, 1/T, rad, ND].
+    n : int
+        The number of cells [ND].
+    revolutions : int
+        ``revolutions`` as an int [ND].
+
+    Raises
+    ------
+    ParameterError
+        The first check that fails, naming the field (and the cell).
+    """
+    arrays, n = cell_arrays(cells)
+    values, _ = _cell_rows(base, arrays, n)
+    return arrays, n, check_cells(values, revolutions, check_zone(zone))
 
 
 def _cell(base: Parameters, values: dict, i: int) -> Parameters:
@@ -243,10 +331,15 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     Raises
     ------
     ParameterError
-        An unknown zone, method or field, a bad value in a cell (each is validated as
-        `Parameters`; non-finite ones refused first), revolutions < 1, a circuit
-        other than the resistor with method exact, or a cell method exact cannot run
-        (gamma != 0, or an overlap below the closed form's cancellation limit).
+        Before any cell runs, naming the field (and the cell's index where one cell is at
+        fault): ``cells`` not a mapping of field names to real scalars or 1-D arrays of
+        one length; an unknown zone, method or field; a bad value in a cell (each is
+        validated as `Parameters`; non-finite ones refused first); revolutions not a whole
+        number in 1 … `plectrum.validation.MAX_REVOLUTIONS`, or a cell's span or
+        stiffness x time beyond what `plectrum.periodic_pluck` accepts
+        (`plectrum.validation.check_cells`); a circuit other than the resistor with method
+        exact, or a cell method exact cannot run (gamma != 0, or an overlap below the
+        closed form's cancellation limit).
     """
     zone = check_zone(zone)
     if method not in BATCH_METHODS:
@@ -258,11 +351,11 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
                              f"resistor's model only; the {circuit.name} circuit's cells run "
                              "with method auto or taylor")
     circ = circuits.circuit_array(circuit)
-    revolutions = int(revolutions)
-    if revolutions < 1:
-        raise ParameterError("revolutions", revolutions, "must be >= 1")
-    n = max((np.size(v) for v in cells.values()), default=1)
+    cells, n = cell_arrays(cells)
     values, P = _cell_rows(base, cells, n)
+    # what periodic_pluck refuses (span, stiffness x time, size), for every cell, before any
+    # runs: each refusal names the field and the cell
+    revolutions = check_cells(values, revolutions, zone)
     w_d = values["w_d"]
     gamma0 = values["gamma"] == 0.0
     # the closed forms' cancellation limit (kernels.closedform.MAX_CANCELLATION): auto runs

@@ -12,17 +12,21 @@ from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
-__all__ = ["KERNEL_FIELDS", "MAX_PHASE", "MAX_PLECTRA", "PHASE_SLOTS", "ParameterError",
-           "Parameters", "SimulationError", "baseline"]
+__all__ = ["KERNEL_FIELDS", "MAX_PHASE", "MAX_PLECTRA", "MIN_ZONE_ANGLE", "PHASE_SLOTS",
+           "ParameterError", "Parameters", "SimulationError", "baseline"]
 
 
 class ParameterError(ValueError):
-    """A parameter has a value outside its domain. ``name`` and ``value`` say which."""
+    """A parameter has a value outside its domain. ``name`` and ``value`` say which, and
+    ``cell`` which cell of a batch (None: not a batch's cell)."""
 
-    def __init__(self, name: str, value, reason: str):
+    def __init__(self, name: str, value, reason: str, cell: int | None = None):
         self.name = name
         self.value = value
-        super().__init__(f"invalid {name}={value!r}: {reason}")
+        self.reason = reason
+        self.cell = cell
+        where = "" if cell is None else f" (cell {cell})"
+        super().__init__(f"invalid {name}={value!r}{where}: {reason}")
 
 
 class SimulationError(RuntimeError):
@@ -33,6 +37,10 @@ class SimulationError(RuntimeError):
 # 1.2e-10 rad (the phase to ~1e-10), near 1e16 it is 2 rad, near 1e300 ~1e284 rad.
 MAX_PHASE = 1e6
 MAX_PLECTRA = 64  # plectra on one rotor (more leave zones narrower than pi/64 rad)
+# The zone's angle asin(w_d/R) below this is lost in the phase's rounding (an ulp of 2 pi is
+# 8.9e-16 rad: pass times to ~1e-3 relative at 1e-12 rad), and u's Taylor coefficients
+# R omega^k / k! overflow at the R that reach it with w_d ~ 1 (R = 1e300 gave NaN energies).
+MIN_ZONE_ANGLE = 1e-12
 
 
 @dataclass(frozen=True)
@@ -234,7 +242,8 @@ def check_fields(values: dict) -> dict:
             value = _scalar(values[name], i)
             if name == "n_plectra" and value.is_integer():
                 value = int(value)
-            raise ParameterError(name, value, reason(i) if callable(reason) else reason)
+            raise ParameterError(name, value, reason(i) if callable(reason) else reason,
+                                 None if ops is _ScalarOps else i)
 
     n = values["n_plectra"]
     first("n_plectra", ops.invert(ops.integral(n) & (n >= 1) & (n <= MAX_PLECTRA)),
@@ -257,6 +266,9 @@ def check_fields(values: dict) -> dict:
     first("w_d", (w_d <= 0.0) | (w_d >= R), lambda i: f"must satisfy 0 < w_d < R (R="
           f"{_scalar(R, i)})")
     zone = ops.asin(w_d / R)  # 0 < w_d < R now
+    first("w_d", zone < MIN_ZONE_ANGLE, lambda i: (
+        f"must satisfy asin(w_d/R) >= {MIN_ZONE_ANGLE:g} rad (R={_scalar(R, i)}): a narrower "
+        "zone is lost in the plectrum phase's rounding"))
     first("n_plectra", (n > 1) & (zone >= math.pi / n), lambda i: (
         f"leaves zones that overlap: asin(w_d/R) = {_scalar(zone, i):.4g} rad must be < pi/N "
         f"= {math.pi / _scalar(n, i):.4g} rad"))

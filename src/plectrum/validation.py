@@ -22,17 +22,20 @@ from __future__ import annotations
 import math
 import warnings
 
+import numpy as np
+
 from .kernels.closedform import closed_form_accurate, min_overlap
 from .parameters import ParameterError, Parameters, SimulationError
 
-__all__ = ["ATOL_RANGE", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE", "CLOSED_FORM_METHODS",
-           "MAX_GRID_CELLS", "MAX_MEMORY_BYTES", "MAX_REVOLUTIONS", "MAX_SAMPLES", "MAX_SPAN",
-           "MAX_STIFFNESS", "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL", "MDTM_MAX_GAMMA",
-           "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_VERIFIED_OMEGA", "MDTM_VERIFIED_ZONE_TIME",
-           "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning", "RTOL_RANGE", "check_closed_form",
-           "check_count", "check_grid", "check_memory", "check_method_domain", "check_periodic",
-           "check_single", "check_solver", "check_span", "check_stiffness", "check_sweep",
-           "integration_failure", "judge_mdtm", "mdtm_needs_reference", "rates", "zone_time"]
+__all__ = ["ATOL_RANGE", "BYTES_PER_CELL_PASS", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE",
+           "CLOSED_FORM_METHODS", "MAX_GRID_CELLS", "MAX_MEMORY_BYTES", "MAX_REVOLUTIONS",
+           "MAX_SAMPLES", "MAX_SPAN", "MAX_STIFFNESS", "MAX_SWEEP_POINTS", "MDTM_CHECK_RTOL",
+           "MDTM_MAX_GAMMA", "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_VERIFIED_OMEGA",
+           "MDTM_VERIFIED_ZONE_TIME", "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning", "RTOL_RANGE",
+           "check_cells", "check_closed_form", "check_count", "check_grid", "check_memory",
+           "check_method_domain", "check_periodic", "check_single", "check_solver", "check_span",
+           "check_stiffness", "check_sweep", "integration_failure", "judge_mdtm",
+           "mdtm_needs_reference", "rates", "zone_time"]
 
 # --- tolerances ---------------------------------------------------------------------------
 
@@ -297,10 +300,41 @@ def rates(params: Parameters) -> tuple[dict, dict]:
     contact : dict
         The same and kappa -> rate in contact [1/T].
     """
-    x = max(params.w_d, 1.0)
-    free = {"eta": params.eta, "rho": params.rho, "theta_e": math.sqrt(params.theta_e),
-            "gamma": math.sqrt(3.0 * abs(params.gamma)) * x}
-    return free, {**free, "kappa": math.sqrt(1.0 + params.kappa)}
+    free, contact = _rates({k: getattr(params, k) for k in _RATE_FIELDS})
+    return {k: float(v) for k, v in free.items()}, {k: float(v) for k, v in contact.items()}
+
+
+_RATE_FIELDS = ("eta", "rho", "theta_e", "gamma", "kappa", "w_d")
+
+
+def _rates(v: dict) -> tuple[dict, dict]:
+    """`rates` on a mapping of floats or of arrays (one value per cell): the one formula."""
+    x = np.maximum(v["w_d"], 1.0)
+    free = {"eta": v["eta"], "rho": v["rho"], "theta_e": np.sqrt(v["theta_e"]),
+            "gamma": np.sqrt(3.0 * np.abs(v["gamma"])) * x}
+    return free, {**free, "kappa": np.sqrt(1.0 + v["kappa"])}
+
+
+def _stiff_cell(values: dict, span, contact_span):
+    """The first model (of arrays, one value per cell) whose rate x time exceeds
+    MAX_STIFFNESS, as (index, parameter with the fastest rate x time, cost, its rate), or
+    None."""
+    free, contact = _rates({k: np.atleast_1d(values[k]) for k in _RATE_FIELDS})
+    span, contact_span = np.atleast_1d(span), np.atleast_1d(contact_span)
+    cost = (np.maximum(1.0, np.max(np.stack(list(free.values())), axis=0)) * span
+            + np.maximum(1.0, np.max(np.stack(list(contact.values())), axis=0)) * contact_span)
+    bad = np.flatnonzero(~(cost <= MAX_STIFFNESS))
+    if not bad.size:
+        return None
+    i = int(bad[0])
+    name = max(contact, key=lambda k: contact[k][i] * (contact_span[i] + (span[i] if k in free
+                                                                           else 0.0)))
+    return i, name, float(cost[i]), float(contact[name][i])
+
+
+def _stiffness_reason(cost: float, rate: float, name: str) -> str:
+    return (f"makes the model too stiff to integrate: rate x time {cost:.3g} > "
+            f"{MAX_STIFFNESS:g} (fastest rate {rate:.3g} from {name})")
 
 
 def check_stiffness(params: Parameters, span: float, contact_span: float) -> None:
@@ -329,14 +363,10 @@ def check_stiffness(params: Parameters, span: float, contact_span: float) -> Non
     ParameterError
         The model is too stiff, naming the parameter with the fastest rate.
     """
-    free, contact = rates(params)
-    name = max(contact, key=lambda k: contact[k] * (contact_span + (span if k in free else 0)))
-    cost = max(1.0, *free.values()) * span + max(1.0, *contact.values()) * contact_span
-    if cost > MAX_STIFFNESS:
-        value = getattr(params, name)
-        raise ParameterError(name, value, f"makes the model too stiff to integrate: rate x "
-                             f"time {cost:.3g} > {MAX_STIFFNESS:g} (fastest rate "
-                             f"{contact[name]:.3g} from {name})")
+    stiff = _stiff_cell({k: getattr(params, k) for k in _RATE_FIELDS}, span, contact_span)
+    if stiff is not None:
+        _, name, cost, rate = stiff
+        raise ParameterError(name, getattr(params, name), _stiffness_reason(cost, rate, name))
 
 
 CIRCUIT_METHODS = ("rk", "taylor", "exact")  # the methods that run every interface circuit
@@ -453,6 +483,64 @@ def check_periodic(params: Parameters, method: str, revolutions, zone, t_end, dt
         check_solver(rtol, atol, method)
     check_stiffness(params, max(span, 0.0), min(n * zone_time(params, zone), max(span, 0.0)))
     check_method_domain(params, method, zone)
+
+
+BYTES_PER_CELL_PASS = 8 * 16  # a cell's per-pass row (PASS_COLUMNS, with room to spare)
+
+
+def check_cells(values: dict, revolutions, zone: str = "rising") -> int:
+    """Everything `check_periodic` checks of a run's size and stiffness, for every cell of a
+    batch at once (`plectrum.periodic_cells`), before any cell runs.
+
+    revolutions a whole number within 1 … `MAX_REVOLUTIONS`; the per-pass tables within
+    `MAX_MEMORY_BYTES`; each cell's span, (revolutions + 1.5) pass periods 2 pi / (N omega),
+    within `MAX_SPAN`; each cell's rate x time within `MAX_STIFFNESS` (`check_stiffness`'s
+    rule, on arrays).
+
+    Parameters
+    ----------
+    values : dict of str to numpy.ndarray
+        Every field of `Parameters` -> (n_cells,) arrays, already valid field by field
+        (`plectrum.parameters.check_fields`) [W, 1/T, rad, ND].
+    revolutions : int
+        Zone passes per cell [ND].
+    zone : str, default "rising"
+        The contact zone [ND]: "rising" or "symmetric".
+
+    Returns
+    -------
+    int
+        ``revolutions`` as an int [ND].
+
+    Raises
+    ------
+    ParameterError
+        The first check that fails, naming its field, the value, the limit and (for a
+        cell's span or stiffness) the cell's index.
+    """
+    n = check_count("revolutions", revolutions, 1, MAX_REVOLUTIONS, "size limit")
+    n_cells = int(np.size(values["omega"]))
+    need = n_cells * n * BYTES_PER_CELL_PASS
+    if need > MAX_MEMORY_BYTES:
+        raise ParameterError("revolutions", n, f"with {n_cells} cells asks for "
+                             f"{need / 1024**3:.3g} GiB of per-pass tables, more than the "
+                             f"limit {MAX_MEMORY_BYTES / 1024**3:g} GiB")
+    omega = values["omega"]
+    span = (n + 1.5) * 2.0 * math.pi / (values["n_plectra"] * omega)
+    bad = np.flatnonzero(~(span <= MAX_SPAN))
+    if bad.size:
+        i = int(bad[0])
+        raise ParameterError("omega", float(omega[i]), f"with revolutions={n} makes the run "
+                             f"span {span[i]:.6g} time units, more than the limit "
+                             f"{MAX_SPAN:g}", cell=i)
+    angle = np.arcsin(values["w_d"] / values["R"])
+    passing = (angle if zone == "rising" else 2.0 * angle) / omega
+    stiff = _stiff_cell(values, span, np.minimum(n * passing, span))
+    if stiff is not None:
+        i, name, cost, rate = stiff
+        raise ParameterError(name, float(values[name][i]), _stiffness_reason(cost, rate, name),
+                             cell=i)
+    return n
 
 
 def check_sweep(n_points, name: str = "sweep") -> int:

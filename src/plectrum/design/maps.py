@@ -34,7 +34,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from ..batch import periodic_cells
+from ..batch import cell_arrays, check_batch, periodic_cells
 from ..kernels.closedform import closed_form_accurate
 from ..kernels.columns import EV_X, S_X
 from ..kernels.metrics import max_abs_sampled
@@ -81,20 +81,6 @@ def _progress(iterable, progress, total, desc):
 
     file = progress if hasattr(progress, "write") else sys.stderr
     return tqdm(iterable, total=total, desc=desc, unit="cell", file=file, mininterval=2.0)
-
-
-def _cell_arrays(cells: Mapping, n: int | None = None) -> tuple[dict, int]:
-    unknown = set(cells) - set(FIELDS)
-    if unknown:
-        name = sorted(unknown)[0]
-        raise ParameterError(name, cells[name], "is not a model parameter")
-    arrays = {k: np.atleast_1d(np.asarray(v, dtype=np.float64)) for k, v in cells.items()}
-    sizes = {a.size for a in arrays.values() if a.size != 1}
-    if len(sizes) > 1:
-        raise ParameterError("cells", {k: a.size for k, a in arrays.items()},
-                             "all per-cell arrays must have the same length")
-    n = sizes.pop() if sizes else (n or 1)
-    return {k: np.broadcast_to(a.ravel(), (n,)) for k, a in arrays.items()}, n
 
 
 def max_abs_displacement(t, x, event_x=()) -> float:
@@ -228,8 +214,8 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     1e-5 at 0.02; tests/test_robust_design.py checks both at gamma > 0. Sampling costs
     ~10 % of a cell's time at dt_sample = 0.1.
     """
-    arrays, n = _cell_arrays(cells)
-    revolutions = int(revolutions)
+    # every cell checked as periodic_pluck would check it, before the first one runs
+    arrays, n, revolutions = check_batch(base, cells, revolutions, zone)
     if progress and n > PROGRESS_CHUNK:  # the batch in chunks, so a bar can move
         return _in_chunks(base, arrays, n, progress, revolutions, zone, method=method,
                           dt_sample=dt_sample, rtol=rtol, atol=atol, displacement=displacement,
@@ -718,7 +704,7 @@ def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: 
     dict
         ``converged`` (bool, per cell) [ND] and ``check_mean_power`` (per cell) [E/T].
     """
-    arrays, n = _cell_arrays(cells)
+    arrays, n = cell_arrays(cells)
     exact = np.asarray(sim["exact"], dtype=bool)
     check_power = np.full(n, np.nan)
     same = np.zeros(n, dtype=bool)
@@ -789,7 +775,7 @@ def evaluate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     ParameterError
         A bad band (`band_offsets`) or cell (`simulate_cells`).
     """
-    arrays, n = _cell_arrays(cells)
+    arrays, n = cell_arrays(cells)
     cells = dict(arrays)
     tol = {"rtol": kw.get("rtol", DEFAULT_RTOL), "atol": kw.get("atol", DEFAULT_ATOL),
            "circuit": kw.get("circuit")}
@@ -1116,7 +1102,7 @@ def single_energy(base: Parameters, cells: Mapping, t_end: float) -> np.ndarray:
     """
     from ..kernels import exact
 
-    arrays, n = _cell_arrays(cells)
+    arrays, n = cell_arrays(cells)
     out = np.empty(n)
     for i in range(n):
         p = base.replace(**{k: float(a[i]) for k, a in arrays.items()})
