@@ -923,25 +923,22 @@ def _design(args):
 
     validation.check_grid(len(args.rpm) * len(args.overlap_mm) * (
         args.band_points if args.speed_band else 1), "cells")
-    if args.revolutions < 1:
-        raise CliError("--revolutions", f"must be >= 1 (got {args.revolutions})")
-    try:  # every corner of the grid is a valid model before the first cell runs
-        for r in (args.rpm.min(), args.rpm.max()):
-            for o in (args.overlap_mm.min(), args.overlap_mm.max()):
-                devices.device_model(device, float(r), float(o), args.load_kohm, args.plectra)
-    except ParameterError as exc:
-        opt = {"w_d": "--overlap-mm", "n_plectra": "--plectra", "omega": "--rpm"}.get(exc.name)
-        raise CliError(opt or "--harvester", str(exc)) from None
-    _, scales = devices.device_model(device, float(args.rpm[0]), float(args.overlap_mm[0]),
-                                     args.load_kohm, args.plectra)
     from .physical import circuit_scales
 
-    circuit = _circuit(args, circuit_scales(scales))
-    df = devices.si_design_map(device, args.rpm, args.overlap_mm, args.load_kohm,
-                               args.plectra, args.revolutions, args.zone,
-                               speed_band=args.speed_band, band_points=args.band_points,
-                               check=args.check, progress=not args.no_progress,
-                               circuit=circuit)
+    # every cell is checked before the first one runs (devices.si_design_map); a refusal
+    # names the option the user gave, or the device file's key
+    try:
+        _, scales = devices.device_model(device, float(args.rpm[0]),
+                                         float(args.overlap_mm[0]), args.load_kohm,
+                                         args.plectra)
+        circuit = _circuit(args, circuit_scales(scales))
+        df = devices.si_design_map(device, args.rpm, args.overlap_mm, args.load_kohm,
+                                   args.plectra, args.revolutions, args.zone,
+                                   speed_band=args.speed_band, band_points=args.band_points,
+                                   check=args.check, progress=not args.no_progress,
+                                   circuit=circuit)
+    except devices.DesignInputError as exc:
+        raise CliError(_design_option(exc.name, args), str(exc)) from None
     if circuit is not None:
         summary_circuit = {"circuit": circuit.name}
     else:
@@ -972,6 +969,18 @@ def _design(args):
                           plot)
     _print(summary, args.json)
     return 0
+
+
+def _design_option(name: str, args) -> str:
+    """The option of `plectrum design` behind a design input (`devices.DESIGN_INPUTS`): the
+    grid's own options, --load-kohm and --plectra where the user gave them, else the device
+    file (the message names its key)."""
+    given = {"rpm": "--rpm", "overlap_mm": "--overlap-mm", "revolutions": "--revolutions",
+             "load_kohm": "--load-kohm" if args.load_kohm is not None else None,
+             "plectra": "--plectra" if args.plectra is not None else None}
+    if name == "plectra" and given["plectra"] is None:
+        return "--overlap-mm"  # the file's plectra leave no room for this overlap
+    return given.get(name) or f"--harvester ({args.harvester}: {name})"
 
 
 def _one_line(message) -> str:

@@ -23,6 +23,7 @@ k_c = kappa K for the tip force.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -156,6 +157,22 @@ PIEZO_PERMITTIVITY = {
 HARVESTER_KEYS = ("name", "source", "layers", "substrate", "piezo", "damping_ratio", "rotor",
                   "load_kohm", "limits")
 
+# The physical range of each number of a harvester or device file, in the unit its key
+# states: wide enough for any real bimorph and rotor (a 10 um MEMS beam to a 10 m blade, soft
+# polymers of 0.1 MPa to diamond, PVDF's e31 of 0.03 C/m^2 to single crystals' 30), narrow
+# enough that a typo (a modulus in Pa where GPa is asked, 1e300) is refused by its key
+# instead of being simulated. Every key of the schema that holds a number has one.
+FIELD_RANGES = {
+    "length_mm": (1e-2, 1e4), "width_mm": (1e-2, 1e4), "thickness_mm": (1e-4, 1e3),
+    "density_kg_m3": (10.0, 3e4), "youngs_modulus_gpa": (1e-4, 2e3),
+    "e31_c_m2": (1e-5, 100.0), "d31_pm_v": (1e-3, 1e4),
+    "eps33_nf_m": (1e-3, 1e4), "eps33t_relative": (1.0, 1e5),
+    "radius_mm": (1e-2, 1e5), "kappa": (1e-6, 1e9), "contact_stiffness_n_m": (1e-6, 1e12),
+    "rpm": (1e-3, 1e6), "load_kohm": (1e-6, 1e9),
+    "max_contact_force_n": (1e-9, 1e6), "max_tip_displacement_mm": (1e-6, 1e4),
+    "max_strain": (1e-9, 1.0),
+}
+
 
 class HarvesterFileError(ParameterError):
     """A harvester or device file has a missing, unknown or invalid field (``name``: the file
@@ -184,14 +201,27 @@ def positive_field(where: str, key: str, value, allow_none: bool = False):
     Raises
     ------
     HarvesterFileError
-        Not a number (a bool neither), not finite or not > 0.
+        Not a number (a bool neither), not finite, not > 0, or outside the key's physical
+        range (`FIELD_RANGES`).
     """
     if value is None and allow_none:
         return None
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise HarvesterFileError(f"{where}.{key}", value, "must be a number")
+        hint = ""
+        if isinstance(value, str):
+            try:
+                float(value)
+                hint = (" (YAML reads an exponent without its sign as text: write 1.0e+3, "
+                        "not 1.0e3)")
+            except ValueError:
+                pass
+        raise HarvesterFileError(f"{where}.{key}", value, "must be a number" + hint)
     if not (math.isfinite(value) and value > 0):
         raise HarvesterFileError(f"{where}.{key}", value, "must be finite and > 0")
+    lo, hi = FIELD_RANGES.get(key, (0.0, math.inf))
+    if not lo <= value <= hi:
+        raise HarvesterFileError(f"{where}.{key}", value, f"is outside the physical range "
+                                 f"{lo:g} ... {hi:g} (in the unit the key names)")
     return float(value)
 
 
@@ -271,16 +301,62 @@ def read_yaml(source) -> tuple[dict, str]:
 
     if isinstance(source, dict):
         return source, "harvester"
+    if not isinstance(source, str | os.PathLike):
+        raise HarvesterFileError("harvester", type(source).__name__, "must be a file's path, "
+                                 f"a built-in name ({', '.join(BUILTIN)}) or a mapping")
     name = str(source)
     path = HARVESTER_DIR / BUILTIN[name] if name in BUILTIN else Path(name)
     try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise HarvesterFileError("harvester", name, f"cannot be read ({exc.strerror or exc})"
-                                 ) from None
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        why = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+        raise HarvesterFileError("harvester", name, f"cannot be read ({why})") from None
+    try:
+        data = yaml.load(text, Loader=_unique_key_loader())  # noqa: S506 - a SafeLoader
+    except _DuplicateKey as exc:
+        raise HarvesterFileError(f"{path.name}.{exc.key}", exc.value, f"is given twice (line "
+                                 f"{exc.line}); each key once") from None
     except yaml.YAMLError as exc:
         raise HarvesterFileError(path.name, name, f"is not valid YAML ({exc})") from None
+    if not isinstance(data, dict):
+        what = "nothing (the file is empty)" if data is None else \
+            f"a YAML {type(data).__name__} ({_short(data)})"
+        raise HarvesterFileError(path.name, name, f"holds {what}; expected a mapping of "
+                                 "fields (name, layers, substrate, piezo, damping_ratio, ...: "
+                                 "config/harvesters/ has examples)")
     return data, path.name
+
+
+class _DuplicateKey(Exception):
+    def __init__(self, key, value, line):
+        self.key, self.value, self.line = key, value, line
+
+
+def _short(value) -> str:
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _unique_key_loader():
+    """yaml's SafeLoader, except that a mapping with a key given twice is refused (yaml keeps
+    the last value silently)."""
+    import yaml
+
+    class UniqueKeyLoader(yaml.SafeLoader):
+        pass
+
+    def mapping(loader, node):
+        seen = set()
+        for key_node, value_node in node.value:
+            key = loader.construct_object(key_node, deep=True)
+            if key in seen:
+                raise _DuplicateKey(key, _short(loader.construct_object(value_node, deep=True)),
+                                    key_node.start_mark.line + 1)
+            seen.add(key)
+        return loader.construct_mapping(node, deep=True)
+
+    UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, mapping)
+    return UniqueKeyLoader
 
 
 def load_harvester(source, label: str | None = None) -> Harvester:
@@ -317,6 +393,10 @@ def load_harvester(source, label: str | None = None) -> Harvester:
     label = label or name
     check_keys(label, data, HARVESTER_KEYS, ("name", "layers", "substrate", "piezo",
                                              "damping_ratio"))
+    for key in ("name", "source"):
+        if key in data and not isinstance(data[key], str | int | float) or \
+                isinstance(data.get(key), bool):
+            raise HarvesterFileError(f"{label}.{key}", data[key], "must be a text")
     if data["layers"] != 2 or isinstance(data["layers"], bool):
         raise HarvesterFileError(f"{label}.layers", data["layers"], "must be 2: plectrum "
                                  "models bimorphs (two identical series-connected layers)")
@@ -478,7 +558,8 @@ def load_device(source) -> Device:
     h = load_harvester(data, label)  # the harvester part, with the same field-named errors
     rotor = _rotor(label, data["rotor"]) if data.get("rotor") is not None else Rotor(
         30.0, kappa=baseline().kappa)
-    limits = data.get("limits") or {}
+    limits = data.get("limits")
+    limits = {} if limits is None else limits  # absent or null: no limits; [] or 0 refused
     check_keys(f"{label}.limits", limits, LIMIT_KEYS)
     lim = Limits(*(positive_field(f"{label}.limits", k, limits.get(k), True)
                    for k in LIMIT_KEYS))

@@ -27,7 +27,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..parameters import baseline
+from ..parameters import ParameterError, baseline
 from ..physical import (
     DEFAULT_LENGTH_SCALE,
     Device,
@@ -44,8 +44,43 @@ from .maps import DEFAULT_BAND_POINTS, evaluate_cells, grid_cells
 # Device, Limits, Rotor and load_device live in plectrum.physical with the rest of the file
 # schema (light to import: the workflow checks a device file while it parses the Snakefile);
 # they are re-exported here, beside what runs a device
-__all__ = ["Device", "Limits", "Rotor", "SI_COLUMNS", "device_model", "load_device",
-           "si_design_map"]
+__all__ = ["DESIGN_INPUTS", "DesignInputError", "Device", "Limits", "Rotor", "SI_COLUMNS",
+           "device_model", "load_device", "si_design_map"]
+
+# The design input behind each field of the dimensionless model, as the user gives it (an
+# argument of `si_design_map`, the CLI's option of the same name, or the device file's key),
+# so that a refusal names what the user gave and in its unit, not the field behind it.
+DESIGN_INPUTS = {"omega": "rpm", "w_d": "overlap_mm", "rho": "load_kohm",
+                 "n_plectra": "plectra", "revolutions": "revolutions",
+                 "kappa": "rotor.kappa", "R": "rotor.radius_mm", "eta": "damping_ratio",
+                 "theta_e": "piezo"}
+
+
+class DesignInputError(ParameterError):
+    """A design input refused (`si_design_map`, `device_model`): ``name`` the input as the
+    user gave it (a key of `DESIGN_INPUTS`' values), ``value`` in its unit, ``field`` the
+    model's field behind it."""
+
+    def __init__(self, name: str, value, reason: str, field: str):
+        self.field = field
+        super().__init__(name, value, reason)
+
+
+def _design_input(exc: ParameterError, scales=None, length_scale=DEFAULT_LENGTH_SCALE):
+    """``exc`` (a refusal of the dimensionless model) as the design input it comes from."""
+    name = DESIGN_INPUTS.get(exc.name)
+    if name is None or isinstance(exc, DesignInputError):
+        return exc
+    value = exc.value
+    if isinstance(value, float) and exc.name == "w_d":
+        value = value * length_scale * 1e3  # mm
+    elif isinstance(value, float) and exc.name == "omega" and scales is not None:
+        value = value * 60.0 / (2.0 * math.pi * scales.T)  # rpm
+    elif exc.name == "rho" and scales is not None:
+        value = scales.load_ohm * 1e-3  # kOhm
+    shown = "" if name in ("plectra", "revolutions") else \
+        f" (the model's {exc.name} = {exc.value!r})"
+    return DesignInputError(name, value, f"{exc.reason}{shown}", exc.name)
 
 SI_COLUMNS = ("rpm", "overlap_mm", "load_kohm", "plectra", "mean_power_mw",
               "energy_per_pluck_uj", "power_density_mw_cm3", "max_contact_force_n",
@@ -75,7 +110,20 @@ def device_model(device: Device, rpm: float, overlap_mm: float, load_kohm=None, 
     -------
     tuple of (Parameters, Scales)
         The model [ND] and its SI scales [s, m, V, Ω] (`plectrum.physical.Scales`).
+
+    Raises
+    ------
+    DesignInputError
+        An input the model refuses, named as given (rpm, overlap_mm, load_kohm, plectra) or
+        as the device file's key.
     """
+    try:
+        return _device_model(device, rpm, overlap_mm, load_kohm, plectra, length_scale)
+    except ParameterError as exc:
+        raise _design_input(exc, None, length_scale) from None
+
+
+def _device_model(device, rpm, overlap_mm, load_kohm, plectra, length_scale):
     h = device.harvester
     load = load_kohm if load_kohm is not None else device.load_kohm
     load_ohm = load * 1e3 if load is not None else load_for_rho(h, baseline().rho)
@@ -132,6 +180,16 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
         [mW], power density [mW/cm³] per beam volume, contact force [N], tip displacement [mm],
         clamp strain, ``feasible``: every stated limit holds), then the dimensionless map columns
         of `plectrum.design.maps.evaluate_cells`.
+
+    Raises
+    ------
+    DesignInputError
+        Before any cell runs: an input the model refuses, or a cell that `plectrum.periodic_pluck`
+        would refuse (its span, its stiffness x time, the revolutions), named as the user gave
+        it (rpm, overlap_mm, load_kohm, plectra, revolutions, or the device file's key) with its
+        value in that input's unit.
+    ParameterError
+        A bad option of `plectrum.design.maps.evaluate_cells` (method, speed band, ...).
     """
     rpm = np.atleast_1d(np.asarray(rpm, dtype=np.float64))
     overlap_mm = np.atleast_1d(np.asarray(overlap_mm, dtype=np.float64))
@@ -140,8 +198,11 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
     r, o = grid_cells(rpm, overlap_mm)
     omega = r * 2 * math.pi / 60 * sc.T
     cells = {"omega": omega, "w_d": o * 1e-3 / length_scale}
-    df = evaluate_cells(base, cells, revolutions, zone, speed_band=speed_band,
-                        band_points=band_points, check=check, progress=progress, **kw)
+    try:  # every cell is checked (as periodic_pluck checks a run) before the first one runs
+        df = evaluate_cells(base, cells, revolutions, zone, speed_band=speed_band,
+                            band_points=band_points, check=check, progress=progress, **kw)
+    except ParameterError as exc:
+        raise _design_input(exc, sc, length_scale) from None
     K = sc.modal.modal_stiffness_n_per_m
     strain = clamp_strain_per_tip(device.harvester)
 
