@@ -35,6 +35,7 @@ from numba import njit
 from ..parameters import P_E_CONST, P_E_RHO, P_E_THETA, P_Q_OFFSET, P_Q_RHO, P_RHO, P_THETA
 from .columns import EV_HARVESTED, EV_LOSS, EV_STORAGE, log_event
 from .contact import CONDUCTION_END, CONDUCTION_START, SWITCH
+from .metrics import nonneg
 from .model import I_LOAD, IV, IX, IY, rhs
 
 __all__ = ["BATTERY", "C_FIELDS", "CS_FIELDS", "EVENTS_PER_TIME", "G_DOWN", "G_END", "G_SWITCH",
@@ -119,17 +120,19 @@ def running(c, cs, t, x, y, theta_e):
     plus the current phase's closed form."""
     h, loss = cs[CS_HARVESTED], cs[CS_LOSS]
     kind, ph = int(c[C_KIND]), cs[CS_PHASE]
+    # each phase's energy into the battery, the diodes or the drained load is >= 0: rounding
+    # (a conduction whose x barely moved) cannot make it negative (metrics.nonneg)
     if kind == BATTERY or kind == SSHI:
         if ph != 0.0:
             dx = x - cs[CS_X0]
-            h -= ph * c[C_VOLTAGE] * dx
-            loss -= ph * c[C_DIODE] * dx
+            h += nonneg(-ph * c[C_VOLTAGE] * dx)
+            loss += nonneg(-ph * c[C_DIODE] * dx)
     elif kind == STORAGE:
         if ph != 0.0:  # y_d times the bridge charge sigma (-dx - dy / theta_e)
-            loss += ph * c[C_DIODE] * (-(x - cs[CS_X0]) - (y - cs[CS_Y0]) / theta_e)
+            loss += nonneg(ph * c[C_DIODE] * (-(x - cs[CS_X0]) - (y - cs[CS_Y0]) / theta_e))
         else:  # the load drains the capacitor: its energy drop
             ys = storage_voltage(c, cs, t, y)
-            h += c[C_CAP] * (cs[CS_YS0] * cs[CS_YS0] - ys * ys) / (2.0 * theta_e)
+            h += nonneg(c[C_CAP] * (cs[CS_YS0] * cs[CS_YS0] - ys * ys) / (2.0 * theta_e))
     return h, loss
 
 

@@ -70,7 +70,8 @@ from .contact import (
     plectrum_du,
     starts_at_entry,
 )
-from .model import I_IMPULSE, I_LOAD, IV, IX, IY, rhs
+from .metrics import at_least
+from .model import I_DISS, I_IMPULSE, I_LOAD, IV, IX, IY, rhs
 from .roots import (
     MAX_ITER,
     bracket_small,
@@ -179,13 +180,17 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
         samples[isamp, S_Y] = y
         samples[isamp, S_FORCE] = contact_force(ts, x, in_contact, p)
         samples[isamp, S_IMPULSE] = _poly_eval(poly, n_coef, I_IMPULSE, theta)
-        samples[isamp, S_HARVESTED] = _poly_eval(poly, n_coef, I_LOAD, theta)
+        samples[isamp, S_HARVESTED] = at_least(poly[I_LOAD, 0],
+                                               _poly_eval(poly, n_coef, I_LOAD, theta))
         if c[C_KIND] != RESISTOR:
             harvested, loss = circuit.running(c, cs, ts, x, y, p[P_THETA])
             samples[isamp, S_HARVESTED] += harvested
             samples[isamp, S_LOSS] = loss
             if c[C_KIND] == STORAGE:
                 samples[isamp, S_STORAGE] = circuit.storage_voltage(c, cs, ts, y)
+        if isamp > 0:  # a non-decreasing total: the dense output's rounding cannot dip it
+            samples[isamp, S_HARVESTED] = at_least(samples[isamp - 1, S_HARVESTED],
+                                                   samples[isamp, S_HARVESTED])
         isamp += 1
     return isamp
 
@@ -707,6 +712,8 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
             isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
                                   p, samples, c, cs)
             t = t_new
+            for j in (I_LOAD, I_DISS):  # integrals of squares: a step adds >= 0 (metrics)
+                s_new[j] = at_least(s[j], s_new[j])
             for j in range(s.shape[0]):
                 s[j] = s_new[j]
             flags[CARRY] = CARRY_PENDING

@@ -73,7 +73,7 @@ from .contact import (
     starts_at_entry,
     zone_angle,
 )
-from .metrics import closed_form_impulse
+from .metrics import closed_form_impulse, nonneg
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, N_STATE
 from .trajectory import Trajectory
 from .workspace import CELLS, KERNEL, over_cells
@@ -312,8 +312,8 @@ def _close_phase(p, t0, q, Rz, t1, s, contact, ws):
         s[I_IMPULSE] += closed_form_impulse(p, t0, t1, ix)
         s[I_WORK] += plectrum_work(p, t0, q, Rz, z, tau, s[0], z1[0])
     square_integrals_at(q, Rz[1:], z, tau, sq)  # int v^2, int y^2
-    s[I_DISS] += p[P_ETA] * sq[0]
-    s[I_LOAD] += p[P_RHO] / p[P_THETA] * sq[1]
+    s[I_DISS] += p[P_ETA] * nonneg(sq[0])
+    s[I_LOAD] += p[P_RHO] / p[P_THETA] * nonneg(sq[1])
     for row in range(3):
         s[row] = z1[row]
 
@@ -341,7 +341,7 @@ def _sample_phase(p, t0, q, Rz, contact, s0, t_samples, lo, hi, out, lean, cw):
     ratio = p[P_RHO] / p[P_THETA]
     for k in range(n):
         r = lo + k
-        out[r, S_HARVESTED] = s0[I_LOAD] + ratio * out[r, S_HARVESTED]
+        out[r, S_HARVESTED] = s0[I_LOAD] + ratio * nonneg(out[r, S_HARVESTED])
         if contact:
             out[r, S_FORCE] = p[P_KAPPA] * (plectrum_u(t[k], p) - out[r, S_X])
             ix = exp_integral(t0, q, Rz[0], t[k], False)

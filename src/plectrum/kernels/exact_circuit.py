@@ -97,7 +97,7 @@ from .columns import (
 from .contact import CONTACT_LOSS, CONTACT_START, plectrum_phase, plectrum_u
 from .engine import cross_boundaries, next_boundary
 from .exact import forced_amplitude, modal_terms, mode_weights, plectrum_work
-from .metrics import closed_form_impulse
+from .metrics import closed_form_impulse, nonneg
 from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_STATE
 from .trajectory import Trajectory
 from .workspace import KERNEL
@@ -290,7 +290,7 @@ def _sample(p, c, cs, t0, q, R, E, contact, s0, t_samples, lo, hi, out, cw):
     for i in range(hi - lo):
         r = lo + i
         ts = t[i]
-        out[r, S_HARVESTED] = s0[I_LOAD] + ratio * out[r, S_HARVESTED]
+        out[r, S_HARVESTED] = s0[I_LOAD] + ratio * nonneg(out[r, S_HARVESTED])
         if contact:
             out[r, S_FORCE] = p[P_KAPPA] * (plectrum_u(ts, p) - out[r, S_X])
             ix = exp_integral(t0, q, R[0], ts, False)
@@ -324,8 +324,8 @@ def _close(p, t0, q, R, E, contact, t1, s, z, sq):
         s[I_IMPULSE] += closed_form_impulse(p, t0, t1, integral_at(q, R[0], z, tau))
         s[I_WORK] += plectrum_work(p, t0, q, R, z, tau, s[IX], x1)
     square_integrals_at(q, E, z, tau, sq)  # int v^2, int (y - q_y)^2
-    s[I_DISS] += p[P_ETA] * sq[0]
-    s[I_LOAD] += p[P_Q_RHO] / p[P_THETA] * sq[1]
+    s[I_DISS] += p[P_ETA] * nonneg(sq[0])
+    s[I_LOAD] += p[P_Q_RHO] / p[P_THETA] * nonneg(sq[1])
     s[IX], s[IV], s[IY] = x1, v1, y1
 
 

@@ -25,7 +25,7 @@ from .contact import (
     plectrum_displacement,
     starts_at_entry,
 )
-from .metrics import closed_form_impulse
+from .metrics import closed_form_impulse, nonneg
 from .model import N_STATE
 from .pade import phase_closed_forms
 from .trajectory import Trajectory
@@ -63,7 +63,8 @@ class _Run:
         y, _, q = cy.samples(tt)
         ratio = p.rho / p.theta_e
         self.samples[m, S_X], self.samples[m, S_V], self.samples[m, S_Y] = x, v, y
-        self.samples[m, S_HARVESTED] = self.harvested + ratio * q
+        # integrals of squares: a phase adds >= 0 even where rounding says less (metrics.nonneg)
+        self.samples[m, S_HARVESTED] = self.harvested + ratio * np.maximum(q, 0.0)
         if contact:
             self.samples[m, S_FORCE] = p.kappa * (plectrum_displacement(tt, p) - x)
             self.samples[m, S_IMPULSE] = self.impulse + self.impulse_between(cx, t0, tt)
@@ -74,8 +75,9 @@ class _Run:
         else:
             self.samples[m, S_FORCE] = 0.0
             self.samples[m, S_IMPULSE] = self.impulse
-        self.dissipated += p.eta * gauss_legendre(lambda s_: cx.derivative(s_) ** 2, t0, t_stop)
-        self.harvested += ratio * float(cy.square_integral(t_stop)[0])
+        self.dissipated += p.eta * nonneg(
+            gauss_legendre(lambda s_: cx.derivative(s_) ** 2, t0, t_stop))
+        self.harvested += ratio * nonneg(float(cy.square_integral(t_stop)[0]))
         self.phases.append((t0, t_stop, contact, cx, cy))
 
     def log(self, kind, t, k, state, max_force=0.0):

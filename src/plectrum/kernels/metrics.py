@@ -15,8 +15,50 @@ from numba import njit
 from ..parameters import P_KAPPA, P_NPLECTRA, P_OMEGA, P_PHI0, P_R, ParameterError
 from .contact import plectrum_phase
 
-__all__ = ["closed_form_impulse", "load_power", "max_abs_sampled", "rms_from_load_energy",
-           "rms_voltage"]
+__all__ = ["at_least", "closed_form_impulse", "load_power", "max_abs_sampled", "nonneg",
+           "rms_from_load_energy", "rms_voltage"]
+
+
+@njit(cache=True)
+def nonneg(increment):
+    """An increment of an energy that cannot decrease (a time integral of a square: harvested
+    energy, energy into a resistor or a battery, damping's dissipation), as every method
+    accumulates it: the method's estimate, or 0 where rounding made that estimate negative.
+    The true increment is >= 0, so 0 is nearer to it than any negative estimate; a
+    non-negative estimate (every step but those at round-off level) is kept bit for bit, and
+    NaN stays NaN.
+
+    Parameters
+    ----------
+    increment : float
+        The method's estimate of the increment [E].
+
+    Returns
+    -------
+    float
+        ``increment``, or 0.0 if it is negative [E].
+    """
+    return 0.0 if increment < 0.0 else increment
+
+
+@njit(cache=True)
+def at_least(before, value):
+    """`nonneg` for a running total: ``value``, or ``before`` where rounding put ``value``
+    below it (an energy that cannot decrease, sampled or advanced by a step).
+
+    Parameters
+    ----------
+    before : float
+        The total at the start of the step [E].
+    value : float
+        The method's estimate of the total later in the step [E].
+
+    Returns
+    -------
+    float
+        ``value``, or ``before`` if ``value`` is smaller [E] (NaN stays NaN).
+    """
+    return before if value < before else value
 
 
 def load_power(y, rho: float, theta_e: float):
