@@ -179,6 +179,21 @@ def test_rerun_does_nothing_and_report_builds(small_run):
     assert "fig3.png" in html
 
 
+def test_no_job_records_an_absolute_path_of_the_checkout(small_run):
+    """Snakemake reruns a job whose recorded inputs or params changed: a path of the
+    checkout recorded absolute (config/paper_claims.yaml was) makes a finished workflow
+    copied to another folder run again. Every recorded path is relative."""
+    import json
+
+    work, _ = small_run
+    records = list((work / ".snakemake" / "metadata").iterdir())
+    assert records
+    for path in records:
+        record = json.loads(path.read_text())
+        text = json.dumps({k: record.get(k) for k in ("input", "params", "log")})
+        assert str(ROOT) not in text and str(work) not in text, (record.get("rule"), text)
+
+
 def test_figures_are_byte_reproducible(small_run):
     work, common = small_run
     before = {p.name: p.read_bytes() for p in (work / "results/figures").iterdir()}

@@ -20,16 +20,25 @@ validate_config(config, os.path.join(_WORKFLOW_DIR, "schemas", "config.schema.ya
 # One numba cache per checkout: importing plectrum above set NUMBA_CACHE_DIR (a folder keyed
 # by the library's source hash) and every job inherits it; the warm-up job fills it first.
 
-# files of the workflow itself (not results): relative to the Snakefile, so --directory works
+# files of the workflow itself (not results): found beside the Snakefile, so --directory
+# works, and named relative to the working directory, so a finished workflow copied to
+# another folder finds its inputs under the same names (an absolute path would rerun a job)
 SOURCE = os.path.dirname(os.path.abspath(workflow.main_snakefile))
-CLAIMS = os.path.join(SOURCE, config["claims"])
-CAPTIONS = os.path.join(SOURCE, "workflow", "report")
+
+
+def source_path(*parts):
+    """A file of the checkout, relative to the working directory."""
+    return os.path.relpath(os.path.join(SOURCE, *parts))
+
+
+CLAIMS = source_path(config["claims"])
+CAPTIONS = source_path("workflow", "report")
 
 
 def harvester_file(name):
     """The device file of the design study: relative to the working directory if it is
     there, else to the checkout (config/harvesters/...)."""
-    return name if os.path.isabs(name) or os.path.exists(name) else os.path.join(SOURCE, name)
+    return name if os.path.isabs(name) or os.path.exists(name) else source_path(name)
 
 
 HARVESTER = harvester_file(config["harvester"])
