@@ -154,3 +154,31 @@ def test_moved_modules_still_import_as_the_same_module_with_a_warning():
         assert any(issubclass(w.category, DeprecationWarning) and f"plectrum.{new}" in
                    str(w.message) for w in caught), old
         assert (PKG / f"{new.replace('.', '/')}.py").exists(), new
+
+
+def test_the_circuit_capability_table_in_the_doc_is_the_code_s():
+    """docs/architecture.md's table of which method runs which circuit is
+    options.CIRCUIT_SUPPORT, row by row."""
+    from plectrum.options import CIRCUIT_SUPPORT
+
+    doc = (PKG.parents[1] / "docs" / "architecture.md").read_text()
+    head = next(ln for ln in doc.splitlines() if ln.startswith("| entry point |"))
+    methods = [c.strip() for c in head.strip("|").split("|")][1:]
+    rows = {}
+    for line in doc.splitlines():
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if line.startswith("| ") and cells[0] in CIRCUIT_SUPPORT:
+            rows[cells[0]] = {m: v for m, v in zip(methods, cells[1:], strict=True)
+                              if v != "–"}
+    assert rows == CIRCUIT_SUPPORT
+
+
+def test_one_place_asks_whether_a_circuit_is_the_resistor():
+    """The circuit objects say it (Circuit.is_resistor), the kernels ask
+    kernels.circuit.is_resistor: no other comparison with the resistor."""
+    import re
+
+    pattern = re.compile(r'name [!=]= "resistor"|isinstance\([^)]*Resistor\)|[!=]= RESISTOR')
+    hits = [f"{name}: {line.strip()}" for name, (path, _) in MODULES.items()
+            for line in path.read_text().splitlines() if pattern.search(line)]
+    assert hits == ["kernels.circuit: return c[C_KIND] == RESISTOR"], hits

@@ -38,7 +38,7 @@ from .parameters import (
     check_fields,
     kernel_rows,
 )
-from .validation import check_cells
+from .validation import check_cells, check_circuit
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "cell_arrays", "check_batch",
            "periodic_batch", "periodic_cells"]
@@ -345,11 +345,8 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     if method not in BATCH_METHODS:
         raise ParameterError("method", method, f"must be one of {', '.join(BATCH_METHODS)}")
     base, circuit = circuits.resolve(base, circuit)
-    with_circuit = circuit.name != "resistor"
-    if with_circuit and method == "exact":
-        raise ParameterError("method", method, f"cells of the batch kernel solve the "
-                             f"resistor's model only; the {circuit.name} circuit's cells run "
-                             "with method auto or taylor")
+    with_circuit = not circuit.is_resistor
+    check_circuit(circuit, method, "batch")
     circ = circuits.circuit_array(circuit)
     cells, n = cell_arrays(cells)
     values, P = _cell_rows(base, cells, n)

@@ -51,6 +51,9 @@ class Circuit:
 
     kind = -1  # kernels.circuit kind code
     name = ""
+    # eq. (7)'s resistive load, the paper's model: the one place that says which circuit it
+    # is (the kernels ask plectrum.kernels.circuit.is_resistor of the packed array)
+    is_resistor = False
     _rules: dict = {}  # field -> (test, reason)
 
     def __post_init__(self):
@@ -93,6 +96,7 @@ class Resistor(Circuit):
     rho: float
     kind = 0
     name = "resistor"
+    is_resistor = True
     _rules = {"rho": (_positive, "must be > 0")}
 
 
@@ -272,7 +276,7 @@ def resolve(params, circuit):
     if not isinstance(circuit, Circuit):
         raise ParameterError("circuit", circuit, "must be a plectrum.circuits circuit "
                              "(Resistor, Battery, Storage, SECE or SSHI)")
-    if isinstance(circuit, Resistor) and circuit.rho != params.rho:
+    if circuit.is_resistor and circuit.rho != params.rho:
         params = params.replace(rho=circuit.rho)
     return params, circuit
 

@@ -220,8 +220,11 @@ def _circuit_options(sub, always_si: bool = False):
     def unit(si_unit, extra=""):
         return f"({si_unit}{extra})" if always_si else f"({si_unit} with --units si{extra})"
 
-    title = "interface circuit (methods rk, taylor, exact; values in V, uF, kOhm)" \
-        if always_si else "interface circuit (methods rk, taylor, exact)"
+    from .options import circuit_methods
+
+    runs = ", ".join(circuit_methods("map" if always_si else "single"))
+    title = f"interface circuit (methods {runs}; values in V, uF, kOhm)" \
+        if always_si else f"interface circuit (methods {runs})"
     g = sub.add_argument_group(title)
     g.add_argument("--circuit", default="resistor", choices=tuple(CIRCUIT_FIELDS),
                    help=_d("what the piezo feeds: resistor (the load resistor, eq. 7); "
@@ -533,7 +536,7 @@ def _circuit(args, scales=None):
             users = [c for c, f in CIRCUIT_FIELDS.items() if dest in f]
             raise CliError(option, f"is an option of --circuit {' or '.join(users)}, not of "
                            f"--circuit {name}")
-    if name == "resistor":
+    if circuits.CIRCUITS[name].is_resistor:  # the resistor of --rho
         return None
     values = {field: getattr(args, dest) for dest, field in own.items()
               if getattr(args, dest) is not None}

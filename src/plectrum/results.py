@@ -147,7 +147,7 @@ class CircuitResult:
     def circuit_summary(self) -> dict:
         """The circuit's keys of ``summary()`` (none for the resistor: its summary is the
         paper's model's, unchanged)."""
-        if self.circuit.name == "resistor":
+        if self.circuit.is_resistor:
             return {}
         out = {"circuit": self.circuit.as_dict(), "circuit_loss": self.circuit_loss}
         out.update(self.electrical_state)
@@ -317,6 +317,6 @@ class PeriodicPluck(CircuitResult):
 def _circuit_keys(result) -> dict:
     """A summary's circuit keys; a circuit other than the resistor has no load RMS voltage."""
     keys = result.circuit_summary()
-    if result.circuit.name != "resistor":
+    if not result.circuit.is_resistor:
         keys["rms_voltage"] = None
     return keys

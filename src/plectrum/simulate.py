@@ -129,7 +129,7 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     t_samples = np.ascontiguousarray(t_samples, dtype=np.float64)
     samples = np.full((len(t_samples), N_SAMPLE_COLS), np.nan)
     capacity = 64 * (len(entries) + 1)
-    if circuit.name != "resistor":  # its events: a few per half period pi of the beam
+    if not circuit.is_resistor:  # its events: a few per half period pi of the beam
         capacity += int(EVENTS_PER_TIME * max(float(t_end) - float(t0), 0.0))
     while True:
         events = np.zeros((capacity, N_EVENT_COLS))
@@ -239,7 +239,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
                        float(eps["release_y"][-1])),
         max_contact_force=float(eps["max_contact_force"].max()),
         rms_voltage=(rms_voltage(traj.t, traj.samples[:, S_HARVESTED], p, window)
-                     if isinstance(circuit, circuits.Resistor) else math.nan),
+                     if circuit.is_resistor else math.nan),
         rms_window=window,
         harvested_energy=float(traj.final_state[I_LOAD]),
         stats={"n_steps": traj.n_steps, "n_rejected": traj.n_rejected},
@@ -294,7 +294,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     """
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
-    validation.check_circuit(circuit, method)
+    validation.check_circuit(circuit, method, "periodic")
     zone = check_zone(zone)
     p = params.replace(omega=omega) if omega is not None else params
     validation.check_periodic(p, method, revolutions, zone, t_end, dt_sample, rtol, atol)
@@ -325,7 +325,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     table = pass_frame(per_pass[:n_rows], entries[:n_rows], exits[:n_rows])
     harvested = float(traj.final_state[I_LOAD])
     rms = (rms_from_load_energy(harvested, p.rho, p.theta_e, t_end)
-           if isinstance(circuit, circuits.Resistor) else math.nan)
+           if circuit.is_resistor else math.nan)
     return _finish(PeriodicPluck(p, zone, method, traj, table, episodes, rms,
                                            harvested, {"n_steps": traj.n_steps,
                                                        "n_rejected": traj.n_rejected,
@@ -335,7 +335,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
 def _exact(p, entries, exits, t_end, t_samples, circuit):
     """The exact kernel: the resistor's (`plectrum.kernels.exact`) or, for any other
     circuit, the closed form per circuit phase (`plectrum.kernels.exact_circuit`)."""
-    if isinstance(circuit, circuits.Resistor):
+    if circuit.is_resistor:
         return exact_run(p, entries, exits, t_end, t_samples)
     return exact_circuit_run(p, circuit, entries, exits, t_end, t_samples)
 

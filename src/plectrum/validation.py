@@ -25,6 +25,7 @@ import warnings
 import numpy as np
 
 from .kernels.closedform import closed_form_accurate, min_overlap
+from .options import CIRCUIT_SUPPORT, circuit_methods
 from .parameters import ParameterError, Parameters, SimulationError
 
 __all__ = ["ATOL_RANGE", "BYTES_PER_CELL_PASS", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE",
@@ -369,16 +370,44 @@ def check_stiffness(params: Parameters, span: float, contact_span: float) -> Non
         raise ParameterError(name, getattr(params, name), _stiffness_reason(cost, rate, name))
 
 
-CIRCUIT_METHODS = ("rk", "taylor", "exact")  # the methods that run every interface circuit
+CIRCUIT_METHODS = circuit_methods("single")  # the methods that run every interface circuit
+_ENTRY_WHAT = {"single": "", "periodic": "", "batch": " in a batch of cells",
+               "map": " in a design map"}
 
 
-def check_circuit(circuit, method: str) -> None:
-    """A circuit other than the resistor runs with rk or taylor (their event loop locates
-    its conduction and switching events) or exact (a closed form per circuit phase, gamma =
-    0); mdtm solves the resistor's model only."""
-    if circuit is not None and circuit.name != "resistor" and method not in CIRCUIT_METHODS:
-        raise ParameterError("method", method, f"solves the resistor's model only; the "
-                             f"{circuit.name} circuit runs with method rk, taylor or exact")
+def check_circuit(circuit, method: str, entry: str = "single") -> None:
+    """Refuse a method that does not run ``circuit`` at this kind of entry point
+    (`plectrum.options.CIRCUIT_SUPPORT`, the one table of it): rk and taylor locate a
+    circuit's events in their event loop, exact runs a closed form per circuit phase (gamma =
+    0), mdtm and the batch kernel's exact cells solve the resistor's model only.
+
+    Parameters
+    ----------
+    circuit : plectrum.circuits.Circuit or None
+        The circuit [ND]; None: the resistor.
+    method : str
+        The method [ND].
+    entry : {"single", "periodic", "batch", "map"}, default "single"
+        The kind of entry point [ND].
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only if the method runs the circuit there.
+
+    Raises
+    ------
+    ParameterError
+        The method solves the resistor's model only there (naming ``method`` and the
+        methods that run the circuit).
+    """
+    if circuit is None or circuit.is_resistor:
+        return
+    if CIRCUIT_SUPPORT[entry].get(method) != "any":
+        ok = circuit_methods(entry)
+        raise ParameterError("method", method, f"solves the resistor's model only"
+                             f"{_ENTRY_WHAT[entry]}; the {circuit.name} circuit runs with "
+                             f"method {', '.join(ok[:-1])} or {ok[-1]}")
 
 
 def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) -> None:

@@ -42,6 +42,7 @@ from ..kernels.model import I_WORK
 from ..options import DEFAULT_ATOL, DEFAULT_RTOL, FRAGILE_MARGIN
 from ..parameters import ParameterError, Parameters
 from ..simulate import periodic_pluck, single_pluck
+from ..validation import check_circuit
 
 __all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
            "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "FIELDS", "FRAGILE_MARGIN", "MAP_COLUMNS",
@@ -251,11 +252,8 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
 def _batch_cells(base, arrays, n, method, displacement, circuit, dt_sample):
     """The cells `simulate_cells` runs in the batch kernel, its method there and its
     sampling of x (0: none)."""
-    with_circuit = circuit is not None and circuit.name != "resistor"
-    if with_circuit and method not in ("auto", "taylor", "rk"):
-        raise ParameterError("method", method, f"cells of a map solve the resistor's model "
-                             f"only; the {circuit.name} circuit's maps run with method auto, "
-                             "taylor or rk")
+    with_circuit = circuit is not None and not circuit.is_resistor
+    check_circuit(circuit, method, "map")
     if not displacement and method in ("auto", "taylor"):
         return np.arange(n), method, 0.0
     if with_circuit and method in ("auto", "taylor"):  # sampled taylor cells in the batch

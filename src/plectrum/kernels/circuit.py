@@ -40,6 +40,7 @@ from .model import I_LOAD, IV, IX, IY, rhs
 
 __all__ = ["BATTERY", "C_FIELDS", "CS_FIELDS", "EVENTS_PER_TIME", "G_DOWN", "G_END", "G_SWITCH",
            "G_UP", "RESISTOR", "SECE", "SSHI", "STORAGE", "apply_event", "finish", "guard",
+           "is_resistor",
            "guard_rate", "guards", "patch_events",
            "running", "set_phase", "start_state", "storage_voltage", "switch", "end_conduction",
            "start_conduction"]
@@ -80,13 +81,20 @@ def start_state(p, c, cs, t, x, v, y):
     set_phase(p, c, cs, 0.0, t, x, y)
 
 
+@njit(cache=True, inline="always")
+def is_resistor(c):
+    """Whether the packed circuit ``c`` is the resistor (eq. 7): what
+    `plectrum.circuits.Circuit.is_resistor` says of its object, for the kernels."""
+    return c[C_KIND] == RESISTOR
+
+
 @njit(cache=True)
 def set_phase(p, c, cs, phase, t, x, y):
     """Enter ``phase`` at (t, x, y): the circuit state and the phase's coefficients in p."""
     cs[CS_PHASE], cs[CS_T0], cs[CS_X0], cs[CS_Y0] = phase, t, x, y
     kind = int(c[C_KIND])
     th = p[P_THETA]
-    if kind == RESISTOR:
+    if is_resistor(c):
         p[P_E_RHO], p[P_E_THETA], p[P_E_CONST] = p[P_RHO], th, 0.0
         p[P_Q_RHO], p[P_Q_OFFSET] = p[P_RHO], 0.0
         return
@@ -279,7 +287,7 @@ def finish(c, cs, t, s, p, s_out, c_out):
         s_out[j] = s[j]
     for j in range(cs.shape[0]):
         c_out[j] = cs[j]
-    if c[C_KIND] != RESISTOR:
+    if not is_resistor(c):
         harvested, loss = running(c, cs, t, s[IX], s[IY], p[P_THETA])
         s_out[I_LOAD] += harvested
         c_out[CS_HARVESTED], c_out[CS_LOSS] = harvested, loss

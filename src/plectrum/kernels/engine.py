@@ -43,7 +43,6 @@ from .circuit import (
     G_END,
     G_SWITCH,
     G_UP,
-    RESISTOR,
     STORAGE,
 )
 from .columns import (
@@ -182,7 +181,7 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
         samples[isamp, S_IMPULSE] = _poly_eval(poly, n_coef, I_IMPULSE, theta)
         samples[isamp, S_HARVESTED] = at_least(poly[I_LOAD, 0],
                                                _poly_eval(poly, n_coef, I_LOAD, theta))
-        if c[C_KIND] != RESISTOR:
+        if not circuit.is_resistor(c):
             harvested, loss = circuit.running(c, cs, ts, x, y, p[P_THETA])
             samples[isamp, S_HARVESTED] += harvested
             samples[isamp, S_LOSS] = loss
@@ -667,7 +666,7 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
         n_events = n_steps = n_rejected = 0
         max_force = h = 0.0
         status = STATUS_OK
-        with_circuit = c[C_KIND] != RESISTOR
+        with_circuit = not circuit.is_resistor(c)
         theta_e = p[P_THETA]
         if with_circuit:
             circuit.start_state(p, c, cs, t, s[IX], s[IV], s[IY])

@@ -74,7 +74,7 @@ class Trajectory:
     @property
     def with_circuit(self) -> bool:
         """A circuit other than the resistor loaded the piezo."""
-        return self.circuit is not None and self.circuit.name != "resistor"
+        return self.circuit is not None and not self.circuit.is_resistor
 
     @property
     def with_storage(self) -> bool:
