@@ -155,3 +155,40 @@ def _cells_in_child():
     out = np.zeros(8)
     workspace.over_cells(_fill_cells, out.size, out)
     return out, any(key[0] == os.getpid() for key in workspace._POOLS)
+
+
+@pytest.mark.parametrize("zone", ["rising", "symmetric"])
+def test_exact_cells_run_every_circuit_as_periodic_pluck_does(zone):
+    """periodic_cells(method="exact") with a circuit runs its closed form per circuit phase,
+    cell by cell what periodic_pluck(method="exact") gives (to 1e-9: the same kernel, so in
+    practice bit for bit), varying the fields the eigensystems depend on too."""
+    from plectrum import circuits
+    from plectrum.design.maps import max_abs_displacement
+    from plectrum.kernels.columns import EV_X, S_X
+
+    base = plectrum.baseline()
+    cells = {"omega": [0.03, 0.05, 0.17, 0.1], "w_d": [3.0, 1.5, 3.0, 6.0],
+             "eta": [0.0146, 0.0146, 0.03, 0.0146]}
+    for circ in (circuits.Battery(0.05, 0.01), circuits.Storage(10.0, 0.5),
+                 circuits.SECE(0.9), circuits.SSHI(0.8, 0.05)):
+        out = plectrum.periodic_cells(base, cells, revolutions=6, zone=zone, method="exact",
+                                      circuit=circ, dt_sample=0.1)
+        assert out["ok"].all() and (out["method"] == "exact").all()
+        auto = plectrum.periodic_cells(base, cells, revolutions=6, zone=zone, circuit=circ,
+                                       dt_sample=0.1)
+        assert (auto["method"] == "exact").all()  # gamma = 0: auto takes the closed form
+        for i in range(4):
+            p = base.replace(**{k: v[i] for k, v in cells.items()})
+            r = plectrum.periodic_pluck(p, revolutions=6, zone=zone, method="exact",
+                                        circuit=circ)
+            scale = max(1.0, abs(r.harvested_energy))
+            assert abs(out["harvested_energy"][i] - r.harvested_energy) <= 1e-9 * scale
+            assert abs(out["beam_work"][i] - r.trajectory.final_state[I_WORK]) <= 1e-9 * scale
+            for key in ("impulse", "pass_harvested_energy", "max_contact_force"):
+                np.testing.assert_allclose(out["passes"][key][i], r.passes[key].to_numpy(),
+                                           rtol=1e-9, atol=1e-12)
+            traj = r.trajectory
+            assert out["max_displacement"][i] == pytest.approx(
+                max_abs_displacement(traj.t, traj.samples[:, S_X], traj.events[:, EV_X]),
+                rel=1e-9)
+            assert out["harvested_energy"][i] == auto["harvested_energy"][i]

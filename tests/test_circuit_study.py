@@ -36,8 +36,8 @@ def test_voltage_sweep_cells_equal_periodic_runs():
     df = cs.voltage_sweep(BASE, {"omega": omegas}, [0.1, 0.4], revolutions=3, kind="sshi",
                           inversion=0.6, **TOL)
     assert len(df) == 4 and set(df["voltage"]) == {0.1, 0.4}
-    for r in df.itertuples():
-        ref = plectrum.periodic_pluck(BASE, omega=r.omega, revolutions=3, method="taylor",
+    for r in df.itertuples():  # gamma = 0: the study's cells run the closed form (auto)
+        ref = plectrum.periodic_pluck(BASE, omega=r.omega, revolutions=3, method="exact",
                                       circuit=C.SSHI(0.6, r.voltage), dt_sample=1e3, **TOL)
         assert r.harvested_energy == pytest.approx(ref.harvested_energy, rel=1e-12)
         assert r.mean_power == pytest.approx(ref.harvested_energy / ref.stats["t_end"],

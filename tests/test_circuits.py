@@ -206,7 +206,7 @@ def test_batch_cells_with_a_circuit_equal_periodic_runs():
                                    ref.passes["pass_harvested_energy"], rtol=1e-10)
     gamma0 = periodic_batch(BASE.replace(gamma=0.0), omegas, 3.0, revolutions=2,
                             circuit=circuit)
-    assert list(gamma0["method"]) == ["taylor", "taylor"]
+    assert list(gamma0["method"]) == ["exact", "exact"]  # auto: the closed form at gamma = 0
 
 
 def test_results_report_the_circuit():
@@ -251,8 +251,8 @@ BAD = [
     (lambda: plectrum.single_pluck(BASE, method="mdtm", circuit=C.SECE()), "method"),
     (lambda: plectrum.single_pluck(BASE, method="exact", circuit=C.SECE()), "gamma"),
     (lambda: plectrum.periodic_pluck(BASE, method="mdtm", circuit=C.Battery(0.1)), "method"),
-    (lambda: periodic_batch(BASE.replace(gamma=0.0), [0.1], 3.0, method="exact",
-                            circuit=C.Battery(0.1)), "method"),
+    (lambda: periodic_batch(BASE, [0.1], 3.0, method="exact", circuit=C.Battery(0.1)),
+     "gamma"),
     (lambda: plectrum.single_pluck(BASE, circuit="battery"), "circuit"),
 ]
 
@@ -297,21 +297,23 @@ def test_circuit_outputs_use_the_vocabulary():
         assert not unknown, unknown
 
 
-def test_circuit_map_cells_sample_x_in_the_batch_kernel():
+@pytest.mark.parametrize(("method", "runs"), [("taylor", "taylor"), ("auto", "exact")])
+def test_circuit_map_cells_sample_x_in_the_batch_kernel(method, runs):
     """A design map with a circuit stays in the batch kernel with max_displacement: its
-    sampled taylor cells equal periodic_pluck's run and max |x| (the same samples, the same
-    parabola refinement) to round-off."""
+    sampled cells (taylor, or at gamma = 0 with auto the circuit's closed form) equal
+    periodic_pluck's run and max |x| (the same samples, the same parabola refinement) to
+    round-off."""
     from plectrum.design import max_abs_displacement, simulate_cells
     from plectrum.kernels.columns import EV_X, S_X
 
     base = BASE.replace(gamma=0.0)
     circuit = C.SSHI(0.7, 0.3)
     cells = {"omega": np.array([0.05, 0.12]), "w_d": np.array([2.0, 3.5])}
-    sim = simulate_cells(base, cells, 4, circuit=circuit, dt_sample=0.1)
-    assert not sim["exact"].any()
+    sim = simulate_cells(base, cells, 4, method=method, circuit=circuit, dt_sample=0.1)
+    assert (sim["exact"] == (runs == "exact")).all()
     for i in range(2):
         ref = plectrum.periodic_pluck(base.replace(omega=cells["omega"][i], w_d=cells["w_d"][i]),
-                                      revolutions=4, method="taylor", circuit=circuit,
+                                      revolutions=4, method=runs, circuit=circuit,
                                       dt_sample=0.1, rtol=1e-10, atol=1e-12)
         t = ref.trajectory
         want = max_abs_displacement(t.t, t.samples[:, S_X], t.events[:, EV_X])

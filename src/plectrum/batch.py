@@ -23,6 +23,8 @@ from .kernels.closedform import closed_form_accurate, min_overlap
 from .kernels.columns import EV_X, N_EVENT_COLS, N_SAMPLE_COLS, S_X
 from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
 from .kernels.exact import System, exact_kernel, system
+from .kernels.exact_circuit import CircuitSystems, circuit_systems
+from .kernels.exact_circuit import run_kernel as exact_circuit_kernel
 from .kernels.metrics import max_abs_sampled
 from .kernels.model import I_LOAD, I_WORK, N_STATE
 from .kernels.passes import PASS_COLUMNS, pass_table
@@ -72,6 +74,32 @@ def _exact_cells(start, step, P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, V
         n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, np.zeros(0),
                                           np.zeros((0, N_SAMPLE_COLS)), events,
                                           bool(True), bool(False))  # noqa: UP018 - not literals
+        _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
+
+
+@njit(**CELLS)
+def _exact_circuit_cells(start, step, P, w_d, sys_index, lam, V, V_inv, w, A, n_terms, circ,
+                         symmetric, revolutions, dt_sample, per_pass, per_cell):
+    """Cells start, start + step, ... by the exact method with the circuit array ``circ``
+    (`plectrum.kernels.exact_circuit.run_kernel`, a closed form per circuit phase), x
+    sampled every ``dt_sample`` > 0 for max |x| as `_taylor_cells` does."""
+    for c in range(start, P.shape[0], step):
+        k = sys_index[c]
+        sys = CircuitSystems(lam[k], V[k], V_inv[k], w[k], A[k], n_terms[k])
+        p = P[c].copy()
+        entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
+        rows = EVENTS_PER_PASS + int(EVENTS_PER_TIME * 2.0 * np.pi /
+                                     (p[P_OMEGA] * p[P_NPLECTRA]))
+        events = np.empty((rows * (revolutions + 1), N_EVENT_COLS))
+        final = np.empty(N_STATE)
+        c_out = np.zeros(len(CS_FIELDS))
+        t_s = _sample_times(t_end, dt_sample) if dt_sample > 0.0 else np.zeros(0)
+        samples = np.full((t_s.shape[0], N_SAMPLE_COLS), np.nan)
+        n_ev = exact_circuit_kernel(p, circ, sys, entries, exits, t_end, t_s, samples, events,
+                                    final, c_out)
+        x_max = np.nan
+        if dt_sample > 0.0 and n_ev <= events.shape[0]:
+            x_max = max_abs_sampled(t_s, samples[:, S_X], events[:n_ev, EV_X])
         _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
 
 
@@ -275,14 +303,20 @@ def _cell(base: Parameters, values: dict, i: int) -> Parameters:
     return base.replace(**{k: float(v[i]) for k, v in values.items()})
 
 
-def _systems(base, values, cells):
+def _systems(base, values, cells, circuit):
     """The eigensystems of the distinct (eta, kappa, rho, theta_e) among the given cells
-    (gamma = 0), stacked, and each cell's index into them."""
+    (gamma = 0), stacked, and each cell's index into them: the resistor's
+    (`plectrum.kernels.exact.system`) or, for another circuit, its four phase systems
+    (`plectrum.kernels.exact_circuit.circuit_systems`)."""
     keys = np.column_stack([values[f][cells] for f in ("eta", "kappa", "rho", "theta_e")])
     _, first, index = np.unique(keys, axis=0, return_index=True, return_inverse=True)
-    systems = [system(_cell(base, values, int(cells[i]))) for i in first]
+    if circuit.is_resistor:
+        build, fields = system, System._fields
+    else:
+        build, fields = (lambda p: circuit_systems(p, circuit)), CircuitSystems._fields
+    systems = [build(_cell(base, values, int(cells[i]))) for i in first]
     stacked = [np.ascontiguousarray(np.stack([getattr(sy, f) for sy in systems]))
-               for f in System._fields] if systems else None
+               for f in fields] if systems else None
     return index.ravel().astype(np.int64), stacked
 
 
@@ -312,17 +346,21 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     rtol, atol : float
         Tolerances of taylor cells [ND] (relative) and [W, W/T, V] (absolute).
     circuit : plectrum.circuits.Circuit, optional
-        What the piezo feeds in every cell [ND]; default the resistor ``base.rho``. A circuit
-        other than the resistor runs by taylor (``auto`` picks it).
+        What the piezo feeds in every cell [ND]; default the resistor ``base.rho``. Every
+        circuit runs by every method: exact cells of another circuit run its closed form
+        per circuit phase (`plectrum.kernels.exact_circuit`), as ``periodic_pluck(...,
+        method="exact")`` does.
     dt_sample : float, default 0
-        Sample step of x for taylor cells' ``max_displacement`` [T] (0: NaN there).
+        Sample step of x for ``max_displacement`` of taylor cells and of a circuit's exact
+        cells [T] (0: NaN there).
 
     Returns
     -------
     dict
         PER_CELL names -> arrays (n_cells,): beam_work and plectrum_work [E],
-        harvested_energy [E], max_displacement [W] (exact cells: a closed-form search;
-        taylor cells: sampled every dt_sample and parabola-refined), t_end [T], ok [ND] (False:
+        harvested_energy [E], max_displacement [W] (the resistor's exact cells: a closed-form
+        search; taylor cells and a circuit's exact cells: sampled every dt_sample and
+        parabola-refined), t_end [T], ok [ND] (False:
         the run failed or a pass had too many contacts; its per-pass rows and plectrum_work
         are NaN); ``method`` per cell [ND]; ``passes``: PER_PASS names -> (n_cells,
         revolutions), the per-pass table of `plectrum.kernels.passes` [ND, T, W/T, E]
@@ -360,8 +398,6 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     speed = values["R"] * values["omega"]
     closed_ok = np.asarray(closed_form_accurate(speed, values["kappa"], w_d), dtype=bool)
     exact = gamma0 & closed_ok if method == "auto" else np.full(n, method == "exact")
-    if with_circuit:
-        exact[:] = False
     if method == "exact" and not gamma0.all():
         raise ParameterError("gamma", base.gamma, "must be 0 in every cell for method exact")
     if method == "exact" and not closed_ok.all():
@@ -379,8 +415,12 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
             continue
         pp = np.zeros((sel.size, revolutions, len(PER_PASS)))
         pc = np.zeros((sel.size, len(PER_CELL)))
-        if use_exact:
-            index, stacked = _systems(base, values, sel)
+        if use_exact and with_circuit:
+            index, stacked = _systems(base, values, sel, circuit)
+            over_cells(_exact_circuit_cells, sel.size, P[sel], w_d[sel], index, *stacked,
+                       circ, symmetric, revolutions, float(dt_sample), pp, pc)
+        elif use_exact:
+            index, stacked = _systems(base, values, sel, circuit)
             over_cells(_exact_cells, sel.size, P[sel], w_d[sel], index, *stacked, symmetric,
                        revolutions, pp, pc)
         else:

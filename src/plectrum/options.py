@@ -22,13 +22,13 @@ FRAGILE_MARGIN = 2e-3
 # batch kernel, the design maps, the command line's help and the docs read it.
 #   single, periodic: single_pluck, periodic_pluck (and the CLI's single, periodic, sweep)
 #   batch: plectrum.periodic_cells (auto: exact where it can, taylor elsewhere)
-#   map: plectrum.design's maps (auto, taylor: the batch kernel; rk: a periodic run per cell)
+#   map: plectrum.design's maps (auto, exact, taylor: the batch kernel; rk: a periodic run
+#   per cell)
 CIRCUIT_SUPPORT = {
     "single": {"rk": "any", "taylor": "any", "exact": "any", "mdtm": "resistor"},
     "periodic": {"rk": "any", "taylor": "any", "exact": "any", "mdtm": "resistor"},
-    "batch": {"auto": "any", "taylor": "any", "exact": "resistor"},
-    "map": {"auto": "any", "taylor": "any", "rk": "any", "exact": "resistor",
-            "mdtm": "resistor"},
+    "batch": {"auto": "any", "taylor": "any", "exact": "any"},
+    "map": {"auto": "any", "taylor": "any", "rk": "any", "exact": "any", "mdtm": "resistor"},
 }
 
 

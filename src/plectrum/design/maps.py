@@ -178,9 +178,10 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
         the taylor cells in the batch kernel too, with ``max_displacement`` NaN there [ND].
     circuit : plectrum.circuits.Circuit, optional
         What the piezo feeds in every cell [ND]; default the resistor ``base.rho``. A circuit
-        other than the resistor runs every cell by taylor (``auto``) in the batch kernel,
-        which samples x every ``dt_sample`` for ``max_displacement`` as periodic_pluck does
-        (rk: one ``periodic_pluck`` per cell).
+        other than the resistor runs every cell in the batch kernel (``auto``: its closed form
+        where gamma = 0 and the closed form is accurate, taylor elsewhere), which samples x
+        every ``dt_sample`` for ``max_displacement`` as periodic_pluck does (rk: one
+        ``periodic_pluck`` per cell).
 
     Returns
     -------
@@ -256,8 +257,8 @@ def _batch_cells(base, arrays, n, method, displacement, circuit, dt_sample):
     check_circuit(circuit, method, "map")
     if not displacement and method in ("auto", "taylor"):
         return np.arange(n), method, 0.0
-    if with_circuit and method in ("auto", "taylor"):  # sampled taylor cells in the batch
-        return np.arange(n), "taylor", dt_sample
+    if with_circuit and method in ("auto", "exact", "taylor"):  # sampled cells in the batch
+        return np.arange(n), method, dt_sample
     if with_circuit:  # rk: one run per cell
         return np.zeros(0, int), "rk", 0.0
     linear = arrays.get("gamma", np.full(n, base.gamma)) == 0.0
