@@ -30,6 +30,8 @@ DOCUMENTED = [
     "plectrum.kernels.roots", "plectrum.kernels.steppers", "plectrum.kernels.taylor",
     "plectrum.kernels.trajectory", "plectrum.kernels.workspace", "plectrum.lazy",
     "plectrum.options", "plectrum.parameters", "plectrum.physical",
+    "plectrum.physical.beam", "plectrum.physical.files", "plectrum.physical.harvester",
+    "plectrum.physical.scales", "plectrum.physical.si",
     "plectrum.presentation.analysis", "plectrum.presentation.circuit_plots",
     "plectrum.presentation.circuit_report", "plectrum.presentation.design_plots",
     "plectrum.presentation.design_report", "plectrum.presentation.numbers",
