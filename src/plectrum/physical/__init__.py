@@ -27,15 +27,22 @@ bridge the command line and the workflow use). Every public name is importable f
 """
 
 from .beam import (
+    MAX_SHEAR_CORRECTION,
     UNIFORM_ROOT,
+    BeamModes,
     ModalModel,
     ModeShape,
     SteppedBeam,
+    beam_modes,
     clamp_strain_per_tip,
+    hermite_fe_frequencies,
     hermite_fe_frequency,
+    max_modes,
     modal_model,
     mode_shape,
+    natural_frequencies,
     natural_frequency,
+    shear_correction,
     stepped_beam,
 )
 from .files import (
@@ -75,12 +82,14 @@ from .si import (
     single_summary_si,
 )
 
-__all__ = ["BUILTIN", "DEFAULT_LENGTH_SCALE", "Device", "EPS0", "FIELD_RANGES", "HARVESTER_DIR",
-           "HARVESTER_KEYS", "Harvester", "HarvesterFileError", "LAYER_FIELDS", "LIMIT_KEYS",
-           "Layer", "Limits", "ModalModel", "ModeShape", "PIEZO_COUPLING", "PIEZO_PERMITTIVITY",
-           "ROTOR_KEYS", "Rotor", "Scales", "SteppedBeam", "TABLES", "TABLE_1", "TABLE_A1",
-           "UNIFORM_ROOT", "check_keys", "circuit_scales", "circuit_summary_si",
-           "clamp_strain_per_tip", "dimensionless", "harvester", "hermite_fe_frequency",
-           "load_device", "load_for_rho", "load_harvester", "modal_model", "mode_shape",
-           "natural_frequency", "parameter_report", "periodic_summary_si", "positive_field",
-           "read_yaml", "si_model", "single_summary_si", "stepped_beam"]
+__all__ = ["BUILTIN", "BeamModes", "DEFAULT_LENGTH_SCALE", "Device", "EPS0", "FIELD_RANGES",
+           "HARVESTER_DIR", "HARVESTER_KEYS", "Harvester", "HarvesterFileError", "LAYER_FIELDS",
+           "LIMIT_KEYS", "Layer", "Limits", "MAX_SHEAR_CORRECTION", "ModalModel", "ModeShape",
+           "PIEZO_COUPLING", "PIEZO_PERMITTIVITY", "ROTOR_KEYS", "Rotor", "Scales", "SteppedBeam",
+           "TABLES", "TABLE_1", "TABLE_A1", "UNIFORM_ROOT", "beam_modes", "check_keys",
+           "circuit_scales", "circuit_summary_si", "clamp_strain_per_tip", "dimensionless",
+           "harvester", "hermite_fe_frequencies", "hermite_fe_frequency", "load_device",
+           "load_for_rho", "load_harvester", "max_modes", "modal_model", "mode_shape",
+           "natural_frequencies", "natural_frequency", "parameter_report", "periodic_summary_si",
+           "positive_field", "read_yaml", "shear_correction", "si_model", "single_summary_si",
+           "stepped_beam"]

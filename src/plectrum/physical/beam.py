@@ -20,8 +20,10 @@ from scipy.optimize import brentq
 from ..parameters import ParameterError
 from .harvester import Harvester
 
-__all__ = ["ModalModel", "ModeShape", "SteppedBeam", "UNIFORM_ROOT", "clamp_strain_per_tip",
-           "hermite_fe_frequency", "modal_model", "mode_shape", "natural_frequency",
+__all__ = ["BeamModes", "MAX_SHEAR_CORRECTION", "ModalModel", "ModeShape", "SHEAR_FACTOR",
+           "SteppedBeam", "UNIFORM_ROOT", "beam_modes", "clamp_strain_per_tip",
+           "hermite_fe_frequencies", "hermite_fe_frequency", "max_modes", "modal_model",
+           "mode_shape", "natural_frequencies", "natural_frequency", "shear_correction",
            "stepped_beam"]
 
 UNIFORM_ROOT = 1.8751040687119611  # beta L of a uniform clamped-free beam, first mode
@@ -37,12 +39,15 @@ def _determinant_matrix():
     Unknowns: (A, B, C, D) of phi_i = A cos(b_i s) + B sin(b_i s) + C cosh(b_i s) + D sinh(b_i s)
     on each segment (local coordinate s from the segment's left end). Rows: clamp (phi, phi'),
     continuity at the step (phi, phi', EI phi'', EI phi'''), free end (phi'', phi''').
-    Rows are divided by powers of b1 so the entries stay O(1). Returns a numpy function
-    M(b1, b2, L1, L2, EI2/EI1).
+    Rows are divided by powers of b1 so the entries stay O(1). A point mass M_t at the free
+    end enters its shear condition, EI phi''' + M_t omega^2 phi = 0, as mt = M_t / m_2 (a
+    length): phi'''/b2^3 + mt b2 phi = 0. Returns a numpy function M(b1, b2, L1, L2, EI2/EI1,
+    mt).
     """
     import sympy as sp
 
     b1, b2, L1, L2, ei_ratio = sp.symbols("b1 b2 L1 L2 ei_ratio", positive=True)
+    mt = sp.symbols("mt", nonnegative=True)
     s = sp.symbols("s")
 
     def basis(b):
@@ -65,10 +70,11 @@ def _determinant_matrix():
         d(f1, 2, L1, b1) + [-ei_ratio * q**2 * x for x in d(f2, 2, 0, b2)],
         d(f1, 3, L1, b1) + [-ei_ratio * q**3 * x for x in d(f2, 3, 0, b2)],
         zero4 + d(f2, 2, L2, b2),
-        zero4 + d(f2, 3, L2, b2),
+        zero4 + [a + mt * b2 * c for a, c in zip(d(f2, 3, L2, b2), d(f2, 0, L2, b2),
+                                                 strict=True)],
     ]
     matrix = sp.Matrix(rows)
-    return sp.lambdify((b1, b2, L1, L2, ei_ratio), matrix, "numpy")
+    return sp.lambdify((b1, b2, L1, L2, ei_ratio, mt), matrix, "numpy")
 
 
 @dataclass(frozen=True)
@@ -83,6 +89,8 @@ class SteppedBeam:
         Mass per length of each [kg/m].
     L1, L2 : float
         Length of each [m].
+    tip_mass : float, default 0
+        A point mass at the free end [kg].
     """
 
     ei1: float
@@ -91,6 +99,7 @@ class SteppedBeam:
     ei2: float
     m2: float
     L2: float
+    tip_mass: float = 0.0
 
     def wavenumbers(self, omega):
         """(b1, b2) = (m_i omega^2 / EI_i)^(1/4) of the two segments at ``omega`` [rad/s],
@@ -100,25 +109,48 @@ class SteppedBeam:
     def matrix(self, omega: float) -> np.ndarray:
         """The 8x8 characteristic matrix at ``omega`` [rad/s] (rows scaled to O(1))."""
         b1, b2 = self.wavenumbers(omega)
-        return np.array(_determinant_matrix()(b1, b2, self.L1, self.L2, self.ei2 / self.ei1),
-                        dtype=float)
+        return np.array(_determinant_matrix()(b1, b2, self.L1, self.L2, self.ei2 / self.ei1,
+                                              self.tip_mass / self.m2), dtype=float)
 
     def det(self, omega: float) -> float:
         """Its determinant at ``omega`` [rad/s]: zero at a natural frequency."""
         return float(np.linalg.det(self.matrix(omega)))
 
-    def natural_frequency(self) -> float:
-        """First root omega_n [rad/s] of the characteristic determinant."""
+    def _guesses(self, root: float) -> list[float]:
+        """omega of a uniform beam of either segment's section at beta L = root [rad/s]."""
         L = self.L1 + self.L2
-        guesses = [UNIFORM_ROOT**2 * math.sqrt(ei / (m * L**4))
-                   for ei, m in ((self.ei1, self.m1), (self.ei2, self.m2))]
-        grid = np.geomspace(0.2 * min(guesses), 3.0 * max(guesses), 400)
+        return [root**2 * math.sqrt(ei / (m * L**4))
+                for ei, m in ((self.ei1, self.m1), (self.ei2, self.m2))]
+
+    def _roots(self, grid, n) -> list[float]:
         vals = np.array([self.det(w) for w in grid])
         idx = np.flatnonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))
-        if idx.size == 0:
+        return [brentq(self.det, grid[i], grid[i + 1], xtol=1e-14, rtol=1e-15)
+                for i in idx[:n]]
+
+    def natural_frequency(self) -> float:
+        """First root omega_n [rad/s] of the characteristic determinant."""
+        guesses = self._guesses(UNIFORM_ROOT)
+        roots = self._roots(np.geomspace(0.2 * min(guesses), 3.0 * max(guesses), 400), 1)
+        if not roots:
             raise RuntimeError("no root of the characteristic determinant found")
-        i = idx[0]
-        return brentq(self.det, grid[i], grid[i + 1], xtol=1e-14, rtol=1e-15)
+        return roots[0]
+
+    def natural_frequencies(self, n: int) -> np.ndarray:
+        """The first ``n`` roots of the characteristic determinant [rad/s], the first equal to
+        `natural_frequency`. The scan runs 200 points per mode (geometric) up to 3 times the
+        n-th uniform-beam estimate of either section (beta L = (2k - 1) pi / 2 beyond the
+        first), far finer than the spacing of consecutive roots."""
+        first = self.natural_frequency()
+        if n == 1:
+            return np.array([first])
+        top = max(self._guesses((2 * n - 1) * math.pi / 2))
+        grid = np.geomspace(first * 1.01, 3.0 * top, 200 * n)  # past the first root
+        roots = [first, *self._roots(grid, n - 1)]
+        if len(roots) < n:
+            raise RuntimeError(f"found {len(roots)} roots of the characteristic determinant, "
+                               f"not {n}")
+        return np.array(roots)
 
 
 def stepped_beam(h: Harvester) -> SteppedBeam:
@@ -136,7 +168,8 @@ def stepped_beam(h: Harvester) -> SteppedBeam:
         Its segments [ND], fields in SI.
     """
     (ei1, m1), (ei2, m2) = h.covered, h.bare
-    return SteppedBeam(ei1, m1, h.piezo.length, ei2, m2, h.substrate.length - h.piezo.length)
+    return SteppedBeam(ei1, m1, h.piezo.length, ei2, m2, h.substrate.length - h.piezo.length,
+                       h.tip_mass)
 
 
 @lru_cache(maxsize=64)  # a determinant root search (~0.4 s); Harvester is frozen, hashable
@@ -318,6 +351,200 @@ def modal_model(h: Harvester, n_quad: int = 4001) -> ModalModel:
                       theta)
 
 
+@lru_cache(maxsize=64)
+def _frequencies(h: Harvester, n: int) -> tuple[float, ...]:
+    return tuple(float(w) for w in stepped_beam(h).natural_frequencies(n))
+
+
+def natural_frequencies(h: Harvester, n: int) -> np.ndarray:
+    """The first ``n`` bending natural frequencies [Hz] of the stepped beam (with the
+    harvester's tip mass), the first equal to ``natural_frequency(h) / (2 pi)``.
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    n : int
+        The number of modes [ND] (>= 1).
+
+    Returns
+    -------
+    numpy.ndarray
+        f_1 < f_2 < ... < f_n [Hz].
+
+    Raises
+    ------
+    ParameterError
+        ``n`` not a whole number >= 1.
+    """
+    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 1:
+        raise ParameterError("n", n, "must be a whole number >= 1")
+    omegas = _frequencies(h, int(n))
+    first = natural_frequency(h)
+    return np.array([first, *omegas[1:]]) / (2.0 * math.pi)
+
+
+# Euler-Bernoulli leaves out shear and rotary inertia; Timoshenko's first correction lowers a
+# mode's frequency by about (1 + E/(k G)) (beta r)^2 / 2, r = h/sqrt(12) the radius of
+# gyration, E/(kG) = 2 (1 + nu)/k ~ 3.1 (nu = 0.3, k = 5/6): ~0.17 (beta h)^2 with h the
+# covered section's thickness. A mode is resolved while that is <= 2 %.
+MAX_SHEAR_CORRECTION = 0.02
+SHEAR_FACTOR = 0.5 * (1.0 + 2.0 * 1.3 / (5.0 / 6.0)) / 12.0  # (1 + E/kG) / 24 ~ 0.171
+
+
+def shear_correction(h: Harvester, omega: float) -> float:
+    """Timoshenko's relative frequency correction of a mode at ``omega`` [rad/s] on the
+    covered section (the thicker one): SHEAR_FACTOR (beta h)^2, beta = (m omega^2/EI)^(1/4).
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    omega : float
+        The mode's frequency [rad/s].
+
+    Returns
+    -------
+    float
+        The estimated relative error of the Euler-Bernoulli frequency [ND].
+    """
+    ei, m = h.covered
+    thick = h.substrate.thickness + 2.0 * h.piezo.thickness
+    beta = (m * omega**2 / ei) ** 0.25
+    return SHEAR_FACTOR * (beta * thick) ** 2
+
+
+def max_modes(h: Harvester, limit: int = 16) -> int:
+    """The most modes the Euler-Bernoulli beam resolves for this harvester: those whose
+    `shear_correction` is at most MAX_SHEAR_CORRECTION (2 %), at least 1 and at most
+    ``limit``.
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    limit : int, default 16
+        The most modes asked about [ND].
+
+    Returns
+    -------
+    int
+        The number of resolved modes [ND].
+    """
+    omegas = _frequencies(h, limit)
+    good = [shear_correction(h, w) <= MAX_SHEAR_CORRECTION for w in omegas]
+    return max(1, good.index(False) if False in good else limit)
+
+
+@dataclass(frozen=True)
+class BeamModes:
+    """The first n modes of a stepped beam, mass-normalised: int m phi_i^2 dx + M_t
+    phi_i(L)^2 = 1 kg, so q_i (with x(s, t) = sum phi_i(s) q_i(t)) is in m sqrt(kg).
+
+    Attributes
+    ----------
+    omega : numpy.ndarray
+        Natural frequencies [rad/s].
+    shapes : tuple of ModeShape
+        phi_i(x) [1/sqrt(kg)] of x [m], mass-normalised, phi_i(L) > 0.
+    tip : numpy.ndarray
+        phi_i(L), the shapes at the plectrum's contact point (the tip) [1/sqrt(kg)].
+    clamp_curvature : numpy.ndarray
+        phi_i''(0) [1/(m^2 sqrt(kg))].
+    electrode_slope : numpy.ndarray
+        phi_i'(L_p) - phi_i'(0) = phi_i'(L_p), the slope difference across the electrode
+        [1/(m sqrt(kg))]: each mode's coupling is theta_i = e31 b (h_p + h_s)/2 times it.
+    coupling : numpy.ndarray
+        theta_i [N/(V sqrt(kg))] (series-connected layers, eq. A5 per mode).
+    damping_ratio : numpy.ndarray
+        zeta_i [ND] (`Harvester.damping_of`).
+    """
+
+    omega: np.ndarray
+    shapes: tuple
+    tip: np.ndarray
+    clamp_curvature: np.ndarray
+    electrode_slope: np.ndarray
+    coupling: np.ndarray
+    damping_ratio: np.ndarray
+
+
+def _mass_integral(h: Harvester, phi: ModeShape, n_quad: int) -> float:
+    """int m phi^2 dx + M_t phi(L)^2 by Gauss-Legendre on each segment (exact to round-off
+    for these smooth shapes at n_quad = 64: the trapezoid's 4001 points reach 1e-8)."""
+    (_, m1), (_, m2) = h.covered, h.bare
+    L, Lp = h.substrate.length, h.piezo.length
+    nodes, weights = np.polynomial.legendre.leggauss(n_quad)
+    total = 0.0
+    for m, a, b in ((m1, 0.0, Lp), (m2, Lp, L)):
+        if b <= a:
+            continue
+        x = 0.5 * (b - a) * nodes + 0.5 * (a + b)  # interior points: no segment ambiguity
+        total += m * 0.5 * (b - a) * float(np.dot(weights, phi(x) ** 2))
+    return total + h.tip_mass * float(phi(L)[0]) ** 2
+
+
+@lru_cache(maxsize=64)
+def beam_modes(h: Harvester, n: int, n_quad: int = 64) -> BeamModes:
+    """The first ``n`` modes of the harvester's beam: frequencies, mass-normalised shapes,
+    their tip values, clamp curvatures, electrode slopes, couplings and damping.
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND] (its tip mass included).
+    n : int
+        The number of modes [ND] (>= 1).
+    n_quad : int, default 64
+        Gauss-Legendre points per segment of the mass integral [ND].
+
+    Returns
+    -------
+    BeamModes
+        The modes [rad/s, 1/sqrt(kg), N/(V sqrt(kg)), ND].
+    """
+    omegas = 2.0 * math.pi * natural_frequencies(h, n)
+    shapes = []
+    for w in omegas:
+        phi = mode_shape(h, float(w))  # phi(L) = 1
+        scale = 1.0 / math.sqrt(_mass_integral(h, phi, n_quad))
+        shapes.append(ModeShape(h, float(w), phi.coeffs * scale))
+    L, Lp = h.substrate.length, h.piezo.length
+    p, s = h.piezo, h.substrate
+    tip = np.array([float(phi(L)[0]) for phi in shapes])
+    curv = np.array([float(phi.derivative(0.0, 2)[0]) for phi in shapes])
+    slope = np.array([float(phi.derivative(Lp, 1)[0]) for phi in shapes])
+    coupling = h.e31 * p.width * 0.5 * (p.thickness + s.thickness) * slope
+    return BeamModes(omegas, tuple(shapes), tip, curv, slope, coupling,
+                     np.array(h.damping_of(n)))
+
+
+def hermite_fe_frequencies(h: Harvester, n: int, n_elements: int = 80) -> np.ndarray:
+    """Independent cross-check of `natural_frequencies`: the first ``n`` eigenfrequencies
+    [rad/s] of Hermite cubic beam finite elements (the tip mass on the last node).
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    n : int
+        The number of modes [ND].
+    n_elements : int, default 80
+        Elements over the beam [ND], shared between the segments by length.
+
+    Returns
+    -------
+    numpy.ndarray
+        The lowest ``n`` eigenfrequencies of the clamped FE model [rad/s].
+    """
+    K, M = _fe_matrices(h, n_elements)
+    from scipy.linalg import eigh
+
+    free = slice(2, K.shape[0])  # clamp: w = w' = 0 at the root
+    vals = eigh(K[free, free], M[free, free], eigvals_only=True, subset_by_index=(0, n - 1))
+    return np.sqrt(vals)
+
+
 def hermite_fe_frequency(h: Harvester, n_elements: int = 80) -> float:
     """Independent cross-check: first natural frequency [rad/s] by Hermite cubic beam FE.
 
@@ -334,6 +561,12 @@ def hermite_fe_frequency(h: Harvester, n_elements: int = 80) -> float:
     float
         The lowest eigenfrequency of the clamped FE model [rad/s].
     """
+    return float(hermite_fe_frequencies(h, 1, n_elements)[0])
+
+
+def _fe_matrices(h: Harvester, n_elements: int):
+    """The global stiffness and mass matrices of the Hermite beam FE (2 dofs per node: w,
+    w'), the tip mass on the last node's w."""
     L, Lp = h.substrate.length, h.piezo.length
     n1 = max(2, round(n_elements * Lp / L))
     nodes = np.concatenate([np.linspace(0.0, Lp, n1 + 1), np.linspace(Lp, L,
@@ -356,11 +589,8 @@ def hermite_fe_frequency(h: Harvester, n_elements: int = 80) -> float:
         idx = slice(2 * e, 2 * e + 4)
         K[idx, idx] += k
         M[idx, idx] += mm
-    from scipy.linalg import eigh
-
-    free = slice(2, ndof)  # clamp: w = w' = 0 at the root
-    vals = eigh(K[free, free], M[free, free], eigvals_only=True, subset_by_index=(0, 0))
-    return math.sqrt(vals[0])
+    M[ndof - 2, ndof - 2] += h.tip_mass
+    return K, M
 
 
 def clamp_strain_per_tip(h: Harvester, shape: str = "mode") -> float:

@@ -43,8 +43,8 @@ PIEZO_PERMITTIVITY = {
     "eps33t_relative": ("K33^T, the free relative permittivity (eps33_bar = K33^T eps0 - "
                         "e31^2 / E_p)", EPS0),
 }
-HARVESTER_KEYS = ("name", "source", "layers", "substrate", "piezo", "damping_ratio", "rotor",
-                  "load_kohm", "limits")
+HARVESTER_KEYS = ("name", "source", "layers", "substrate", "piezo", "damping_ratio",
+                  "tip_mass_g", "rotor", "load_kohm", "limits")
 
 # The physical range of each number of a harvester or device file, in the unit its key
 # states: wide enough for any real bimorph and rotor (a 10 um MEMS beam to a 10 m blade, soft
@@ -59,7 +59,7 @@ FIELD_RANGES = {
     "radius_mm": (1e-2, 1e5), "kappa": (1e-6, 1e9), "contact_stiffness_n_m": (1e-6, 1e12),
     "rpm": (1e-3, 1e6), "load_kohm": (1e-6, 1e9),
     "max_contact_force_n": (1e-9, 1e6), "max_tip_displacement_mm": (1e-6, 1e4),
-    "max_strain": (1e-9, 1.0),
+    "max_strain": (1e-9, 1.0), "tip_mass_g": (1e-6, 1e5),
 }
 
 
@@ -256,7 +256,8 @@ def load_harvester(source, label: str | None = None) -> Harvester:
     The file: ``name``, ``layers: 2``, ``substrate`` and ``piezo`` with `LAYER_FIELDS` (mm,
     kg/m^3, GPa), the piezo's coupling (one of `PIEZO_COUPLING`: e31_c_m2 or d31_pm_v, e31 =
     d31 E_p) and permittivity (one of `PIEZO_PERMITTIVITY`: eps33_nf_m or eps33t_relative),
-    ``damping_ratio`` in [0, 1), optional ``source``; a device file's ``rotor``,
+    ``damping_ratio`` in [0, 1) (or a list of them, one per mode from mode 1), optional
+    ``source`` and ``tip_mass_g`` (a point mass at the free end, g); a device file's ``rotor``,
     ``load_kohm`` and ``limits`` are allowed and ignored here.
 
     Parameters
@@ -302,11 +303,24 @@ def load_harvester(source, label: str | None = None) -> Harvester:
         if eps <= 0:
             raise HarvesterFileError(f"{label}.piezo.eps33t_relative", pz[key],
                                      "leaves eps33_bar <= 0 with this d31 and E_p")
-    zeta = data["damping_ratio"]
-    if isinstance(zeta, bool) or not isinstance(zeta, int | float) or not 0 <= zeta < 1:
-        raise HarvesterFileError(f"{label}.damping_ratio", zeta, "must be a number in [0, 1)")
+    zetas = _damping(label, data["damping_ratio"])
+    tip = data.get("tip_mass_g", 0.0)
+    if tip != 0.0 or isinstance(tip, bool):
+        tip = positive_field(label, "tip_mass_g", tip)
     return Harvester(str(data["name"]), substrate, piezo, e31, eps, str(data.get("source", "")),
-                     float(zeta))
+                     zetas[0], float(tip) * 1e-3, zetas if len(zetas) > 1 else ())
+
+
+def _damping(label: str, given) -> tuple[float, ...]:
+    """``damping_ratio``: one zeta for every mode, or a list of the measured ones (mode 1
+    first), each a number in [0, 1)."""
+    values = given if isinstance(given, list) and given else [given]
+    for i, zeta in enumerate(values):
+        key = "damping_ratio" if not isinstance(given, list) else f"damping_ratio[{i}]"
+        if isinstance(zeta, bool) or not isinstance(zeta, int | float) or not 0 <= zeta < 1:
+            raise HarvesterFileError(f"{label}.{key}", zeta, "must be a number in [0, 1) (or "
+                                     "a list of them, one per mode from mode 1)")
+    return tuple(float(z) for z in values)
 
 
 # --- device files: the harvester with its rotor, load and limits ---------------------

@@ -64,6 +64,12 @@ class Harvester:
         Where the values come from [ND].
     damping_ratio : float, default 0.0073
         zeta of the first mode [ND] (eta = 2 zeta).
+    tip_mass : float, default 0
+        A point mass at the free end [kg] (its rotary inertia neglected).
+    damping_ratios : tuple of float, default ()
+        Measured zeta of modes 1, 2, ... [ND] (its first is ``damping_ratio``); empty: every
+        mode has ``damping_ratio``. A mode beyond the list has the list's last value
+        (`damping_of`).
     """
 
     name: str
@@ -73,12 +79,19 @@ class Harvester:
     eps33: float  # F/m
     source: str = ""
     damping_ratio: float = 0.0073  # zeta of the first mode (eta = 2 zeta)
+    tip_mass: float = 0.0  # kg, a point mass at the free end
+    damping_ratios: tuple = ()  # measured zeta per mode (the first is damping_ratio)
 
     def __post_init__(self):
         for part in ("substrate", "piezo"):
             for key, value in asdict(getattr(self, part)).items():
                 if not (math.isfinite(value) and value > 0):
                     raise ParameterError(f"{part}.{key}", value, "must be finite and > 0")
+        if not (math.isfinite(self.tip_mass) and self.tip_mass >= 0):
+            raise ParameterError("tip_mass", self.tip_mass, "must be finite and >= 0")
+        if self.damping_ratios and self.damping_ratios[0] != self.damping_ratio:
+            raise ParameterError("damping_ratios", self.damping_ratios,
+                                 "must start with damping_ratio (mode 1)")
         if self.piezo.length > self.substrate.length:
             raise ParameterError("piezo.length", self.piezo.length,
                                  "must not exceed the substrate length")
@@ -94,6 +107,12 @@ class Harvester:
             + p.width * p.thickness * (0.5 * (s.thickness + p.thickness)) ** 2)
         m = s.density * s.width * s.thickness + 2.0 * p.density * p.width * p.thickness
         return ei, m
+
+    def damping_of(self, n_modes: int) -> tuple[float, ...]:
+        """zeta of modes 1 … n_modes [ND]: the measured ones, the last measured value beyond
+        them (``damping_ratio`` for every mode when none is listed)."""
+        given = self.damping_ratios or (self.damping_ratio,)
+        return tuple(given[min(i, len(given) - 1)] for i in range(n_modes))
 
     @property
     def bare(self) -> tuple[float, float]:
