@@ -59,7 +59,8 @@ rule scorecard:
         f"{LOGS}/scorecard.log",
     params:
         code=code_hash("presentation.scorecard", "presentation.analysis", "tables"),
-        claims=config["claims"],  # as configured (relative), never an absolute path
+        # the claims file as configured, for the table's metadata (a label, not an input)
+        provenance={"claims": config["claims"]},
     script:
         "../scripts/scorecard.py"
 
@@ -89,6 +90,7 @@ rule report:
         code=code_hash("presentation.report", "presentation.scorecard", "physical", "tables"),
         config=config,
         overrides=dict(workflow.config_settings.config),
-        configfiles=[str(f) for f in workflow.config_settings.configfiles],
+        # relative to the working directory: a moved checkout is not a changed config
+        configfiles=[os.path.relpath(str(f)) for f in workflow.config_settings.configfiles],
     script:
         "../scripts/report.py"

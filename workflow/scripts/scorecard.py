@@ -16,4 +16,4 @@ root = Path(sm.output[0]).parent  # results/tables
 names = [Path(p).relative_to(root).as_posix() for p in sm.input.tables]
 digest = hashlib.sha256(Path(sm.input.claims).read_bytes()).hexdigest()[:16]
 write_table(scorecard.evaluate(claims, root, names), sm.output[0],
-            extra={"claims": sm.params.claims, "claims_sha256": digest})
+            extra={"claims": sm.params.provenance["claims"], "claims_sha256": digest})
