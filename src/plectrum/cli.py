@@ -17,7 +17,7 @@ from pathlib import Path
 
 from . import environment
 from .options import DEFAULT_ATOL, DEFAULT_RTOL, FRAGILE_MARGIN, METHODS, ZONES
-from .parameters import ParameterError, baseline
+from .parameters import ZONES_OVERLAP, ParameterError, baseline
 
 __all__ = ["CliError", "DESCRIPTION", "EPILOG", "OPTION_OF", "PLOT_SUFFIXES", "SI_PLOT_COLUMNS",
            "SWEEP_METHODS", "TABLES", "TABLE_SUFFIXES", "build_parser", "check_output", "main",
@@ -266,6 +266,24 @@ def _version() -> str:
         return __version__
 
 
+def _device_options(sub):
+    g = sub.add_argument_group("your own device (SI units; instead of --speed or --omega)")
+    g.add_argument("--harvester", metavar="FILE",
+                   help="device file (YAML), or a built-in name: "
+                   + ", ".join(_builtin_harvesters()) + "; runs it at --rpm and --overlap-mm "
+                   "and reports in SI, with the peak clamp strain and the file's limits "
+                   "(default: none)")
+    g.add_argument("--rpm", type=_positive, metavar="R",
+                   help="rotor speed [rpm] (default: none; required with --harvester)")
+    g.add_argument("--overlap-mm", type=_positive, metavar="W",
+                   help="overlap of plectrum and beam tip [mm] (default: none; required with "
+                   "--harvester)")
+    g.add_argument("--load-kohm", type=_positive, metavar="R",
+                   help="load resistance [kOhm] (default: the file's load_kohm)")
+    g.add_argument("--plectra", type=_count, metavar="N",
+                   help="plectra evenly spaced on the rotor (default: the file's rotor)")
+
+
 def _add_single(subs, base):
     single = subs.add_parser("single", help="one pluck of the beam at rest",
                              description=_wrap("One pluck of the beam at rest; time tau = 0 at "
@@ -273,8 +291,9 @@ def _add_single(subs, base):
                              "impulse, release_displacement, release_velocity, "
                              "max_contact_force, rms_voltage, rms_window, harvested_energy."),
                              formatter_class=_Formatter)
-    single.add_argument("--speed", type=_finite, required=True, metavar="V",
-                        help="plucking speed v_p = R omega, > 0 (omega = V/R at fixed R)")
+    single.add_argument("--speed", type=_finite, metavar="V",
+                        help="plucking speed v_p = R omega, > 0 (omega = V/R at fixed R) "
+                        "(default: none; required unless --harvester)")
     single.add_argument("--t-end", type=_finite, default=500.0, metavar="T",
                         help=_d("end time; the RMS voltage is taken over (0, T)", 500.0))
     single.add_argument("--samples", type=_count, default=5001, metavar="N",
@@ -283,6 +302,7 @@ def _add_single(subs, base):
     _solver_options(single)
     _circuit_options(single)
     _si_options(single)
+    _device_options(single)
     _output_options(single, series=True)
 
 
@@ -292,8 +312,9 @@ def _add_periodic(subs, base):
                                "the passes through the contact zone are numbered 1, 2, ... "
                                "Prints plucked_passes, impulses, rms_voltage, "
                                "harvested_energy, revolutions."), formatter_class=_Formatter)
-    periodic.add_argument("--omega", type=_finite, required=True, metavar="W",
-                          help="plectrum angular frequency omega, > 0")
+    periodic.add_argument("--omega", type=_finite, metavar="W",
+                          help="plectrum angular frequency omega, > 0 (default: none; "
+                          "required unless --harvester)")
     periodic.add_argument("--revolutions", type=_count, default=5, metavar="N",
                           help=_d("zone passes to simulate", 5))
     periodic.add_argument("--zone", default="rising", choices=ZONES,
@@ -307,6 +328,7 @@ def _add_periodic(subs, base):
     _solver_options(periodic)
     _circuit_options(periodic)
     _si_options(periodic)
+    _device_options(periodic)
     _output_options(periodic, series=True)
 
 
@@ -506,8 +528,50 @@ def _params(args):
     return baseline(**changes)
 
 
+_DEVICE_OPTIONS = ("rpm", "overlap_mm", "load_kohm", "plectra")
+_FILE_SETS = ("eta", "gamma", "kappa", "radius", "overlap", "rho", "theta_e")
+
+
+def _device_params(args):
+    """--harvester: the device's model at --rpm and --overlap-mm (and --load-kohm,
+    --plectra), its SI scales and the device; every refusal names the option given."""
+    from .design import devices
+
+    if args.units != "nd" or args.table is not None or args.load is not None:
+        raise CliError("--harvester", "runs its device in SI by itself: drop --units, "
+                       "--table and --load (--load-kohm sets its load)")
+    for opt in _FILE_SETS:
+        if getattr(args, opt, None) is not None:
+            raise CliError(f"--{opt.replace('_', '-')}", "is set by the device file "
+                           "(--harvester)")
+    drive = "--speed" if args.command == "single" else "--omega"
+    if getattr(args, drive[2:]) is not None:
+        raise CliError(drive, "is set by --rpm with --harvester")
+    for opt in ("rpm", "overlap_mm"):
+        if getattr(args, opt) is None:
+            raise CliError(f"--{opt.replace('_', '-')}", "is required with --harvester")
+    device = _device(args.harvester)
+    try:
+        params, scales = devices.device_model(device, args.rpm, args.overlap_mm,
+                                              args.load_kohm, args.plectra)
+        if getattr(args, "phase", None):
+            params = params.replace(phi0=args.phase)
+    except devices.DesignInputError as exc:
+        raise CliError(_design_option(exc.name, args, exc.reason), str(exc)) from None
+    except ParameterError as exc:
+        raise CliError("--phase" if exc.name == "phi0" else "--harvester", str(exc)) from None
+    return params, scales, device
+
+
 def _si(args, params):
     from . import physical
+
+    for opt in _DEVICE_OPTIONS:
+        if getattr(args, opt, None) is not None:
+            raise CliError(f"--{opt.replace('_', '-')}", "needs --harvester (a device file)")
+    drive = "--speed" if args.command == "single" else "--omega"
+    if getattr(args, drive[2:]) is None:
+        raise CliError(drive, "is required (or --harvester with --rpm and --overlap-mm)")
 
     if args.units != "si":
         if args.table is not None or args.load is not None:
@@ -632,21 +696,28 @@ def _run(args):
     """single and periodic: validate everything, run once, print, write, plot."""
     from . import physical
     from .presentation import plotting
-    from .simulate import periodic_pluck, single_pluck
     from .tables import write_table
 
     out = check_output("--out", args.out, TABLE_SUFFIXES)
     plot = check_output("--plot", args.plot, PLOT_SUFFIXES)
-    params, scales = _si(args, _params(args))
+    device = None
+    if args.harvester is not None:
+        params, scales, device = _device_params(args)
+    else:
+        params, scales = _si(args, _params(args))
     circuit = _circuit(args, None if scales is None else physical.circuit_scales(scales))
     solver = {"rtol": args.rtol, "atol": args.atol, "circuit": circuit}
-    if args.command == "single":
-        result = single_pluck(params, speed=args.speed, t_end=args.t_end,
-                              n_samples=args.samples, method=args.method, **solver)
-    else:
-        result = periodic_pluck(params, omega=args.omega, revolutions=args.revolutions,
-                                zone=args.zone, t_end=args.t_end, dt_sample=args.dt_sample,
-                                method=args.method, **solver)
+    try:
+        result = _one_run(args, params, solver, device is not None)
+    except ParameterError as exc:
+        if device is None:
+            raise
+        from .design import devices
+
+        exc = devices.design_input(exc, scales)  # the device input behind the field
+        if not isinstance(exc, devices.DesignInputError):
+            raise exc from None
+        raise CliError(_design_option(exc.name, args, exc.reason), str(exc)) from None
     summary = result.summary()
     if scales is not None:
         convert = (physical.single_summary_si if args.command == "single"
@@ -655,6 +726,11 @@ def _run(args):
             summary, result.params, scales)
         if circuit is not None:  # the resistor's load_ohm did not run
             summary.pop("load_ohm")
+        if device is not None:
+            from .design import devices
+
+            summary |= devices.device_summary_si(result, device, scales, args.rpm,
+                                                 args.overlap_mm)
     estimate = result.stats.get("mdtm_error_estimate")
     series = result.series if scales is None else si_series(result.series, result.params,
                                                            scales)
@@ -663,6 +739,9 @@ def _run(args):
         if scales is not None:
             extra["si_scales"] = {"T_s": scales.T, "W_m": scales.W, "V_v": scales.V,
                                   "load_ohm": scales.load_ohm, "table": args.table}
+            if device is not None:
+                extra["device"] = {"harvester": str(args.harvester), "rpm": args.rpm,
+                                   "overlap_mm": args.overlap_mm}
         if estimate is not None:
             extra["mdtm_error_estimate"] = estimate
         write_table(series, out, params=result.params, method=result.method, extra=extra)
@@ -690,6 +769,19 @@ def _run(args):
         plotting.save_one(fig, plot)
     _print(summary, args.json)
     return 0
+
+
+def _one_run(args, params, solver, device: bool):
+    from .simulate import periodic_pluck, single_pluck
+
+    if args.command == "single":
+        speed = params.plucking_speed if device else args.speed
+        return single_pluck(params, speed=speed, t_end=args.t_end, n_samples=args.samples,
+                            method=args.method, **solver)
+    omega = params.omega if device else args.omega
+    return periodic_pluck(params, omega=omega, revolutions=args.revolutions, zone=args.zone,
+                          t_end=args.t_end, dt_sample=args.dt_sample, method=args.method,
+                          **solver)
 
 
 def _check_grid_choice(args):
@@ -941,7 +1033,7 @@ def _design(args):
                                    check=args.check, progress=not args.no_progress,
                                    circuit=circuit)
     except devices.DesignInputError as exc:
-        raise CliError(_design_option(exc.name, args), str(exc)) from None
+        raise CliError(_design_option(exc.name, args, exc.reason), str(exc)) from None
     if circuit is not None:
         summary_circuit = {"circuit": circuit.name}
     else:
@@ -974,15 +1066,17 @@ def _design(args):
     return 0
 
 
-def _design_option(name: str, args) -> str:
+def _design_option(name: str, args, reason: str = "") -> str:
     """The option of `plectrum design` behind a design input (`devices.DESIGN_INPUTS`): the
     grid's own options, --load-kohm and --plectra where the user gave them, else the device
     file (the message names its key)."""
     given = {"rpm": "--rpm", "overlap_mm": "--overlap-mm", "revolutions": "--revolutions",
              "load_kohm": "--load-kohm" if args.load_kohm is not None else None,
              "plectra": "--plectra" if args.plectra is not None else None}
-    if name == "plectra" and given["plectra"] is None:
+    if name == "plectra" and given["plectra"] is None and reason.startswith(ZONES_OVERLAP):
         return "--overlap-mm"  # the file's plectra leave no room for this overlap
+    if name == "plectra" and given["plectra"] is None:
+        return "--plectra"  # e.g. a method of one plectrum: --plectra 1 runs it
     return given.get(name) or f"--harvester ({args.harvester}: {name})"
 
 

@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass, fields, replace
 import numpy as np
 
 __all__ = ["KERNEL_FIELDS", "MAX_PHASE", "MAX_PLECTRA", "MIN_ZONE_ANGLE", "PHASE_SLOTS",
-           "ParameterError", "Parameters", "SimulationError", "baseline"]
+           "ParameterError", "Parameters", "SimulationError", "ZONES_OVERLAP", "baseline"]
 
 
 class ParameterError(ValueError):
@@ -41,6 +41,7 @@ MAX_PLECTRA = 64  # plectra on one rotor (more leave zones narrower than pi/64 r
 # 8.9e-16 rad: pass times to ~1e-3 relative at 1e-12 rad), and u's Taylor coefficients
 # R omega^k / k! overflow at the R that reach it with w_d ~ 1 (R = 1e300 gave NaN energies).
 MIN_ZONE_ANGLE = 1e-12
+ZONES_OVERLAP = "leaves zones that overlap"  # n_plectra's refusal for an overlap too wide
 
 
 @dataclass(frozen=True)
@@ -270,7 +271,7 @@ def check_fields(values: dict) -> dict:
         f"must satisfy asin(w_d/R) >= {MIN_ZONE_ANGLE:g} rad (R={_scalar(R, i)}): a narrower "
         "zone is lost in the plectrum phase's rounding"))
     first("n_plectra", (n > 1) & (zone >= math.pi / n), lambda i: (
-        f"leaves zones that overlap: asin(w_d/R) = {_scalar(zone, i):.4g} rad must be < pi/N "
+        f"{ZONES_OVERLAP}: asin(w_d/R) = {_scalar(zone, i):.4g} rad must be < pi/N "
         f"= {math.pi / _scalar(n, i):.4g} rad"))
     return values
 

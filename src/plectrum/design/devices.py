@@ -23,6 +23,7 @@ limits hold (at every speed of the band when a speed band is given). The beam is
 from __future__ import annotations
 
 import math
+from dataclasses import asdict
 
 import numpy as np
 import pandas as pd
@@ -45,7 +46,8 @@ from .maps import DEFAULT_BAND_POINTS, evaluate_cells, grid_cells
 # schema (light to import: the workflow checks a device file while it parses the Snakefile);
 # they are re-exported here, beside what runs a device
 __all__ = ["DESIGN_INPUTS", "DesignInputError", "Device", "Limits", "Rotor", "SI_COLUMNS",
-           "device_model", "load_device", "si_design_map"]
+           "design_input", "device_model", "device_summary_si", "load_device",
+           "si_design_map"]
 
 # The design input behind each field of the dimensionless model, as the user gives it (an
 # argument of `si_design_map`, the CLI's option of the same name, or the device file's key),
@@ -66,8 +68,24 @@ class DesignInputError(ParameterError):
         super().__init__(name, value, reason)
 
 
-def _design_input(exc: ParameterError, scales=None, length_scale=DEFAULT_LENGTH_SCALE):
-    """``exc`` (a refusal of the dimensionless model) as the design input it comes from."""
+def design_input(exc: ParameterError, scales=None, length_scale=DEFAULT_LENGTH_SCALE):
+    """A refusal of the dimensionless model as the design input it comes from.
+
+    Parameters
+    ----------
+    exc : ParameterError
+        The refusal, naming a field of `plectrum.Parameters` [ND].
+    scales : plectrum.physical.Scales, optional
+        The device's scales [s, m, V, Ω] (to give rpm and the load in their units).
+    length_scale : float, default 1e-4
+        The length scale W [m].
+
+    Returns
+    -------
+    ParameterError
+        A `DesignInputError` naming the input (`DESIGN_INPUTS`) with its value in that
+        input's unit [rpm, mm, kΩ, ND]; ``exc`` itself for a field no input sets.
+    """
     name = DESIGN_INPUTS.get(exc.name)
     if name is None or isinstance(exc, DesignInputError):
         return exc
@@ -120,7 +138,7 @@ def device_model(device: Device, rpm: float, overlap_mm: float, load_kohm=None, 
     try:
         return _device_model(device, rpm, overlap_mm, load_kohm, plectra, length_scale)
     except ParameterError as exc:
-        raise _design_input(exc, None, length_scale) from None
+        raise design_input(exc, None, length_scale) from None
 
 
 def _device_model(device, rpm, overlap_mm, load_kohm, plectra, length_scale):
@@ -202,7 +220,7 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
         df = evaluate_cells(base, cells, revolutions, zone, speed_band=speed_band,
                             band_points=band_points, check=check, progress=progress, **kw)
     except ParameterError as exc:
-        raise _design_input(exc, sc, length_scale) from None
+        raise design_input(exc, sc, length_scale) from None
     K = sc.modal.modal_stiffness_n_per_m
     strain = clamp_strain_per_tip(device.harvester)
 
@@ -235,3 +253,48 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
         si["band_mean_power_mw"] = joules(df["band_mean_power"]) / sc.T * 1e3
         si["band_min_power_mw"] = joules(df["band_min_power"]) / sc.T * 1e3
     return pd.concat([si, df], axis=1)
+
+
+def device_summary_si(result, device: Device, scales, rpm: float, overlap_mm: float) -> dict:
+    """What one pluck or periodic run of a device means for its design limits, in SI.
+
+    Parameters
+    ----------
+    result : plectrum.results.SinglePluck or plectrum.results.PeriodicPluck
+        The run [ND] (`device_model`'s model).
+    device : Device
+        The device file's contents [ND].
+    scales : plectrum.physical.Scales
+        Its SI scales [s, m, V, Ω].
+    rpm : float
+        Rotor speed [rpm].
+    overlap_mm : float
+        Overlap [mm].
+
+    Returns
+    -------
+    dict
+        ``harvester``, ``rpm`` [rpm], ``overlap_mm`` [mm], ``peak_voltage_v`` [V] and
+        ``max_tip_displacement_mm`` [mm] (largest over the series' samples),
+        ``max_clamp_strain`` [ND] (that displacement times
+        `plectrum.physical.clamp_strain_per_tip`), ``max_contact_force_n`` [N] (the event
+        log's exact peaks), ``limits`` (each limit of the file: its value, the run's and
+        whether it holds) and ``within_limits`` (every stated limit holds) [ND].
+    """
+    series = result.series
+    K = scales.modal.modal_stiffness_n_per_m
+    if hasattr(result, "passes"):
+        force = float(np.nanmax(result.passes["max_contact_force"], initial=0.0))
+    else:
+        force = float(result.max_contact_force)
+    tip_mm = float(np.max(np.abs(series["x"]))) * scales.W * 1e3
+    values = {"max_contact_force_n": force * K * scales.W, "max_tip_displacement_mm": tip_mm,
+              "max_strain": tip_mm * 1e-3 * clamp_strain_per_tip(device.harvester)}
+    limits = {key: {"limit": limit, "value": values[key], "ok": bool(values[key] <= limit)}
+              for key, limit in asdict(device.limits).items() if limit is not None}
+    return {"harvester": device.harvester.name, "rpm": float(rpm),
+            "overlap_mm": float(overlap_mm),
+            "peak_voltage_v": float(np.max(np.abs(series["y"]))) * scales.V,
+            "max_tip_displacement_mm": tip_mm, "max_clamp_strain": values["max_strain"],
+            "max_contact_force_n": values["max_contact_force_n"], "limits": limits,
+            "within_limits": all(v["ok"] for v in limits.values())}
