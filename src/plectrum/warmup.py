@@ -57,9 +57,13 @@ def _sweep_exact():
 
 def _batch(gamma):
     import plectrum
+    from plectrum import circuits
     from plectrum.batch import periodic_batch
 
-    periodic_batch(plectrum.baseline().replace(gamma=gamma), [0.05, 0.17], 3.0, 2)
+    base = plectrum.baseline().replace(gamma=gamma)
+    periodic_batch(base, [0.05, 0.17], 3.0, 2)
+    if gamma == 0.0:  # a circuit's exact cells are kernels of their own (taylor's take any)
+        periodic_batch(base, [0.05, 0.17], 3.0, 2, circuit=circuits.Battery(0.05))
 
 
 # family -> what compiles it; the names are the workflow's warm-up targets
