@@ -375,9 +375,8 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         validated as `Parameters`; non-finite ones refused first); revolutions not a whole
         number in 1 … `plectrum.validation.MAX_REVOLUTIONS`, or a cell's span or
         stiffness x time beyond what `plectrum.periodic_pluck` accepts
-        (`plectrum.validation.check_cells`); a circuit other than the resistor with method
-        exact, or a cell method exact cannot run (gamma != 0, or an overlap below the
-        closed form's cancellation limit).
+        (`plectrum.validation.check_cells`); a cell method exact cannot run (gamma != 0, or
+        an overlap below the closed form's cancellation limit).
     """
     zone = check_zone(zone)
     if method not in BATCH_METHODS:

@@ -379,7 +379,7 @@ def check_circuit(circuit, method: str, entry: str = "single") -> None:
     """Refuse a method that does not run ``circuit`` at this kind of entry point
     (`plectrum.options.CIRCUIT_SUPPORT`, the one table of it): rk and taylor locate a
     circuit's events in their event loop, exact runs a closed form per circuit phase (gamma =
-    0), mdtm and the batch kernel's exact cells solve the resistor's model only.
+    0), mdtm solves the resistor's model only.
 
     Parameters
     ----------

@@ -202,8 +202,8 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     ------
     ParameterError
         An unknown field, per-cell arrays of different lengths, a circuit other than the
-        resistor with method exact or mdtm, or a bad cell (as for `plectrum.periodic_pluck`
-        and `plectrum.batch.periodic_cells`).
+        resistor with method mdtm, or a bad cell (as for `plectrum.periodic_pluck` and
+        `plectrum.batch.periodic_cells`).
 
     Notes
     -----

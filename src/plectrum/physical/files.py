@@ -175,16 +175,17 @@ def read_yaml(source) -> tuple[dict, str]:
 
     Returns
     -------
-    data : object
-        The parsed YAML [ND] (a mapping for a valid file; not checked here), or ``source``
-        itself if it is a dict.
+    data : dict
+        The parsed YAML mapping [ND] (its fields not checked here), or ``source`` itself
+        if it is a dict.
     label : str
         The file's name, or ``"harvester"`` for a mapping [ND].
 
     Raises
     ------
     HarvesterFileError
-        The file cannot be read or is not valid YAML.
+        The file cannot be read, is not valid YAML, gives a key twice, or holds anything but
+        a mapping (empty, a scalar, a list).
     """
     import yaml
 
