@@ -178,7 +178,8 @@ def test_one_place_asks_whether_a_circuit_is_the_resistor():
     kernels.circuit.is_resistor: no other comparison with the resistor."""
     import re
 
-    pattern = re.compile(r'name [!=]= "resistor"|isinstance\([^)]*Resistor\)|[!=]= RESISTOR')
+    pattern = re.compile(r'name [!=]= "resistor"|isinstance\([^)]*Resistor\)|[!=]= RESISTOR'
+                         r'|circ\[0\] [!=]=|c\[C_KIND\] [!=]= 0')
     hits = [f"{name}: {line.strip()}" for name, (path, _) in MODULES.items()
             for line in path.read_text().splitlines() if pattern.search(line)]
     assert hits == ["kernels.circuit: return c[C_KIND] == RESISTOR"], hits

@@ -18,7 +18,7 @@ from numba import njit
 
 from . import circuits
 from .kernels import engine
-from .kernels.circuit import CS_FIELDS, EVENTS_PER_TIME
+from .kernels.circuit import CS_FIELDS, EVENTS_PER_TIME, is_resistor
 from .kernels.closedform import closed_form_accurate, min_overlap
 from .kernels.columns import EV_X, N_EVENT_COLS, N_SAMPLE_COLS, S_X
 from .kernels.contact import check_zone, pass_times, run_horizon, zone_angle
@@ -123,7 +123,7 @@ def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, dt_sa
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         rows = EVENTS_PER_PASS
-        if circ[0] != 0.0:  # a circuit's events: a few per half period of the beam
+        if not is_resistor(circ):  # a circuit's events: a few per half period of the beam
             rows += int(EVENTS_PER_TIME * 2.0 * np.pi / (p[P_OMEGA] * p[P_NPLECTRA]))
         events = np.empty((rows * (revolutions + 1), N_EVENT_COLS))
         final = np.empty(N_STATE)
