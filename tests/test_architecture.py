@@ -22,7 +22,8 @@ MODULES = {_dotted(p): (p, ast.parse(p.read_text())) for p in sorted(PKG.rglob("
 # The layers, lowest first (docs/architecture.md, "The library"): a module imports only from
 # its own layer or a lower one.
 LAYERS = [
-    ("model", {"options", "parameters", "vocabulary", "lazy", "circuits", "environment"}),
+    ("model", {"options", "parameters", "vocabulary", "lazy", "circuits", "environment",
+               "modes"}),
     ("kernels", {"kernels"}),
     ("drivers", {"results", "validation", "simulate", "batch", "tables", "physical", "warmup"}),
     ("studies", {"design", "replication"}),

@@ -20,7 +20,7 @@ def _json(capsys, *args):
 
 
 def test_single_pluck_of_a_device_in_si(capsys):
-    out = _json(capsys, "single", *DEVICE, "--method", "exact")
+    out = _json(capsys, "single", *DEVICE, "--method", "exact", "--modes", "1")
     for key in ("harvested_energy_uj", "peak_voltage_v", "max_contact_force_n",
                 "max_tip_displacement_mm", "max_clamp_strain", "separation_time_s"):
         assert math.isfinite(out[key]) and out[key] > 0, key
@@ -37,7 +37,8 @@ def test_single_pluck_of_a_device_in_si(capsys):
 def test_periodic_run_of_a_device_is_the_design_map_cell(capsys):
     """Two entry points, one model: the periodic run's harvested energy over its span is
     the design map's mean power at that cell (both exact at gamma = 0)."""
-    out = _json(capsys, "periodic", *DEVICE, "--revolutions", "6", "--method", "exact")
+    out = _json(capsys, "periodic", *DEVICE, "--revolutions", "6", "--method", "exact",
+                "--modes", "1")
     device = devices.load_device(HARVESTER_DIR / "pzt5h_bimorph.yaml")
     df = devices.si_design_map(device, [300.0], [0.2], revolutions=6)
     params, scales = devices.device_model(device, 300.0, 0.2)
@@ -62,7 +63,12 @@ BAD = [
     (["single", *DEVICE, "--units", "si", "--table", "1"], "--harvester"),
     (["single", *DEVICE, "--load-kohm", "1e-5"], "--load-kohm"),
     (["single", "--harvester", "pzt5h", "--rpm", "300", "--overlap-mm", "19"], "--overlap-mm"),
-    (["single", *DEVICE, "--method", "mdtm"], "--plectra"),
+    (["single", *DEVICE, "--method", "mdtm", "--modes", "1"], "--plectra"),
+    (["single", *DEVICE, "--method", "exact"], "--method"),
+    (["single", *DEVICE, "--modes", "0"], "--modes"),
+    (["single", *DEVICE, "--modes", "10"], "--modes"),
+    (["single", *DEVICE, "--circuit", "sece"], "--circuit"),
+    (["single", "--speed", "3", "--modes", "2"], "--modes"),
     (["single", *DEVICE, "--plectra", "0"], "--plectra"),
     (["periodic", *DEVICE, "--revolutions", "1000000"], "--revolutions"),
     (["periodic", "--harvester", "pzt5h", "--rpm", "1e-4", "--overlap-mm", "0.2"], "--rpm"),
@@ -83,3 +89,21 @@ def test_bad_device_runs_name_the_option(capsys, args, option):
     err = capsys.readouterr().err.strip()
     assert code == 2 and "\n" not in err, err
     assert err.startswith(f"plectrum: error: {option}") or f"argument {option}" in err, err
+
+
+def test_a_device_runs_every_mode_its_beam_resolves_by_default(capsys):
+    """No --modes: physical.max_modes of the file (9 for the PZT-5H bimorph), each mode's
+    energy at release; --modes 1 is the paper's model, whose clamp strain is the tip's."""
+    from plectrum.physical import max_modes
+
+    device = devices.load_device(HARVESTER_DIR / "pzt5h_bimorph.yaml")
+    out = _json(capsys, "single", *DEVICE, "--method", "taylor")
+    assert out["modes"] == max_modes(device.harvester) == 9
+    energies = out["mode_energies_at_release_uj"]
+    assert len(energies) == 9 and min(energies) >= 0.0
+    one = _json(capsys, "single", *DEVICE, "--method", "taylor", "--modes", "1")
+    assert one["modes"] == 1 and len(one["mode_energies_at_release_uj"]) == 1
+    strain = one["max_tip_displacement_mm"] * 1e-3 * clamp_strain_per_tip(device.harvester)
+    assert one["max_clamp_strain"] == pytest.approx(strain, rel=1e-12)
+    # the higher modes take part of the released energy: less reaches the load
+    assert out["harvested_energy_uj"] < one["harvested_energy_uj"]

@@ -29,7 +29,7 @@ DOCUMENTED = [
     "plectrum.kernels.pade", "plectrum.kernels.passes", "plectrum.kernels.rk",
     "plectrum.kernels.roots", "plectrum.kernels.steppers", "plectrum.kernels.taylor",
     "plectrum.kernels.trajectory", "plectrum.kernels.workspace", "plectrum.lazy",
-    "plectrum.options", "plectrum.parameters", "plectrum.physical",
+    "plectrum.modes", "plectrum.options", "plectrum.parameters", "plectrum.physical",
     "plectrum.physical.beam", "plectrum.physical.files", "plectrum.physical.harvester",
     "plectrum.physical.scales", "plectrum.physical.si",
     "plectrum.presentation.analysis", "plectrum.presentation.circuit_plots",

@@ -282,6 +282,10 @@ def _device_options(sub):
                    help="load resistance [kOhm] (default: the file's load_kohm)")
     g.add_argument("--plectra", type=_count, metavar="N",
                    help="plectra evenly spaced on the rotor (default: the file's rotor)")
+    g.add_argument("--modes", type=_count, metavar="N",
+                   help="bending modes of the beam (default: every mode the Euler-Bernoulli "
+                   "beam resolves for the file, plectrum.physical.max_modes; 1 is the paper's "
+                   "model; more than 1 runs with --method rk or taylor)")
 
 
 def _add_single(subs, base):
@@ -528,7 +532,7 @@ def _params(args):
     return baseline(**changes)
 
 
-_DEVICE_OPTIONS = ("rpm", "overlap_mm", "load_kohm", "plectra")
+_DEVICE_OPTIONS = ("rpm", "overlap_mm", "load_kohm", "plectra", "modes")
 _FILE_SETS = ("eta", "gamma", "kappa", "radius", "overlap", "rho", "theta_e")
 
 
@@ -707,6 +711,8 @@ def _run(args):
         params, scales = _si(args, _params(args))
     circuit = _circuit(args, None if scales is None else physical.circuit_scales(scales))
     solver = {"rtol": args.rtol, "atol": args.atol, "circuit": circuit}
+    if device is not None:
+        solver["modes"] = _device_modes(args, device, circuit)
     try:
         result = _one_run(args, params, solver, device is not None)
     except ParameterError as exc:
@@ -718,7 +724,7 @@ def _run(args):
         if not isinstance(exc, devices.DesignInputError):
             raise exc from None
         raise CliError(_design_option(exc.name, args, exc.reason), str(exc)) from None
-    summary = result.summary()
+    summary = summary_nd = result.summary()
     if scales is not None:
         convert = (physical.single_summary_si if args.command == "single"
                    else physical.periodic_summary_si)
@@ -729,6 +735,7 @@ def _run(args):
         if device is not None:
             from .design import devices
 
+            summary |= physical.mode_summary_si(summary_nd, scales)
             summary |= devices.device_summary_si(result, device, scales, args.rpm,
                                                  args.overlap_mm)
     estimate = result.stats.get("mdtm_error_estimate")
@@ -769,6 +776,31 @@ def _run(args):
         plotting.save_one(fig, plot)
     _print(summary, args.json)
     return 0
+
+
+def _device_modes(args, device, circuit):
+    """--modes (default: every mode the beam resolves, physical.max_modes) as the model's
+    higher modes; a count the beam or the method cannot run names its option."""
+    from . import physical
+    from .options import MODE_SUPPORT
+
+    h = device.harvester
+    n = physical.max_modes(h) if args.modes is None else args.modes
+    try:
+        modes = physical.dimensionless_modes(h, n, "--modes")
+    except ParameterError as exc:
+        raise CliError("--modes", str(exc)) from None
+    if modes.n_modes > 1:
+        given = "--modes" if args.modes is not None else f"--modes (default {n})"
+        if args.method not in MODE_SUPPORT:
+            raise CliError("--method", f"{args.method} solves the one-mode model only; the "
+                           f"device runs {given} modes with --method rk or taylor, or give "
+                           "--modes 1")
+        if circuit is not None:
+            raise CliError("--circuit", f"more than one mode ({given}) runs with the "
+                           "resistor only; give --modes 1 for the "
+                           f"{circuit.name} circuit")
+    return modes
 
 
 def _one_run(args, params, solver, device: bool):

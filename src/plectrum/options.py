@@ -8,7 +8,7 @@ and a bad command line answer without loading the kernels. `plectrum.kernels.con
 from __future__ import annotations
 
 __all__ = ["CIRCUIT_SUPPORT", "DEFAULT_ATOL", "DEFAULT_RTOL", "FRAGILE_MARGIN", "METHODS",
-           "ZONES", "circuit_methods"]
+           "MODE_SUPPORT", "ZONES", "circuit_methods"]
 
 METHODS = ("rk", "taylor", "mdtm", "exact")  # exact: gamma = 0 only (plectrum.kernels.exact)
 ZONES = ("rising", "symmetric")  # the contact zone: eq. (24) rising side, eq. (25) |u| <= w_d
@@ -30,6 +30,11 @@ CIRCUIT_SUPPORT = {
     "batch": {"auto": "any", "taylor": "any", "exact": "any"},
     "map": {"auto": "any", "taylor": "any", "rk": "any", "exact": "any", "mdtm": "resistor"},
 }
+
+
+# Which methods run the beam's higher modes (plectrum.modes) and with which circuits; the
+# others solve the one-mode model (eq. 6) only. The one table of it (validation.check_modes).
+MODE_SUPPORT = {"rk": "resistor", "taylor": "resistor"}
 
 
 def circuit_methods(entry: str) -> tuple[str, ...]:

@@ -40,7 +40,7 @@ from .kernels.trajectory import Trajectory, series_table
 from .parameters import Parameters
 
 __all__ = ["EPISODE_COLUMNS", "PeriodicPluck", "SinglePluck", "Trajectory", "contact_episodes",
-           "series_table"]
+           "release_mode_energies", "series_table"]
 
 
 CIRCUIT_EVENTS = (CONDUCTION_START, CONDUCTION_END, SWITCH)
@@ -235,7 +235,7 @@ class SinglePluck(CircuitResult):
             "rms_voltage": self.rms_voltage,
             "rms_window": list(self.rms_window),
             "harvested_energy": self.harvested_energy,
-        } | _circuit_keys(self)
+        } | _circuit_keys(self) | _mode_keys(self)
 
 
 @dataclass
@@ -311,7 +311,48 @@ class PeriodicPluck(CircuitResult):
             "passes": int(len(self.passes)),
             "plucked_revolutions": self.plucked_passes,
             "revolutions": int(len(self.passes)),
-        } | _circuit_keys(self)
+        } | _circuit_keys(self) | _mode_keys(self)
+
+
+def release_mode_energies(result) -> list[float]:
+    """Each mode's energy (q_i'^2 + Omega_i^2 q_i^2) / 2 when the run's last contact
+    episode ended (`plectrum.modes.mode_energies`).
+
+    Parameters
+    ----------
+    result : SinglePluck or PeriodicPluck
+        A run given ``modes`` [ND].
+
+    Returns
+    -------
+    list of float
+        One energy per mode, mode 1 first [E]; empty without a contact episode.
+    """
+    from .kernels.columns import N_EVENT_COLS
+    from .modes import mode_energies
+
+    traj = result.trajectory
+    kinds = traj.events[:, EV_KIND].astype(int)
+    ends = np.flatnonzero((kinds == CONTACT_LOSS) | (kinds == CONTACT_GEOMETRIC))
+    if not ends.size:
+        return []
+    row = traj.events[ends[-1]]
+    extra = traj.modal_columns(row[None, :], N_EVENT_COLS)[0]
+    return [float(e) for e in mode_energies(row[EV_X], row[EV_V], extra, traj.modes,
+                                            result.params.gamma)]
+
+
+def _mode_keys(result) -> dict:
+    """A summary's keys of the beam's modes (a run given ``modes``; none for the paper's
+    model): the mode count, the largest clamp curvature over the samples (sum c_i q_i, in
+    mode 1's units per tip deflection [W]) and each mode's energy at the last release [E]."""
+    traj = result.trajectory
+    if traj.modes is None:
+        return {}
+    curv = result.series["clamp_curvature"].to_numpy()
+    return {"modes": traj.n_modes,
+            "max_clamp_curvature": float(np.nanmax(np.abs(curv), initial=0.0)),
+            "mode_energies_at_release": release_mode_energies(result)}
 
 
 def _circuit_keys(result) -> dict:

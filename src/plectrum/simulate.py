@@ -32,6 +32,7 @@ from .kernels.mdtm import mdtm_run, mdtm_single_pluck
 from .kernels.metrics import rms_from_load_energy, rms_voltage
 from .kernels.model import I_LOAD, N_STATE
 from .kernels.passes import PASS_COLUMNS, pass_table
+from .modes import Modes
 from .options import DEFAULT_ATOL, DEFAULT_RTOL, METHODS
 from .parameters import ParameterError, Parameters, SimulationError
 from .results import EPISODE_COLUMNS, PeriodicPluck, SinglePluck, Trajectory, contact_episodes
@@ -63,7 +64,7 @@ def _check_positive(name, value):
 def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0=None,
               t0: float = 0.0, method: str = "rk", rtol: float = DEFAULT_RTOL,
               atol: float = DEFAULT_ATOL, max_steps: int = engine.MAX_STEPS,
-              circuit: Circuit | None = None) -> Trajectory:
+              circuit: Circuit | None = None, modes: Modes | None = None) -> Trajectory:
     """Integrate through the given zone passes and sample at ``t_samples`` (sorted), the piezo
     loaded by ``circuit`` (default: the resistor ``params.rho``).
 
@@ -95,12 +96,16 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
         Step limit of the run [ND] (``engine.MAX_STEPS``).
     circuit : plectrum.circuits.Circuit, optional
         What the piezo feeds [ND]; default ``Resistor(params.rho)``.
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes [ND] (`plectrum.modes`); default none, the paper's model.
+        With higher modes ``s0`` may go on with their (q_i, q_i').
 
     Returns
     -------
     Trajectory
-        The kernel's arrays [ND]: samples at ``t_samples`` (``SAMPLE_COLUMNS``), the event log
-        (``EVENT_COLUMNS``), the final state, step counts, the circuit and its final state.
+        The kernel's arrays [ND]: samples at ``t_samples`` (``SAMPLE_COLUMNS``, then the
+        higher modes' (q_i, q_i')), the event log (``EVENT_COLUMNS``, then the same), the final
+        state, step counts, the circuit and its final state.
 
     Raises
     ------
@@ -119,21 +124,26 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, int(max_steps))
     for name, tol in (("rtol", rtol), ("atol", atol)):
         _check_positive(name, tol)
+    validation.check_modes(modes, method, circuit)
     p = params.kernel_array()
+    n_state, n_extra = N_STATE, 0
+    if modes is not None and modes.n_modes > 1:
+        p = np.concatenate([p, modes.kernel_tail()])
+        n_state, n_extra = modes.n_state, modes.n_state - N_STATE
     c_arr = circuits.circuit_array(circuit)
-    state = np.zeros(N_STATE)
+    state = np.zeros(n_state)
     if s0 is not None:
         state[: len(s0)] = s0
     entries = np.ascontiguousarray(entries, dtype=np.float64)
     exits = np.ascontiguousarray(exits, dtype=np.float64)
     t_samples = np.ascontiguousarray(t_samples, dtype=np.float64)
-    samples = np.full((len(t_samples), N_SAMPLE_COLS), np.nan)
+    samples = np.full((len(t_samples), N_SAMPLE_COLS + n_extra), np.nan)
     capacity = 64 * (len(entries) + 1)
     if not circuit.is_resistor:  # its events: a few per half period pi of the beam
         capacity += int(EVENTS_PER_TIME * max(float(t_end) - float(t0), 0.0))
     while True:
-        events = np.zeros((capacity, N_EVENT_COLS))
-        s_out = np.empty(N_STATE)
+        events = np.zeros((capacity, N_EVENT_COLS + n_extra))
+        s_out = np.empty(n_state)
         c_out = np.zeros(len(CS_FIELDS))
         status, n_events, n_steps, n_rej = engine.run(
             STEPPERS[method], opts, p, c_arr, state, float(t0), float(t_end), entries, exits,
@@ -147,13 +157,15 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
 
     return Trajectory(params, method, t_samples, samples, events[:n_events], s_out,
                       float(t_end), n_steps, n_rej, circuit=circuit,
-                      circuit_state=dict(zip(CS_FIELDS, c_out.tolist(), strict=True)))
+                      circuit_state=dict(zip(CS_FIELDS, c_out.tolist(), strict=True)),
+                      modes=modes)
 
 
 def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float = 500.0,
                  n_samples: int = 5001, method: str = "rk", vary: str = "omega",
                  rms_window=None, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
-                 circuit: Circuit | None = None, **method_options) -> SinglePluck:
+                 circuit: Circuit | None = None, modes: Modes | None = None,
+                 **method_options) -> SinglePluck:
     """Pluck the beam at rest once; time tau = 0 at first contact (u = x = 0, rising).
 
     Units in brackets are the model's scales: W length, T = 1/omega_n time, V voltage, E
@@ -182,6 +194,10 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     circuit : plectrum.circuits.Circuit, optional
         What the piezo feeds [ND]; default ``Resistor(params.rho)`` (eq. 7). rk, taylor and
         exact (gamma = 0) run every circuit, mdtm the resistor only.
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes [ND]; default none (the paper's model). rk and taylor run
+        them (with the resistor); the summary then has the clamp curvature and each mode's
+        energy at release.
     **method_options
         Options of the mdtm chain [ND]: ``M``, the Pade order (default 5), and ``order``, the
         terms of the DTM series (default 2 M + 4); the other methods ignore them.
@@ -204,6 +220,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
     validation.check_circuit(circuit, method)
+    validation.check_modes(modes, method, circuit)
     p = params.with_speed(speed, vary) if speed is not None else params
     if p.phi0 != 0.0:
         p = p.replace(phi0=0.0)  # u(0) = 0 rising: first contact at tau = 0
@@ -221,7 +238,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         traj = _exact(p, [0.0], [t_geo], t_end, t_samples, circuit)
     else:
         traj = integrate(p, [0.0], [t_geo], t_end, t_samples, method=method, rtol=rtol,
-                         atol=atol, circuit=circuit)
+                         atol=atol, circuit=circuit, modes=modes)
     eps = contact_episodes(traj.events, p)
     if len(eps["separation_time"]) == 0:  # cannot happen from rest (delta rises from 0)
         raise SimulationError("no contact in a single pluck")
@@ -249,7 +266,8 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
 def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: int = 5, *,
                    zone: str = "rising", t_end: float | None = None, dt_sample: float = 0.1,
                    method: str = "rk", rtol: float = DEFAULT_RTOL,
-                   atol: float = DEFAULT_ATOL, circuit: Circuit | None = None) -> PeriodicPluck:
+                   atol: float = DEFAULT_ATOL, circuit: Circuit | None = None,
+                   modes: Modes | None = None) -> PeriodicPluck:
     """Periodic plucking from rest: the plectrum at phase phi0 at t = 0, ``revolutions``
     zone passes.
 
@@ -277,6 +295,8 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
         Tolerances of rk and taylor [ND] (relative) and [W, W/T, V] (absolute).
     circuit : plectrum.circuits.Circuit, optional
         What the piezo feeds [ND], as for `single_pluck`.
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes [ND], as for `single_pluck`.
 
     Returns
     -------
@@ -295,6 +315,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     _check_method(method)
     params, circuit = circuits.resolve(params, circuit)
     validation.check_circuit(circuit, method, "periodic")
+    validation.check_modes(modes, method, circuit)
     zone = check_zone(zone)
     p = params.replace(omega=omega) if omega is not None else params
     validation.check_periodic(p, method, revolutions, zone, t_end, dt_sample, rtol, atol)
@@ -316,7 +337,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
         traj = _exact(p, entries, exits, t_end, t_samples, circuit)
     else:
         traj = integrate(p, entries, exits, t_end, t_samples, method=method, rtol=rtol,
-                         atol=atol, circuit=circuit)
+                         atol=atol, circuit=circuit, modes=modes)
     eps = contact_episodes(traj.events, p)
     episodes = pd.DataFrame(eps, columns=list(EPISODE_COLUMNS))
     n_rows = int(np.count_nonzero(entries < t_end))  # passes that start inside the run

@@ -25,7 +25,7 @@ import warnings
 import numpy as np
 
 from .kernels.closedform import closed_form_accurate, min_overlap
-from .options import CIRCUIT_SUPPORT, circuit_methods
+from .options import CIRCUIT_SUPPORT, MODE_SUPPORT, circuit_methods
 from .parameters import ParameterError, Parameters, SimulationError
 
 __all__ = ["ATOL_RANGE", "BYTES_PER_CELL_PASS", "BYTES_PER_EVENT", "BYTES_PER_SAMPLE",
@@ -34,7 +34,8 @@ __all__ = ["ATOL_RANGE", "BYTES_PER_CELL_PASS", "BYTES_PER_EVENT", "BYTES_PER_SA
            "MDTM_MAX_GAMMA", "MDTM_MIN_OMEGA", "MDTM_VERIFIED", "MDTM_VERIFIED_OMEGA",
            "MDTM_VERIFIED_ZONE_TIME", "MDTM_WARN_THRESHOLD", "MdtmAccuracyWarning", "RTOL_RANGE",
            "check_cells", "check_closed_form", "check_count", "check_grid", "check_memory",
-           "check_method_domain", "check_periodic", "check_single", "check_solver", "check_span",
+           "check_method_domain", "check_modes", "check_periodic", "check_single", "check_solver",
+           "check_span",
            "check_stiffness", "check_sweep", "integration_failure", "judge_mdtm",
            "mdtm_needs_reference", "rates", "zone_time"]
 
@@ -408,6 +409,53 @@ def check_circuit(circuit, method: str, entry: str = "single") -> None:
         raise ParameterError("method", method, f"solves the resistor's model only"
                              f"{_ENTRY_WHAT[entry]}; the {circuit.name} circuit runs with "
                              f"method {', '.join(ok[:-1])} or {ok[-1]}")
+
+
+def check_modes(modes, method: str, circuit=None, span: float | None = None) -> None:
+    """Refuse higher modes (`plectrum.modes`) where they do not run: a method of the
+    one-mode model only, a circuit other than the resistor (`options.MODE_SUPPORT`), or
+    (given the run's span) a highest mode so fast that rate x time exceeds MAX_STIFFNESS.
+
+    Parameters
+    ----------
+    modes : plectrum.modes.Modes or None
+        The beam's higher modes [ND]; None or one mode: the paper's model, always runs.
+    method : str
+        The method [ND].
+    circuit : plectrum.circuits.Circuit, optional
+        The circuit [ND]; None: the resistor.
+    span : float, optional
+        The run's time span [T].
+
+    Returns
+    -------
+    None
+        Nothing [ND]; it returns only if the run can take the modes.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``modes``.
+    """
+    from .modes import Modes
+
+    if modes is None:
+        return
+    if not isinstance(modes, Modes):
+        raise ParameterError("modes", modes, "must be a plectrum.modes.Modes (or None)")
+    n = modes.n_modes
+    if n == 1:
+        return
+    if method not in MODE_SUPPORT:
+        ok = sorted(MODE_SUPPORT)
+        raise ParameterError("modes", n, f"method {method} solves the one-mode model (eq. 6) "
+                             f"only; more than one mode runs with method {' or '.join(ok)}")
+    if circuit is not None and not circuit.is_resistor and MODE_SUPPORT[method] != "any":
+        raise ParameterError("modes", n, f"more than one mode runs with the resistor only: "
+                             f"the {circuit.name} circuit's law is written for mode 1's charge")
+    if span is not None and modes.omega[-1] * float(span) > MAX_STIFFNESS:
+        raise ParameterError("modes", n, _stiffness_reason(modes.omega[-1] * float(span),
+                                                           modes.omega[-1], "modes"))
 
 
 def check_single(params: Parameters, method: str, t_end, n_samples, rtol, atol) -> None:

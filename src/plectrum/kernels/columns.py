@@ -14,7 +14,7 @@ __all__ = [
     "CIRCUIT_EVENT_COLUMNS", "CIRCUIT_SAMPLE_COLUMNS", "EV_LOSS", "EV_STORAGE", "S_LOSS",
     "S_STORAGE", "EVENT_COLUMNS", "N_EVENT_COLS", "log_event", "N_SAMPLE_COLS", "SAMPLE_COLUMNS",
     "EV_KIND", "EV_T", "EV_PASS", "EV_X", "EV_V", "EV_Y", "EV_IMPULSE", "EV_WORK",
-    "EV_DISSIPATED", "EV_HARVESTED", "EV_MAX_FORCE",
+    "EV_DISSIPATED", "EV_HARVESTED", "EV_MAX_FORCE", "N_STATE_COLS",
     "S_X", "S_V", "S_Y", "S_FORCE", "S_IMPULSE", "S_HARVESTED",
 ]
 
@@ -40,6 +40,11 @@ CIRCUIT_EVENT_COLUMNS = EVENT_COLUMNS[EV_LOSS:]
 N_EVENT_COLS = len(EVENT_COLUMNS)
 
 
+# The state's first seven entries, in the columns from EV_X; with the beam's higher modes
+# (plectrum.modes) their (q_i, q_i') follow the last column, in both tables.
+N_STATE_COLS = EV_HARVESTED - EV_X + 1
+
+
 @njit(cache=True)
 def log_event(events, n_events, kind, t, pass_index, s, max_force):
     """Write one event row (the state s and its quadratures at t); returns the new count.
@@ -48,7 +53,9 @@ def log_event(events, n_events, kind, t, pass_index, s, max_force):
         events[n_events, EV_KIND] = kind
         events[n_events, EV_T] = t
         events[n_events, EV_PASS] = pass_index
-        for j in range(s.shape[0]):
+        for j in range(N_STATE_COLS):
             events[n_events, EV_X + j] = s[j]
+        for j in range(N_STATE_COLS, s.shape[0]):
+            events[n_events, N_EVENT_COLS + j - N_STATE_COLS] = s[j]
         events[n_events, EV_MAX_FORCE] = max_force
     return n_events + 1

@@ -46,6 +46,7 @@ from .circuit import (
     STORAGE,
 )
 from .columns import (
+    N_SAMPLE_COLS,
     S_FORCE,
     S_HARVESTED,
     S_IMPULSE,
@@ -70,7 +71,7 @@ from .contact import (
     starts_at_entry,
 )
 from .metrics import at_least
-from .model import I_DISS, I_IMPULSE, I_LOAD, IV, IX, IY, rhs
+from .model import I_DISS, I_IMPULSE, I_LOAD, IV, IX, IY, N_STATE, rhs
 from .roots import (
     MAX_ITER,
     bracket_small,
@@ -187,6 +188,8 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
             samples[isamp, S_LOSS] = loss
             if c[C_KIND] == STORAGE:
                 samples[isamp, S_STORAGE] = circuit.storage_voltage(c, cs, ts, y)
+        for j in range(N_STATE, poly.shape[0]):  # the higher modes' (q_i, q_i')
+            samples[isamp, N_SAMPLE_COLS + j - N_STATE] = _poly_eval(poly, n_coef, j, theta)
         if isamp > 0:  # a non-decreasing total: the dense output's rounding cannot dip it
             samples[isamp, S_HARVESTED] = at_least(samples[isamp - 1, S_HARVESTED],
                                                    samples[isamp, S_HARVESTED])
@@ -571,7 +574,7 @@ def run_with(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samp
     zone = np.array([0, 0, -1, 0])  # in_zone, in_contact, current pass, next pass
     cs = np.zeros(len(CS_FIELDS))
     return _loop(stepper, opts, p.copy(), c, s0.copy(), t0, t_end, entries, exits, t_samples,
-                 samples, events, s_out, c_out, cs, new_workspace(), zone)
+                 samples, events, s_out, c_out, cs, new_workspace(s0.shape[0]), zone)
 
 
 @njit(cache=True)

@@ -12,7 +12,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .model import N_DYN, N_STATE, rhs
+from .model import dynamic, n_dynamic, rhs
 from .workspace import CARRY, CARRY_NONE, CARRY_PENDING, CARRY_RESTART, CARRY_VALID, REJECTED
 
 __all__ = ["dp_prepare", "dp_step", "dp_stepper_step"]
@@ -65,36 +65,40 @@ def dp_step(t, s, h, in_contact, p, K, s_new, tmp, rtol, atol):
     """One Dormand-Prince step from (t, s) of size h. K[0] must hold rhs(t, s) (FSAL).
 
     Fills K[1:7] and s_new; returns the RMS norm of the scaled error estimate over x, v, y
-    with the mixed test atol + rtol max(|s|, |s_new|) (as ode45 and scipy); <= 1 accepts.
-    The RMS norm (scipy's choice) rejects fewer steps than the max norm on this oscillator.
+    (and the higher modes' q_i, q_i': `model.dynamic`) with the mixed test atol + rtol
+    max(|s|, |s_new|) (as ode45 and scipy); <= 1 accepts. The RMS norm (scipy's choice)
+    rejects fewer steps than the max norm on this oscillator.
     """
+    n = s.shape[0]
     for i in range(1, 6):
-        for j in range(N_STATE):
+        for j in range(n):
             acc = 0.0
             for m in range(i):
                 acc += A[i, m] * K[m, j]
             tmp[j] = s[j] + h * acc
         rhs(t + C[i] * h, tmp, in_contact, p, K[i])
-    for j in range(N_STATE):
+    for j in range(n):
         acc = 0.0
         for m in range(6):
             acc += B[m] * K[m, j]
         s_new[j] = s[j] + h * acc
     rhs(t + h, s_new, in_contact, p, K[6])
     err = 0.0
-    for j in range(N_DYN):
+    n_dyn = n_dynamic(n)
+    for i in range(n_dyn):
+        j = dynamic(i)
         e = 0.0
         for m in range(N_STAGES):
             e += E[m] * K[m, j]
         e = h * e / error_scale(s[j], s_new[j], rtol, atol)
         err += e * e
-    return math.sqrt(err / N_DYN)
+    return math.sqrt(err / n_dyn)
 
 
 @njit(cache=True)
 def dp_dense_poly(s, h, K, poly):
     """Dense output on the last step as s_j(theta) = sum_k poly[j, k] theta^k, k = 0..4."""
-    for j in range(N_STATE):
+    for j in range(s.shape[0]):
         poly[j, 0] = s[j]
         for r in range(DENSE_DEGREE):
             acc = 0.0
@@ -109,7 +113,9 @@ def dp_initial_step(t, s, in_contact, p, f0, tmp, f1, rtol, atol, h_max):
     """Initial step size (Hairer, Norsett & Wanner, sec. II.4; scipy's select_initial_step)."""
     d0 = 0.0
     d1 = 0.0
-    for j in range(N_DYN):
+    n_dyn = n_dynamic(s.shape[0])
+    for i in range(n_dyn):
+        j = dynamic(i)
         sc = atol + rtol * abs(s[j])
         d0 = max(d0, abs(s[j]) / sc)
         d1 = max(d1, abs(f0[j]) / sc)
@@ -118,11 +124,12 @@ def dp_initial_step(t, s, in_contact, p, f0, tmp, f1, rtol, atol, h_max):
     else:
         h0 = 0.01 * d0 / d1
     h0 = min(h0, h_max)
-    for j in range(N_STATE):
+    for j in range(s.shape[0]):
         tmp[j] = s[j] + h0 * f0[j]
     rhs(t + h0, tmp, in_contact, p, f1)
     d2 = 0.0
-    for j in range(N_DYN):
+    for i in range(n_dyn):
+        j = dynamic(i)
         sc = atol + rtol * abs(s[j])
         d2 = max(d2, abs(f1[j] - f0[j]) / sc / h0)
     if d1 <= 1e-15 and d2 <= 1e-15:

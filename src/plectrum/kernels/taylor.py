@@ -23,12 +23,14 @@ import numpy as np
 from numba import njit
 
 from ..parameters import (
+    MODE_SLOTS,
     P_E_CONST,
     P_E_RHO,
     P_E_THETA,
     P_ETA,
     P_GAMMA,
     P_KAPPA,
+    P_MODES,
     P_OMEGA,
     P_Q_OFFSET,
     P_Q_RHO,
@@ -37,7 +39,19 @@ from ..parameters import (
     P_THETA,
 )
 from .contact import plectrum_phase
-from .model import I_DISS, I_IMPULSE, I_LOAD, I_WORK, IV, IX, IY, N_DYN, N_STATE
+from .model import (
+    I_DISS,
+    I_IMPULSE,
+    I_LOAD,
+    I_WORK,
+    IV,
+    IX,
+    IY,
+    N_STATE,
+    dynamic,
+    higher_modes,
+    n_dynamic,
+)
 
 __all__ = ["INV", "MAX_ORDER", "MIN_ORDER", "cauchy", "cauchy_square", "dtm_series",
            "natural_step", "plectrum_coefficients", "taylor_order", "taylor_poly",
@@ -126,6 +140,8 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
     Taylor pluck 1.8-2x slower; the recurrences are the same as _series_with_forcing's, which
     tests/test_kernels.py checks through the Taylor step against expm.)
     """
+    if s.shape[0] > N_STATE:
+        return _taylor_poly_modes(t0, s, h, n, in_contact, p, X, Y, poly, scratch)
     eta, gam, kap = p[P_ETA], p[P_GAMMA], p[P_KAPPA]
     rho, th, ec = p[P_E_RHO], p[P_E_THETA], p[P_E_CONST]  # the circuit phase's law
     U, Q, F = scratch[0], scratch[1], scratch[2]
@@ -189,6 +205,88 @@ def taylor_poly(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
     return n + 1
 
 
+@njit(cache=True)
+def _taylor_poly_modes(t0, s, h, n, in_contact, p, X, Y, poly, scratch):
+    """`taylor_poly` with the beam's higher modes (`plectrum.modes`): one recurrence per
+    mode, mode 1 (scratch row 3) with gamma, the tip X~ = sum phi_i Q~_i, the voltage driven
+    by sum a_i Q~_i'. Each higher mode's series is built in its own rows of poly (Q~_i to
+    n + 1 in the displacement row, then its velocity in the next)."""
+    eta, gam, kap = p[P_ETA], p[P_GAMMA], p[P_KAPPA]
+    rho, th, ec = p[P_E_RHO], p[P_E_THETA], p[P_E_CONST]
+    U, Q, F, Q1 = scratch[0], scratch[1], scratch[2], scratch[3]
+    nm = higher_modes(p)
+    if in_contact:
+        plectrum_coefficients(t0, h, n + 2, p, U)
+    X[0] = s[IX]
+    X[1] = s[IV] * h
+    Y[0] = s[IY]
+    q1, dq1 = s[IX], s[IV]
+    for i in range(nm):
+        r, b = N_STATE + 2 * i, P_MODES + 1 + MODE_SLOTS * i
+        poly[r, 0] = s[r]
+        poly[r, 1] = s[r + 1] * h
+        q1 -= p[b + 2] * s[r]
+        dq1 -= p[b + 2] * s[r + 1]
+    Q1[0] = q1
+    Q1[1] = dq1 * h
+    hh = h * h
+    for k in range(n):
+        c3 = 0.0
+        if gam != 0.0:
+            Q[k] = cauchy_square(Q1, k)
+            c3 = cauchy(Q, Q1, k)
+        f = kap * (U[k] - X[k]) if in_contact else 0.0
+        inv2 = INV[k] * INV[k + 1]
+        Q1[k + 2] = (-eta * h * (k + 1) * Q1[k + 1]
+                     + hh * (-Q1[k] + Y[k] - gam * c3 + f)) * inv2
+        x2 = Q1[k + 2]
+        cur = Q1[k + 1]
+        for i in range(nm):
+            r, b = N_STATE + 2 * i, P_MODES + 1 + MODE_SLOTS * i
+            w2, e, phi, a = p[b], p[b + 1], p[b + 2], p[b + 3]
+            qi = poly[r]
+            qi[k + 2] = (-e * h * (k + 1) * qi[k + 1]
+                         + hh * (-w2 * qi[k] + a * Y[k] + phi * f)) * inv2
+            x2 += phi * qi[k + 2]
+            cur += a * qi[k + 1]
+        X[k + 2] = x2
+        Y[k + 1] = (-rho * h * Y[k] - th * (k + 1) * cur) * INV[k]
+        if k == 0 and ec != 0.0:
+            Y[1] += ec * h
+    inv_h = 1.0 / h
+    V = poly[IV]
+    V1 = Q  # X~ * X~ is no longer needed: mode 1's velocity series
+    for k in range(n + 1):
+        poly[IX, k] = X[k]
+        V[k] = (k + 1) * X[k + 1] * inv_h
+        V1[k] = (k + 1) * Q1[k + 1] * inv_h
+        poly[IY, k] = Y[k]
+        F[k] = kap * (U[k] - X[k]) if in_contact else 0.0
+    for i in range(nm):
+        r = N_STATE + 2 * i
+        for k in range(n + 1):
+            poly[r + 1, k] = (k + 1) * poly[r, k + 1] * inv_h
+    poly[I_IMPULSE, 0] = s[I_IMPULSE]
+    poly[I_WORK, 0] = s[I_WORK]
+    poly[I_DISS, 0] = s[I_DISS]
+    poly[I_LOAD, 0] = s[I_LOAD]
+    ratio = p[P_Q_RHO] / p[P_THETA]
+    if p[P_Q_OFFSET] != 0.0:
+        Y[0] -= p[P_Q_OFFSET]
+    for k in range(n):
+        hk = h * INV[k]
+        diss = eta * cauchy_square(V1, k)
+        for i in range(nm):
+            diss += p[P_MODES + 1 + MODE_SLOTS * i + 1] * cauchy_square(poly[N_STATE + 2 * i
+                                                                             + 1], k)
+        fv = cauchy(F, V, k) if in_contact else 0.0
+        poly[I_IMPULSE, k + 1] = hk * F[k]
+        poly[I_WORK, k + 1] = hk * fv
+        poly[I_DISS, k + 1] = hk * diss
+        poly[I_LOAD, k + 1] = hk * ratio * cauchy_square(Y, k)
+    return n + 1
+
+
 # Jorba & Zou (2005), as heyoka: order from the tolerance, step from the last two coefficients.
 MIN_ORDER, MAX_ORDER = 8, 30
 STEP_SAFETY = math.exp(-2.0)  # h = rho e^-2 e^{-0.7/(p-1)}: truncation error ~ tolerance
@@ -206,13 +304,14 @@ def natural_step(s, poly, n, rtol, atol):
     rho = min over k in {n-1, n} of (M / ||c_k||_inf)^(1/k), M = max(||s||_inf, atol/rtol)
     (relative error control above atol/rtol, absolute below)."""
     m = atol / rtol
-    for j in range(N_DYN):
-        m = max(m, abs(s[j]))
+    n_dyn = n_dynamic(s.shape[0])
+    for i in range(n_dyn):
+        m = max(m, abs(s[dynamic(i)]))
     rho = math.inf
     for k in (n - 1, n):
         c = 0.0
-        for j in range(N_DYN):
-            c = max(c, abs(poly[j, k]))
+        for i in range(n_dyn):
+            c = max(c, abs(poly[dynamic(i), k]))
         if c > 0.0:
             rho = min(rho, (m / c) ** (1.0 / k))
     return rho * STEP_SAFETY * math.exp(-0.7 / (n - 1))
@@ -242,11 +341,12 @@ def taylor_stepper_step(t, s, h, in_contact, p, ws, rtol, atol):
         # loop sees a rejected step with no size left and stops with "step size underflow"
     h_done = min(h, h_nat)
     scale = 1.0
+    n_state = s.shape[0]
     for k in range(n_coef):
-        for j in range(N_STATE):
+        for j in range(n_state):
             poly[j, k] *= scale
         scale *= h_done
-    for j in range(N_STATE):  # the polynomial at theta = 1, smallest terms first
+    for j in range(n_state):  # the polynomial at theta = 1, smallest terms first
         acc = 0.0
         for k in range(n_coef - 1, -1, -1):
             acc += poly[j, k]

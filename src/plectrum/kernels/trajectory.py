@@ -14,7 +14,18 @@ import numpy as np
 import pandas as pd
 
 from ..parameters import Parameters
-from .columns import CIRCUIT_EVENT_COLUMNS, CIRCUIT_SAMPLE_COLUMNS, EVENT_COLUMNS, SAMPLE_COLUMNS
+from .columns import (
+    CIRCUIT_EVENT_COLUMNS,
+    CIRCUIT_SAMPLE_COLUMNS,
+    EV_V,
+    EV_X,
+    EVENT_COLUMNS,
+    N_EVENT_COLS,
+    N_SAMPLE_COLS,
+    S_V,
+    S_X,
+    SAMPLE_COLUMNS,
+)
 from .contact import EVENT_NAMES, plectrum_displacement
 from .metrics import load_power
 
@@ -36,13 +47,15 @@ class Trajectory:
     samples : numpy.ndarray
         One row per sample time, columns ``columns.SAMPLE_COLUMNS`` [ND]: x [W], v [W/T],
         y [V], force [W], impulse [W/T], harvested_energy [E], circuit_loss [E] and
-        storage_voltage [V] (the last two NaN where the circuit has none).
+        storage_voltage [V] (the last two NaN where the circuit has none); with higher
+        modes their (q_i [W], q_i' [W/T]) follow.
     events : numpy.ndarray
         The event log, columns ``columns.EVENT_COLUMNS`` [ND]: kind, t [T], pass_index, the
-        state, impulse [W/T], work, dissipated and harvested energy [E], max_force [W].
+        state, impulse [W/T], work, dissipated and harvested energy [E], max_force [W]; with
+        higher modes their (q_i, q_i') follow.
     final_state : numpy.ndarray
         The state at t_end [ND]: x [W], v [W/T], y [V], impulse [W/T], work, dissipation and
-        harvested energy [E].
+        harvested energy [E], then the higher modes' (q_i, q_i').
     t_end : float
         End of the run [T].
     n_steps : int
@@ -56,6 +69,9 @@ class Trajectory:
     circuit_state : dict, optional
         The final ``kernels.circuit`` state by field name [ND] (event loop and exact
         circuit runs).
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes the run integrated [ND] (None: the paper's one mode); its
+        tables then add every mode's q_i, q_i' and the clamp curvature.
     """
 
     params: Parameters
@@ -70,6 +86,17 @@ class Trajectory:
     closed_forms: dict | None = None  # mdtm only: the phases' ClosedForm objects
     circuit: object = None  # the plectrum.circuits circuit (None: the resistor params.rho)
     circuit_state: dict | None = None  # the final kernels.circuit state (event loop only)
+    modes: object = None  # the beam's higher modes (plectrum.modes.Modes; None: one mode)
+
+    @property
+    def n_modes(self) -> int:
+        """The beam modes the run integrated (1: the paper's model)."""
+        return 1 if self.modes is None else self.modes.n_modes
+
+    def modal_columns(self, table: np.ndarray, base: int) -> np.ndarray:
+        """The higher modes' (q_i, q_i') columns of a sample or event array whose own
+        columns end at ``base`` (N_SAMPLE_COLS, N_EVENT_COLS): (rows, 2 (N - 1))."""
+        return table[:, base:base + 2 * (self.n_modes - 1)]
 
     @property
     def with_circuit(self) -> bool:
@@ -87,14 +114,18 @@ class Trajectory:
         harvested energy). With a circuit other than the resistor: no ``power`` (the sink's
         power is not a function of y), and ``circuit_loss`` instead (and ``storage_voltage``
         with a storage capacitor)."""
-        return series_table(self.params, self.t, self.samples, self.with_circuit,
-                            self.with_storage)
+        table = series_table(self.params, self.t, self.samples[:, :N_SAMPLE_COLS],
+                             self.with_circuit, self.with_storage)
+        if self.modes is not None:
+            _add_modes(table, self.samples[:, S_X], self.samples[:, S_V],
+                       self.modal_columns(self.samples, N_SAMPLE_COLS), self.modes)
+        return table
 
     @cached_property
     def event_table(self) -> pd.DataFrame:
         """One row per event: kind (code) and event (name), t, pass (from 1), the state and
         its running quadratures, and the peak force of the episode an end event closes."""
-        ev = pd.DataFrame(self.events, columns=list(EVENT_COLUMNS))
+        ev = pd.DataFrame(self.events[:, :N_EVENT_COLS], columns=list(EVENT_COLUMNS))
         if not self.with_circuit:
             ev = ev.drop(columns=list(CIRCUIT_EVENT_COLUMNS))
         elif not self.with_storage:
@@ -104,7 +135,22 @@ class Trajectory:
         ev = ev.rename(columns={"pass_index": "pass", "work": "beam_work",
                                 "max_force": "max_contact_force"})
         ev.insert(1, "event", [EVENT_NAMES[k] for k in ev["kind"]])
+        if self.modes is not None:
+            _add_modes(ev, self.events[:, EV_X], self.events[:, EV_V],
+                       self.modal_columns(self.events, N_EVENT_COLS), self.modes)
         return ev
+
+
+def _add_modes(table: pd.DataFrame, x, v, extra, modes) -> None:
+    """Columns q1, dq1, ..., qN, dqN (every mode's coordinate and rate [W, W/T]) and
+    clamp_curvature (sum c_i q_i, in mode 1's units per tip deflection [W])."""
+    from ..modes import clamp_curvature, modal_coordinates
+
+    q, dq = modal_coordinates(x, v, extra, modes)
+    for i in range(len(q)):
+        table[f"q{i + 1}"] = q[i]
+        table[f"dq{i + 1}"] = dq[i]
+    table["clamp_curvature"] = clamp_curvature(x, v, extra, modes)
 
 
 def series_table(params: Parameters, t, samples, with_circuit: bool = False,

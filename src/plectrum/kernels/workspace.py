@@ -100,19 +100,22 @@ Attributes
 s_new, tmp, f1 : numpy.ndarray
     The step's new state and two state-sized temporaries [ND].
 K : numpy.ndarray
-    Stage derivatives, N_STAGES x N_STATE [ND].
+    Stage derivatives, N_STAGES x the state's size [ND].
 poly : numpy.ndarray
-    The step's dense output, N_STATE x MAX_POLY coefficients in theta [ND].
+    The step's dense output, the state's size x MAX_POLY coefficients in theta [ND].
 X, Y, series : numpy.ndarray
-    The Taylor stepper's series of x and y, and of the plectrum, x^2 and the force [ND].
+    The Taylor stepper's series of x and y, and of the plectrum, x^2, the force and (with
+    higher modes) mode 1's q_1 [ND].
 flags : numpy.ndarray
     ``flags[CARRY]`` and ``flags[REJECTED]``, the stepper's state between steps [ND].
 """
 
 
 @njit(cache=True)
-def new_workspace():
-    return Workspace(np.empty(N_STATE), np.empty(N_STATE), np.empty(N_STATE),
-                     np.empty((N_STAGES, N_STATE)), np.zeros((N_STATE, MAX_POLY)),
+def new_workspace(n_state=N_STATE):
+    """The scratch arrays of a run whose state has ``n_state`` entries (N_STATE: one mode;
+    plectrum.modes.Modes.n_state with higher modes)."""
+    return Workspace(np.empty(n_state), np.empty(n_state), np.empty(n_state),
+                     np.empty((N_STAGES, n_state)), np.zeros((n_state, MAX_POLY)),
                      np.zeros(MAX_POLY + 2), np.zeros(MAX_POLY + 2),
-                     np.zeros((3, MAX_POLY + 2)), np.zeros(2, np.int64))
+                     np.zeros((4, MAX_POLY + 2)), np.zeros(2, np.int64))

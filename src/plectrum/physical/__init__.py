@@ -71,11 +71,12 @@ from .files import (
     read_yaml,
 )
 from .harvester import Harvester, Layer
-from .scales import Scales, dimensionless, load_for_rho
+from .scales import Scales, dimensionless, dimensionless_modes, load_for_rho
 from .si import (
     DEFAULT_LENGTH_SCALE,
     circuit_scales,
     circuit_summary_si,
+    mode_summary_si,
     parameter_report,
     periodic_summary_si,
     si_model,
@@ -88,8 +89,10 @@ __all__ = ["BUILTIN", "BeamModes", "DEFAULT_LENGTH_SCALE", "Device", "EPS0", "FI
            "PIEZO_COUPLING", "PIEZO_PERMITTIVITY", "ROTOR_KEYS", "Rotor", "Scales", "SteppedBeam",
            "TABLES", "TABLE_1", "TABLE_A1", "UNIFORM_ROOT", "beam_modes", "check_keys",
            "circuit_scales", "circuit_summary_si", "clamp_strain_per_tip", "dimensionless",
+           "dimensionless_modes",
            "harvester", "hermite_fe_frequencies", "hermite_fe_frequency", "load_device",
            "load_for_rho", "load_harvester", "max_modes", "modal_model", "mode_shape",
+           "mode_summary_si",
            "natural_frequencies", "natural_frequency", "parameter_report", "periodic_summary_si",
            "positive_field", "read_yaml", "shear_correction", "si_model", "single_summary_si",
            "stepped_beam"]

@@ -340,7 +340,8 @@ def modal_model(h: Harvester, n_quad: int = 4001) -> ModalModel:
     def integ(x, y):
         return float(np.trapezoid(y, x))
 
-    mass = m1 * integ(x1, phi(x1) ** 2) + m2 * integ(x2, phi(x2) ** 2)
+    # the tip mass moves with phi(L) = 1 (stepped_beam's frequency equation has it too)
+    mass = m1 * integ(x1, phi(x1) ** 2) + m2 * integ(x2, phi(x2) ** 2) + h.tip_mass
     curv = (ei1 * integ(x1, phi.derivative(x1, 2) ** 2)
             + ei2 * integ(x2, phi.derivative(x2, 2) ** 2))
     p, s = h.piezo, h.substrate

@@ -13,11 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..modes import Modes, check_mode_count
 from ..parameters import ParameterError, Parameters
-from .beam import ModalModel, modal_model
+from .beam import ModalModel, beam_modes, max_modes, modal_model
 from .harvester import Harvester
 
-__all__ = ["Scales", "dimensionless", "load_for_rho"]
+__all__ = ["Scales", "dimensionless", "dimensionless_modes", "load_for_rho"]
 
 
 # --- dimensionless groups ----------------------------------------------------------------
@@ -150,3 +151,49 @@ def load_for_rho(h: Harvester, rho: float) -> float:
     """
     mm = modal_model(h)
     return 1.0 / (rho * mm.capacitance_f * mm.omega_n)
+
+
+def dimensionless_modes(h: Harvester, n_modes: int, name: str = "modes") -> Modes:
+    """Modes 2..N of the harvester's beam in the model's units (`plectrum.modes`):
+    Omega_i = omega_i / omega_1, eta_i = 2 zeta_i Omega_i (`Harvester.damping_of`), and the
+    tip value, coupling and clamp curvature of each mode over mode 1's
+    (`plectrum.physical.beam_modes`, mass-normalised).
+
+    Parameters
+    ----------
+    h : Harvester
+        The harvester [ND].
+    n_modes : int
+        N, mode 1 included [ND]: a whole number from 1 to `max_modes` (the modes the
+        Euler-Bernoulli beam resolves, shear correction <= 2 %).
+    name : str, default "modes"
+        The name a refusal gives the count [ND] (the command line's ``--modes``).
+
+    Returns
+    -------
+    Modes
+        The higher modes [ND] (none for N = 1).
+
+    Raises
+    ------
+    ParameterError
+        ``n_modes`` not a whole number >= 1, or more modes than the beam model resolves.
+    """
+    limit = max_modes(h)
+    try:
+        n = check_mode_count(n_modes, limit, name)
+    except ParameterError as exc:
+        if "at most" not in exc.reason:
+            raise
+        raise ParameterError(name, n_modes, f"must be at most {limit} for {h.name}: mode "
+                             f"{limit + 1} and above need shear and rotary inertia (their "
+                             "Timoshenko correction exceeds 2 %), which the Euler-Bernoulli "
+                             "beam leaves out") from None
+    if n == 1:
+        return Modes()
+    bm = beam_modes(h, n)
+    zeta = bm.damping_ratio
+    omega = bm.omega / bm.omega[0]
+    return Modes(omega=omega[1:], eta=2.0 * zeta[1:] * omega[1:],
+                 tip=bm.tip[1:] / bm.tip[0], coupling=bm.coupling[1:] / bm.coupling[0],
+                 curvature=bm.clamp_curvature[1:] / bm.clamp_curvature[0])

@@ -160,6 +160,30 @@ def single_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict
     }
 
 
+def mode_summary_si(summary: dict, scales: Scales) -> dict:
+    """The summary's keys of the beam's modes in SI (none for a run of the paper's model):
+    ``modes`` [ND] and ``mode_energies_at_release_uj`` [µJ] (energy scale K W^2, K the
+    modal stiffness: every energy of the model shares it, `Scales.energy`).
+
+    Parameters
+    ----------
+    summary : dict
+        ``SinglePluck.summary()`` or ``PeriodicPluck.summary()`` [ND].
+    scales : Scales
+        The SI scales [ND].
+
+    Returns
+    -------
+    dict
+        The keys above, or an empty dict [ND].
+    """
+    if "modes" not in summary:
+        return {}
+    e = scales.modal.modal_stiffness_n_per_m * scales.W**2 * 1e6
+    return {"modes": summary["modes"],
+            "mode_energies_at_release_uj": [v * e for v in summary["mode_energies_at_release"]]}
+
+
 def periodic_summary_si(summary: dict, params: Parameters, scales: Scales) -> dict:
     """The CLI's periodic-run keys in SI units (N s, V, uJ).
 
