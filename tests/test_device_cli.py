@@ -103,7 +103,9 @@ def test_a_device_runs_every_mode_its_beam_resolves_by_default(capsys):
     assert len(energies) == 9 and min(energies) >= 0.0
     one = _json(capsys, "single", *DEVICE, "--method", "taylor", "--modes", "1")
     assert one["modes"] == 1 and len(one["mode_energies_at_release_uj"]) == 1
+    # the clamp's curvature is tracked on the dense output: at least the sampled tip's, and
+    # within the samples' spacing of it (dt = 0.1 of a period 2 pi: (0.05)^2 / 2 ~ 1e-3)
     strain = one["max_tip_displacement_mm"] * 1e-3 * clamp_strain_per_tip(device.harvester)
-    assert one["max_clamp_strain"] == pytest.approx(strain, rel=1e-12)
+    assert strain <= one["max_clamp_strain"] <= strain * (1.0 + 2e-3)
     # the higher modes take part of the released energy: less reaches the load
     assert out["harvested_energy_uj"] < one["harvested_energy_uj"]

@@ -205,3 +205,16 @@ def test_modal_model_counts_the_tip_mass():
     mm = physical.modal_model(h)
     assert mm.modal_stiffness_n_per_m == pytest.approx(mm.stiffness_from_curvature_n_per_m,
                                                        rel=1e-6)
+
+
+@pytest.mark.parametrize("method", ["rk", "taylor"])
+@pytest.mark.parametrize("modes", [Modes(), MODES], ids=["one", "four"])
+def test_the_clamp_curvature_peak_is_tracked_on_the_dense_output(method, modes):
+    """The event loop's peak of |sum c_i q_i| against the largest of 200 001 samples of the
+    same run (spacing 3e-4, 1/60 of mode 4's period: the sampled peak is low by at most
+    ~(pi/60)^2/2 = 1.4e-3 relative): never below the samples, within 2e-3 of them."""
+    r = pl.single_pluck(baseline(), speed=2.0, method=method, t_end=T_END, n_samples=200_001,
+                        modes=modes, rtol=1e-11, atol=1e-13)
+    sampled = float(np.max(np.abs(r.series["clamp_curvature"])))
+    peak = r.summary()["max_clamp_curvature"]
+    assert sampled * (1.0 - 1e-12) <= peak <= sampled * (1.0 + 2e-3)

@@ -105,11 +105,12 @@ class Modes:
         Returns
         -------
         numpy.ndarray
-            The count of higher modes, then (Omega_i^2, eta_i, phi_i, a_i) per mode [ND]
-            (`plectrum.kernels.model`).
+            The count of higher modes, then (Omega_i^2, eta_i, phi_i, a_i, c_i) per mode
+            [ND] (`plectrum.kernels.model`; c_i for the clamp curvature the event loop
+            tracks, `plectrum.kernels.engine`).
         """
-        rows = [(w * w, e, t, a) for w, e, t, a in zip(self.omega, self.eta, self.tip,
-                                                        self.coupling, strict=True)]
+        rows = [(w * w, e, t, a, c) for w, e, t, a, c in zip(
+            self.omega, self.eta, self.tip, self.coupling, self.curvature, strict=True)]
         return np.array([float(len(rows))] + [v for r in rows for v in r], dtype=np.float64)
 
     def truncated(self, n_modes: int) -> Modes:

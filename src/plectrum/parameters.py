@@ -318,11 +318,12 @@ KERNEL_FIELDS = ("eta", "gamma", "kappa", "R", "omega", "phi0", "rho", "theta_e"
 PHASE_SLOTS = ("e_rho", "e_theta", "e_const", "q_rho", "q_offset")
 P_E_RHO, P_E_THETA, P_E_CONST, P_Q_RHO, P_Q_OFFSET = range(
     len(KERNEL_FIELDS), len(KERNEL_FIELDS) + len(PHASE_SLOTS))
-# The beam's higher modes, after the phase slots when there are any: their count, then
-# (Omega_i^2, eta_i, phi_i, a_i) per mode (plectrum.modes.Modes.kernel_tail). An array that
-# ends before P_MODES is the paper's one-mode model.
+# The beam's modes, after the phase slots when a run is given them: the count of higher
+# modes, then (Omega_i^2, eta_i, phi_i, a_i, c_i) per mode (plectrum.modes.Modes.kernel_tail;
+# with a count of 0 the model is the paper's, and the event loop tracks the clamp
+# curvature). An array that ends before P_MODES is the paper's one-mode model.
 P_MODES = P_Q_OFFSET + 1
-MODE_SLOTS = 4
+MODE_SLOTS = 5
 
 
 def baseline(**changes) -> Parameters:

@@ -344,14 +344,13 @@ def release_mode_energies(result) -> list[float]:
 
 def _mode_keys(result) -> dict:
     """A summary's keys of the beam's modes (a run given ``modes``; none for the paper's
-    model): the mode count, the largest clamp curvature over the samples (sum c_i q_i, in
-    mode 1's units per tip deflection [W]) and each mode's energy at the last release [E]."""
+    model): the mode count, the largest clamp curvature of the run (sum c_i q_i, in mode 1's
+    units per tip deflection [W], tracked on the dense output by the event loop) and each
+    mode's energy at the last release [E]."""
     traj = result.trajectory
     if traj.modes is None:
         return {}
-    curv = result.series["clamp_curvature"].to_numpy()
-    return {"modes": traj.n_modes,
-            "max_clamp_curvature": float(np.nanmax(np.abs(curv), initial=0.0)),
+    return {"modes": traj.n_modes, "max_clamp_curvature": traj.max_clamp_curvature,
             "mode_energies_at_release": release_mode_energies(result)}
 
 

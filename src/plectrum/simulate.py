@@ -127,7 +127,7 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
     validation.check_modes(modes, method, circuit)
     p = params.kernel_array()
     n_state, n_extra = N_STATE, 0
-    if modes is not None and modes.n_modes > 1:
+    if modes is not None:  # (one mode: a tail of count 0; the loop tracks the curvature)
         p = np.concatenate([p, modes.kernel_tail()])
         n_state, n_extra = modes.n_state, modes.n_state - N_STATE
     c_arr = circuits.circuit_array(circuit)
@@ -143,7 +143,7 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
         capacity += int(EVENTS_PER_TIME * max(float(t_end) - float(t0), 0.0))
     while True:
         events = np.zeros((capacity, N_EVENT_COLS + n_extra))
-        s_out = np.empty(n_state)
+        s_out = np.empty(n_state + (modes is not None))  # then the peak clamp curvature
         c_out = np.zeros(len(CS_FIELDS))
         status, n_events, n_steps, n_rej = engine.run(
             STEPPERS[method], opts, p, c_arr, state, float(t0), float(t_end), entries, exits,
@@ -155,10 +155,11 @@ def integrate(params: Parameters, entries, exits, t_end: float, t_samples, *, s0
         raise SimulationError(validation.integration_failure(
             params, engine.STATUS_MESSAGES[status], t_end, rtol, max_steps))
 
-    return Trajectory(params, method, t_samples, samples, events[:n_events], s_out,
+    peak = None if modes is None else float(s_out[-1])
+    return Trajectory(params, method, t_samples, samples, events[:n_events], s_out[:n_state],
                       float(t_end), n_steps, n_rej, circuit=circuit,
                       circuit_state=dict(zip(CS_FIELDS, c_out.tolist(), strict=True)),
-                      modes=modes)
+                      modes=modes, max_clamp_curvature=peak)
 
 
 def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float = 500.0,

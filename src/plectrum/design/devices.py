@@ -276,8 +276,8 @@ def device_summary_si(result, device: Device, scales, rpm: float, overlap_mm: fl
     dict
         ``harvester``, ``rpm`` [rpm], ``overlap_mm`` [mm], ``peak_voltage_v`` [V] and
         ``max_tip_displacement_mm`` [mm] (largest over the series' samples),
-        ``max_clamp_strain`` [ND] (the largest clamp curvature over the samples, every
-        mode's share with the beam's modes, else that displacement, times
+        ``max_clamp_strain`` [ND] (the run's largest clamp curvature, every mode's share,
+        with the beam's modes; else that displacement; times
         `plectrum.physical.clamp_strain_per_tip`), ``max_contact_force_n`` [N] (the event
         log's exact peaks), ``limits`` (each limit of the file: its value, the run's and
         whether it holds) and ``within_limits`` (every stated limit holds) [ND].
@@ -289,11 +289,12 @@ def device_summary_si(result, device: Device, scales, rpm: float, overlap_mm: fl
     else:
         force = float(result.max_contact_force)
     tip_mm = float(np.max(np.abs(series["x"]))) * scales.W * 1e3
-    # the clamp's curvature: every mode's share with the beam's modes (plectrum.modes), the
-    # tip deflection's with the paper's one mode
-    curv = series["clamp_curvature"] if "clamp_curvature" in series else series["x"]
-    strain = (float(np.max(np.abs(curv))) * scales.W
-              * clamp_strain_per_tip(device.harvester))
+    # the clamp's curvature: every mode's share, tracked by the event loop, with the beam's
+    # modes (plectrum.modes); the sampled tip deflection's with the paper's one mode
+    curv = result.trajectory.max_clamp_curvature
+    if curv is None:
+        curv = float(np.max(np.abs(series["x"])))
+    strain = curv * scales.W * clamp_strain_per_tip(device.harvester)
     values = {"max_contact_force_n": force * K * scales.W, "max_tip_displacement_mm": tip_mm,
               "max_strain": strain}
     limits = {key: {"limit": limit, "value": values[key], "ok": bool(values[key] <= limit)}

@@ -27,7 +27,7 @@ import numpy as np
 from numba import njit
 from numba.extending import overload
 
-from ..parameters import P_KAPPA, P_THETA
+from ..parameters import MODE_SLOTS, P_KAPPA, P_MODES, P_THETA
 from . import circuit, steppers
 from .circuit import (
     C_CAP,
@@ -71,7 +71,7 @@ from .contact import (
     starts_at_entry,
 )
 from .metrics import at_least
-from .model import I_DISS, I_IMPULSE, I_LOAD, IV, IX, IY, N_STATE, rhs
+from .model import I_DISS, I_IMPULSE, I_LOAD, IV, IX, IY, N_STATE, higher_modes, rhs
 from .roots import (
     MAX_ITER,
     bracket_small,
@@ -195,6 +195,49 @@ def _fill_samples(t_samples, isamp, t, h, t_new, poly, n_coef, in_contact, p, sa
                                                    samples[isamp, S_HARVESTED])
         isamp += 1
     return isamp
+
+
+@njit(cache=True)
+def _curvature_peak(poly, n_coef, p, n_check, theta_end, best, g):
+    """max(best, the largest |clamp curvature| on [0, theta_end] of the step): the curvature
+    x + sum (c_i - phi_i) q_i (= sum c_i q_i, `plectrum.modes`) as one polynomial g, checked
+    at n_check points and refined by golden section around the largest."""
+    nm = higher_modes(p)
+    for k in range(n_coef):
+        acc = poly[IX, k]
+        for i in range(nm):
+            b = P_MODES + 1 + MODE_SLOTS * i
+            acc += (p[b + 4] - p[b + 2]) * poly[N_STATE + 2 * i, k]
+        g[k] = acc
+    i_best, v_best = 0, -1.0
+    for i in range(n_check + 1):
+        v = abs(_horner(g, n_coef, min(i / n_check, theta_end)))
+        if v > v_best:
+            i_best, v_best = i, v
+    lo = max(i_best - 1, 0) / n_check
+    hi = min(min(i_best + 1, n_check) / n_check, theta_end)
+    if hi > lo:
+        a, b = lo, hi
+        c, d = golden_start(a, b)
+        fc, fd = abs(_horner(g, n_coef, c)), abs(_horner(g, n_coef, d))
+        for _ in range(MAX_ITER):
+            if b - a < 1e-12:
+                break
+            a, b, c, d, fc, fd, x, is_c = golden_update(a, b, c, d, fc, fd)
+            if is_c:
+                fc = abs(_horner(g, n_coef, x))
+            else:
+                fd = abs(_horner(g, n_coef, x))
+        v_best = max(v_best, fc, fd)
+    return max(best, v_best)
+
+
+@njit(cache=True, inline="always")
+def _horner(g, n_coef, theta):
+    acc = g[n_coef - 1]
+    for k in range(n_coef - 2, -1, -1):
+        acc = acc * theta + g[k]
+    return acc
 
 
 @njit(cache=True, inline="always")
@@ -567,7 +610,9 @@ def run_with(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samp
     read, ``steppers.TAYLOR``, is not a compile-time constant to numba), and the interface
     circuit ``c`` (`plectrum.circuits.circuit_array`). Returns (status, n_events,
     n_steps, n_rejected); the final state is written to s_out (its load energy: the harvested
-    energy, circuit energies included) and the final circuit state to c_out
+    energy, circuit energies included; with the beam's modes in p and one more entry, that
+    entry gets the largest |clamp curvature| of the run, `_curvature_peak`) and the final
+    circuit state to c_out
     (`plectrum.kernels.circuit.CS_FIELDS`; harvested and loss: the circuit's totals
     outside the load quadrature, ys0: the final storage voltage); samples beyond the last
     reached time stay as they were."""
@@ -647,6 +692,15 @@ def run(stepper, opts, p, c, s0, t0, t_end, entries, exits, t_samples, samples, 
                             events, s_out, c_out)
 
 
+@njit(cache=True)
+def _finish(c, cs, t, s, p, s_out, c_out, tracking, peak):
+    """The run's final state and circuit state (`circuit.finish`) and, tracked and asked for
+    by one more entry of s_out, the clamp curvature's peak there."""
+    circuit.finish(c, cs, t, s, p, s_out, c_out)
+    if tracking and s_out.shape[0] > s.shape[0]:
+        s_out[s.shape[0]] = peak
+
+
 def _loop(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samples, events, s_out,
           c_out, cs, ws, zone):
     """run_with()'s loop, on arrays it allocated (no reference counts: workspace.KERNEL);
@@ -671,6 +725,8 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
         status = STATUS_OK
         with_circuit = not circuit.is_resistor(c)
         theta_e = p[P_THETA]
+        tracking = p.shape[0] > P_MODES  # a run given modes: the clamp curvature's peak
+        peak = 0.0
         if with_circuit:
             circuit.start_state(p, c, cs, t, s[IX], s[IV], s[IY])
         for j in range(s.shape[0]):  # (a slice assignment would need the runtime)
@@ -713,6 +769,10 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
                                                       p, ws, opts, c, cs, which, n_coef)
             isamp = _fill_samples(t_samples, isamp, t, h_used, t_new, poly, n_coef, in_contact,
                                   p, samples, c, cs)
+            if tracking:
+                peak = _curvature_peak(poly, n_coef, p, opts.n_check,
+                                       1.0 if h_used == 0.0 else (t_new - t) / h_used, peak,
+                                       ws.series[3])
             t = t_new
             for j in (I_LOAD, I_DISS):  # integrals of squares: a step adds >= 0 (metrics)
                 s_new[j] = at_least(s[j], s_new[j])
@@ -728,7 +788,7 @@ def _loop_for(stepper, opts, p, c, s, t0, t_end, entries, exits, t_samples, samp
                     max_force = 0.0
             if with_circuit and which < 0 and cs[CS_SREF] == 0.0 and s[IV] != 0.0:
                 cs[CS_SREF] = math.copysign(1.0, s[IV])  # x' has left rest: the switch arms
-        circuit.finish(c, cs, t, s, p, s_out, c_out)
+        _finish(c, cs, t, s, p, s_out, c_out, tracking, peak)
         return status, min(n_events, events.shape[0]), n_steps, n_rejected
 
     return impl

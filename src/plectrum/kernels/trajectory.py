@@ -72,6 +72,9 @@ class Trajectory:
     modes : plectrum.modes.Modes, optional
         The beam's higher modes the run integrated [ND] (None: the paper's one mode); its
         tables then add every mode's q_i, q_i' and the clamp curvature.
+    max_clamp_curvature : float, optional
+        With modes: the largest |sum c_i q_i| over the run [W], tracked by the event loop on
+        every step's dense output (not on the samples).
     """
 
     params: Parameters
@@ -87,6 +90,7 @@ class Trajectory:
     circuit: object = None  # the plectrum.circuits circuit (None: the resistor params.rho)
     circuit_state: dict | None = None  # the final kernels.circuit state (event loop only)
     modes: object = None  # the beam's higher modes (plectrum.modes.Modes; None: one mode)
+    max_clamp_curvature: float | None = None  # with modes: max |sum c_i q_i| over the run
 
     @property
     def n_modes(self) -> int:
