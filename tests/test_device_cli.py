@@ -109,3 +109,17 @@ def test_a_device_runs_every_mode_its_beam_resolves_by_default(capsys):
     assert strain <= one["max_clamp_strain"] <= strain * (1.0 + 2e-3)
     # the higher modes take part of the released energy: less reaches the load
     assert out["harvested_energy_uj"] < one["harvested_energy_uj"]
+
+
+def test_design_runs_every_resolved_mode_by_default(capsys):
+    grid = ["design", "--harvester", "pzt5h", "--rpm", "300,900", "--overlap-mm", "0.3",
+            "--revolutions", "4", "--no-progress"]
+    out = _json(capsys, *grid)
+    assert out["modes"] == 9
+    one = _json(capsys, *grid, "--modes", "1")
+    assert one["modes"] == 1 and one["cells"] == out["cells"] == 2
+    for bad in (["--modes", "0"], ["--modes", "10"]):
+        assert cli.main([*grid, *bad]) == 2
+        assert capsys.readouterr().err.startswith("plectrum: error: --modes")
+    assert cli.main([*grid, "--circuit", "sece"]) == 2
+    assert "--circuit" in capsys.readouterr().err

@@ -218,3 +218,43 @@ def test_the_clamp_curvature_peak_is_tracked_on_the_dense_output(method, modes):
     sampled = float(np.max(np.abs(r.series["clamp_curvature"])))
     peak = r.summary()["max_clamp_curvature"]
     assert sampled * (1.0 - 1e-12) <= peak <= sampled * (1.0 + 2e-3)
+
+
+def test_batch_cells_with_modes_are_the_periodic_runs():
+    """periodic_cells(modes=...) runs taylor cells in the batch kernel: each cell's energy
+    and clamp-curvature peak as periodic_pluck(..., method="taylor", modes=...) (the same
+    kernel on the same arrays: to 1e-12); exact refuses more than one mode."""
+    b = baseline()
+    omega = np.array([0.05, 0.1])
+    out = pl.periodic_cells(b, {"omega": omega}, revolutions=3, modes=MODES)
+    assert list(out["method"]) == ["taylor", "taylor"]
+    for i, w in enumerate(omega):
+        r = pl.periodic_pluck(b.replace(omega=w), revolutions=3, method="taylor", modes=MODES)
+        assert out["harvested_energy"][i] == pytest.approx(r.harvested_energy, rel=1e-12)
+        assert out["max_clamp_curvature"][i] == pytest.approx(
+            r.summary()["max_clamp_curvature"], rel=1e-12)
+    with pytest.raises(ParameterError) as e:
+        pl.periodic_cells(b, {"omega": omega}, revolutions=3, method="exact", modes=MODES)
+    assert e.value.name == "modes"
+    one = pl.periodic_cells(b, {"omega": omega}, revolutions=3, modes=Modes())
+    np.testing.assert_array_equal(one["max_clamp_curvature"], one["max_displacement"])
+
+
+def test_a_device_map_checks_the_strain_of_every_mode():
+    """The design map with modes: peak_strain from the cells' clamp-curvature peak; with one
+    mode bit for bit the map without modes."""
+    from plectrum import physical
+    from plectrum.design import devices
+
+    dev = devices.load_device(physical.HARVESTER_DIR / "pzt5h_bimorph.yaml")
+    h = dev.harvester
+    grid = ([300.0, 900.0], [0.3])
+    plain = devices.si_design_map(dev, *grid, revolutions=4, progress=False)
+    one = devices.si_design_map(dev, *grid, revolutions=4, progress=False, modes=Modes())
+    np.testing.assert_array_equal(plain["peak_strain"], one["peak_strain"])
+    four = devices.si_design_map(dev, *grid, revolutions=4, progress=False,
+                                 modes=physical.dimensionless_modes(h, 4))
+    params, sc = devices.device_model(dev, 300.0, 0.3)
+    strain = (four["max_clamp_curvature"] * sc.W * physical.clamp_strain_per_tip(h))
+    np.testing.assert_allclose(four["peak_strain"], strain, rtol=1e-12)
+    assert not np.allclose(four["mean_power_mw"], plain["mean_power_mw"], rtol=1e-3)

@@ -31,6 +31,7 @@ from .kernels.passes import PASS_COLUMNS, pass_table
 from .kernels.steppers import TAYLOR
 from .kernels.workspace import CELLS, over_cells
 from .parameters import (
+    P_MODES,
     P_NPLECTRA,
     P_OMEGA,
     P_PHI0,
@@ -40,15 +41,17 @@ from .parameters import (
     check_fields,
     kernel_rows,
 )
-from .validation import check_cells, check_circuit
+from .validation import check_cells, check_circuit, check_modes
 
 __all__ = ["BATCH_METHODS", "PER_CELL", "PER_PASS", "cell_arrays", "check_batch",
            "periodic_batch", "periodic_cells"]
 
 BATCH_METHODS = ("auto", "exact", "taylor")
 PER_PASS = PASS_COLUMNS  # the per-pass table of every driver (plectrum.kernels.passes)
-PER_CELL = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end", "ok")
-PC_BEAM_WORK, PC_PLECTRUM_WORK, PC_HARVESTED, PC_MAX_X, PC_T_END, PC_OK = range(len(PER_CELL))
+PER_CELL = ("beam_work", "plectrum_work", "harvested_energy", "max_displacement", "t_end", "ok",
+            "max_clamp_curvature")
+(PC_BEAM_WORK, PC_PLECTRUM_WORK, PC_HARVESTED, PC_MAX_X, PC_T_END, PC_OK,
+ PC_MAX_CURV) = range(len(PER_CELL))
 EVENTS_PER_PASS = 16  # event rows per pass (2 zone + 2 per contact episode); more -> ok = 0
 
 
@@ -74,7 +77,7 @@ def _exact_cells(start, step, P, w_d, sys_index, A_c, lam, Vc, Vc_inv, mu, Vf, V
         n_ev, final, x_max = exact_kernel(p, sys, entries, exits, t_end, np.zeros(0),
                                           np.zeros((0, N_SAMPLE_COLS)), events,
                                           bool(True), bool(False))  # noqa: UP018 - not literals
-        _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
+        _finish_cell(events, n_ev, final, x_max, x_max, t_end, p, per_pass[c], per_cell[c])
 
 
 @njit(**CELLS)
@@ -100,7 +103,7 @@ def _exact_circuit_cells(start, step, P, w_d, sys_index, lam, V, V_inv, w, A, n_
         x_max = np.nan
         if dt_sample > 0.0 and n_ev <= events.shape[0]:
             x_max = max_abs_sampled(t_s, samples[:, S_X], events[:n_ev, EV_X])
-        _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
+        _finish_cell(events, n_ev, final, x_max, x_max, t_end, p, per_pass[c], per_cell[c])
 
 
 @njit(cache=True)
@@ -115,22 +118,26 @@ def _sample_times(t_end, dt_sample):
 
 @njit(**CELLS)
 def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, dt_sample,
-                  per_pass, per_cell):
+                  n_state, per_pass, per_cell):
     """Cells start, start + step, ... by the Taylor stepper (workspace.over_cells), the piezo
     loaded by the circuit array ``circ`` (plectrum.circuits.circuit_array). ``dt_sample`` > 0
-    samples x as periodic_pluck does and fills max |x| (kernels.metrics.max_abs_sampled)."""
+    samples x as periodic_pluck does and fills max |x| (kernels.metrics.max_abs_sampled).
+    A state of ``n_state`` > N_STATE entries: the beam's higher modes (P's rows carry them,
+    `plectrum.modes`), and the event loop's clamp-curvature peak fills max_clamp_curvature."""
+    extra = n_state - N_STATE
     for c in range(start, P.shape[0], step):
         p = P[c].copy()
         entries, exits, t_end = _cell_passes(p, w_d[c], symmetric, revolutions)
         rows = EVENTS_PER_PASS
         if not is_resistor(circ):  # a circuit's events: a few per half period of the beam
             rows += int(EVENTS_PER_TIME * 2.0 * np.pi / (p[P_OMEGA] * p[P_NPLECTRA]))
-        events = np.empty((rows * (revolutions + 1), N_EVENT_COLS))
-        final = np.empty(N_STATE)
+        events = np.empty((rows * (revolutions + 1), N_EVENT_COLS + extra))
+        tracking = p.shape[0] > P_MODES
+        final = np.full(n_state + (1 if tracking else 0), np.nan)
         c_out = np.empty(len(CS_FIELDS))
         t_s = _sample_times(t_end, dt_sample) if dt_sample > 0.0 else np.zeros(0)
-        samples = np.full((t_s.shape[0], N_SAMPLE_COLS), np.nan)
-        status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, circ, np.zeros(N_STATE), 0.0,
+        samples = np.full((t_s.shape[0], N_SAMPLE_COLS + extra), np.nan)
+        status, n_ev, _, _ = engine.run_with(TAYLOR, opts, p, circ, np.zeros(n_state), 0.0,
                                              t_end, entries, exits, t_s, samples, events,
                                              final, c_out)
         x_max = np.nan
@@ -138,15 +145,17 @@ def _taylor_cells(start, step, P, w_d, symmetric, revolutions, opts, circ, dt_sa
             n_ev = events.shape[0] + 1  # flags the cell
         elif dt_sample > 0.0 and n_ev <= events.shape[0]:
             x_max = max_abs_sampled(t_s, samples[:, S_X], events[:n_ev, EV_X])
-        _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass[c], per_cell[c])
+        curv = final[n_state] if tracking else x_max
+        _finish_cell(events, n_ev, final, x_max, curv, t_end, p, per_pass[c], per_cell[c])
 
 
 @njit(cache=True)
-def _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass, per_cell):
+def _finish_cell(events, n_ev, final, x_max, curv, t_end, p, per_pass, per_cell):
     per_cell[:] = np.nan
     per_cell[PC_BEAM_WORK] = final[I_WORK]
     per_cell[PC_HARVESTED] = final[I_LOAD]
     per_cell[PC_MAX_X] = x_max
+    per_cell[PC_MAX_CURV] = curv
     per_cell[PC_T_END] = t_end
     per_cell[PC_OK] = 1.0 if n_ev <= events.shape[0] else 0.0
     if per_cell[PC_OK] == 1.0:
@@ -158,7 +167,7 @@ def _finish_cell(events, n_ev, final, x_max, t_end, p, per_pass, per_cell):
 
 def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: str = "rising",
                    method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12,
-                   circuit=None) -> dict:
+                   circuit=None, modes=None) -> dict:
     """Periodic plucking from rest for every cell (omega[c], w_d[c]) at the base's other
     parameters: `periodic_cells` with those two fields.
 
@@ -180,6 +189,8 @@ def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: st
         Tolerances of taylor cells [ND] (relative) and [W, W/T, V] (absolute).
     circuit : plectrum.circuits.Circuit, optional
         What the piezo feeds in every cell [ND]; default the resistor ``base.rho``.
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes in every cell [ND], as for `periodic_cells`.
 
     Returns
     -------
@@ -194,7 +205,7 @@ def periodic_batch(base: Parameters, omega, w_d, revolutions: int = 30, zone: st
     """
     omega = np.ravel(np.asarray(omega, dtype=float))
     return periodic_cells(base, {"omega": omega, "w_d": np.broadcast_to(w_d, omega.shape)},
-                          revolutions, zone, method, rtol, atol, circuit=circuit)
+                          revolutions, zone, method, rtol, atol, circuit=circuit, modes=modes)
 
 
 def _cell_rows(base: Parameters, cells: dict, n: int):
@@ -322,7 +333,7 @@ def _systems(base, values, cells, circuit):
 
 def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: str = "rising",
                    method: str = "auto", rtol: float = 1e-10, atol: float = 1e-12,
-                   circuit=None, dt_sample: float = 0.0) -> dict:
+                   circuit=None, dt_sample: float = 0.0, modes=None) -> dict:
     """Periodic plucking from rest for many parameter sets in one numba call.
 
     Cell c is ``base`` with the fields of ``cells`` set to their c-th values, run for
@@ -353,6 +364,10 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     dt_sample : float, default 0
         Sample step of x for ``max_displacement`` of taylor cells and of a circuit's exact
         cells [T] (0: NaN there).
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes in every cell [ND] (`plectrum.modes`); more than one mode
+        runs by taylor (auto picks it; exact refuses, naming ``modes``), and each cell's
+        max_clamp_curvature is the event loop's peak of the run.
 
     Returns
     -------
@@ -360,7 +375,8 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         PER_CELL names -> arrays (n_cells,): beam_work and plectrum_work [E],
         harvested_energy [E], max_displacement [W] (the resistor's exact cells: a closed-form
         search; taylor cells and a circuit's exact cells: sampled every dt_sample and
-        parabola-refined), t_end [T], ok [ND] (False:
+        parabola-refined), max_clamp_curvature [W] (sum c_i q_i's peak with ``modes``, on the
+        dense output; else max_displacement), t_end [T], ok [ND] (False:
         the run failed or a pass had too many contacts; its per-pass rows and plectrum_work
         are NaN); ``method`` per cell [ND]; ``passes``: PER_PASS names -> (n_cells,
         revolutions), the per-pass table of `plectrum.kernels.passes` [ND, T, W/T, E]
@@ -384,9 +400,15 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     base, circuit = circuits.resolve(base, circuit)
     with_circuit = not circuit.is_resistor
     check_circuit(circuit, method, "batch")
+    multi = modes is not None and modes.n_modes > 1
+    check_modes(modes, "taylor" if multi and method == "auto" else method, circuit)
     circ = circuits.circuit_array(circuit)
     cells, n = cell_arrays(cells)
     values, P = _cell_rows(base, cells, n)
+    n_state = N_STATE
+    if modes is not None:
+        P = np.ascontiguousarray(np.hstack([P, np.tile(modes.kernel_tail(), (n, 1))]))
+        n_state = modes.n_state
     # what periodic_pluck refuses (span, stiffness x time, size), for every cell, before any
     # runs: each refusal names the field and the cell
     revolutions = check_cells(values, revolutions, zone)
@@ -397,6 +419,8 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
     speed = values["R"] * values["omega"]
     closed_ok = np.asarray(closed_form_accurate(speed, values["kappa"], w_d), dtype=bool)
     exact = gamma0 & closed_ok if method == "auto" else np.full(n, method == "exact")
+    if multi:  # the closed forms solve one mode
+        exact = np.zeros(n, dtype=bool)
     if method == "exact" and not gamma0.all():
         raise ParameterError("gamma", base.gamma, "must be 0 in every cell for method exact")
     if method == "exact" and not closed_ok.all():
@@ -425,7 +449,7 @@ def periodic_cells(base: Parameters, cells: dict, revolutions: int = 30, zone: s
         else:
             opts = engine.Options(float(rtol), float(atol), engine.N_CHECK, engine.MAX_STEPS)
             over_cells(_taylor_cells, sel.size, P[sel], w_d[sel], symmetric, revolutions,
-                       opts, circ, float(dt_sample), pp, pc)
+                       opts, circ, float(dt_sample), n_state, pp, pc)
         per_pass[sel], per_cell[sel] = pp, pc
     passes = {name: per_pass[:, :, i] for i, name in enumerate(PER_PASS)}
     passes["plucked"] = passes["plucked"] == 1.0

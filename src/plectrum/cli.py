@@ -417,6 +417,11 @@ def _add_design(subs):
                    help="load resistance [kOhm] (default: the file's load_kohm)")
     d.add_argument("--plectra", type=_count, metavar="N",
                    help="plectra evenly spaced on the rotor (default: the file's rotor)")
+    d.add_argument("--modes", type=_count, metavar="N",
+                   help="bending modes of the beam; the clamp strain is every mode's "
+                   "(default: every mode the Euler-Bernoulli beam resolves for the file, "
+                   "plectrum.physical.max_modes; 1, the paper's model, runs in closed form, "
+                   "more than 1 runs every cell by taylor)")
     d.add_argument("--speed-band", type=_finite, default=0.0, metavar="B",
                    help=_d("relative half-width of the speed band, e.g. 0.05 for +-5 %% "
                            "(0: nominal speeds only)", 0.0))
@@ -792,7 +797,7 @@ def _device_modes(args, device, circuit):
         raise CliError("--modes", str(exc)) from None
     if modes.n_modes > 1:
         given = "--modes" if args.modes is not None else f"--modes (default {n})"
-        if args.method not in MODE_SUPPORT:
+        if getattr(args, "method", "taylor") not in MODE_SUPPORT:
             raise CliError("--method", f"{args.method} solves the one-mode model only; the "
                            f"device runs {given} modes with --method rk or taylor, or give "
                            "--modes 1")
@@ -1059,11 +1064,12 @@ def _design(args):
                                          float(args.overlap_mm[0]), args.load_kohm,
                                          args.plectra)
         circuit = _circuit(args, circuit_scales(scales))
+        modes = _device_modes(args, device, circuit)
         df = devices.si_design_map(device, args.rpm, args.overlap_mm, args.load_kohm,
                                    args.plectra, args.revolutions, args.zone,
                                    speed_band=args.speed_band, band_points=args.band_points,
                                    check=args.check, progress=not args.no_progress,
-                                   circuit=circuit)
+                                   circuit=circuit, modes=modes)
     except devices.DesignInputError as exc:
         raise CliError(_design_option(exc.name, args, exc.reason), str(exc)) from None
     if circuit is not None:
@@ -1072,8 +1078,9 @@ def _design(args):
         summary_circuit = {}
     key = "band_mean_power_mw" if args.speed_band else "mean_power_mw"
     feasible = df[df["feasible"]]
-    summary = {"harvester": device.harvester.name, **summary_circuit, "cells": len(df),
-               "feasible": int(df["feasible"].sum()), "fragile": int(df["fragile"].sum())}
+    summary = {"harvester": device.harvester.name, **summary_circuit, "modes": modes.n_modes,
+               "cells": len(df), "feasible": int(df["feasible"].sum()),
+               "fragile": int(df["fragile"].sum())}
     if args.check:  # with a band: every band point converged
         conv = df["band_converged" if args.speed_band else "converged"].astype(bool)
         summary["unconverged"] = int((~conv).sum())

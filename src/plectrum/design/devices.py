@@ -189,7 +189,9 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
     progress : bool, default False
         A progress bar on stderr [ND].
     **kw
-        Options of `plectrum.design.maps.evaluate_cells` (method, dt_sample, ...) [ND].
+        Options of `plectrum.design.maps.evaluate_cells` (method, dt_sample, modes, ...)
+        [ND]. ``modes`` (`plectrum.physical.dimensionless_modes`): the clamp strain is every
+        mode's (the cells' ``max_clamp_curvature``), not the tip's times mode 1's shape.
 
     Returns
     -------
@@ -236,10 +238,13 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
         "max_tip_displacement_mm": df["max_displacement"] * sc.W * 1e3,
     })
     si["power_density_mw_cm3"] = si["mean_power_mw"] / device.volume_cm3
-    si["peak_strain"] = si["max_tip_displacement_mm"] * 1e-3 * strain
+    # the clamp curvature: every mode's with the beam's modes, else the tip's (mode 1's shape)
+    curv = "max_clamp_curvature" if "max_clamp_curvature" in df else "max_displacement"
+    si["peak_strain"] = df[curv] * sc.W * 1e3 * 1e-3 * strain  # (mm, as the tip's column)
     band = "band_" if speed_band else ""
     force = df[f"{band}max_contact_force"] * K * sc.W
     tip_mm = df[f"{band}max_displacement"] * sc.W * 1e3
+    strain_band = (df[f"{band}{curv}"] * sc.W * 1e3).to_numpy() * 1e-3 * strain
     ok = np.ones(len(df), dtype=bool)
     lim = device.limits
     if lim.max_contact_force_n is not None:
@@ -247,7 +252,7 @@ def si_design_map(device: Device, rpm, overlap_mm, load_kohm=None, plectra=None,
     if lim.max_tip_displacement_mm is not None:
         ok &= tip_mm.to_numpy() <= lim.max_tip_displacement_mm
     if lim.max_strain is not None:
-        ok &= tip_mm.to_numpy() * 1e-3 * strain <= lim.max_strain
+        ok &= strain_band <= lim.max_strain
     si["feasible"] = ok
     if speed_band:
         si["band_mean_power_mw"] = joules(df["band_mean_power"]) / sc.T * 1e3

@@ -42,7 +42,7 @@ from ..kernels.model import I_WORK
 from ..options import DEFAULT_ATOL, DEFAULT_RTOL, FRAGILE_MARGIN
 from ..parameters import ParameterError, Parameters
 from ..simulate import periodic_pluck, single_pluck
-from ..validation import check_circuit
+from ..validation import check_circuit, check_modes
 
 __all__ = ["BAND_COLUMNS", "CELL_KEYS", "CONVERGED_RTOL", "DEFAULT_BAND_POINTS",
            "DEFAULT_DT_SAMPLE", "DEFAULT_METHOD", "FIELDS", "FRAGILE_MARGIN", "MAP_COLUMNS",
@@ -136,7 +136,7 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
                    zone: str = "rising", *, method: str = DEFAULT_METHOD,
                    dt_sample: float = DEFAULT_DT_SAMPLE, rtol: float = 1e-10,
                    atol: float = 1e-12, progress=False, displacement: bool = True,
-                   circuit=None) -> dict:
+                   circuit=None, modes=None) -> dict:
     """Periodic plucking from rest for a batch of independent cells.
 
     Contract (what a batch kernel must reproduce):
@@ -182,6 +182,11 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
         where gamma = 0 and the closed form is accurate, taylor elsewhere), which samples x
         every ``dt_sample`` for ``max_displacement`` as periodic_pluck does (rk: one
         ``periodic_pluck`` per cell).
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes in every cell [ND] (`plectrum.modes`): more than one runs by
+        taylor in the batch kernel (auto, taylor) or one rk ``periodic_pluck`` per cell;
+        the result then has ``max_clamp_curvature`` [W] per cell (the event loop's peak of
+        sum c_i q_i; with one mode, max |x|).
 
     Returns
     -------
@@ -221,21 +226,22 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     if progress and n > PROGRESS_CHUNK:  # the batch in chunks, so a bar can move
         return _in_chunks(base, arrays, n, progress, revolutions, zone, method=method,
                           dt_sample=dt_sample, rtol=rtol, atol=atol, displacement=displacement,
-                          circuit=circuit)
+                          circuit=circuit, modes=modes)
     out = {k: np.zeros((n, revolutions)) for k in PASS_KEYS}
     out["plucked"] = np.zeros((n, revolutions), dtype=bool)
-    out.update({k: np.zeros(n) for k in CELL_KEYS})
+    keys = CELL_KEYS + (("max_clamp_curvature",) if modes is not None else ())
+    out.update({k: np.zeros(n) for k in keys})
     out["w_d"] = np.array(arrays.get("w_d", np.full(n, base.w_d)), dtype=np.float64)
     out["exact"] = np.zeros(n, dtype=bool)
     fast, batch_method, batch_dt = _batch_cells(base, arrays, n, method, displacement, circuit,
-                                                dt_sample)
+                                                dt_sample, modes)
     if fast.size:
         batch = periodic_cells(base, {k: a[fast] for k, a in arrays.items()}, revolutions,
                                zone, method=batch_method, rtol=rtol, atol=atol, circuit=circuit,
-                               dt_sample=batch_dt)
+                               dt_sample=batch_dt, modes=modes)
         for key in PASS_KEYS:
             out[key][fast] = batch["passes"][key]
-        for key in CELL_KEYS:
+        for key in keys:
             out[key][fast] = batch[key]
         # a cell with more contacts per pass than the kernel's event log holds (a wildly
         # chattering pluck) is not lost: it runs again below through periodic_pluck
@@ -246,15 +252,20 @@ def simulate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     out["exact"][slow] = loop_method == "exact"
     for i in _progress(slow, progress, slow.size, "cells"):
         _one_cell(base.replace(**{k: float(a[i]) for k, a in arrays.items()}), i, out,
-                  revolutions, zone, loop_method, dt_sample, rtol, atol, circuit)
+                  revolutions, zone, loop_method, dt_sample, rtol, atol, circuit, modes)
     return out
 
 
-def _batch_cells(base, arrays, n, method, displacement, circuit, dt_sample):
+def _batch_cells(base, arrays, n, method, displacement, circuit, dt_sample, modes=None):
     """The cells `simulate_cells` runs in the batch kernel, its method there and its
     sampling of x (0: none)."""
     with_circuit = circuit is not None and not circuit.is_resistor
     check_circuit(circuit, method, "map")
+    if modes is not None and modes.n_modes > 1:  # the event loop's cells (closed forms: N = 1)
+        check_modes(modes, "taylor" if method == "auto" else method, circuit)
+        if method in ("auto", "taylor"):
+            return np.arange(n), "taylor", dt_sample if displacement else 0.0
+        return np.zeros(0, int), method, 0.0
     if not displacement and method in ("auto", "taylor"):
         return np.arange(n), method, 0.0
     if with_circuit and method in ("auto", "exact", "taylor"):  # sampled cells in the batch
@@ -268,10 +279,12 @@ def _batch_cells(base, arrays, n, method, displacement, circuit, dt_sample):
     return fast, "exact", 0.0
 
 
-def _one_cell(p, i, out, revolutions, zone, method, dt_sample, rtol, atol, circuit=None):
+def _one_cell(p, i, out, revolutions, zone, method, dt_sample, rtol, atol, circuit=None,
+              modes=None):
     """Cell i of `simulate_cells` through periodic_pluck, into ``out``."""
     res = periodic_pluck(p, revolutions=revolutions, zone=zone, method=method,
-                         dt_sample=dt_sample, rtol=rtol, atol=atol, circuit=circuit)
+                         dt_sample=dt_sample, rtol=rtol, atol=atol, circuit=circuit,
+                         modes=modes)
     rev = res.passes
     m = len(rev)
     for key in PASS_KEYS:
@@ -283,6 +296,8 @@ def _one_cell(p, i, out, revolutions, zone, method, dt_sample, rtol, atol, circu
     out["harvested_energy"][i] = res.harvested_energy
     out["max_displacement"][i] = max_abs_displacement(traj.t, traj.samples[:, S_X],
                                                       traj.events[:, EV_X])
+    if modes is not None:
+        out["max_clamp_curvature"][i] = traj.max_clamp_curvature
     out["t_end"][i] = res.stats["t_end"]
 
 
@@ -575,6 +590,8 @@ def cells_table(sim: dict, columns: Mapping, zone: str, transient: int = TRANSIE
     df["mean_power"] = harvested / sim["t_end"]
     df["max_contact_force"] = sim["max_contact_force"].max(axis=1)
     df["max_displacement"] = sim["max_displacement"]
+    if "max_clamp_curvature" in sim:  # a map given the beam's modes
+        df["max_clamp_curvature"] = sim["max_clamp_curvature"]
     df["efficiency"] = efficiency
     df["harvested_energy"] = harvested
     df["plectrum_work"] = sim["plectrum_work"]
@@ -663,18 +680,21 @@ def band_summary(df: pd.DataFrame, n_band: int) -> pd.DataFrame:
     def per_cell(col):
         return df[col].to_numpy(dtype=np.float64).reshape(-1, n_band)
 
-    return pd.DataFrame({
+    out = pd.DataFrame({
         "band_mean_power": per_cell("mean_power").mean(axis=1),
         "band_min_power": per_cell("mean_power").min(axis=1),
         "band_max_contact_force": per_cell("max_contact_force").max(axis=1),
         "band_max_displacement": per_cell("max_displacement").max(axis=1),
         "band_min_pluck_fraction": per_cell("pluck_fraction").min(axis=1),
     })
+    if "max_clamp_curvature" in df:
+        out["band_max_clamp_curvature"] = per_cell("max_clamp_curvature").max(axis=1)
+    return out
 
 
 def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: int,
                       zone: str, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
-                      circuit=None) -> dict:
+                      circuit=None, modes=None) -> dict:
     """Recompute every cell independently and compare: exact cells with taylor at rtol 1e-12
     (atol 1e-14), taylor cells with taylor at rtol/100 (atol/100), both in the batch kernel.
     Returns ``converged`` (the same plucked passes and mean_power within CONVERGED_RTOL
@@ -697,6 +717,8 @@ def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: 
         The tolerances the cells ran at [ND] (relative) and [W, W/T, V] (absolute).
     circuit : plectrum.circuits.Circuit, optional
         What the piezo fed [ND]; default the resistor ``base.rho``.
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes the cells ran with [ND].
 
     Returns
     -------
@@ -713,7 +735,7 @@ def check_convergence(base: Parameters, cells: Mapping, sim: dict, revolutions: 
             continue
         ref = simulate_cells(base, {k: v[idx] for k, v in arrays.items()}, revolutions, zone,
                              method="taylor", rtol=r, atol=a, displacement=False,
-                             circuit=circuit)
+                             circuit=circuit, modes=modes)
         check_power[idx] = ref["harvested_energy"] / ref["t_end"]
         same[idx] = (ref["plucked"] == sim["plucked"][idx]).all(axis=1)
     power = sim["harvested_energy"] / sim["t_end"]
@@ -759,7 +781,7 @@ def evaluate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
         The entry margin below which a cell is fragile [ND].
     **kw
         `simulate_cells`'s keywords [ND]: method, dt_sample [T], rtol, atol, progress,
-        displacement, circuit.
+        displacement, circuit, modes.
 
     Returns
     -------
@@ -777,7 +799,7 @@ def evaluate_cells(base: Parameters, cells: Mapping, revolutions: int = 30,
     arrays, n = cell_arrays(cells)
     cells = dict(arrays)
     tol = {"rtol": kw.get("rtol", DEFAULT_RTOL), "atol": kw.get("atol", DEFAULT_ATOL),
-           "circuit": kw.get("circuit")}
+           "circuit": kw.get("circuit"), "modes": kw.get("modes")}
     if not speed_band:
         sim = simulate_cells(base, cells, revolutions, zone, **kw)
         df = cells_table(sim, cells, zone, transient, fragile_margin)
