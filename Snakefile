@@ -19,6 +19,7 @@ include: "workflow/rules/accuracy.smk"
 include: "workflow/rules/physical.smk"
 include: "workflow/rules/design.smk"
 include: "workflow/rules/circuits.smk"
+include: "workflow/rules/modes.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/figures.smk"
 
@@ -31,6 +32,7 @@ rule all:
         REPORT_PAGE,
         rules.design.input,
         rules.circuits.input,
+        rules.modes.input,
 
 
 for _fig in FIGURES:

@@ -77,3 +77,9 @@ circuits:
   gain: {omega: {min: 0.05, max: 0.17, n: 2}, w_d: {min: 1.0, max: 3.0, n: 2}}
   charging: {harvester: "1", capacitance_uf: 10.0, target_v: 3.3, passes: 2, dt_sample: 0.05}
 harvester: config/harvesters/pzt5h_bimorph.yaml
+modes:
+  method: taylor
+  pluck: {rpm: 600.0, overlap_mm: 0.5, window_ms: 4.0, n_samples: 801, modes: [1, 2, 4],
+          t_end: 100.0}
+  map: {rpm: {min: 120.0, max: 1200.0, n: 3}, overlap_mm: {min: 0.1, max: 0.5, n: 2},
+        revolutions: 3, modes: [1, 2]}

@@ -177,3 +177,18 @@ circuits:            # interface circuits (issue 23): the baseline beam into a d
     passes: 20
     dt_sample: 0.02
 harvester: config/harvesters/pzt5h_bimorph.yaml  # the device of the design study (a file)
+modes:               # more than one beam mode (issue 37): the device of `harvester` plucked and
+                     # mapped with N bending modes (docs/physical.md, "More than one mode")
+  method: taylor     # rk or taylor: the closed forms solve one mode
+  pluck:             # one pluck from rest: its series with each count, and a convergence table
+    rpm: 600.0       # of N = 1 ... every mode the beam resolves (plectrum.physical.max_modes)
+    overlap_mm: 0.5
+    window_ms: 8.0   # the series' time span
+    n_samples: 4001
+    modes: [1, 2, 4, 8]
+    t_end: 200.0     # dimensionless span of each convergence pluck (harvested energy over it)
+  map:               # the design map (limits of the file) with each mode count
+    rpm: {min: 60.0, max: 1200.0, n: 16}
+    overlap_mm: {min: 0.05, max: 0.6, n: 12}
+    revolutions: 20
+    modes: [1, 4]

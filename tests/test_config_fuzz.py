@@ -218,6 +218,17 @@ def cross_field_cases():
          "circuits.charging.harvester"),
         ("circuits.charging.dt_sample", 1e-7, "circuits.charging.dt_sample"),
         ("circuits.method", "exact", "circuits.method"),
+        ("modes.pluck.modes", [1, 10], "modes.pluck.modes"),  # the bimorph resolves 9
+        ("modes.map.modes", [12], "modes.map.modes"),
+        ("modes.pluck.modes", [0], "modes.pluck.modes[0]"),
+        ("modes.pluck.modes", [2, 2], "modes.pluck.modes"),
+        ("modes.method", "exact", "modes.method"),
+        ("modes.pluck.overlap_mm", 25.0, "modes.pluck.overlap_mm"),  # beyond the rotor
+        ("modes.pluck.window_ms", 0.01, "modes.pluck.window_ms"),  # inside the contact zone
+        ("modes.map", {"rpm": {"min": 60.0, "max": 1200.0, "n": 100000},
+                       "overlap_mm": {"min": 0.05, "max": 0.6, "n": 100000},
+                       "revolutions": 20, "modes": [1, 4]}, "modes.map"),
+        ("modes.pluck.rpm", 1e-9, "modes.pluck.rpm"),
     ]
     cases = []
     for dotted, value, field in edits:

@@ -21,6 +21,8 @@ import plectrum
 DOCUMENTED = [
     "plectrum", "plectrum.batch", "plectrum.circuits", "plectrum.cli", "plectrum.design",
     "plectrum.design.circuit_study", "plectrum.design.devices", "plectrum.design.maps",
+    "plectrum.design.modes_study", "plectrum.presentation.modes_plots",
+    "plectrum.presentation.modes_report",
     "plectrum.design.optimum", "plectrum.design.sensitivity", "plectrum.environment",
     "plectrum.kernels.circuit",
     "plectrum.kernels.closedform", "plectrum.kernels.columns", "plectrum.kernels.contact",

@@ -113,3 +113,25 @@ def test_readme_speed_is_the_published_bench_run():
     a, b = text.index(hook.README_START), text.index(hook.README_END) + len(hook.README_END)
     assert text[a:b] == hook.readme_speed()
     assert "–" not in hook.readme_speed()  # every ratio the paragraph names is in the run
+
+
+def test_more_than_one_mode_finding():
+    """The modes bullet: one pluck of the PZT-5H bimorph with one and nine modes (taylor,
+    tau to 200 as `snakemake modes`' convergence table), at the digits printed."""
+    from plectrum import design, physical
+
+    m = re.search(r"at (\d+) rpm and ([\d.]+) mm overlap harvests ([\d.]+) µJ with one mode "
+                  r"and ([\d.]+) µJ with the nine modes its beam resolves: one mode predicts "
+                  r"([\d.]+) times the energy. The peak contact force is ([\d.]+) N with one "
+                  r"mode and ([\d.]+) N with nine", TEXT)
+    assert m
+    rpm, ov = float(m.group(1)), float(m.group(2))
+    dev = design.load_device(physical.HARVESTER_DIR / "pzt5h_bimorph.yaml")
+    conv = design.mode_convergence(dev, rpm, ov, 200.0)
+    assert int(conv["modes"].iloc[-1]) == 9
+    one, nine = conv.iloc[0], conv.iloc[-1]
+    for quoted, value in ((m.group(3), one["energy_uj"]), (m.group(4), nine["energy_uj"]),
+                          (m.group(5), one["energy_uj"] / nine["energy_uj"]),
+                          (m.group(6), one["max_contact_force_n"]),
+                          (m.group(7), nine["max_contact_force_n"])):
+        assert float(quoted) == pytest.approx(value, abs=0.51 * 10 ** -_decimals(quoted))

@@ -92,7 +92,8 @@ def _dry_run_jobs(*args, env=None, cwd=ROOT):
 @pytest.mark.parametrize(("target", "families"), [
     ("fig3", {"rk"}), ("fig8", {"rk"}), ("fig2", {"rk", "mdtm", "taylor"}),
     ("design", {"batch_exact", "batch_taylor", "exact", "sweep_exact", "taylor"}),
-    ("circuits", {"batch_exact", "batch_taylor", "taylor"})])
+    ("circuits", {"batch_exact", "batch_taylor", "taylor"}),
+    ("modes", {"batch_exact", "batch_taylor", "taylor"})])
 def test_a_target_warms_only_the_kernels_its_jobs_call(target, families, tmp_path):
     """One warm-up job per kernel family, each a dependency of the rules that call it: a
     fresh clone's `snakemake fig3` compiles the rk kernels only."""
@@ -133,8 +134,8 @@ def test_small_run_produces_every_figure_and_table(small_run):
         for ext in ("png", "pdf"):
             assert (work / f"results/figures/{fig}.{ext}").stat().st_size > 1000
     for path in sorted((work / "results/tables").rglob("*.parquet")):
-        if {"error_study", "figA1", "contact", "design"} & set(path.parts):
-            continue  # not time series (design maps: tests/test_design.py)
+        if {"error_study", "figA1", "contact", "design", "modes"} & set(path.parts):
+            continue  # not time series (design maps: tests/test_design.py; modes: below)
         df, meta = read_table(path)
         if "circuits" in path.parts:  # the capacitor's charging, an SI series
             assert list(df.columns) == ["t_s", "storage_voltage_v", "stored_energy_uj",
@@ -150,6 +151,18 @@ def test_small_run_produces_every_figure_and_table(small_run):
     for case in ("a", "b", "fig8"):
         df, _ = read_table(work / f"results/tables/periodic/{case}_passes.csv")
         assert list(df.columns) == PASS_COLUMNS
+    from plectrum.design import modes_study
+
+    modes = work / "results/tables/modes"
+    conv, meta = read_table(modes / "convergence.csv")
+    assert list(conv.columns) == list(modes_study.MODE_CONVERGENCE_COLUMNS)
+    assert list(conv["modes"]) == list(range(1, 10)) and meta["harvester"] == "PZT-5H bimorph"
+    series, _ = read_table(modes / "pluck_series.parquet")
+    assert sorted(series["modes"].unique()) == [1, 2, 4]
+    maps, _ = read_table(modes / "maps.parquet")
+    assert sorted(maps["modes"].unique()) == [1, 2] and len(maps) == 12
+    page = (work / "results/report/index.html").read_text()
+    assert "Beyond the paper: more than one beam mode" in page
 
 
 # "Not applicable" cells, by definition, not numerics: the contact times of a pass that did

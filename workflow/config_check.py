@@ -437,3 +437,47 @@ def _check_circuits(config):
         raise ConfigError("circuits.charging.harvester", ch["harvester"], str(exc)) from None
     _guard("circuits.charging.dt_sample", check_periodic, base, c["method"], ch["passes"],
            zone, None, ch["dt_sample"], 1e-10, 1e-12)
+
+
+@config_check
+def _check_modes(config):
+    """The modes study: every mode count within what the device's beam resolves
+    (plectrum.physical.max_modes), the pluck and the map's cells valid runs of the device
+    (named under modes.), and the map within the library's size limit."""
+    from plectrum.design.devices import DesignInputError, device_model
+    from plectrum.physical import HarvesterFileError, load_device, max_modes
+    from plectrum.validation import check_grid
+
+    m = config["modes"]
+    try:
+        device = load_device(config["harvester"])
+    except (HarvesterFileError, OSError, ValueError):
+        return  # the workflow names a bad device file itself (common.smk, "harvester")
+    limit = max_modes(device.harvester)
+    for where in ("pluck", "map"):
+        bad = [n for n in m[where]["modes"] if n > limit]
+        if bad:
+            raise ConfigError(f"modes.{where}.modes", m[where]["modes"],
+                              f"{bad[0]} modes: the beam of {device.harvester.name} resolves "
+                              f"at most {limit} (plectrum.physical.max_modes)")
+    rpms, overlaps = _axis(m["map"]["rpm"]), _axis(m["map"]["overlap_mm"])
+    _guard("modes.map", check_grid, len(rpms) * len(overlaps) * len(m["map"]["modes"]), "cells")
+    p = m["pluck"]
+    for where, rpm, ov in (("modes.pluck", p["rpm"], p["overlap_mm"]),
+                           ("modes.map", min(rpms), max(overlaps)),
+                           ("modes.map", max(rpms), max(overlaps))):
+        try:
+            params, sc = device_model(device, rpm, ov)
+        except DesignInputError as exc:
+            raise ConfigError(f"{where}.{exc.name}", exc.value, exc.reason) from None
+        if where == "modes.pluck":
+            exit_ms = math.asin(params.w_d / params.R) / params.omega * sc.T * 1e3
+            if p["window_ms"] <= exit_ms and p["t_end"] <= exit_ms * 1e-3 / sc.T:
+                raise ConfigError("modes.pluck.rpm", p["rpm"], f"is too slow: the contact "
+                                  f"zone lasts {exit_ms:.3g} ms, beyond window_ms and t_end")
+            if p["window_ms"] <= exit_ms:
+                raise ConfigError("modes.pluck.window_ms", p["window_ms"],
+                                  f"must exceed the contact zone's exit, {exit_ms:.3g} ms")
+            if p["t_end"] <= exit_ms * 1e-3 / sc.T:
+                raise ConfigError("modes.pluck.t_end", p["t_end"], "must exceed the contact "
+                                  f"zone's exit, {exit_ms * 1e-3 / sc.T:.3g}")

@@ -80,6 +80,7 @@ rule report:
         parameters=PARAMETER_TABLES,
         design=DESIGN_SECTION,  # "Beyond the paper" (design.smk)
         circuits=CIRCUIT_SECTION,  # its interface circuits (circuits.smk)
+        modes=MODES_SECTION,  # more than one beam mode (modes.smk)
     output:
         page=REPORT_PAGE,
         # wall times apart from the page, so two runs' pages compare byte for byte

@@ -418,6 +418,52 @@ properties:
         required: [harvester, capacitance_uf, target_v, passes, dt_sample]
     required: [method, revolutions, t_single, diode_drop, voltages, storage, sece, sshi,
                speeds, gain, charging]
+  modes:              # more than one beam mode (issue 37); counts checked against the device
+    $defs:
+      mode_axis:
+        oneOf:
+          - type: object
+            additionalProperties: false
+            properties:
+              min: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+              max: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+              n: {type: integer, minimum: 1, maximum: 100000}
+              log: {type: boolean}
+            required: [min, max, n]
+          - type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+      mode_counts:
+        type: array
+        minItems: 1
+        maxItems: 16
+        uniqueItems: true
+        items: {type: integer, minimum: 1, maximum: 64}
+    type: object
+    additionalProperties: false
+    properties:
+      method: {enum: [rk, taylor]}
+      pluck:
+        type: object
+        additionalProperties: false
+        properties:
+          rpm: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+          overlap_mm: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4}
+          window_ms: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
+          n_samples: {type: integer, minimum: 2, maximum: 1000000}
+          modes: {$ref: "#/properties/modes/$defs/mode_counts"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+        required: [rpm, overlap_mm, window_ms, n_samples, modes, t_end]
+      map:
+        type: object
+        additionalProperties: false
+        properties:
+          rpm: {$ref: "#/properties/modes/$defs/mode_axis"}
+          overlap_mm: {$ref: "#/properties/modes/$defs/mode_axis"}
+          revolutions: {type: integer, minimum: 1, maximum: 100000}
+          modes: {$ref: "#/properties/modes/$defs/mode_counts"}
+        required: [rpm, overlap_mm, revolutions, modes]
+    required: [method, pluck, map]
   harvester: {type: string, minLength: 1}
 required: [baseline, solver, single, fig2, fig3, fig4, fig5, fig6, periodic, fig7, fig8,
-           error_study, parameters, appendix_b, errata, claims, harvester]
+           error_study, parameters, appendix_b, errata, claims, harvester, modes]

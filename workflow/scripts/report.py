@@ -23,8 +23,9 @@ provenance = report.provenance(sm.params.config, source, sm.params.overrides,
 page = report.build(scorecard, figures, captions,
                     report.errata_items(root, sm.params.config, claims, scorecard), parameters,
                     sm.params.config, provenance, root.parent / "benchmarks",
-                    extra_html="\n".join(Path(sm.input[k]).read_text() for k in
-                                          ("design", "circuits") if k in sm.input.keys()))
+                    extra_html="\n".join(Path(sm.input[k]).read_text()
+                                          for k in ("design", "circuits", "modes")
+                                          if k in sm.input.keys()))
 Path(sm.output.page).parent.mkdir(parents=True, exist_ok=True)
 Path(sm.output.page).write_text(page)
 Path(sm.output.timings).write_text(report.timings_page(root.parent / "benchmarks"))

@@ -14,7 +14,8 @@ from matplotlib.patches import Patch
 from ..options import FRAGILE_MARGIN
 from .plotting import STYLE, plt
 
-__all__ = ["PATTERN_CLASSES", "PATTERN_COLORS", "gamma_study", "load_coupling", "optimum",
+__all__ = ["PATTERN_CLASSES", "PATTERN_COLORS", "gamma_study", "grid_table", "load_coupling",
+           "optimum",
            "optimum_omega", "pattern_class", "pattern_map", "power_map", "robust", "sensitivity",
            "si_map"]
 
@@ -52,8 +53,23 @@ def pattern_class(pattern: str) -> int:
     return PATTERN_CLASSES.index(pattern)
 
 
-def _grid(df: pd.DataFrame, x: str, y: str, value):
-    """(x values, y values, 2-D array [y, x]) of a Cartesian-grid table."""
+def grid_table(df: pd.DataFrame, x: str, y: str, value):
+    """(x values, y values, 2-D array [y, x]) of a Cartesian-grid table.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        One row per grid cell [ND], columns ``x`` and ``y`` in their units.
+    x, y : str
+        The axis columns [ND].
+    value : str or numpy.ndarray
+        A column name, or one value per row [ND].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (sorted x values, sorted y values, the values on the grid, NaN where no row) [ND].
+    """
     xs, ys = np.unique(df[x]), np.unique(df[y])
     z = np.full((ys.size, xs.size), np.nan)
     ix, iy = np.searchsorted(xs, df[x]), np.searchsorted(ys, df[y])
@@ -63,7 +79,7 @@ def _grid(df: pd.DataFrame, x: str, y: str, value):
 
 def _pattern_panel(ax, df, x, y):
     cls = np.array([pattern_class(p) for p in df["pattern"]], dtype=float)
-    xs, ys, z = _grid(df, x, y, cls)
+    xs, ys, z = grid_table(df, x, y, cls)
     cmap = ListedColormap(PATTERN_COLORS)
     norm = BoundaryNorm(np.arange(len(PATTERN_CLASSES) + 1) - 0.5, cmap.N)
     ax.pcolormesh(xs, ys, z, cmap=cmap, norm=norm, shading="nearest", rasterized=True)
@@ -151,7 +167,7 @@ def power_map(maps: dict[str, pd.DataFrame], optima: pd.DataFrame, points):
         pos = vals[vals > 0]
         norm = LogNorm(vmin=max(pos.min(), pos.max() * 1e-4), vmax=pos.max())
         for ax, (zone, df) in zip(axes[0], maps.items(), strict=True):
-            xs, ys, z = _grid(df, "omega", "w_d", "mean_power")
+            xs, ys, z = grid_table(df, "omega", "w_d", "mean_power")
             mesh = ax.pcolormesh(xs, ys, np.clip(z, norm.vmin, None), norm=norm,
                                  cmap="viridis", shading="nearest", rasterized=True)
             o = optima[optima["zone"] == zone]
@@ -229,7 +245,7 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
         fig, axes = plt.subplots(1, 3, figsize=(14.5, 4.0))
         for ax, q, label in ((axes[0], "single_pluck_energy", "energy of one pluck (ND)"),
                              (axes[1], "mean_power", "mean power, periodic (ND)")):
-            xs, ys, z = _grid(load, "rho", "theta_e", q)
+            xs, ys, z = grid_table(load, "rho", "theta_e", q)
             m = ax.pcolormesh(xs, ys, z, cmap="magma", shading="nearest", rasterized=True)
             o = optimal_rho(load, q)
             ax.plot(o["rho_opt"], o["theta_e"], "c.-", ms=4, label="optimal ρ per θ_e")
@@ -240,7 +256,7 @@ def load_coupling(load: pd.DataFrame, si: pd.DataFrame, base: dict):
             ax.grid(False)
             fig.colorbar(m, ax=ax)
         ax = axes[2]
-        xs, ys, z = _grid(si, "load_kohm", "rpm", "mean_power_uw")
+        xs, ys, z = grid_table(si, "load_kohm", "rpm", "mean_power_uw")
         m = ax.pcolormesh(xs, ys, z, cmap="magma", shading="nearest", rasterized=True)
         idx = si.groupby("rpm")["mean_power_uw"].idxmax()
         ax.plot(si.loc[idx, "load_kohm"], si.loc[idx, "rpm"], "c.", ms=4,
@@ -403,7 +419,7 @@ def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw",
     """
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6.4, 4.9))
-        xs, ys, z = _grid(df, "rpm", "overlap_mm", key)
+        xs, ys, z = grid_table(df, "rpm", "overlap_mm", key)
         pos = z[np.isfinite(z) & (z > 0)]
         ax.set_facecolor("#d0d0d0")
         if pos.size:
@@ -412,7 +428,7 @@ def si_map(df: pd.DataFrame, name: str, key: str = "mean_power_mw",
                                  norm=norm, cmap="viridis", shading="nearest", rasterized=True)
             label = ("band mean power [mW]" if key.startswith("band") else "mean power [mW]")
             fig.colorbar(mesh, ax=ax, label=label + f" (floor {norm.vmin:.2g})")
-        _, _, bad = _grid(df, "rpm", "overlap_mm", (~df["feasible"]).astype(float).to_numpy())
+        _, _, bad = grid_table(df, "rpm", "overlap_mm", (~df["feasible"]).astype(float).to_numpy())
         if np.nanmax(bad) > 0:
             ax.contourf(xs, ys, bad, levels=[0.5, 1.5], colors="none", hatches=["////"])
         handles = [Patch(facecolor="none", edgecolor="black", hatch="////",
