@@ -13,7 +13,8 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-TABLES = ("targets", "b1_equal_error", "b2", "b3", "b4", "b5", "b6", "b7", "compile", "startup")
+TABLES = ("targets", "b1_equal_error", "b2", "b3", "b4", "b5", "b6", "b7", "b8", "compile",
+          "startup")
 
 
 def update_readme():

@@ -258,3 +258,17 @@ def test_a_device_map_checks_the_strain_of_every_mode():
     strain = (four["max_clamp_curvature"] * sc.W * physical.clamp_strain_per_tip(h))
     np.testing.assert_allclose(four["peak_strain"], strain, rtol=1e-12)
     assert not np.allclose(four["mean_power_mw"], plain["mean_power_mw"], rtol=1e-3)
+
+
+def test_a_sweep_takes_modes():
+    """pluck_sweep(modes=...): each row the single pluck with those modes."""
+    p = baseline()
+    df = pl.pluck_sweep(p, speeds=[1.0, 2.0], t_end=T_END, method="taylor", modes=MODES)
+    for speed, energy, curv in zip(df["speed"], df["harvested_energy"],
+                                   df["max_clamp_curvature"], strict=True):
+        r = pl.single_pluck(p, speed, t_end=T_END, n_samples=2, method="taylor", modes=MODES)
+        assert energy == r.harvested_energy and curv == r.summary()["max_clamp_curvature"]
+    assert "max_clamp_curvature" not in pl.pluck_sweep(p, speeds=[1.0], t_end=T_END)
+    with pytest.raises(ParameterError) as e:
+        pl.pluck_sweep(p, speeds=[1.0], method="exact", modes=MODES)
+    assert e.value.name == "modes"

@@ -60,6 +60,9 @@ BENCH_TABLES = {
                 ["family", "compile (CPU)", "compile (wall)", "warm-cache load (wall)",
                  "load avg"], [str, _time, _time, _time, _g]),
     "startup": (["step", "seconds"], ["step", "wall"], [str, _time]),
+    "b8": (["case", "method", "modes", "cpu_s", "ratio", "steps"],
+           ["case", "method", "modes N", "CPU", "/ one mode", "steps"],
+           [str, str, str, _time, _g, str]),
 }
 PIVOTS = {"b7": ("case", "circuit", "ratio")}  # rows, columns, value
 

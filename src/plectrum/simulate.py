@@ -387,7 +387,8 @@ def _finish(result):
 def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float = 500.0,
                 vary: str = "omega", method: str = "rk",
                 rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
-                progress: bool = False, circuit: Circuit | None = None) -> pd.DataFrame:
+                progress: bool = False, circuit: Circuit | None = None,
+                modes: Modes | None = None) -> pd.DataFrame:
     """Single plucks over plucking speeds (at the params' overlap) or overlaps (at its
     speed): `single_pluck` per point, summaries only.
 
@@ -411,6 +412,9 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
         A progress bar on stderr [ND].
     circuit : plectrum.circuits.Circuit, optional
         What the piezo feeds [ND].
+    modes : plectrum.modes.Modes, optional
+        The beam's higher modes [ND], as for `single_pluck`; the table then adds
+        ``max_clamp_curvature`` [W] (the pluck's peak of sum c_i q_i).
 
     Returns
     -------
@@ -431,6 +435,7 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
     if (speeds is None) == (overlaps is None):
         raise ParameterError("sweep", (speeds, overlaps), "give exactly one of speeds, overlaps")
     validation.check_sweep(len(speeds if speeds is not None else overlaps))
+    validation.check_modes(modes, method, circuit)
     cases = ([(float(s), params.w_d) for s in speeds] if speeds is not None
              else [(params.plucking_speed, float(w)) for w in overlaps])
     if progress:
@@ -440,14 +445,17 @@ def pluck_sweep(params: Parameters, *, speeds=None, overlaps=None, t_end: float 
     rows = []
     for speed, w_d in cases:
         res = single_pluck(params.replace(w_d=w_d), speed, t_end=t_end, n_samples=2,
-                           vary=vary, method=method, rtol=rtol, atol=atol, circuit=circuit)
+                           vary=vary, method=method, rtol=rtol, atol=atol, circuit=circuit,
+                           modes=modes)
         rows.append({"speed": speed, "w_d": w_d, "separation_time": res.separation_time,
                      "contact_end": res.contact_end, "impulse": res.impulse,
                      "max_contact_force": res.max_contact_force,
                      "release_x": res.release_state[0], "release_v": res.release_state[1],
                      "release_y": res.release_state[2],
-                     "rms_voltage": res.rms_voltage, "harvested_energy": res.harvested_energy})
-    return pd.DataFrame(rows, columns=list(SWEEP_COLUMNS))
+                     "rms_voltage": res.rms_voltage, "harvested_energy": res.harvested_energy,
+                     "max_clamp_curvature": res.trajectory.max_clamp_curvature})
+    columns = list(SWEEP_COLUMNS) + (["max_clamp_curvature"] if modes is not None else [])
+    return pd.DataFrame(rows, columns=columns)
 
 
 def pass_frame(per_pass, entries, exits) -> pd.DataFrame:
