@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..design.circuit_study import best_voltage
 from . import numbers
-from .design_report import img_html, table_html
+from .design_report import figure_html, table_html
 
 __all__ = ["findings", "section_html"]
 
@@ -172,7 +172,5 @@ def section_html(compare, sweep, speeds, gain, charging_meta, base: dict, figure
     parts.append(table_html(compare[["label", "parameters", "mean_power",
                                      "relative_to_resistor", "n_plucked", "single_pluck_energy",
                                      "harvested_energy", "circuit_loss"]]))
-    for name, path in figures.items():
-        parts.append(f"<figure id='{name}'>{img_html(path, name)}<figcaption>"
-                     f"{html.escape(captions.get(name, ''))}</figcaption></figure>")
+    parts += [figure_html(name, path, captions.get(name, "")) for name, path in figures.items()]
     return "\n".join(parts)

@@ -13,7 +13,7 @@ from ..design.maps import FRAGILE_MARGIN, optimal_rho, optimum_per_overlap
 from . import numbers
 from .numbers import fmt
 
-__all__ = ["findings", "img_html", "section_html", "table_html"]
+__all__ = ["figure_html", "findings", "img_html", "section_html", "table_html"]
 
 
 def img_html(path: Path, alt: str) -> str:
@@ -33,6 +33,27 @@ def img_html(path: Path, alt: str) -> str:
     """
     data = base64.b64encode(Path(path).read_bytes()).decode()
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{data}">'
+
+
+def figure_html(name: str, path: Path, caption: str) -> str:
+    """A ``<figure>`` with the PNG embedded (`img_html`) and its caption (escaped).
+
+    Parameters
+    ----------
+    name : str
+        The figure's name, its element id and alternative text [ND].
+    path : pathlib.Path
+        The PNG file [ND].
+    caption : str
+        The caption [ND].
+
+    Returns
+    -------
+    str
+        The HTML element [ND].
+    """
+    return (f"<figure id='{name}'>{img_html(path, name)}<figcaption>"
+            f"{html.escape(caption)}</figcaption></figure>")
 
 
 def _fmt(v, digits=4):
@@ -428,7 +449,5 @@ def section_html(maps, load, si, gamma_single, gamma_map, sobol, optimum, grid, 
                                 "max_displacement"]]))
     parts.append("<h3>Sobol indices</h3>")
     parts.append(table_html(sobol))
-    for name, path in figures.items():
-        parts.append(f"<figure id='{name}'>{img_html(path, name)}<figcaption>"
-                     f"{html.escape(captions.get(name, ''))}</figcaption></figure>")
+    parts += [figure_html(name, path, captions.get(name, "")) for name, path in figures.items()]
     return "\n".join(parts)

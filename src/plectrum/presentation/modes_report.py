@@ -7,7 +7,7 @@ import html
 
 import pandas as pd
 
-from .design_report import img_html, table_html
+from .design_report import figure_html, table_html
 
 __all__ = ["best_cells", "captions", "findings", "section_html"]
 
@@ -162,7 +162,5 @@ def section_html(conv: pd.DataFrame, maps: pd.DataFrame, point: dict, counts, na
     parts += [f"<li>{html.escape(s)}</li>" for s in findings(conv, maps, point, name)]
     parts.append("</ul><h3>Convergence in the number of modes</h3>")
     parts.append(table_html(conv))
-    for fig, path in figures.items():
-        parts.append(f"<figure id='{fig}'>{img_html(path, fig)}<figcaption>"
-                     f"{html.escape(caps.get(fig, ''))}</figcaption></figure>")
+    parts += [figure_html(fig, path, caps.get(fig, "")) for fig, path in figures.items()]
     return "\n".join(parts)
