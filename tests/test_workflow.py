@@ -300,7 +300,8 @@ def test_report_page_in_headless_chromium(small_run, tmp_path):
     dom, attrs = _render(page, tmp_path, 1280)
     claims = yaml.safe_load((ROOT / "config/paper_claims.yaml").read_text())["claims"]
     beyond = [*(work / "results/figures").glob("design_*.png"),  # "Beyond the paper"
-              *(work / "results/figures").glob("circuits_*.png")]
+              *(work / "results/figures").glob("circuits_*.png"),
+              *(work / "results/figures").glob("modes_*.png")]
     assert int(attrs["images-total"]) == len(FIGURES) + len(beyond)
     assert attrs["images-loaded"] == attrs["images-total"]
     assert int(attrs["scorecard-rows"]) == len(claims)
