@@ -139,7 +139,8 @@ def test_the_docs_table_of_modes_is_computed():
     doc = (Path(__file__).resolve().parents[1] / "docs" / "physical.md").read_text()
     names = {"Table 1 (short patch)": "1", "Table A1": "A1", "PZT-5H bimorph (uniform)": "pzt5h"}
     seen = 0
-    for line in doc.splitlines():
+    table = doc[doc.index("| beam | f_1"):].split("\n\n")[0]  # not the modes' energy table
+    for line in table.splitlines():
         cells = [c.strip() for c in line.strip("|").split("|")]
         if line.startswith("| ") and cells[0] in names:
             h = ph.harvester(names[cells[0]])

@@ -77,6 +77,9 @@ VOCABULARY = {
     "release_velocity": ("x' at the last separation (single pluck JSON)", "x/tau"),
     # batch and design maps
     "max_displacement": ("max |x| over the run", "x"),
+    "max_clamp_curvature": ("peak of the clamp curvature sum c_i q_i over the run (mode 1's per "
+                            "tip deflection; one mode: max |x|), from the dense output with the "
+                            "beam's modes", "x"),
     "t_end": ("end time of the run (periodic: last zone exit + half a pass period)", "tau"),
     "ok": ("the batch kernel's run succeeded (else its per-pass rows are NaN)", "bool"),
     "method": ("the method that computed the row: rk, taylor, exact, mdtm", "name"),
@@ -107,6 +110,7 @@ VOCABULARY = {
     "band_min_power": ("minimum of mean_power over the speed band", "power"),
     "band_max_contact_force": ("largest max_contact_force over the speed band", "force"),
     "band_max_displacement": ("largest max_displacement over the speed band", "x"),
+    "band_max_clamp_curvature": ("largest max_clamp_curvature over the speed band", "x"),
     "band_min_pluck_fraction": ("smallest pluck_fraction over the speed band", "1"),
     "refined": ("the row is an adaptive refinement point between two grid columns", "bool"),
     "n_plectra": ("plectra evenly spaced on the rotor (N zone passes per revolution)",
