@@ -38,8 +38,7 @@ import numpy as np
 from .parameters import ParameterError
 
 __all__ = ["MODE_FIELDS", "Modes", "check_mode_count", "clamp_curvature", "modal_coordinates",
-           "mode_energies",
-           "single_mode"]
+           "mode_energies"]
 
 # The higher modes' fields, in the order the kernel tail packs them per mode
 MODE_FIELDS = ("omega", "eta", "tip", "coupling", "curvature")
@@ -112,33 +111,6 @@ class Modes:
         rows = [(w * w, e, t, a, c) for w, e, t, a, c in zip(
             self.omega, self.eta, self.tip, self.coupling, self.curvature, strict=True)]
         return np.array([float(len(rows))] + [v for r in rows for v in r], dtype=np.float64)
-
-    def truncated(self, n_modes: int) -> Modes:
-        """The first modes of these.
-
-        Parameters
-        ----------
-        n_modes : int
-            N, mode 1 included [ND] (1 … ``self.n_modes``).
-
-        Returns
-        -------
-        Modes
-            Modes 2 … n_modes [ND].
-        """
-        k = check_mode_count(n_modes, self.n_modes) - 1
-        return Modes(*(getattr(self, name)[:k] for name in MODE_FIELDS))
-
-
-def single_mode() -> Modes:
-    """The paper's model: no higher mode.
-
-    Returns
-    -------
-    Modes
-        Modes with no higher mode (N = 1) [ND].
-    """
-    return Modes()
 
 
 def check_mode_count(n, limit: int | None = None, name: str = "modes") -> int:
