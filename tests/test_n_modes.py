@@ -155,6 +155,10 @@ def test_refusals_name_modes():
     with pytest.raises(ParameterError) as e:
         pl.single_pluck(p, speed=1.0, modes=3)
     assert e.value.name == "modes"
+    fast = Modes(omega=(1e5,), eta=(0.0,), tip=(1.0,), coupling=(1.0,), curvature=(1.0,))
+    with pytest.raises(ParameterError, match="too stiff") as e:  # 1e5 x t_end 500 > 1e7
+        pl.single_pluck(p, speed=1.0, t_end=500.0, modes=fast)
+    assert e.value.name == "modes"
     bad = [({"omega": (0.5,)}, "modes.omega"), ({"omega": (3.0, 2.0)}, "modes.omega"),
            ({"eta": (-0.1,)}, "modes.eta"), ({"tip": (math.nan,)}, "modes.tip"),
            ({"coupling": (1.0, 2.0)}, "modes")]

@@ -227,6 +227,7 @@ def single_pluck(params: Parameters, speed: float | None = None, *, t_end: float
         p = p.replace(phi0=0.0)  # u(0) = 0 rising: first contact at tau = 0
     validation.check_single(p, method, t_end, n_samples, rtol, atol)
     t_end = _check_positive("t_end", t_end)
+    validation.check_modes(modes, method, circuit, span=t_end)  # the fastest mode x time
     t_geo = geometric_separation_time(p)
     if t_end <= t_geo:
         raise ParameterError("t_end", t_end, f"must exceed the contact zone exit {t_geo:.6g}")
@@ -327,6 +328,7 @@ def periodic_pluck(params: Parameters, omega: float | None = None, revolutions: 
     if t_end is None:
         t_end = run_horizon(exits[-1], p.omega, p.n_plectra)
     t_end = _check_positive("t_end", t_end)
+    validation.check_modes(modes, method, circuit, span=t_end)  # the fastest mode x time
     dt_sample = _check_positive("dt_sample", dt_sample)
     n = int(math.floor(t_end / dt_sample + 1e-9)) + 1
     t_samples = np.linspace(0.0, dt_sample * (n - 1), n)

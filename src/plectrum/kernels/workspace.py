@@ -105,7 +105,8 @@ poly : numpy.ndarray
     The step's dense output, the state's size x MAX_POLY coefficients in theta [ND].
 X, Y, series : numpy.ndarray
     The Taylor stepper's series of x and y, and of the plectrum, x^2, the force and (with
-    higher modes) mode 1's q_1 [ND].
+    higher modes) mode 1's q_1; after a step, row 3 holds the clamp curvature's polynomial
+    (`engine._curvature_peak`) [ND].
 flags : numpy.ndarray
     ``flags[CARRY]`` and ``flags[REJECTED]``, the stepper's state between steps [ND].
 """
